@@ -1,0 +1,62 @@
+#include "core/mesh.hpp"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace igstudio {
+
+float Bounds::radius() const { return empty ? 0.0F : 0.5F * glm::length(max - min); }
+
+void Bounds::extend(const glm::vec3& point) {
+    if (empty) {
+        min = point;
+        max = point;
+        empty = false;
+        return;
+    }
+    min = glm::min(min, point);
+    max = glm::max(max, point);
+}
+
+void Bounds::extend(const Bounds& other) {
+    if (other.empty) {
+        return;
+    }
+    extend(other.min);
+    extend(other.max);
+}
+
+Bounds computeBounds(const std::vector<glm::vec3>& points) {
+    Bounds bounds;
+    for (const glm::vec3& point : points) {
+        bounds.extend(point);
+    }
+    return bounds;
+}
+
+std::string describeInvalidMesh(const Mesh& mesh) {
+    const std::size_t count = mesh.positions.size();
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const glm::uvec3& t = mesh.triangles[i];
+        if (t.x >= count || t.y >= count || t.z >= count) {
+            return "triangle " + std::to_string(i) + " references a vertex past the end (" +
+                   std::to_string(count) + " vertices)";
+        }
+    }
+    auto checkSize = [count](std::size_t size, const char* name) -> std::string {
+        if (size != 0 && size != count) {
+            return std::string(name) + " has " + std::to_string(size) + " entries for " +
+                   std::to_string(count) + " vertices";
+        }
+        return {};
+    };
+    if (auto error = checkSize(mesh.normals.size(), "normals"); !error.empty()) {
+        return error;
+    }
+    if (auto error = checkSize(mesh.colors.size(), "colors"); !error.empty()) {
+        return error;
+    }
+    return checkSize(mesh.texcoords.size(), "texcoords");
+}
+
+}  // namespace igstudio

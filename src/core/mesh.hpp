@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+namespace igstudio {
+
+// An indexed triangle mesh: shared vertices, counter-clockwise triangles seen from outside.
+// The optional per-vertex arrays are either empty or exactly as long as `positions`.
+struct Mesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::uvec3> triangles;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec4> colors;  // RGBA in [0, 1]
+    std::vector<glm::vec2> texcoords;
+
+    [[nodiscard]] std::size_t vertexCount() const { return positions.size(); }
+    [[nodiscard]] std::size_t triangleCount() const { return triangles.size(); }
+    [[nodiscard]] bool hasNormals() const { return !normals.empty(); }
+    [[nodiscard]] bool hasColors() const { return !colors.empty(); }
+    [[nodiscard]] bool hasTexcoords() const { return !texcoords.empty(); }
+};
+
+struct Bounds {
+    glm::vec3 min{0.0F};
+    glm::vec3 max{0.0F};
+    bool empty = true;
+
+    [[nodiscard]] glm::vec3 center() const { return (min + max) * 0.5F; }
+    [[nodiscard]] float radius() const;  // half the diagonal; 0 for an empty box
+    void extend(const glm::vec3& point);
+    void extend(const Bounds& other);
+};
+
+[[nodiscard]] Bounds computeBounds(const std::vector<glm::vec3>& points);
+[[nodiscard]] inline Bounds computeBounds(const Mesh& mesh) { return computeBounds(mesh.positions); }
+
+// Checks the structural invariants every mesh in igstudio keeps (indices in range, optional
+// arrays of the right size). Returns an empty string when the mesh is valid.
+[[nodiscard]] std::string describeInvalidMesh(const Mesh& mesh);
+
+}  // namespace igstudio
