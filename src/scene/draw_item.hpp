@@ -1,0 +1,21 @@
+#pragma once
+
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+
+#include "core/mesh.hpp"
+
+namespace igstudio {
+
+// One mesh instance to draw: the renderer keeps one GPU copy per Mesh (keyed by the pointer)
+// and draws it once per DrawItem with its model matrix.
+struct DrawItem {
+    std::shared_ptr<const Mesh> mesh;
+    glm::mat4 model{1.0F};
+    glm::vec3 colour{0.55F, 0.62F, 0.78F};  // base colour of the solid fill style
+    std::uint32_t pickObject = 0;           // index in the n x n array; 0 for a single object
+};
+
+}  // namespace igstudio
