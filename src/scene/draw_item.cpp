@@ -1,0 +1,1 @@
+#include "scene/draw_item.hpp"
