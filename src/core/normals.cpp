@@ -1,0 +1,83 @@
+#include "core/normals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace igstudio {
+namespace {
+
+// Unit length, or zero when there is no direction. Scaling by the largest component first
+// keeps tiny and huge vectors from underflowing or overflowing in the length.
+glm::vec3 unitOrZero(const glm::vec3& v) {
+    const glm::vec3 magnitude = glm::abs(v);
+    const float largest = std::max({magnitude.x, magnitude.y, magnitude.z});
+    if (!(largest > 0.0F) || !std::isfinite(largest)) {
+        return glm::vec3(0.0F);
+    }
+    const glm::vec3 scaled = v / largest;
+    return scaled / glm::length(scaled);
+}
+
+bool isUsable(const glm::vec3& normal) {
+    return std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z) &&
+           glm::dot(normal, normal) > 0.0F;
+}
+
+}  // namespace
+
+std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
+    std::vector<glm::vec3> normals;
+    normals.reserve(mesh.triangles.size());
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3& p0 = mesh.positions[t.x];
+        normals.push_back(
+            unitOrZero(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0)));
+    }
+    return normals;
+}
+
+std::vector<glm::vec3> vertexNormals(const Mesh& mesh, std::span<const glm::vec3> faceNormals) {
+    std::vector<glm::vec3> sums(mesh.positions.size(), glm::vec3(0.0F));
+    const std::size_t count = std::min(mesh.triangles.size(), faceNormals.size());
+    for (std::size_t i = 0; i < count; ++i) {
+        const glm::uvec3& t = mesh.triangles[i];
+        sums[t.x] += faceNormals[i];
+        sums[t.y] += faceNormals[i];
+        sums[t.z] += faceNormals[i];
+    }
+    // Dividing by the number of triangles (the seed's mean) does not change the direction,
+    // but it makes "the mean vanishes" a test independent of the vertex's valence.
+    std::vector<unsigned> valence(mesh.positions.size(), 0U);
+    for (std::size_t i = 0; i < count; ++i) {
+        ++valence[mesh.triangles[i].x];
+        ++valence[mesh.triangles[i].y];
+        ++valence[mesh.triangles[i].z];
+    }
+    for (std::size_t v = 0; v < sums.size(); ++v) {
+        const glm::vec3 mean = valence[v] > 0 ? sums[v] / static_cast<float>(valence[v]) : sums[v];
+        sums[v] = glm::length(mean) > 1e-6F ? glm::normalize(mean) : kFallbackNormal;
+    }
+    return sums;
+}
+
+void ensureVertexNormals(Mesh& mesh) {
+    const bool complete = mesh.normals.size() == mesh.positions.size() &&
+                          std::all_of(mesh.normals.begin(), mesh.normals.end(), isUsable);
+    if (complete) {
+        return;
+    }
+    const std::vector<glm::vec3> computed = vertexNormals(mesh, faceNormals(mesh));
+    if (mesh.normals.size() != mesh.positions.size()) {
+        mesh.normals = computed;
+        return;
+    }
+    for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
+        if (!isUsable(mesh.normals[v])) {
+            mesh.normals[v] = computed[v];
+        }
+    }
+}
+
+}  // namespace igstudio

@@ -1,0 +1,258 @@
+#include "core/revolution_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "core/load_error.hpp"
+
+namespace igstudio {
+namespace {
+
+// Relative to the profile's size; well above float rounding of coordinates near 1, well below
+// any feature a modelled profile has.
+constexpr double kRelativeTolerance = 1e-5;
+
+[[noreturn]] void fail(const std::string& message) {
+    throw LoadError("solid of revolution: " + message);
+}
+
+std::string describe(const glm::vec3& p) {
+    std::ostringstream text;
+    text << '(' << p.x << ", " << p.y << ", " << p.z << ')';
+    return text.str();
+}
+
+std::string pointName(std::span<const glm::vec3> profile, std::size_t index) {
+    return "point " + std::to_string(index) + ' ' + describe(profile[index]);
+}
+
+int axisIndex(Axis axis) {
+    switch (axis) {
+        case Axis::X:
+            return 0;
+        case Axis::Y:
+            return 1;
+        case Axis::Z:
+            return 2;
+    }
+    return 1;
+}
+
+// The coordinate whose sign says which side of the axis a point is on (see revolution.hpp).
+int referenceIndex(Axis axis) {
+    return axis == Axis::X ? 1 : 0;
+}
+
+// The volume a segment sweeps about the axis, divided by 2 pi: by Green's theorem the
+// integral of r^2 / 2 dh along it. The mesh's true volume is this sum times the same constant
+// for every ring (the area of a regular polygon of unit radius), so its sign is the mesh's.
+double sweptVolume(const ProfilePoint& a, const ProfilePoint& b) {
+    const double r0 = a.at.x;
+    const double r1 = b.at.x;
+    return (static_cast<double>(b.at.y) - a.at.y) * (r0 * r0 + r0 * r1 + r1 * r1) / 6.0;
+}
+
+std::vector<ProfilePoint> toHalfPlane(std::span<const glm::vec3> profile, Axis axis,
+                                      double& tolerance) {
+    const int along = axisIndex(axis);
+    std::vector<ProfilePoint> points;
+    points.reserve(profile.size());
+    double maxRadius = 0.0;
+    double minHeight = INFINITY;
+    double maxHeight = -INFINITY;
+    for (std::size_t i = 0; i < profile.size(); ++i) {
+        const glm::vec3& p = profile[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+            fail(pointName(profile, i) + " has a coordinate that is not a finite number");
+        }
+        double squared = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            if (c != along) {
+                squared += static_cast<double>(p[c]) * p[c];
+            }
+        }
+        const double radius = std::sqrt(squared);
+        const double height = p[along];
+        maxRadius = std::max(maxRadius, radius);
+        minHeight = std::min(minHeight, height);
+        maxHeight = std::max(maxHeight, height);
+        points.push_back(
+            {{static_cast<float>(radius), static_cast<float>(height)}, false, i, 0.0F});
+    }
+    const double size = points.empty() ? 0.0 : std::max(maxRadius, maxHeight - minHeight);
+    tolerance = kRelativeTolerance * size;
+    for (ProfilePoint& point : points) {
+        if (point.at.x <= tolerance) {
+            point.at.x = 0.0F;
+            point.onAxis = true;
+        }
+    }
+    return points;
+}
+
+std::vector<ProfilePoint> withoutConsecutiveDuplicates(const std::vector<ProfilePoint>& points,
+                                                       double tolerance) {
+    std::vector<ProfilePoint> kept;
+    for (const ProfilePoint& point : points) {
+        if (kept.empty() || glm::distance(kept.back().at, point.at) > tolerance) {
+            kept.push_back(point);
+        }
+    }
+    return kept;
+}
+
+float sideOfAxis(std::span<const glm::vec3> profile, const std::vector<ProfilePoint>& points,
+                 Axis axis, double tolerance) {
+    const int reference = referenceIndex(axis);
+    const ProfilePoint* positive = nullptr;
+    const ProfilePoint* negative = nullptr;
+    for (const ProfilePoint& point : points) {
+        const float coordinate = profile[point.source][reference];
+        if (point.onAxis) {
+            continue;
+        }
+        if (coordinate > tolerance && positive == nullptr) {
+            positive = &point;
+        } else if (coordinate < -tolerance && negative == nullptr) {
+            negative = &point;
+        }
+    }
+    if (positive != nullptr && negative != nullptr) {
+        const char name = "xyz"[reference];
+        fail(std::string("the profile has points on both sides of the ") + axisName(axis) +
+             " axis (" + pointName(profile, positive->source) + " has " + name + " > 0, " +
+             pointName(profile, negative->source) + " has " + name +
+             " < 0); a profile must lie on one side of its axis");
+    }
+    return negative != nullptr ? -1.0F : 1.0F;
+}
+
+// Two points closer than the tolerance would become the same ring or cap vertex twice.
+void rejectRevisits(std::span<const glm::vec3> profile, const std::vector<ProfilePoint>& points,
+                    double tolerance) {
+    std::vector<std::size_t> order(points.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return points[a].at.y < points[b].at.y; });
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const ProfilePoint& a = points[order[i]];
+        for (std::size_t j = i + 1; j < order.size(); ++j) {
+            const ProfilePoint& b = points[order[j]];
+            if (b.at.y - a.at.y > tolerance) {
+                break;
+            }
+            if (!a.onAxis && glm::distance(a.at, b.at) <= tolerance) {
+                const auto [first, second] = std::minmax(a.source, b.source);
+                fail("the profile passes through the same place twice (" +
+                     pointName(profile, first) + " and " + pointName(profile, second) +
+                     "), which would make the solid pass through itself");
+            }
+        }
+    }
+}
+
+// v by arc length along the profile, 0 at its highest end, so images stand upright.
+void assignTextureV(std::vector<ProfilePoint>& points) {
+    std::vector<double> length(points.size(), 0.0);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        length[i] = length[i - 1] + glm::distance(points[i - 1].at, points[i].at);
+    }
+    const double total = length.back();
+    const bool risesAlong = points.back().at.y >= points.front().at.y;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double along = length[i] / total;
+        points[i].v = static_cast<float>(risesAlong ? 1.0 - along : along);
+    }
+}
+
+ProfilePoint projectionOnAxis(const ProfilePoint& point) {
+    ProfilePoint projection = point;
+    projection.at.x = 0.0F;
+    projection.onAxis = true;
+    return projection;
+}
+
+// Runs of points off the axis, each closed by the axis points around it or, at a profile end,
+// by the end point's projection (the cap centre).
+std::vector<ProfileShell> cutIntoShells(const std::vector<ProfilePoint>& points) {
+    std::vector<ProfileShell> shells;
+    std::size_t i = 0;
+    while (i < points.size()) {
+        if (points[i].onAxis) {
+            ++i;
+            continue;
+        }
+        const std::size_t begin = i;
+        while (i < points.size() && !points[i].onAxis) {
+            ++i;
+        }
+        ProfileShell shell;
+        shell.flatStart = begin == 0;
+        shell.flatEnd = i == points.size();
+        shell.points.push_back(shell.flatStart ? projectionOnAxis(points[begin])
+                                               : points[begin - 1]);
+        shell.points.insert(shell.points.end(), points.begin() + static_cast<long>(begin),
+                            points.begin() + static_cast<long>(i));
+        shell.points.push_back(shell.flatEnd ? projectionOnAxis(points[i - 1]) : points[i]);
+        shells.push_back(std::move(shell));
+    }
+    return shells;
+}
+
+void orientOutward(std::span<const glm::vec3> profile, ProfileShell& shell, double tolerance,
+                   double size) {
+    double volume = 0.0;
+    for (std::size_t i = 1; i < shell.points.size(); ++i) {
+        volume += sweptVolume(shell.points[i - 1], shell.points[i]);
+    }
+    auto part = [&] {
+        return "the part of the profile from " + pointName(profile, shell.points.front().source) +
+               " to " + pointName(profile, shell.points.back().source);
+    };
+    // A part thinner than the tolerance everywhere is flat: its volume is below this.
+    if (std::abs(volume) <= 0.5 * tolerance * size * size) {
+        fail(part() + " encloses no volume: revolving it gives a flat surface, not a solid");
+    }
+    if (std::abs(shell.points.front().at.y - shell.points.back().at.y) <= tolerance) {
+        fail(part() + " starts and ends at the same point of the axis, so its caps would overlap");
+    }
+    if (volume < 0.0) {
+        std::reverse(shell.points.begin(), shell.points.end());
+        std::swap(shell.flatStart, shell.flatEnd);
+    }
+}
+
+}  // namespace
+
+RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis) {
+    double tolerance = 0.0;
+    const std::vector<ProfilePoint> all = toHalfPlane(profile, axis, tolerance);
+    std::vector<ProfilePoint> points = withoutConsecutiveDuplicates(all, tolerance);
+    if (points.size() < 2) {
+        fail("a profile needs at least 2 distinct points; this one has " +
+             std::to_string(points.size()) + " (of " + std::to_string(profile.size()) + " given)");
+    }
+    if (std::all_of(points.begin(), points.end(),
+                    [](const ProfilePoint& point) { return point.onAxis; })) {
+        fail(std::string("every point of the profile lies on the ") + axisName(axis) +
+             " axis, so revolving it gives no surface");
+    }
+    RevolutionProfile result;
+    result.tolerance = static_cast<float>(tolerance);
+    result.startSide = sideOfAxis(profile, points, axis, tolerance);
+    rejectRevisits(profile, points, tolerance);
+    assignTextureV(points);
+    result.shells = cutIntoShells(points);
+    const double size = tolerance / kRelativeTolerance;
+    for (ProfileShell& shell : result.shells) {
+        orientOutward(profile, shell, tolerance, size);
+    }
+    return result;
+}
+
+}  // namespace igstudio

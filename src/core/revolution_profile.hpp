@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstddef>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <span>
+#include <vector>
+
+#include "core/revolution.hpp"
+
+namespace igstudio {
+
+// A profile checked and cut into the closed parts revolve() builds; shared by the plain and
+// the textured solid so that both accept and reject the same profiles.
+
+struct ProfilePoint {
+    glm::vec2 at{0.0F};  // (radius, height); radius exactly 0 on the axis
+    bool onAxis = false;
+    std::size_t source = 0;  // index in the caller's profile, for messages
+    float v = 0.0F;          // texture v by arc length: 0 at the highest profile end
+};
+
+// One closed part: the first and last points lie on the axis and all others off it, in the
+// counter-clockwise order RevolutionBuilder::stitch needs (the solid on the left).
+struct ProfileShell {
+    std::vector<ProfilePoint> points;
+    bool flatStart = false;  // the first point is a cap centre, not a point of the profile
+    bool flatEnd = false;    // likewise for the last point
+};
+
+struct RevolutionProfile {
+    std::vector<ProfileShell> shells;
+    float startSide = 1.0F;  // the side of the axis the profile is on: +1 or -1
+    float tolerance = 0.0F;  // distances below it are zero: 1e-5 of the profile's size
+};
+
+// Throws LoadError with a message naming the offending points (see revolve()).
+[[nodiscard]] RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis);
+
+}  // namespace igstudio

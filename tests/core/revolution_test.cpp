@@ -1,0 +1,435 @@
+#include "core/revolution.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/load_error.hpp"
+#include "solid_checks.hpp"
+
+namespace igstudio {
+namespace {
+
+using testing::expectWatertightSolid;
+using testing::signedVolume;
+
+// The pawn of the seed, section 2.2, bottom to top in the XY plane, for the Y axis.
+const std::vector<glm::vec3> kPawn = {{1.0F, -1.4F, 0.0F}, {1.0F, -1.1F, 0.0F}, {0.5F, -0.7F, 0.0F},
+                                      {0.4F, -0.4F, 0.0F}, {0.4F, 0.5F, 0.0F},  {0.5F, 0.6F, 0.0F},
+                                      {0.3F, 0.6F, 0.0F},  {0.5F, 0.8F, 0.0F},  {0.55F, 1.0F, 0.0F},
+                                      {0.5F, 1.2F, 0.0F},  {0.3F, 1.4F, 0.0F}};
+
+constexpr std::array kAxes = {Axis::X, Axis::Y, Axis::Z};
+constexpr std::array kSideCounts = {3, 4, 5, 7, 16, 64, 500};
+
+// A (radius, height) profile placed in the plane the given axis's profiles are drawn in.
+std::vector<glm::vec3> placed(const std::vector<glm::vec2>& radiusHeight, Axis axis) {
+    std::vector<glm::vec3> points;
+    for (const glm::vec2& p : radiusHeight) {
+        switch (axis) {
+            case Axis::X:
+                points.emplace_back(p.y, p.x, 0.0F);
+                break;
+            case Axis::Y:
+                points.emplace_back(p.x, p.y, 0.0F);
+                break;
+            case Axis::Z:
+                points.emplace_back(p.x, 0.0F, p.y);
+                break;
+        }
+    }
+    return points;
+}
+
+std::vector<glm::vec2> halfPlaneOf(const std::vector<glm::vec3>& yProfile) {
+    std::vector<glm::vec2> result;
+    for (const glm::vec3& p : yProfile) {
+        result.emplace_back(std::hypot(p.x, p.z), p.y);
+    }
+    return result;
+}
+
+template <typename T>
+std::vector<T> reversed(std::vector<T> points) {
+    std::reverse(points.begin(), points.end());
+    return points;
+}
+
+// The solid as geometry, independent of vertex numbering: each triangle as its three
+// positions starting from the smallest, sorted.
+using Corner = std::tuple<float, float, float>;
+std::vector<std::array<Corner, 3>> geometry(const Mesh& mesh) {
+    std::vector<std::array<Corner, 3>> triangles;
+    for (const glm::uvec3& t : mesh.triangles) {
+        std::array<Corner, 3> corners;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3& p = mesh.positions[t[k]];
+            corners[static_cast<std::size_t>(k)] = {p.x, p.y, p.z};
+        }
+        std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()),
+                    corners.end());
+        triangles.push_back(corners);
+    }
+    std::sort(triangles.begin(), triangles.end());
+    return triangles;
+}
+
+std::string errorOf(const std::vector<glm::vec3>& profile, RevolutionOptions options = {}) {
+    try {
+        static_cast<void>(revolve(profile, options));
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+TEST(ParseAxis, AcceptsEachAxisInEitherCase) {
+    EXPECT_EQ(parseAxis("x"), Axis::X);
+    EXPECT_EQ(parseAxis("X"), Axis::X);
+    EXPECT_EQ(parseAxis("y"), Axis::Y);
+    EXPECT_EQ(parseAxis("Y"), Axis::Y);
+    EXPECT_EQ(parseAxis("z"), Axis::Z);
+    EXPECT_EQ(parseAxis("Z"), Axis::Z);
+    for (const char* bad : {"", "w", "xy", " x", "x ", "1"}) {
+        EXPECT_EQ(parseAxis(bad), std::nullopt) << bad;
+    }
+    EXPECT_EQ(axisName(Axis::Z), 'Z');
+}
+
+TEST(Revolve, TwoPointsOffTheAxisMakeACylinderWithExactVertices) {
+    const Mesh mesh = revolve(std::vector<glm::vec3>{{1, -1, 0}, {1, 1, 0}}, {Axis::Y, 4});
+    ASSERT_EQ(mesh.vertexCount(), 10U);  // 2 rings of 4, 2 cap centres
+    ASSERT_EQ(mesh.triangleCount(), 16U);
+    EXPECT_FALSE(mesh.hasNormals());
+    // Angle 0 is the profile's own point; positive angles turn about +Y (x towards -z).
+    const std::vector<glm::vec3> expected = {{0, -1, 0}, {1, -1, 0}, {0, -1, -1}, {-1, -1, 0},
+                                             {0, -1, 1}, {1, 1, 0},  {0, 1, -1},  {-1, 1, 0},
+                                             {0, 1, 1},  {0, 1, 0}};
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_NEAR(glm::distance(mesh.positions[i], expected[i]), 0.0F, 1e-6F) << i;
+    }
+    // The first cap's fan, then the side's two triangles per wedge.
+    EXPECT_EQ(mesh.triangles[0], glm::uvec3(0, 2, 1));
+    EXPECT_EQ(mesh.triangles[4], glm::uvec3(1, 2, 6));
+    EXPECT_EQ(mesh.triangles[5], glm::uvec3(1, 6, 5));
+    // A square prism of half-diagonal 1 and height 2.
+    EXPECT_NEAR(signedVolume(mesh), 4.0, 1e-5);
+    expectWatertightSolid(mesh, "cylinder");
+}
+
+TEST(Revolve, AnEndOnTheAxisIsTheApexNotARing) {
+    const Mesh cone = revolve(std::vector<glm::vec3>{{1, 0, 0}, {0, 2, 0}}, {Axis::Y, 3});
+    EXPECT_EQ(cone.vertexCount(), 5U);  // centre, 3 ring vertices, apex
+    EXPECT_EQ(cone.triangleCount(), 6U);
+    EXPECT_EQ(cone.positions.back(), glm::vec3(0, 2, 0));
+    expectWatertightSolid(cone, "cone");
+
+    // Both ends on the axis, as in a cup: no cap centres at all.
+    const std::vector<glm::vec3> closed = {{0, 0, 0}, {1, 0.5F, 0}, {1, 1.5F, 0}, {0, 2, 0}};
+    const Mesh mesh = revolve(closed, {Axis::Y, 5});
+    EXPECT_EQ(mesh.vertexCount(), 2U * 5U + 2U);
+    EXPECT_EQ(mesh.triangleCount(), 4U * 5U);
+    EXPECT_EQ(mesh.positions.front(), glm::vec3(0, 0, 0));
+    EXPECT_EQ(mesh.positions.back(), glm::vec3(0, 2, 0));
+    expectWatertightSolid(mesh, "closed profile");
+}
+
+TEST(Revolve, PointsWithinTheToleranceOfTheAxisLieOnIt) {
+    const float nearly = 1e-7F;  // far below 1e-5 of the profile's size of 2
+    const Mesh mesh =
+        revolve(std::vector<glm::vec3>{{nearly, 0, 0}, {1, 1, 0}, {nearly, 2, 0}}, {Axis::Y, 6});
+    EXPECT_EQ(mesh.vertexCount(), 8U);
+    EXPECT_EQ(mesh.positions.front(), glm::vec3(0, 0, 0));
+    expectWatertightSolid(mesh, "nearly on the axis");
+}
+
+TEST(Revolve, EitherDirectionGivesTheSameOutwardSolid) {
+    for (Axis axis : kAxes) {
+        const std::vector<glm::vec3> profile = placed(halfPlaneOf(kPawn), axis);
+        for (int sides : {3, 8, 31}) {
+            const Mesh up = revolve(profile, {axis, sides});
+            const Mesh down = revolve(reversed(profile), {axis, sides});
+            EXPECT_EQ(geometry(up), geometry(down)) << axisName(axis) << sides;
+            EXPECT_GT(signedVolume(down), 0.0);
+        }
+    }
+}
+
+TEST(Revolve, EachAxisGivesTheSameSolidTurnedOntoIt) {
+    const std::vector<glm::vec2> pawn = halfPlaneOf(kPawn);
+    const Mesh onY = revolve(placed(pawn, Axis::Y), {Axis::Y, 12});
+    for (Axis axis : {Axis::X, Axis::Z}) {
+        const Mesh mesh = revolve(placed(pawn, axis), {axis, 12});
+        ASSERT_EQ(mesh.vertexCount(), onY.vertexCount());
+        EXPECT_EQ(mesh.triangles, onY.triangles);
+        EXPECT_NEAR(signedVolume(mesh), signedVolume(onY), 1e-5);
+        const int along = axis == Axis::X ? 0 : 2;
+        const Bounds bounds = computeBounds(mesh);
+        EXPECT_FLOAT_EQ(bounds.min[along], -1.4F);
+        EXPECT_FLOAT_EQ(bounds.max[along], 1.4F);
+    }
+}
+
+TEST(Revolve, RadiusIsTheFullDistanceToTheAxis) {
+    // Like peon.ply's first point, off the XY plane.
+    std::vector<glm::vec3> profile = kPawn;
+    profile[0].z = 0.13F;
+    const Mesh mesh = revolve(profile, {Axis::Y, 8});
+    // Vertex 0 is the bottom centre; the first ring follows, angle 0 first.
+    EXPECT_EQ(mesh.positions[0], glm::vec3(0.0F, -1.4F, 0.0F));
+    EXPECT_NEAR(mesh.positions[1].x, std::hypot(1.0F, 0.13F), 1e-6F);
+    EXPECT_EQ(mesh.positions[1].z, 0.0F);
+    for (unsigned j = 1; j <= 8; ++j) {
+        const glm::vec3 p = mesh.positions[j];
+        EXPECT_NEAR(std::hypot(p.x, p.z), std::hypot(1.0F, 0.13F), 1e-6F);
+    }
+    expectWatertightSolid(mesh, "pawn off the plane");
+}
+
+TEST(Revolve, AProfileOnTheNegativeSideKeepsItsOwnPoints) {
+    std::vector<glm::vec3> profile;
+    for (const glm::vec3& p : kPawn) {
+        profile.emplace_back(-p.x, p.y, p.z);
+    }
+    const Mesh mesh = revolve(profile, {Axis::Y, 5});
+    // Ring k's angle-0 vertex is profile point k.
+    for (std::size_t k = 0; k < profile.size(); ++k) {
+        EXPECT_NEAR(glm::distance(mesh.positions[1 + 5 * k], profile[k]), 0.0F, 1e-6F) << k;
+    }
+    expectWatertightSolid(mesh, "negative side");
+}
+
+TEST(Revolve, ConsecutiveDuplicatePointsAreDropped) {
+    std::vector<glm::vec3> doubled;
+    for (const glm::vec3& p : kPawn) {
+        doubled.insert(doubled.end(), {p, p});
+    }
+    doubled.push_back(kPawn.back() + glm::vec3(1e-7F, 0, 0));
+    EXPECT_EQ(revolve(doubled, {Axis::Y, 7}).positions, revolve(kPawn, {Axis::Y, 7}).positions);
+}
+
+TEST(Revolve, AProfileTouchingTheAxisMidwayMakesShellsSharingThatVertex) {
+    const std::vector<glm::vec3> hourglass = {{1, 0, 0}, {0, 1, 0}, {1, 2, 0}};
+    const Mesh mesh = revolve(hourglass, {Axis::Y, 6});
+    EXPECT_EQ(mesh.vertexCount(), 2U * 6U + 3U);  // 2 rings, 2 cap centres, 1 shared apex
+    EXPECT_EQ(mesh.triangleCount(), 4U * 6U);
+    EXPECT_EQ(testing::edgeConnectedParts(mesh).size(), 2U);
+    expectWatertightSolid(mesh, "hourglass");
+
+    // Running along the axis between two parts: no faces there.
+    const std::vector<glm::vec3> beads = {{1, 0, 0}, {0, 1, 0}, {0, 2, 0}, {1, 3, 0}, {1, 4, 0}};
+    const Mesh apart = revolve(beads, {Axis::Y, 5});
+    EXPECT_EQ(apart.vertexCount(), 3U * 5U + 4U);
+    EXPECT_EQ(testing::edgeConnectedParts(apart).size(), 2U);
+    expectWatertightSolid(apart, "beads");
+
+    // One part going up, the next coming back down: each faces outward on its own.
+    const std::vector<glm::vec3> zigzag = {{0, 0, 0},    {1, 1, 0},       {0, 2, 0},
+                                           {2, 1.5F, 0}, {0.5F, 0.5F, 0}, {0, -1, 0}};
+    expectWatertightSolid(revolve(zigzag, {Axis::Y, 9}), "zigzag");
+}
+
+TEST(Revolve, ProfilesThatMakeNoSolidAreClearErrors) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
+    const std::vector<std::pair<std::vector<glm::vec3>, std::string>> cases = {
+        {{}, "at least 2 distinct points; this one has 0"},
+        {{{1, 0, 0}}, "at least 2 distinct points; this one has 1"},
+        {{{1, 0, 0}, {1, 0, 0}, {1, 0, 0}}, "has 1 (of 3 given)"},
+        {{{0, 0, 0}, {0, 1, 0}, {0, 3, 0}}, "every point of the profile lies on the Y axis"},
+        {{{1, 0, 0}, {-1, 1, 0}}, "both sides of the Y axis"},
+        {{{1, 0, 0}, {nan, 1, 0}}, "point 1 (nan, 1, 0) has a coordinate that is not a finite"},
+        {{{1, 0, inf}, {1, 1, 0}}, "point 0 (1, 0, inf)"},
+        {{{0, 0, 0}, {1, 0, 0}}, "encloses no volume"},
+        {{{0.5F, 1, 0}, {1, 1, 0}, {2, 1, 0}}, "encloses no volume"},
+        {{{1, 0, 0}, {1, 1, 0}, {0.5F, 0, 0}}, "same point of the axis"},
+        {{{1, 0, 0}, {2, 1, 0}, {1, 2, 0}, {2, 1, 0}, {1, 3, 0}}, "same place twice"},
+    };
+    for (const auto& [profile, expected] : cases) {
+        const std::string message = errorOf(profile);
+        EXPECT_NE(message.find("solid of revolution: "), std::string::npos) << message;
+        EXPECT_NE(message.find(expected), std::string::npos) << message;
+        EXPECT_THROW(static_cast<void>(revolveTextured(profile, {})), LoadError) << expected;
+    }
+    EXPECT_NE(errorOf(kPawn, {Axis::Y, 2}).find("between 3 and 100000, not 2"), std::string::npos);
+    EXPECT_NE(errorOf(kPawn, {Axis::Y, -5}).find("not -5"), std::string::npos);
+    EXPECT_NE(errorOf(kPawn, {Axis::Y, 100001}).find("not 100001"), std::string::npos);
+    // The pawn lies on the X axis's positive y side only as a point set in XY: it crosses it.
+    EXPECT_NE(errorOf(kPawn, {Axis::X, 8}).find("both sides of the X axis"), std::string::npos);
+}
+
+TEST(Revolve, ASideOfTheAxisIsTheSignOfTheReferenceCoordinate) {
+    // Points off the reference plane but on the same side of it are fine...
+    const std::vector<glm::vec3> twisted = {{1, 0, 0.5F}, {0.5F, 1, -0.5F}, {0, 2, 0}};
+    expectWatertightSolid(revolve(twisted, {Axis::Y, 10}), "twisted");
+    // ...and a point with no reference coordinate (z only) is on neither side.
+    const std::vector<glm::vec3> neutral = {{-1, 0, 0}, {0, 1, 0.5F}, {-0.5F, 2, 0}};
+    expectWatertightSolid(revolve(neutral, {Axis::Y, 10}), "neutral");
+}
+
+TEST(Revolve, InvariantsHoldForThePawnOnEveryAxisInBothDirections) {
+    for (Axis axis : kAxes) {
+        const std::vector<glm::vec3> profile = placed(halfPlaneOf(kPawn), axis);
+        for (const auto& points : {profile, reversed(profile)}) {
+            for (int sides : kSideCounts) {
+                const Mesh mesh = revolve(points, {axis, sides});
+                EXPECT_EQ(mesh.vertexCount(), static_cast<std::size_t>(11 * sides + 2));
+                EXPECT_EQ(mesh.triangleCount(), static_cast<std::size_t>(2 * 11 * sides));
+                expectWatertightSolid(mesh, std::string("pawn about ") + axisName(axis) +
+                                                " N=" + std::to_string(sides));
+            }
+        }
+    }
+}
+
+// Random profiles going mostly up, sometimes back down or inwards, with ends and middle
+// points on the axis now and then, off the reference plane, on either side.
+std::vector<glm::vec2> randomProfile(std::mt19937& random) {
+    std::uniform_int_distribution<int> count(2, 14);
+    std::uniform_real_distribution<float> radius(0.05F, 2.0F);
+    std::uniform_real_distribution<float> up(0.05F, 0.5F);
+    std::uniform_real_distribution<float> down(0.01F, 0.2F);
+    std::uniform_real_distribution<float> chance(0.0F, 1.0F);
+    const int m = count(random);
+    std::vector<glm::vec2> points;
+    float height = -1.0F;
+    for (int i = 0; i < m; ++i) {
+        const bool end = i == 0 || i == m - 1;
+        const bool onAxis = chance(random) < (end ? 0.3F : 0.08F);
+        points.emplace_back(onAxis ? 0.0F : radius(random), height);
+        height += chance(random) < 0.8F ? up(random) : -down(random);
+    }
+    return points;
+}
+
+TEST(Revolve, InvariantsHoldForRandomProfiles) {
+    std::mt19937 random(20191);
+    std::uniform_real_distribution<float> azimuth(-1.3F, 1.3F);
+    std::uniform_int_distribution<std::size_t> pick(0, kSideCounts.size() - 1);
+    int built = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        std::vector<glm::vec2> halfPlane = randomProfile(random);
+        const Axis axis = kAxes[static_cast<std::size_t>(trial) % kAxes.size()];
+        const float side = trial % 2 == 0 ? 1.0F : -1.0F;
+        // Turn each point about the axis by its own angle, within the same side.
+        std::vector<glm::vec3> profile;
+        for (const glm::vec3& p : placed(halfPlane, axis)) {
+            const float a = azimuth(random);
+            const float c = std::cos(a) * side;
+            const float s = std::sin(a);
+            switch (axis) {
+                case Axis::X:
+                    profile.emplace_back(p.x, c * p.y, s * p.y);
+                    break;
+                case Axis::Y:
+                    profile.emplace_back(c * p.x, p.y, s * p.x);
+                    break;
+                case Axis::Z:
+                    profile.emplace_back(c * p.x, s * p.x, p.z);
+                    break;
+            }
+        }
+        const int sides = kSideCounts[pick(random)];
+        for (const auto& points : {profile, reversed(profile)}) {
+            try {
+                const Mesh mesh = revolve(points, {axis, sides});
+                ++built;
+                expectWatertightSolid(mesh, "random profile " + std::to_string(trial));
+            } catch (const LoadError& error) {
+                // Only profiles whose every point is on the axis may be refused here.
+                EXPECT_NE(std::string(error.what()).find("every point"), std::string::npos)
+                    << trial << ": " << error.what();
+            }
+        }
+    }
+    EXPECT_GT(built, 550);
+}
+
+TEST(RevolveTextured, SeamColumnIsDuplicatedWithUZeroAndOne) {
+    const int sides = 6;
+    const Mesh mesh =
+        revolveTextured(std::vector<glm::vec3>{{1, -1, 0}, {1, 1, 0}}, {Axis::Y, sides});
+    // Two discs (centre + sides + 1) and two side rings (sides + 1).
+    ASSERT_EQ(mesh.vertexCount(), static_cast<std::size_t>(4 * sides + 6));
+    EXPECT_EQ(mesh.triangleCount(), static_cast<std::size_t>(4 * sides));
+    EXPECT_EQ(describeInvalidMesh(mesh), "");
+    ASSERT_TRUE(mesh.hasTexcoords());
+    ASSERT_TRUE(mesh.hasNormals());
+    // The side rings follow the bottom disc.
+    for (unsigned ring : {static_cast<unsigned>(sides + 2), static_cast<unsigned>(2 * sides + 3)}) {
+        EXPECT_EQ(mesh.positions[ring], mesh.positions[ring + sides]);
+        EXPECT_EQ(mesh.texcoords[ring].x, 0.0F);
+        EXPECT_EQ(mesh.texcoords[ring + sides].x, 1.0F);
+        EXPECT_EQ(mesh.normals[ring], mesh.normals[ring + sides]);
+    }
+    EXPECT_EQ(mesh.texcoords[sides + 2].y, 1.0F);      // bottom of the side
+    EXPECT_EQ(mesh.texcoords[2 * sides + 3].y, 0.0F);  // top
+}
+
+TEST(RevolveTextured, VRunsByArcLengthFromTheTopAndPolesHaveAVertexPerWedge) {
+    const int sides = 8;
+    // Both ends on the axis; lengths 1, 2, 1 along the profile.
+    const std::vector<glm::vec3> profile = {{0, 0, 0}, {1, 0, 0}, {1, 2, 0}, {0, 2, 0}};
+    for (const auto& points : {profile, reversed(profile)}) {
+        const Mesh mesh = revolveTextured(points, {Axis::Y, sides});
+        ASSERT_EQ(mesh.vertexCount(), static_cast<std::size_t>(2 * sides + 2 * (sides + 1)));
+        EXPECT_EQ(mesh.triangleCount(), static_cast<std::size_t>(4 * sides));
+        EXPECT_GT(signedVolume(mesh), 0.0);
+        for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+            const glm::vec3& p = mesh.positions[i];
+            const float expectedV = p.y == 0.0F ? (p.x == 0.0F && p.z == 0.0F ? 1.0F : 0.75F)
+                                                : (p.x == 0.0F && p.z == 0.0F ? 0.0F : 0.25F);
+            EXPECT_FLOAT_EQ(mesh.texcoords[i].y, expectedV) << i;
+            EXPECT_NEAR(glm::length(mesh.normals[i]), 1.0F, 1e-5F) << i;
+        }
+        // Pole vertices sit at the middle of their wedge in u.
+        EXPECT_FLOAT_EQ(mesh.texcoords[0].x, 0.5F / sides);
+        EXPECT_FLOAT_EQ(mesh.texcoords[sides - 1].x, 1.0F - 0.5F / sides);
+    }
+}
+
+TEST(RevolveTextured, VIsMonotoneAlongThePawnAndNormalsFaceOutward) {
+    for (Axis axis : kAxes) {
+        const std::vector<glm::vec3> profile = placed(halfPlaneOf(kPawn), axis);
+        for (const auto& points : {profile, reversed(profile)}) {
+            const Mesh mesh = revolveTextured(points, {axis, 16});
+            EXPECT_EQ(describeInvalidMesh(mesh), "");
+            EXPECT_GT(signedVolume(mesh), 0.0);
+            const int along = axis == Axis::X ? 0 : axis == Axis::Y ? 1 : 2;
+            // Along the side rings (after the bottom disc) v falls strictly.
+            const std::size_t firstRing = 1 + 17;
+            float previous = 2.0F;
+            for (std::size_t k = 0; k < kPawn.size(); ++k) {
+                const std::size_t vertex = firstRing + k * 17;
+                const float v = mesh.texcoords[vertex].y;
+                EXPECT_LT(v, previous);
+                EXPECT_GE(v, 0.0F);
+                EXPECT_LE(v, 1.0F);
+                previous = v;
+                EXPECT_FLOAT_EQ(mesh.positions[vertex][along], kPawn[k].y);
+            }
+            for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+                const glm::uvec3& tri = mesh.triangles[t];
+                const glm::vec3 a = mesh.positions[tri.x];
+                const glm::vec3 face =
+                    glm::cross(mesh.positions[tri.y] - a, mesh.positions[tri.z] - a);
+                for (int c = 0; c < 3; ++c) {
+                    // Smooth normals may lean but never point into the solid's side.
+                    EXPECT_GT(glm::dot(face, mesh.normals[tri[c]]), 0.0F) << t;
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace igstudio

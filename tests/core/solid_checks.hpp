@@ -1,0 +1,140 @@
+#pragma once
+
+// Test-only checks of what a closed solid must be; used by the revolution and solids tests.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <glm/geometric.hpp>
+#include <map>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/mesh.hpp"
+
+namespace igstudio::testing {
+
+// Signed volume by the divergence theorem: the sum of the tetrahedra from the origin.
+inline double signedVolume(const Mesh& mesh, const std::vector<std::size_t>& triangles) {
+    double volume = 0.0;
+    for (std::size_t i : triangles) {
+        const glm::uvec3& t = mesh.triangles[i];
+        const glm::dvec3 a = mesh.positions[t.x];
+        const glm::dvec3 b = mesh.positions[t.y];
+        const glm::dvec3 c = mesh.positions[t.z];
+        volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+    }
+    return volume;
+}
+
+inline double signedVolume(const Mesh& mesh) {
+    std::vector<std::size_t> all(mesh.triangles.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    return signedVolume(mesh, all);
+}
+
+// Triangles grouped into parts connected through edges (not through lone vertices).
+inline std::vector<std::vector<std::size_t>> edgeConnectedParts(const Mesh& mesh) {
+    std::vector<std::size_t> parent(mesh.triangles.size());
+    std::iota(parent.begin(), parent.end(), std::size_t{0});
+    auto root = [&](std::size_t i) {
+        while (parent[i] != i) {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        return i;
+    };
+    std::map<std::pair<unsigned, unsigned>, std::size_t> owner;
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const glm::uvec3& t = mesh.triangles[i];
+        for (const auto& [a, b] : {std::pair{t.x, t.y}, std::pair{t.y, t.z}, std::pair{t.z, t.x}}) {
+            const auto [it, inserted] = owner.emplace(std::minmax(a, b), i);
+            if (!inserted) {
+                parent[root(i)] = root(it->second);
+            }
+        }
+    }
+    std::map<std::size_t, std::vector<std::size_t>> parts;
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        parts[root(i)].push_back(i);
+    }
+    std::vector<std::vector<std::size_t>> result;
+    for (auto& [key, part] : parts) {
+        result.push_back(std::move(part));
+    }
+    return result;
+}
+
+// Every invariant of revolve()'s solids; `what` names the case in failure messages.
+inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
+    SCOPED_TRACE(what);
+    ASSERT_EQ(describeInvalidMesh(mesh), "");
+    ASSERT_FALSE(mesh.triangles.empty());
+    const double size = std::max(1e-30, static_cast<double>(computeBounds(mesh).radius()));
+
+    // No repeated vertices: no two closer than a millionth of the size.
+    std::vector<std::size_t> order(mesh.positions.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return mesh.positions[a].x < mesh.positions[b].x;
+    });
+    const double close = 1e-6 * size;
+    std::size_t repeated = 0;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        for (std::size_t j = i + 1; j < order.size(); ++j) {
+            const glm::dvec3 a = mesh.positions[order[i]];
+            const glm::dvec3 b = mesh.positions[order[j]];
+            if (b.x - a.x > close) {
+                break;
+            }
+            repeated += glm::distance(a, b) <= close ? 1 : 0;
+        }
+    }
+    EXPECT_EQ(repeated, 0U) << "vertices repeated";
+
+    // No degenerate triangles, no unused vertices, each directed edge once with its opposite.
+    std::vector<bool> used(mesh.positions.size(), false);
+    std::map<std::pair<unsigned, unsigned>, int> directed;
+    std::size_t degenerate = 0;
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::dvec3 a = mesh.positions[t.x];
+        const glm::dvec3 b = mesh.positions[t.y];
+        const glm::dvec3 c = mesh.positions[t.z];
+        const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
+        degenerate +=
+            (t.x == t.y || t.y == t.z || t.z == t.x || area <= 1e-12 * size * size) ? 1 : 0;
+        used[t.x] = used[t.y] = used[t.z] = true;
+        ++directed[{t.x, t.y}];
+        ++directed[{t.y, t.z}];
+        ++directed[{t.z, t.x}];
+    }
+    EXPECT_EQ(degenerate, 0U) << "degenerate triangles";
+    EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << "unused vertices";
+    std::size_t badEdges = 0;
+    for (const auto& [edge, count] : directed) {
+        const auto opposite = directed.find({edge.second, edge.first});
+        badEdges += (count != 1 || opposite == directed.end() || opposite->second != 1) ? 1 : 0;
+    }
+    EXPECT_EQ(badEdges, 0U) << "edges not shared by exactly two opposite triangles";
+
+    // Each part is a sphere (Euler characteristic 2) enclosing positive volume.
+    for (const std::vector<std::size_t>& part : edgeConnectedParts(mesh)) {
+        std::vector<unsigned> vertices;
+        for (std::size_t i : part) {
+            const glm::uvec3& t = mesh.triangles[i];
+            vertices.insert(vertices.end(), {t.x, t.y, t.z});
+        }
+        std::sort(vertices.begin(), vertices.end());
+        const auto v =
+            static_cast<long>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+        const auto f = static_cast<long>(part.size());
+        EXPECT_EQ(f % 2, 0);
+        EXPECT_EQ(v - 3 * f / 2 + f, 2) << "Euler characteristic of a part";
+        EXPECT_GT(signedVolume(mesh, part), 0.0) << "part inside out or flat";
+    }
+}
+
+}  // namespace igstudio::testing
