@@ -2,15 +2,32 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "core/load_error.hpp"
 #include "core/revolution_profile.hpp"
 
 namespace igstudio {
 namespace {
 
 using Ring = RevolutionBuilder::Ring;
+
+// An upper bound for either style: every point a ring or a disc of sides + 2 vertices.
+void checkVertexBudget(const RevolutionProfile& shape, int sides) {
+    long long points = 0;
+    for (const ProfileShell& shell : shape.shells) {
+        points += static_cast<long long>(shell.points.size());
+    }
+    const long long vertices = points * (static_cast<long long>(sides) + 2);
+    if (vertices > kMaxRevolutionVertices) {
+        throw LoadError(
+            "solid of revolution: " + std::to_string(points) + " profile points times " +
+            std::to_string(sides) + " sides would make about " + std::to_string(vertices) +
+            " vertices, more than the " + std::to_string(kMaxRevolutionVertices) + " allowed");
+    }
+}
 
 // Cap and apex vertices by height, so a profile that touches the axis between two parts
 // gives them one shared vertex there instead of two at the same place.
@@ -128,6 +145,7 @@ char axisName(Axis axis) {
 
 Mesh revolve(std::span<const glm::vec3> profile, const RevolutionOptions& options) {
     const RevolutionProfile shape = analyseProfile(profile, options.axis);
+    checkVertexBudget(shape, options.sides);
     RevolutionBuilder builder(options.axis, options.sides, RevolutionBuilder::Style::Plain,
                               shape.startSide);
     AxisVertices axisVertices(builder, shape.tolerance);
@@ -146,6 +164,7 @@ Mesh revolve(std::span<const glm::vec3> profile, const RevolutionOptions& option
 
 Mesh revolveTextured(std::span<const glm::vec3> profile, const RevolutionOptions& options) {
     const RevolutionProfile shape = analyseProfile(profile, options.axis);
+    checkVertexBudget(shape, options.sides);
     RevolutionBuilder builder(options.axis, options.sides, RevolutionBuilder::Style::Textured,
                               shape.startSide);
     for (const ProfileShell& shell : shape.shells) {

@@ -18,6 +18,8 @@ enum class Axis { X, Y, Z };
 
 inline constexpr int kMinRevolutionSides = 3;
 inline constexpr int kMaxRevolutionSides = 100000;
+// Beyond this many vertices a solid is refused rather than exhausting memory.
+inline constexpr long long kMaxRevolutionVertices = 50'000'000;
 
 // A profile is described in a half-plane bounded by the axis: a point's "radius" is its full
 // perpendicular distance to the axis and its "height" its coordinate along the axis. The
@@ -106,7 +108,8 @@ struct RevolutionOptions {
 // fewer than two distinct points, every point on the axis, points on both sides of the axis
 // (by the sign of the reference coordinate, for points off the axis by more than the
 // tolerance), a part that encloses no volume, a part whose two ends meet on the axis, a point
-// visited twice, or a side count outside [kMinRevolutionSides, kMaxRevolutionSides].
+// visited twice, a side count outside [kMinRevolutionSides, kMaxRevolutionSides], or more
+// than kMaxRevolutionVertices vertices.
 [[nodiscard]] Mesh revolve(std::span<const glm::vec3> profile, const RevolutionOptions& options);
 
 // The same solid for textured drawing, with normals and texture coordinates: u = 0 .. 1 with

@@ -204,18 +204,23 @@ std::vector<ProfileShell> cutIntoShells(const std::vector<ProfilePoint>& points)
     return shells;
 }
 
-void orientOutward(std::span<const glm::vec3> profile, ProfileShell& shell, double tolerance,
-                   double size) {
+void orientOutward(std::span<const glm::vec3> profile, ProfileShell& shell, double tolerance) {
+    const std::vector<ProfilePoint>& points = shell.points;
     double volume = 0.0;
-    for (std::size_t i = 1; i < shell.points.size(); ++i) {
-        volume += sweptVolume(shell.points[i - 1], shell.points[i]);
+    double perimeter = std::abs(static_cast<double>(points.back().at.y) - points.front().at.y);
+    double maxRadius = 0.0;
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        volume += sweptVolume(points[i - 1], points[i]);
+        perimeter += glm::distance(points[i - 1].at, points[i].at);
+        maxRadius = std::max(maxRadius, static_cast<double>(points[i].at.x));
     }
     auto part = [&] {
         return "the part of the profile from " + pointName(profile, shell.points.front().source) +
                " to " + pointName(profile, shell.points.back().source);
     };
-    // A part thinner than the tolerance everywhere is flat: its volume is below this.
-    if (std::abs(volume) <= 0.5 * tolerance * size * size) {
+    // Its area is at most half its perimeter times its thickness, and every bit of area lies
+    // within maxRadius of the axis: a part nowhere thicker than the tolerance is flat.
+    if (std::abs(volume) <= 0.5 * tolerance * perimeter * maxRadius) {
         fail(part() + " encloses no volume: revolving it gives a flat surface, not a solid");
     }
     if (std::abs(shell.points.front().at.y - shell.points.back().at.y) <= tolerance) {
@@ -248,9 +253,8 @@ RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis) 
     rejectRevisits(profile, points, tolerance);
     assignTextureV(points);
     result.shells = cutIntoShells(points);
-    const double size = tolerance / kRelativeTolerance;
     for (ProfileShell& shell : result.shells) {
-        orientOutward(profile, shell, tolerance, size);
+        orientOutward(profile, shell, tolerance);
     }
     return result;
 }

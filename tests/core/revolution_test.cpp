@@ -251,6 +251,7 @@ TEST(Revolve, ProfilesThatMakeNoSolidAreClearErrors) {
         {{{1, 0, inf}, {1, 1, 0}}, "point 0 (1, 0, inf)"},
         {{{0, 0, 0}, {1, 0, 0}}, "encloses no volume"},
         {{{0.5F, 1, 0}, {1, 1, 0}, {2, 1, 0}}, "encloses no volume"},
+        {{{0.5F, 1, 0}, {1, 1.000001F, 0}, {2, 1, 0}}, "encloses no volume"},
         {{{1, 0, 0}, {1, 1, 0}, {0.5F, 0, 0}}, "same point of the axis"},
         {{{1, 0, 0}, {2, 1, 0}, {1, 2, 0}, {2, 1, 0}, {1, 3, 0}}, "same place twice"},
     };
@@ -263,6 +264,19 @@ TEST(Revolve, ProfilesThatMakeNoSolidAreClearErrors) {
     EXPECT_NE(errorOf(kPawn, {Axis::Y, 2}).find("between 3 and 100000, not 2"), std::string::npos);
     EXPECT_NE(errorOf(kPawn, {Axis::Y, -5}).find("not -5"), std::string::npos);
     EXPECT_NE(errorOf(kPawn, {Axis::Y, 100001}).find("not 100001"), std::string::npos);
+    std::vector<glm::vec3> staircase;
+    for (int i = 0; i < 600; ++i) {
+        staircase.emplace_back(1.0F + 0.001F * static_cast<float>(i), static_cast<float>(i), 0.0F);
+    }
+    EXPECT_NE(errorOf(staircase, {Axis::Y, 100000}).find("more than the 50000000 allowed"),
+              std::string::npos);
+    const Mesh most = revolve(std::vector<glm::vec3>{{1, 0, 0}, {1, 0, 1}}, {Axis::Z, 100000});
+    EXPECT_EQ(most.vertexCount(), 200002U);
+    EXPECT_EQ(most.triangleCount(), 400000U);
+    // Long and thin is still a solid: flatness is judged against the part's own extent.
+    expectWatertightSolid(revolve(staircase, {Axis::Y, 3}), "staircase");
+    const std::vector<glm::vec3> thinDisc = {{1, 0, 0}, {1, 1e-3F, 0}};
+    expectWatertightSolid(revolve(thinDisc, {Axis::Y, 3}), "thin disc");
     // The pawn lies on the X axis's positive y side only as a point set in XY: it crosses it.
     EXPECT_NE(errorOf(kPawn, {Axis::X, 8}).find("both sides of the X axis"), std::string::npos);
 }
