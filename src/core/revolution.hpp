@@ -25,7 +25,7 @@ inline constexpr long long kMaxRevolutionVertices = 50'000'000;
 // perpendicular distance to the axis and its "height" its coordinate along the axis. The
 // half-plane is the one of the profile's reference coordinate: x for the Y and Z axes, y for
 // the X axis (the planes the course's profiles are drawn in: XY for Y and X, XZ for Z).
-//
+
 // Where texturing needs them: the texture v of a vertex and its normal as (radial, axial)
 // components; RevolutionBuilder turns that into 3D for each angle.
 struct RevolutionSurface {
@@ -44,6 +44,8 @@ struct RevolutionRing {
 // rings, then stitch consecutive ones. Stitching `from` to `to` faces outward when the profile
 // runs counter-clockwise in the (radius, height) half-plane, i.e. with the solid on its left:
 // up the outside, down the inside, outward along a bottom cap, inward along a top cap.
+// Every add call appends vertices, so make them in separate statements: the order in which
+// the arguments of one call are evaluated is unspecified.
 class RevolutionBuilder {
   public:
     // Plain: a ring is `sides` shared vertices and a cap vertex is one vertex: the watertight
@@ -74,7 +76,7 @@ class RevolutionBuilder {
     // between rings, one per side in a fan. Stitching two cap vertices adds nothing.
     void stitch(const Ring& from, const Ring& to);
 
-    [[nodiscard]] int sides() const { return sides_; }
+    [[nodiscard]] int sides() const { return static_cast<int>(sides_); }
     [[nodiscard]] Mesh finish() &&;
 
   private:
