@@ -13,7 +13,7 @@ namespace {
 
 // Dimensions in model units, heights measured from the ground. Derived values are computed so
 // that the parts meet exactly (the cable spans trolley to hook, the jib ends at its tip).
-constexpr float kFoundationHalfWidth = 0.42F;
+constexpr float kFoundationHalfWidth = 0.34F;
 constexpr float kFoundationHeight = 0.12F;
 
 constexpr float kMastHalfWidth = 0.07F;  // chord axes at (+-w, +-w)
@@ -280,11 +280,11 @@ class CraneBuilder {
                      {Transform::translateBy(kHookHeight, kY, {0.0F, -kJibBottom, 0.0F})});
         addPart(*hook, "sheave block",
                 {Transform::translate({0.0F, kHookTop - 0.03F, 0.0F}),
-                 Transform::scale({0.035F, 0.03F, 0.02F})},
+                 Transform::scale({0.04F, 0.03F, 0.025F})},
                 cube(kHookRed));
         addPart(*hook, "hook",
                 {Transform::translate({0.0F, 0.03F, 0.0F}), Transform::rotate(180.0F, kX),
-                 Transform::scale({0.025F, 0.03F, 0.025F})},
+                 Transform::scale({0.03F, 0.03F, 0.03F})},
                 cone(kHookRed));
     }
 
