@@ -43,6 +43,7 @@ void expectNear(glm::vec3 actual, glm::vec3 expected, float tolerance = 1e-5F) {
 TEST(Crane, HasAtLeastFiveLevelsAndThreeDofsOfBothKinds) {
     const Crane crane(cubeOnlyMeshes());
     EXPECT_GE(graphDepth(crane.root()), 5U);
+    EXPECT_EQ(graphDepth(crane.root()), 9U);  // as docs/hierarchical-model.md says
     ASSERT_GE(Crane::kDofCount, 3);
     ASSERT_EQ(crane.dofs().size(), static_cast<std::size_t>(Crane::kDofCount));
     std::set<DofKind> kinds;
