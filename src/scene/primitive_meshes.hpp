@@ -16,4 +16,8 @@ struct PrimitiveMeshes {
     std::shared_ptr<const Mesh> sphere;
 };
 
+// The standard set: core's cube and its solids of revolution with `sides` wedges (the sphere
+// with half as many rings).
+[[nodiscard]] PrimitiveMeshes makePrimitiveMeshes(int sides = 24);
+
 }  // namespace igstudio

@@ -176,7 +176,7 @@ TEST(Crane, TheCableSpansExactlyFromTrolleyToHook) {
 }
 
 TEST(Crane, EveryPoseFitsTheViewingBox) {
-    Crane crane(cubeOnlyMeshes());
+    Crane crane(makePrimitiveMeshes(12));
     for (const double yaw : {0.0, 30.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0}) {
         for (const bool far : {false, true}) {
             crane.dof(kSlewing).setValue(yaw);
@@ -223,6 +223,21 @@ TEST(Crane, UsesEachPrimitiveItIsGiven) {
     }
     EXPECT_EQ(used, (std::set<const Mesh*>{meshes.cube.get(), meshes.cylinder.get(),
                                            meshes.cone.get(), meshes.sphere.get()}));
+}
+
+TEST(Crane, TheStandardMeshesAreNamedInTheGraph) {
+    const Crane crane(makePrimitiveMeshes(8));
+    const std::string dot = crane.toDot();
+    for (const char* mesh : {"mesh: cube", "mesh: cylinder", "mesh: cone", "mesh: sphere"}) {
+        EXPECT_NE(dot.find(mesh), std::string::npos) << mesh;
+    }
+}
+
+TEST(Crane, WithoutCylindersItFallsBackToCubesAndSaysSo) {
+    const Crane crane(cubeOnlyMeshes());
+    const std::string dot = crane.toDot();
+    EXPECT_EQ(dot.find("mesh: cylinder"), std::string::npos);
+    EXPECT_NE(dot.find("mesh: cube"), std::string::npos);
 }
 
 TEST(Crane, ParentMatrixAppliesToEveryItem) {
