@@ -5,7 +5,9 @@
 
 namespace igstudio {
 
-float Bounds::radius() const { return empty ? 0.0F : 0.5F * glm::length(max - min); }
+float Bounds::radius() const {
+    return empty ? 0.0F : 0.5F * glm::length(max - min);
+}
 
 void Bounds::extend(const glm::vec3& point) {
     if (empty) {

@@ -1,10 +1,10 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <string>
 #include <vector>
 
 namespace igstudio {
@@ -37,7 +37,9 @@ struct Bounds {
 };
 
 [[nodiscard]] Bounds computeBounds(const std::vector<glm::vec3>& points);
-[[nodiscard]] inline Bounds computeBounds(const Mesh& mesh) { return computeBounds(mesh.positions); }
+[[nodiscard]] inline Bounds computeBounds(const Mesh& mesh) {
+    return computeBounds(mesh.positions);
+}
 
 // Checks the structural invariants every mesh in igstudio keeps (indices in range, optional
 // arrays of the right size). Returns an empty string when the mesh is valid.

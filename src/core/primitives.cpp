@@ -4,8 +4,8 @@ namespace igstudio {
 
 Mesh makeTetrahedron() {
     Mesh mesh;
-    mesh.positions = {{1.0F, 1.0F, 1.0F}, {-1.0F, 1.0F, -1.0F}, {-1.0F, -1.0F, 1.0F},
-                      {1.0F, -1.0F, -1.0F}};
+    mesh.positions = {
+        {1.0F, 1.0F, 1.0F}, {-1.0F, 1.0F, -1.0F}, {-1.0F, -1.0F, 1.0F}, {1.0F, -1.0F, -1.0F}};
     mesh.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
     return mesh;
 }

@@ -16,6 +16,9 @@ struct DrawItem {
     glm::mat4 model{1.0F};
     glm::vec3 colour{0.55F, 0.62F, 0.78F};  // base colour of the solid fill style
     std::uint32_t pickObject = 0;           // index in the n x n array; 0 for a single object
+    // Where this item's triangles start in its object's flattened triangle numbering (an object
+    // made of several items, like the crane, numbers its triangles item after item).
+    std::uint32_t firstTriangle = 0;
 };
 
 }  // namespace igstudio

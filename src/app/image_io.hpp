@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string>
+
+#include "render/image.hpp"
+
+namespace igstudio {
+
+// Writes a PNG (or any format Qt knows by the file's suffix). Throws LoadError on failure.
+void saveImage(const RgbaImage& image, const std::string& file);
+
+// Reads an image file into RGBA pixels. Throws LoadError naming the file and why.
+[[nodiscard]] RgbaImage loadImage(const std::string& file);
+
+}  // namespace igstudio

@@ -1,0 +1,44 @@
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/render_command.hpp"
+#include "app/viewer_app.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "igstudio: an interactive computer-graphics teaching viewer\n"
+    "\n"
+    "usage:\n"
+    "  igstudio [FILE.ply]                  open the viewer; FILE becomes object 6\n"
+    "  igstudio render [STATE] -o OUT.png   draw one frame off-screen (no window, no X)\n"
+    "  igstudio export [STATE] -o OUT.ply [--ascii]\n"
+    "                                       write the current object's mesh as PLY\n"
+    "  igstudio info FILE.ply               describe a PLY file and time its loading\n"
+    "  igstudio graph -o OUT.dot|OUT.svg|OUT.pdf\n"
+    "                                       the hierarchical model's graph\n"
+    "  igstudio --help | -h                 this text; igstudio COMMAND --help for one command\n"
+    "  igstudio --version                   the version\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    const std::string command = args.empty() ? std::string() : args.front();
+    const std::vector<std::string> rest =
+        args.empty() ? std::vector<std::string>()
+                     : std::vector<std::string>(args.begin() + 1, args.end());
+    if (command == "--help" || command == "-h" || command == "help") {
+        std::cout << kUsage;
+        return 0;
+    }
+    if (command == "--version") {
+        std::cout << "igstudio " << IGSTUDIO_VERSION << "\n";
+        return 0;
+    }
+    if (command == "render") {
+        return igstudio::runRenderCommand(rest);
+    }
+    return igstudio::runViewerApp(argc, argv, args);
+}

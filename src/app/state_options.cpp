@@ -1,0 +1,126 @@
+#include "app/state_options.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "app/model_loading.hpp"
+#include "app/usage_error.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr int kMaxSide = 16384;
+
+int parseInteger(const std::string& text, const std::string& option) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size()) {
+        throw UsageError(option + " needs a whole number, not '" + text + "'");
+    }
+    return value;
+}
+
+void parseSize(const std::string& text, StateOptions& options) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) {
+        throw UsageError("--size needs WIDTHxHEIGHT, not '" + text + "'");
+    }
+    options.width = parseInteger(text.substr(0, x), "--size");
+    options.height = parseInteger(text.substr(x + 1), "--size");
+    if (options.width < 1 || options.height < 1 || options.width > kMaxSide ||
+        options.height > kMaxSide) {
+        throw UsageError("--size " + text + " is out of range: each side from 1 to " +
+                         std::to_string(kMaxSide));
+    }
+}
+
+}  // namespace
+
+StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowFrames,
+                               bool allowAscii) {
+    StateOptions options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        const auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) {
+                throw UsageError(arg + " needs a value");
+            }
+            return args[++i];
+        };
+        if (arg == "--help" || arg == "-h") {
+            options.help = true;
+        } else if (arg == "--size") {
+            parseSize(value(), options);
+        } else if (arg == "--no-axes") {
+            options.axes = false;
+        } else if (arg == "--ply") {
+            options.plyFile = value();
+        } else if (arg == "--profile") {
+            options.profileFile = value();
+        } else if (arg == "--axis") {
+            options.axis = value();
+            if (options.axis != "x" && options.axis != "y" && options.axis != "z" &&
+                options.axis != "X" && options.axis != "Y" && options.axis != "Z") {
+                throw UsageError("--axis takes x, y or z, not '" + options.axis + "'");
+            }
+        } else if (arg == "--sides") {
+            options.sides = parseInteger(value(), "--sides");
+            if (options.sides < 3 || options.sides > 100000) {
+                throw UsageError("--sides takes a number from 3 to 100000");
+            }
+        } else if (arg == "--texture") {
+            options.textureFile = value();
+        } else if (arg == "--keys") {
+            try {
+                const std::vector<InputEvent> events = parseInputEvents(value());
+                options.events.insert(options.events.end(), events.begin(), events.end());
+            } catch (const std::invalid_argument& error) {
+                throw UsageError(error.what());
+            }
+        } else if (arg == "-o" || arg == "--output") {
+            options.output = value();
+        } else if (allowFrames && arg == "--frames") {
+            options.frames = parseInteger(value(), "--frames");
+            if (*options.frames < 1 || *options.frames > 100000) {
+                throw UsageError("--frames takes a number from 1 to 100000");
+            }
+        } else if (allowAscii && arg == "--ascii") {
+            options.ascii = true;
+        } else {
+            throw UsageError("unknown option '" + arg + "'");
+        }
+    }
+    if (options.plyFile && options.profileFile) {
+        throw UsageError("--ply and --profile both set object 6: give one of them");
+    }
+    return options;
+}
+
+std::string stateOptionsHelp() {
+    return "STATE options:\n"
+           "  --size WxH          frame size (default 800x600)\n"
+           "  --no-axes           draw without the axes\n"
+           "  --ply FILE          mesh for object 6\n"
+           "  --profile FILE      a profile PLY revolved into object 6\n"
+           "  --axis x|y|z        axis of revolution (default y)\n"
+           "  --sides N           sides of solids of revolution (default 32)\n"
+           "  --texture IMAGE     image for the textured modes\n"
+           "  --keys \"T1 T2 ..\"   events replayed from the default state: key names (p 1 F2\n"
+           "                      Left PgUp + -), drag:DX,DY, wheel:N, pick:X,Y, wait:S\n";
+}
+
+void applyStateOptions(Viewer& viewer, const StateOptions& options) {
+    viewer.setAxesVisible(options.axes);
+    viewer.setViewportSize(options.width, options.height);
+    if (options.plyFile) {
+        LoadedModel model = loadModel(*options.plyFile);
+        viewer.setLoadedModel(std::move(model.mesh), std::move(model.name));
+    }
+    if (options.profileFile) {
+        LoadedModel model = loadProfile(*options.profileFile, options.axis, options.sides);
+        viewer.setLoadedModel(std::move(model.mesh), std::move(model.name));
+    }
+}
+
+}  // namespace igstudio

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/input_event.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+
+// The STATE options shared by `render` and `export` (see docs of the command line).
+struct StateOptions {
+    int width = 800;
+    int height = 600;
+    bool axes = true;
+    std::optional<std::string> plyFile;
+    std::optional<std::string> profileFile;
+    std::string axis = "y";
+    int sides = 32;
+    std::optional<std::string> textureFile;
+    std::optional<int> frames;
+    std::vector<InputEvent> events;
+    std::optional<std::string> output;
+    bool ascii = false;
+    bool help = false;
+};
+
+// Parses the words after the command name. `allowFrames`/`allowAscii` say which of the
+// command-specific options are accepted. Throws UsageError.
+[[nodiscard]] StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowFrames,
+                                             bool allowAscii);
+
+// The usage text of the STATE options, for --help.
+[[nodiscard]] std::string stateOptionsHelp();
+
+// Puts the viewer in the state the options describe, before any --keys are replayed: object 6's
+// model or profile, axes. Throws LoadError for files that cannot be used.
+void applyStateOptions(Viewer& viewer, const StateOptions& options);
+
+}  // namespace igstudio

@@ -1,0 +1,66 @@
+#include "app/viewer_app.hpp"
+
+#include <QApplication>
+#include <QSurfaceFormat>
+#include <cstdlib>
+#include <iostream>
+#include <string_view>
+
+#include "app/main_window.hpp"
+
+namespace igstudio {
+
+namespace {
+
+bool environmentSet(const char* name) {
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0';
+}
+
+void requestCoreProfile() {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(0);
+    QSurfaceFormat::setDefaultFormat(format);
+}
+
+}  // namespace
+
+bool displayAvailable() {
+    if (const char* platform = std::getenv("QT_QPA_PLATFORM")) {
+        const std::string_view name(platform);
+        // These platforms give no OpenGL core window (offscreen crashes when one is shown).
+        if (name.starts_with("offscreen") || name.starts_with("minimal") ||
+            name.starts_with("vnc")) {
+            return false;
+        }
+    }
+    return environmentSet("DISPLAY") || environmentSet("WAYLAND_DISPLAY");
+}
+
+int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
+    if (args.size() > 1 || (!args.empty() && args.front().starts_with("-"))) {
+        std::cerr << "igstudio: usage: igstudio [FILE.ply] (see igstudio --help)\n";
+        return 2;
+    }
+    if (!displayAvailable()) {
+        std::cerr << "igstudio: no display to open a window on (DISPLAY is not set); run "
+                     "`xvfb-run -a igstudio` for a virtual one, or `igstudio render -o out.png` "
+                     "for a picture\n";
+        return 2;
+    }
+    requestCoreProfile();
+    QApplication application(argc, argv);
+    QApplication::setApplicationName("igstudio");
+    QApplication::setApplicationVersion(IGSTUDIO_VERSION);
+    MainWindow window;
+    if (!args.empty()) {
+        window.openModel(QString::fromStdString(args.front()));
+    }
+    window.show();
+    return QApplication::exec();
+}
+
+}  // namespace igstudio

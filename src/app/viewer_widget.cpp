@@ -1,0 +1,185 @@
+#include "app/viewer_widget.hpp"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+#include <chrono>
+#include <sstream>
+
+#include "app/qt_key_names.hpp"
+#include "render/renderer.hpp"
+#include "scene/key_table.hpp"
+#include "scene/replay.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr int kAnimationIntervalMs = 16;
+constexpr double kWheelNotch = 120.0;  // angleDelta units per notch
+
+}  // namespace
+
+ViewerWidget::ViewerWidget(Viewer& viewer, QWidget* parent)
+    : QOpenGLWidget(parent), viewer_(viewer) {
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(1, 1);
+    animationTimer_.setInterval(kAnimationIntervalMs);
+    connect(&animationTimer_, &QTimer::timeout, this, [this] {
+        advanceClock();
+        update();
+        emit stateChanged();
+    });
+}
+
+ViewerWidget::~ViewerWidget() {
+    releaseGl();
+}
+
+void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handler) {
+    applicationActions_ = std::move(handler);
+}
+
+void ViewerWidget::setTexture(const RgbaImage& image) {
+    pendingTexture_ = image;
+    update();
+}
+
+void ViewerWidget::releaseGl() {
+    if (renderer_ && context() != nullptr) {
+        makeCurrent();
+        renderer_.reset();
+        doneCurrent();
+    }
+}
+
+void ViewerWidget::initializeGL() {
+    // GL objects must go while their context still exists.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewerWidget::releaseGl,
+            Qt::UniqueConnection);
+    renderer_ = std::make_unique<Renderer>();
+}
+
+void ViewerWidget::paintGL() {
+    if (!renderer_) {
+        return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    if (pendingTexture_) {
+        renderer_->setTexture(*pendingTexture_);
+        pendingTexture_.reset();
+    }
+    const qreal ratio = devicePixelRatioF();
+    const int width = static_cast<int>(this->width() * ratio);
+    const int height = static_cast<int>(this->height() * ratio);
+    viewer_.setViewportSize(width, height);
+    renderer_->render(viewer_.buildFrame(), width, height, defaultFramebufferObject());
+    for (const std::string& error : renderer_->takeErrors()) {
+        glErrors_.append(QString::fromStdString(error));
+    }
+    ++framesDrawn_;
+    lastFrameMilliseconds_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void ViewerWidget::changed() {
+    updateAnimationTimer();
+    update();
+    emit stateChanged();
+}
+
+void ViewerWidget::advanceClock() {
+    const double seconds = static_cast<double>(clock_.restart()) / 1000.0;
+    viewer_.advanceTime(seconds);
+}
+
+void ViewerWidget::updateAnimationTimer() {
+    if (viewer_.animating() && !animationTimer_.isActive()) {
+        clock_.start();
+        animationTimer_.start();
+    } else if (!viewer_.animating() && animationTimer_.isActive()) {
+        animationTimer_.stop();
+    }
+}
+
+void ViewerWidget::keyPressEvent(QKeyEvent* event) {
+    const std::string name = keyNameOf(*event);
+    const KeyBinding* binding = name.empty() ? nullptr : findKeyBinding(name);
+    if (binding == nullptr) {
+        QOpenGLWidget::keyPressEvent(event);
+        return;
+    }
+    if (binding->action == Action::SaveScreenshot || binding->action == Action::OpenModel) {
+        if (applicationActions_) {
+            applicationActions_(binding->action);
+        }
+        return;
+    }
+    viewer_.apply(binding->action);
+    changed();
+}
+
+void ViewerWidget::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        dragFrom_ = event->position();
+    }
+}
+
+void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
+    if (!dragFrom_ || (event->buttons() & Qt::LeftButton) == 0) {
+        return;
+    }
+    const QPointF delta = (event->position() - *dragFrom_) * devicePixelRatioF();
+    dragFrom_ = event->position();
+    viewer_.drag(delta.x(), delta.y());
+    changed();
+}
+
+void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        dragFrom_.reset();
+    } else if (event->button() == Qt::RightButton) {
+        pickAt(event->position().toPoint());
+    }
+}
+
+void ViewerWidget::wheelEvent(QWheelEvent* event) {
+    const double notches = event->angleDelta().y() / kWheelNotch;
+    if (notches != 0.0) {
+        viewer_.wheel(notches);
+        changed();
+    }
+    event->accept();
+}
+
+void ViewerWidget::pickAt(const QPoint& position) {
+    if (!renderer_) {
+        return;
+    }
+    const qreal ratio = devicePixelRatioF();
+    const int width = static_cast<int>(this->width() * ratio);
+    const int height = static_cast<int>(this->height() * ratio);
+    viewer_.setViewportSize(width, height);
+    InputEvent pick;
+    pick.kind = InputEvent::Kind::Pick;
+    pick.x = position.x() * ratio;
+    pick.y = position.y() * ratio;
+    makeCurrent();
+    std::ostringstream line;
+    handleEvent(
+        viewer_, pick,
+        [&](const Frame& frame, int x, int y) {
+            return renderer_->pick(frame, width, height, x, y, defaultFramebufferObject());
+        },
+        line);
+    doneCurrent();
+    std::string text = line.str();
+    if (!text.empty() && text.back() == '\n') {
+        text.pop_back();
+    }
+    emit pickReported(QString::fromStdString(text));
+    changed();
+}
+
+}  // namespace igstudio

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+#include <QTimer>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "render/image.hpp"
+#include "scene/actions.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+
+class Renderer;
+
+// The 3D view. It owns only GL-side state (the Renderer); the scene lives in the Viewer, and
+// every key and mouse event is forwarded to it.
+class ViewerWidget : public QOpenGLWidget {
+    Q_OBJECT
+
+  public:
+    explicit ViewerWidget(Viewer& viewer, QWidget* parent = nullptr);
+    ~ViewerWidget() override;
+
+    // Application actions (open, screenshot) that the viewer does not carry out itself.
+    void setApplicationActionHandler(std::function<void(Action)> handler);
+    void setTexture(const RgbaImage& image);
+    // Right-button release at a widget pixel (logical coordinates): the pick.
+    void pickAt(const QPoint& position);
+    // Frames drawn so far (for tests and the status line).
+    [[nodiscard]] int framesDrawn() const { return framesDrawn_; }
+    [[nodiscard]] double lastFrameMilliseconds() const { return lastFrameMilliseconds_; }
+    [[nodiscard]] QStringList glErrors() const { return glErrors_; }
+
+  signals:
+    void stateChanged();
+    void pickReported(const QString& line);
+
+  protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+  private:
+    void releaseGl();
+    void updateAnimationTimer();
+    void changed();
+    void advanceClock();
+
+    Viewer& viewer_;
+    std::unique_ptr<Renderer> renderer_;
+    std::optional<RgbaImage> pendingTexture_;
+    std::function<void(Action)> applicationActions_;
+    QTimer animationTimer_;
+    QElapsedTimer clock_;
+    std::optional<QPointF> dragFrom_;
+    int framesDrawn_ = 0;
+    double lastFrameMilliseconds_ = 0.0;
+    QStringList glErrors_;
+};
+
+}  // namespace igstudio

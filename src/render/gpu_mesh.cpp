@@ -1,0 +1,167 @@
+#include "render/gpu_mesh.hpp"
+
+#include <glm/geometric.hpp>
+#include <vector>
+
+#include "core/topology.hpp"
+#include "render/gl.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr GLuint kPositionAttribute = 0;
+constexpr GLuint kNormalAttribute = 1;
+constexpr GLuint kColourAttribute = 2;
+constexpr GLuint kTexcoordAttribute = 3;
+
+template <typename T>
+GLuint uploadBuffer(GLenum target, const std::vector<T>& data) {
+    GLuint buffer = 0;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(target, buffer);
+    glBufferData(target, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(),
+                 GL_STATIC_DRAW);
+    return buffer;
+}
+
+void attribute(GLuint index, GLuint buffer, GLint components) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+}
+
+std::vector<glm::vec3> unitFaceNormals(const Mesh& mesh) {
+    std::vector<glm::vec3> normals;
+    normals.reserve(mesh.triangles.size());
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 n = glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                                       mesh.positions[t.z] - mesh.positions[t.x]);
+        const float length = glm::length(n);
+        normals.push_back(length > 0.0F ? n / length : glm::vec3(0.0F, 0.0F, 1.0F));
+    }
+    return normals;
+}
+
+std::vector<glm::vec3> meanVertexNormals(const Mesh& mesh) {
+    std::vector<glm::vec3> sums(mesh.positions.size(), glm::vec3(0.0F));
+    const std::vector<glm::vec3> faces = unitFaceNormals(mesh);
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const glm::uvec3& t = mesh.triangles[i];
+        sums[t.x] += faces[i];
+        sums[t.y] += faces[i];
+        sums[t.z] += faces[i];
+    }
+    for (glm::vec3& n : sums) {
+        const float length = glm::length(n);
+        n = length > 0.0F ? n / length : glm::vec3(0.0F, 0.0F, 1.0F);
+    }
+    return sums;
+}
+
+template <typename T>
+void makeBufferTexture(unsigned& buffer, unsigned& texture, GLenum format,
+                       const std::vector<T>& data) {
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+    // An empty buffer texture is still a valid binding; give it one element.
+    const std::vector<T> safe = data.empty() ? std::vector<T>(1) : data;
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(safe.size() * sizeof(T)), safe.data(),
+                 GL_STATIC_DRAW);
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+}
+
+void bindBufferTexture(unsigned texture, int unit) {
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+}
+
+}  // namespace
+
+GpuMesh::GpuMesh(const Mesh& mesh)
+    : vertexCount_(mesh.positions.size()),
+      triangleCount_(mesh.triangles.size()),
+      hasColours_(mesh.hasColors()),
+      hasTexcoords_(mesh.hasTexcoords()) {
+    glGenVertexArrays(1, &trianglesVao_);
+    glBindVertexArray(trianglesVao_);
+    positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);
+    attribute(kPositionAttribute, positionBuffer_, 3);
+    normalBuffer_ =
+        uploadBuffer(GL_ARRAY_BUFFER, mesh.hasNormals() ? mesh.normals : meanVertexNormals(mesh));
+    attribute(kNormalAttribute, normalBuffer_, 3);
+    if (hasColours_) {
+        colourBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.colors);
+        attribute(kColourAttribute, colourBuffer_, 4);
+    } else {
+        glVertexAttrib4f(kColourAttribute, 1.0F, 1.0F, 1.0F, 1.0F);
+    }
+    if (hasTexcoords_) {
+        texcoordBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.texcoords);
+        attribute(kTexcoordAttribute, texcoordBuffer_, 2);
+    } else {
+        glVertexAttrib2f(kTexcoordAttribute, 0.0F, 0.0F);
+    }
+    triangleBuffer_ = uploadBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles);
+    glBindVertexArray(0);
+}
+
+GpuMesh::~GpuMesh() {
+    const GLuint buffers[] = {positionBuffer_,      normalBuffer_,      colourBuffer_,
+                              texcoordBuffer_,      triangleBuffer_,    edgeBuffer_,
+                              chessClasses_.buffer, faceNormals_.buffer};
+    glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
+    const GLuint textures[] = {chessClasses_.texture, faceNormals_.texture};
+    glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
+    const GLuint arrays[] = {trianglesVao_, edgesVao_};
+    glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
+}
+
+void GpuMesh::bindTriangles() const {
+    glBindVertexArray(trianglesVao_);
+}
+
+void GpuMesh::drawTriangles() const {
+    glBindVertexArray(trianglesVao_);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(triangleCount_ * 3), GL_UNSIGNED_INT,
+                   nullptr);
+}
+
+void GpuMesh::drawPoints() const {
+    glBindVertexArray(trianglesVao_);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(vertexCount_));
+}
+
+void GpuMesh::drawEdges(const Mesh& mesh) {
+    if (!edgesBuilt_) {
+        edgesBuilt_ = true;
+        const std::vector<glm::uvec2> edges = uniqueEdges(mesh);
+        edgeCount_ = edges.size();
+        glGenVertexArrays(1, &edgesVao_);
+        glBindVertexArray(edgesVao_);
+        attribute(kPositionAttribute, positionBuffer_, 3);
+        edgeBuffer_ = uploadBuffer(GL_ELEMENT_ARRAY_BUFFER, edges);
+    }
+    glBindVertexArray(edgesVao_);
+    glDrawElements(GL_LINES, static_cast<GLsizei>(edgeCount_ * 2), GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {
+    if (chessClasses_.texture == 0) {
+        makeBufferTexture(chessClasses_.buffer, chessClasses_.texture, GL_R8UI,
+                          chessColouring(mesh));
+    }
+    bindBufferTexture(chessClasses_.texture, unit);
+}
+
+void GpuMesh::bindFaceNormals(const Mesh& mesh, int unit) {
+    if (faceNormals_.texture == 0) {
+        makeBufferTexture(faceNormals_.buffer, faceNormals_.texture, GL_RGB32F,
+                          unitFaceNormals(mesh));
+    }
+    bindBufferTexture(faceNormals_.texture, unit);
+}
+
+}  // namespace igstudio

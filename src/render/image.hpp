@@ -1,0 +1,21 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace igstudio {
+
+// 8-bit RGBA pixels, rows from the top of the image down.
+struct RgbaImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> pixels;
+
+    [[nodiscard]] const std::uint8_t* at(int x, int y) const {
+        return pixels.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                                static_cast<std::size_t>(x)) *
+                                   4U;
+    }
+};
+
+}  // namespace igstudio

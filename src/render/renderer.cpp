@@ -1,0 +1,291 @@
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <unordered_map>
+
+#include "render/framebuffer.hpp"
+#include "render/gl.hpp"
+#include "render/gpu_mesh.hpp"
+#include "render/shader_program.hpp"
+#include "render/texture.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr int kChessUnit = 1;
+constexpr int kFaceNormalUnit = 2;
+constexpr int kTextureUnit = 3;
+constexpr float kPointSize = 6.0F;
+const glm::vec3 kLineColour(0.08F, 0.08F, 0.10F);
+const glm::vec3 kPointColour(0.85F, 0.15F, 0.10F);
+const glm::vec3 kChessColours[2] = {{0.12F, 0.12F, 0.14F}, {0.94F, 0.80F, 0.38F}};
+
+// The axes as one small line mesh: X red, Y green, Z blue, from the origin.
+struct AxesVertex {
+    glm::vec3 position;
+    glm::vec4 colour;
+};
+
+const char* passName(int pass) {
+    static const char* kNames[] = {"fill", "lines", "points", "axes", "pick"};
+    return kNames[pass];
+}
+
+}  // namespace
+
+struct Renderer::State {
+    struct CachedMesh {
+        std::weak_ptr<const Mesh> owner;
+        std::unique_ptr<GpuMesh> gpu;
+    };
+
+    ShaderProgram meshProgram{"mesh.vert", "mesh.frag", {"lighting"}};
+    ShaderProgram lineProgram{"line.vert", "line.frag", {}};
+    ShaderProgram pickProgram{"pick.vert", "pick.frag", {}};
+    std::unordered_map<const Mesh*, CachedMesh> meshes;
+    Texture texture{checkerImage()};
+    unsigned axesVao = 0;
+    unsigned axesBuffer = 0;
+    std::unique_ptr<Framebuffer> pickTarget;
+    std::vector<std::string> errors;
+
+    State() {
+        glGenVertexArrays(1, &axesVao);
+        glBindVertexArray(axesVao);
+        const AxesVertex vertices[] = {
+            {{0, 0, 0}, {0.85F, 0.1F, 0.1F, 1}}, {{1, 0, 0}, {0.85F, 0.1F, 0.1F, 1}},
+            {{0, 0, 0}, {0.1F, 0.6F, 0.1F, 1}},  {{0, 1, 0}, {0.1F, 0.6F, 0.1F, 1}},
+            {{0, 0, 0}, {0.1F, 0.2F, 0.9F, 1}},  {{0, 0, 1}, {0.1F, 0.2F, 0.9F, 1}},
+        };
+        glGenBuffers(1, &axesBuffer);
+        glBindBuffer(GL_ARRAY_BUFFER, axesBuffer);
+        glBufferData(GL_ARRAY_BUFFER, sizeof(vertices), vertices, GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(AxesVertex), nullptr);
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(AxesVertex),
+                              reinterpret_cast<const void*>(offsetof(AxesVertex, colour)));
+        glBindVertexArray(0);
+        checkErrors(-1);
+    }
+
+    ~State() {
+        glDeleteBuffers(1, &axesBuffer);
+        glDeleteVertexArrays(1, &axesVao);
+    }
+
+    State(const State&) = delete;
+    State& operator=(const State&) = delete;
+
+    void checkErrors(int pass) {
+        for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError()) {
+            errors.push_back("GL error 0x" +
+                             [&] {
+                                 char text[16];
+                                 std::snprintf(text, sizeof(text), "%04X", error);
+                                 return std::string(text);
+                             }() +
+                             (pass < 0 ? std::string(" while setting up")
+                                       : std::string(" after the ") + passName(pass) + " pass"));
+        }
+    }
+
+    GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh) {
+        CachedMesh& entry = meshes[mesh.get()];
+        // A pointer can be reused by a new Mesh after the old one died: the owner tells.
+        if (!entry.gpu || entry.owner.expired() || entry.owner.lock() != mesh) {
+            entry.gpu = std::make_unique<GpuMesh>(*mesh);
+            entry.owner = mesh;
+        }
+        return *entry.gpu;
+    }
+
+    void dropDeadMeshes() {
+        std::erase_if(meshes, [](const auto& entry) { return entry.second.owner.expired(); });
+    }
+
+    void setLights(const Frame& frame) {
+        for (int i = 0; i < 2; ++i) {
+            const Light& light = frame.lights[static_cast<std::size_t>(i)];
+            const std::string prefix = "uLights[" + std::to_string(i) + "].";
+            meshProgram.set(prefix + "enabled", light.enabled);
+            meshProgram.set(prefix + "position", light.position);
+            meshProgram.set(prefix + "ambient", light.ambient);
+            meshProgram.set(prefix + "diffuse", light.diffuse);
+            meshProgram.set(prefix + "specular", light.specular);
+        }
+        meshProgram.set("uMaterial.ambient", frame.material.ambient);
+        meshProgram.set("uMaterial.diffuse", frame.material.diffuse);
+        meshProgram.set("uMaterial.specular", frame.material.specular);
+        meshProgram.set("uMaterial.shininess", frame.material.shininess);
+        meshProgram.set("uEye", frame.eye);
+    }
+
+    void drawFill(const Frame& frame, const glm::mat4& viewProjection) {
+        meshProgram.use();
+        meshProgram.set("uViewProjection", viewProjection);
+        meshProgram.set("uStyle", static_cast<int>(frame.style));
+        meshProgram.set("uChessClasses", kChessUnit);
+        meshProgram.set("uFaceNormals", kFaceNormalUnit);
+        meshProgram.set("uTexture", kTextureUnit);
+        meshProgram.set("uChessColours[0]", kChessColours[0]);
+        meshProgram.set("uChessColours[1]", kChessColours[1]);
+        setLights(frame);
+        texture.bind(kTextureUnit);
+        // Lines and points drawn over the fill must win the depth test.
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0F, 1.0F);
+        for (const DrawItem& item : frame.items) {
+            GpuMesh& gpu = gpuMesh(item.mesh);
+            meshProgram.set("uModel", item.model);
+            meshProgram.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
+            meshProgram.set("uUseVertexColour", gpu.hasColours());
+            meshProgram.set("uColour", item.colour);
+            meshProgram.set("uHasTexcoords", gpu.hasTexcoords());
+            const bool selectedObject =
+                frame.selection && frame.selection->object == item.pickObject;
+            int selectedTriangle = -1;
+            if (selectedObject && frame.selection->triangle >= item.firstTriangle &&
+                frame.selection->triangle - item.firstTriangle < gpu.triangleCount()) {
+                selectedTriangle = static_cast<int>(frame.selection->triangle - item.firstTriangle);
+            }
+            meshProgram.set("uSelectedTriangle", selectedTriangle);
+            meshProgram.set("uHighlighted",
+                            selectedObject && frame.items.size() > 1 &&
+                                frame.items.front().pickObject != frame.items.back().pickObject);
+            if (frame.style == FillStyle::Chess) {
+                gpu.bindChessClasses(*item.mesh, kChessUnit);
+            }
+            if (frame.style == FillStyle::FlatLit || frame.style == FillStyle::TextureFlatLit) {
+                gpu.bindFaceNormals(*item.mesh, kFaceNormalUnit);
+            }
+            gpu.drawTriangles();
+        }
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        checkErrors(0);
+    }
+
+    void drawWire(const Frame& frame, const glm::mat4& viewProjection, bool points) {
+        lineProgram.use();
+        lineProgram.set("uViewProjection", viewProjection);
+        lineProgram.set("uUseVertexColour", false);
+        lineProgram.set("uColour", points ? kPointColour : kLineColour);
+        lineProgram.set("uPointSize", kPointSize);
+        lineProgram.set("uRoundPoints", points);
+        for (const DrawItem& item : frame.items) {
+            GpuMesh& gpu = gpuMesh(item.mesh);
+            lineProgram.set("uModel", item.model);
+            if (points) {
+                gpu.drawPoints();
+            } else {
+                gpu.drawEdges(*item.mesh);
+            }
+        }
+        checkErrors(points ? 2 : 1);
+    }
+
+    void drawAxes(const Frame& frame, const glm::mat4& viewProjection) {
+        lineProgram.use();
+        lineProgram.set("uViewProjection", viewProjection);
+        lineProgram.set("uModel", glm::scale(glm::mat4(1.0F), glm::vec3(frame.axesLength)));
+        lineProgram.set("uUseVertexColour", true);
+        lineProgram.set("uRoundPoints", false);
+        glBindVertexArray(axesVao);
+        glDrawArrays(GL_LINES, 0, 6);
+        checkErrors(3);
+    }
+};
+
+Renderer::Renderer() : state_(std::make_unique<State>()) {}
+
+Renderer::~Renderer() = default;
+
+void Renderer::render(const Frame& frame, int width, int height, unsigned framebuffer) {
+    State& s = *state_;
+    s.dropDeadMeshes();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0F);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    const glm::mat4 viewProjection = frame.projection * frame.view;
+    if (frame.layers.fill) {
+        s.drawFill(frame, viewProjection);
+    }
+    if (frame.layers.lines) {
+        s.drawWire(frame, viewProjection, false);
+    }
+    if (frame.layers.points) {
+        s.drawWire(frame, viewProjection, true);
+    }
+    if (frame.axes) {
+        s.drawAxes(frame, viewProjection);
+    }
+    glBindVertexArray(0);
+}
+
+std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height, int x, int y,
+                                      unsigned restoreFramebuffer) {
+    State& s = *state_;
+    if (x < 0 || y < 0 || x >= width || y >= height) {
+        return std::nullopt;
+    }
+    if (!s.pickTarget || s.pickTarget->width() != width || s.pickTarget->height() != height) {
+        s.pickTarget = std::make_unique<Framebuffer>(Framebuffer::Kind::PickIds, width, height);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, s.pickTarget->id());
+    glViewport(0, 0, width, height);
+    // Only the pixel under the cursor matters: the scissor keeps the pass to it.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, height - 1 - y, 1, 1);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    const GLuint nothing[4] = {0, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, nothing);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    s.pickProgram.use();
+    s.pickProgram.set("uViewProjection", frame.projection * frame.view);
+    for (std::size_t i = 0; i < frame.items.size(); ++i) {
+        GpuMesh& gpu = s.gpuMesh(frame.items[i].mesh);
+        s.pickProgram.set("uModel", frame.items[i].model);
+        s.pickProgram.set("uItem", static_cast<unsigned>(i));
+        gpu.drawTriangles();
+    }
+    unsigned ids[2] = {0, 0};
+    s.pickTarget->readIds(x, y, ids);
+    glDisable(GL_SCISSOR_TEST);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, restoreFramebuffer);
+    s.checkErrors(4);
+    if (ids[0] == 0 || ids[0] > frame.items.size()) {
+        return std::nullopt;
+    }
+    return PickHit{ids[0] - 1, ids[1]};
+}
+
+void Renderer::setTexture(const RgbaImage& image) {
+    state_->texture = Texture(image);
+}
+
+std::vector<std::string> Renderer::takeErrors() {
+    std::vector<std::string> errors;
+    errors.swap(state_->errors);
+    return errors;
+}
+
+}  // namespace igstudio

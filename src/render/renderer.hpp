@@ -1,0 +1,42 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+#include "scene/frame.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+
+// Draws Frames with OpenGL 3.3 core. Needs a current context for its whole life (construction,
+// every call, destruction). Meshes are uploaded the first time a frame shows them and kept while
+// their Mesh lives; the texture is uploaded once per setTexture.
+class Renderer {
+  public:
+    Renderer();
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Draws into `framebuffer` (0 or a widget's default framebuffer object), width x height.
+    void render(const Frame& frame, int width, int height, unsigned framebuffer);
+
+    // The pick pass: the draw item and triangle visible at pixel (x, y), origin top-left, of a
+    // width x height view of `frame`; none over the background. Leaves `restoreFramebuffer` bound.
+    [[nodiscard]] std::optional<PickHit> pick(const Frame& frame, int width, int height, int x,
+                                              int y, unsigned restoreFramebuffer);
+
+    void setTexture(const RgbaImage& image);
+
+    // GL errors seen since the last call, each naming the pass it followed.
+    [[nodiscard]] std::vector<std::string> takeErrors();
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace igstudio

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace igstudio {
+
+// A linked GLSL 330 core program made from embedded shader files. Each stage is the version
+// line, then the shared parts (`includes`), then the stage's own file. Uniform locations are
+// looked up once and cached.
+class ShaderProgram {
+  public:
+    ShaderProgram(std::string_view vertexName, std::string_view fragmentName,
+                  const std::vector<std::string_view>& includes);
+    ~ShaderProgram();
+    ShaderProgram(const ShaderProgram&) = delete;
+    ShaderProgram& operator=(const ShaderProgram&) = delete;
+
+    void use() const;
+    void set(std::string_view name, int value);
+    void set(std::string_view name, unsigned value);
+    void set(std::string_view name, bool value);
+    void set(std::string_view name, float value);
+    void set(std::string_view name, const glm::vec3& value);
+    void set(std::string_view name, const glm::vec4& value);
+    void set(std::string_view name, const glm::mat3& value);
+    void set(std::string_view name, const glm::mat4& value);
+
+  private:
+    int location(std::string_view name);
+
+    unsigned program_ = 0;
+    std::unordered_map<std::string, int> locations_;
+};
+
+}  // namespace igstudio

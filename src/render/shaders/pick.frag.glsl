@@ -1,0 +1,6 @@
+// Writes (draw item + 1, triangle): 0 in the first channel is the cleared "nothing" value.
+uniform uint uItem;
+
+out uvec2 pickId;
+
+void main() { pickId = uvec2(uItem + 1u, uint(gl_PrimitiveID)); }

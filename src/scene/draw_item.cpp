@@ -1,1 +1,0 @@
-#include "scene/draw_item.hpp"

@@ -1,0 +1,54 @@
+#include "scene/replay.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace igstudio {
+
+std::string describeSelection(const std::optional<Selection>& selection) {
+    if (!selection) {
+        return "pick: none";
+    }
+    return "pick: object " + std::to_string(selection->object) + " triangle " +
+           std::to_string(selection->triangle);
+}
+
+void handleEvent(Viewer& viewer, const InputEvent& event, const PickFunction& pick,
+                 std::ostream& pickLog) {
+    switch (event.kind) {
+        case InputEvent::Kind::Key:
+            viewer.pressKey(event.key);
+            break;
+        case InputEvent::Kind::Drag:
+            viewer.drag(event.x, event.y);
+            break;
+        case InputEvent::Kind::Wheel:
+            viewer.wheel(event.amount);
+            break;
+        case InputEvent::Kind::Wait:
+            viewer.advanceTime(event.amount);
+            break;
+        case InputEvent::Kind::Pick: {
+            const Frame frame = viewer.buildFrame();
+            std::optional<PickHit> hit;
+            const bool inside =
+                event.x < viewer.viewportWidth() && event.y < viewer.viewportHeight();
+            if (pick && inside) {
+                hit = pick(frame, static_cast<int>(std::floor(event.x)),
+                           static_cast<int>(std::floor(event.y)));
+            }
+            viewer.applyPick(hit, frame);
+            pickLog << describeSelection(viewer.selection()) << '\n';
+            break;
+        }
+    }
+}
+
+void replayEvents(Viewer& viewer, const std::vector<InputEvent>& events, const PickFunction& pick,
+                  std::ostream& pickLog) {
+    for (const InputEvent& event : events) {
+        handleEvent(viewer, event, pick, pickLog);
+    }
+}
+
+}  // namespace igstudio

@@ -1,0 +1,70 @@
+#include "scene/status_text.hpp"
+
+#include <sstream>
+
+#include "scene/key_table.hpp"
+
+namespace igstudio {
+
+std::string fillStyleName(FillStyle style) {
+    switch (style) {
+        case FillStyle::Solid:
+            return "solid";
+        case FillStyle::Chess:
+            return "chess";
+        case FillStyle::FlatLit:
+            return "flat lit";
+        case FillStyle::GouraudLit:
+            return "Gouraud lit";
+        case FillStyle::TextureUnlit:
+            return "texture unlit";
+        case FillStyle::TextureFlatLit:
+            return "texture flat lit";
+        case FillStyle::TextureGouraudLit:
+            return "texture Gouraud lit";
+        case FillStyle::PhongLit:
+            return "Phong lit";
+    }
+    return "?";
+}
+
+std::string statusText(const Viewer& viewer) {
+    std::ostringstream text;
+    text << viewer.object() << " " << viewer.objectName() << " (" << viewer.currentVertexCount()
+         << " vertices, " << viewer.currentTriangleCount() << " triangles)";
+    if (viewer.arrayMode()) {
+        text << " x " << viewer.arraySize() << "x" << viewer.arraySize();
+    }
+    const Layers& layers = viewer.layers();
+    text << " | layers " << (layers.points ? "p" : "-") << (layers.lines ? "l" : "-")
+         << (layers.fill ? "f" : "-") << " | " << fillStyleName(viewer.fillStyle());
+    text << " | lights " << (viewer.lightEnabled(0) ? "0" : "-")
+         << (viewer.lightEnabled(1) ? "1" : "-") << " | material "
+         << materials()[static_cast<std::size_t>(viewer.materialIndex())].name;
+    text << " | "
+         << (viewer.camera().projection() == Projection::Perspective ? "perspective" : "parallel");
+    text << " | animation " << (viewer.animating() ? "on" : "off");
+    if (const auto& selection = viewer.selection()) {
+        text << " | selected object " << selection->object << " triangle " << selection->triangle;
+    }
+    return text.str();
+}
+
+std::string helpText() {
+    std::ostringstream text;
+    std::string_view group;
+    for (const KeyBinding& binding : keyTable()) {
+        if (binding.group != group) {
+            group = binding.group;
+            text << (text.tellp() > 0 ? "\n" : "") << group << "\n";
+        }
+        text << "  " << binding.key
+             << std::string(binding.key.size() < 8 ? 8 - binding.key.size() : 1, ' ')
+             << binding.help << "\n";
+    }
+    text << "\n  drag    turn the camera\n  wheel   closer / farther\n  right click  pick a "
+            "triangle\n";
+    return text.str();
+}
+
+}  // namespace igstudio

@@ -1,0 +1,360 @@
+#include "scene/viewer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/ext/matrix_transform.hpp>
+#include <numbers>
+
+#include "core/primitives.hpp"
+#include "scene/default_model.hpp"
+#include "scene/key_table.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr float kOrbitStepDegrees = 5.0F;
+constexpr float kDollyStep = 0.9F;               // PgUp and one wheel notch: 10% closer
+constexpr double kDragDegreesPerHeight = 180.0;  // a drag over the full view height turns 180
+constexpr double kLightOrbitSpeed = 0.8;         // radians per second while animating
+constexpr float kArraySpacing = 3.0F;            // in bounding radii: neighbours never overlap
+
+const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
+
+}  // namespace
+
+struct Viewer::Objects {
+    std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> meshes{};
+};
+
+Viewer::Viewer() : objects_(std::make_unique<Objects>()) {
+    auto& meshes = objects_->meshes;
+    meshes[1] = std::make_shared<const Mesh>(makeTetrahedron());
+    meshes[2] = std::make_shared<const Mesh>(makeCube());
+    meshes[3] = meshes[2];
+    meshes[4] = meshes[2];
+    meshes[5] = meshes[2];
+    meshes[6] = std::make_shared<const Mesh>(makeTrefoilKnot());
+    meshes[7] = meshes[2];
+    meshes[8] = meshes[2];
+    loadedName_ = "trefoil knot";
+    reframe();
+}
+
+Viewer::~Viewer() = default;
+
+void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name) {
+    objects_->meshes[6] = std::move(mesh);
+    loadedName_ = std::move(name);
+    if (object_ == 6) {
+        selection_.reset();
+        reframe();
+    }
+}
+
+void Viewer::showObject(int object) {
+    if (object_ != object) {
+        selection_.reset();
+    }
+    object_ = object;
+    reframe();
+}
+
+void Viewer::reframe() {
+    Bounds bounds = currentObjectBounds();
+    if (arrayMode_ && !bounds.empty) {
+        const float step = kArraySpacing * bounds.radius();
+        const float span = step * static_cast<float>(arraySize_ - 1);
+        bounds.min -= glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
+        bounds.max += glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
+    }
+    camera_.frame(bounds);
+}
+
+std::vector<DrawItem> Viewer::currentObjectItems() const {
+    std::vector<DrawItem> items;
+    DrawItem item;
+    item.mesh = objects_->meshes[static_cast<std::size_t>(object_)];
+    item.colour = kObjectColour;
+    items.push_back(item);
+    return items;
+}
+
+Bounds Viewer::currentObjectBounds() const {
+    Bounds bounds;
+    for (const DrawItem& item : currentObjectItems()) {
+        if (!item.mesh) {
+            continue;
+        }
+        const Bounds local = computeBounds(*item.mesh);
+        if (local.empty) {
+            continue;
+        }
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 p((corner & 1) != 0 ? local.max.x : local.min.x,
+                              (corner & 2) != 0 ? local.max.y : local.min.y,
+                              (corner & 4) != 0 ? local.max.z : local.min.z);
+            bounds.extend(glm::vec3(item.model * glm::vec4(p, 1.0F)));
+        }
+    }
+    return bounds;
+}
+
+std::size_t Viewer::currentVertexCount() const {
+    std::size_t count = 0;
+    for (const DrawItem& item : currentObjectItems()) {
+        count += item.mesh ? item.mesh->vertexCount() : 0;
+    }
+    return count;
+}
+
+std::size_t Viewer::currentTriangleCount() const {
+    std::size_t count = 0;
+    for (const DrawItem& item : currentObjectItems()) {
+        count += item.mesh ? item.mesh->triangleCount() : 0;
+    }
+    return count;
+}
+
+std::string Viewer::objectName() const {
+    static constexpr std::array<const char*, kObjectCount + 1> kNames = {
+        "", "tetrahedron", "cube", "cone", "cylinder", "sphere", "", "crane", "chess board"};
+    if (object_ == 6) {
+        return loadedName_;
+    }
+    return kNames[static_cast<std::size_t>(object_)];
+}
+
+bool Viewer::pressKey(std::string_view keyName) {
+    const KeyBinding* binding = findKeyBinding(keyName);
+    if (binding == nullptr) {
+        return false;
+    }
+    apply(binding->action);
+    return true;
+}
+
+void Viewer::apply(Action action) {
+    switch (action) {
+        case Action::TogglePoints:
+            layers_.points = !layers_.points;
+            break;
+        case Action::ToggleLines:
+            layers_.lines = !layers_.lines;
+            break;
+        case Action::ToggleFill:
+            layers_.fill = !layers_.fill;
+            break;
+        case Action::ShowTetrahedron:
+            showObject(1);
+            break;
+        case Action::ShowCube:
+            showObject(2);
+            break;
+        case Action::ShowCone:
+            showObject(3);
+            break;
+        case Action::ShowCylinder:
+            showObject(4);
+            break;
+        case Action::ShowSphere:
+            showObject(5);
+            break;
+        case Action::ShowLoadedModel:
+            showObject(6);
+            break;
+        case Action::ShowHierarchicalModel:
+            showObject(7);
+            break;
+        case Action::ShowChessBoard:
+            showObject(8);
+            break;
+        case Action::ToggleArray:
+            arrayMode_ = !arrayMode_;
+            selection_.reset();
+            reframe();
+            break;
+        case Action::GrowArray:
+        case Action::ShrinkArray: {
+            const int size =
+                std::clamp(arraySize_ + (action == Action::GrowArray ? 1 : -1), 1, kMaxArraySize);
+            if (size != arraySize_) {
+                arraySize_ = size;
+                if (arrayMode_) {
+                    selection_.reset();
+                    reframe();
+                }
+            }
+            break;
+        }
+        case Action::ToggleAnimation:
+            animating_ = !animating_;
+            break;
+        case Action::FillSolid:
+            style_ = FillStyle::Solid;
+            break;
+        case Action::FillChess:
+            style_ = FillStyle::Chess;
+            break;
+        case Action::FillFlatLit:
+            style_ = FillStyle::FlatLit;
+            break;
+        case Action::FillGouraudLit:
+            style_ = FillStyle::GouraudLit;
+            break;
+        case Action::TextureUnlit:
+            style_ = FillStyle::TextureUnlit;
+            break;
+        case Action::TextureFlatLit:
+            style_ = FillStyle::TextureFlatLit;
+            break;
+        case Action::TextureGouraudLit:
+            style_ = FillStyle::TextureGouraudLit;
+            break;
+        case Action::FillPhongLit:
+            style_ = FillStyle::PhongLit;
+            break;
+        case Action::ToggleLight0:
+            lightOn_[0] = !lightOn_[0];
+            break;
+        case Action::ToggleLight1:
+            lightOn_[1] = !lightOn_[1];
+            break;
+        case Action::NextMaterial:
+            material_ = (material_ + 1) % kMaterialCount;
+            break;
+        case Action::PerspectiveProjection:
+            camera_.setProjection(Projection::Perspective);
+            break;
+        case Action::ParallelProjection:
+            camera_.setProjection(Projection::Parallel);
+            break;
+        case Action::OrbitLeft:
+            camera_.orbit(-kOrbitStepDegrees, 0.0F);
+            break;
+        case Action::OrbitRight:
+            camera_.orbit(kOrbitStepDegrees, 0.0F);
+            break;
+        case Action::OrbitUp:
+            camera_.orbit(0.0F, kOrbitStepDegrees);
+            break;
+        case Action::OrbitDown:
+            camera_.orbit(0.0F, -kOrbitStepDegrees);
+            break;
+        case Action::MoveCloser:
+            camera_.dolly(kDollyStep);
+            break;
+        case Action::MoveFarther:
+            camera_.dolly(1.0F / kDollyStep);
+            break;
+        case Action::ToggleHelp:
+            help_ = !help_;
+            break;
+        case Action::Dof1Up:
+        case Action::Dof1Down:
+        case Action::Dof2Up:
+        case Action::Dof2Down:
+        case Action::Dof3Up:
+        case Action::Dof3Down:
+        case Action::Dof1Faster:
+        case Action::Dof1Slower:
+        case Action::Dof2Faster:
+        case Action::Dof2Slower:
+        case Action::Dof3Faster:
+        case Action::Dof3Slower:
+        case Action::SaveScreenshot:
+        case Action::OpenModel:
+            break;
+    }
+}
+
+void Viewer::drag(double dx, double dy) {
+    const double degreesPerPixel = kDragDegreesPerHeight / std::max(viewportHeight_, 1);
+    // Dragging right turns the scene right (the camera left); dragging down tilts it towards us.
+    camera_.orbit(static_cast<float>(-dx * degreesPerPixel),
+                  static_cast<float>(dy * degreesPerPixel));
+}
+
+void Viewer::wheel(double notches) {
+    camera_.dolly(static_cast<float>(std::pow(static_cast<double>(kDollyStep), notches)));
+}
+
+void Viewer::advanceTime(double seconds) {
+    if (!(seconds > 0.0) || !std::isfinite(seconds)) {
+        return;
+    }
+    clock_ += seconds;
+    if (animating_) {
+        lightAngle_ = std::fmod(lightAngle_ + kLightOrbitSpeed * seconds, 2.0 * std::numbers::pi);
+    }
+}
+
+void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame) {
+    if (!hit || hit->item >= pickedFrame.items.size()) {
+        selection_.reset();
+        return;
+    }
+    const DrawItem& item = pickedFrame.items[hit->item];
+    selection_ = Selection{item.pickObject, item.firstTriangle + hit->triangle};
+}
+
+void Viewer::setViewportSize(int width, int height) {
+    viewportWidth_ = std::max(width, 1);
+    viewportHeight_ = std::max(height, 1);
+}
+
+Frame Viewer::buildFrame() const {
+    Frame frame;
+    const float aspect =
+        static_cast<float>(viewportWidth_) / static_cast<float>(std::max(viewportHeight_, 1));
+    frame.view = camera_.viewMatrix();
+    frame.projection = camera_.projectionMatrix(aspect);
+    frame.eye = camera_.eye();
+    frame.axes = axes_;
+    frame.layers = layers_;
+    frame.style = style_;
+    frame.selection = selection_;
+
+    const std::vector<DrawItem> objectItems = currentObjectItems();
+    const Bounds bounds = currentObjectBounds();
+    const float radius = bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F);
+    // Long enough to stick out of the object wherever it sits.
+    const glm::vec3 reach =
+        bounds.empty ? glm::vec3(1.0F) : glm::max(glm::abs(bounds.min), glm::abs(bounds.max));
+    frame.axesLength = 1.3F * std::max({reach.x, reach.y, reach.z});
+
+    frame.lights[0] = whiteDirectionalLight();
+    frame.lights[0].enabled = lightOn_[0];
+    frame.lights[1] = magentaOrbitingLight(bounds.empty ? glm::vec3(0.0F) : bounds.center(), radius,
+                                           static_cast<float>(lightAngle_));
+    frame.lights[1].enabled = lightOn_[1];
+    frame.material = materials()[static_cast<std::size_t>(material_)];
+
+    const int rows = arrayMode_ ? arraySize_ : 1;
+    const float step = kArraySpacing * radius;
+    const float half = 0.5F * step * static_cast<float>(rows - 1);
+    for (int row = 0; row < rows; ++row) {
+        for (int column = 0; column < rows; ++column) {
+            const auto objectIndex = static_cast<std::uint32_t>(row * rows + column);
+            // Row 0 at the top, as the array is read.
+            const glm::vec3 offset(static_cast<float>(column) * step - half,
+                                   half - static_cast<float>(row) * step, 0.0F);
+            const glm::mat4 place = glm::translate(glm::mat4(1.0F), offset);
+            std::uint32_t firstTriangle = 0;
+            for (DrawItem item : objectItems) {
+                if (!item.mesh) {
+                    continue;
+                }
+                item.model = place * item.model;
+                item.pickObject = objectIndex;
+                item.firstTriangle = firstTriangle;
+                firstTriangle += static_cast<std::uint32_t>(item.mesh->triangleCount());
+                frame.items.push_back(std::move(item));
+            }
+        }
+    }
+    return frame;
+}
+
+}  // namespace igstudio

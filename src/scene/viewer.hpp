@@ -1,0 +1,101 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mesh.hpp"
+#include "scene/actions.hpp"
+#include "scene/camera.hpp"
+#include "scene/frame.hpp"
+#include "scene/input_event.hpp"
+
+namespace igstudio {
+
+// What the pick pass found under a pixel: which draw item of the frame and which of its triangles.
+struct PickHit {
+    std::uint32_t item = 0;
+    std::uint32_t triangle = 0;
+};
+
+// The whole interactive state of the viewer and the rules that change it. The window and the
+// headless `--keys` replay both drive this one class, so they cannot disagree.
+class Viewer {
+  public:
+    static constexpr int kObjectCount = 8;
+    static constexpr int kMaxArraySize = 10;
+
+    Viewer();
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+
+    // Object 6: a loaded model (or a revolved profile), shown from now on when 6 is pressed.
+    void setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name);
+
+    void apply(Action action);
+    // A key by name; keys that are not in the key table are ignored. Returns whether it was bound.
+    bool pressKey(std::string_view keyName);
+    void drag(double dx, double dy);
+    void wheel(double notches);
+    void advanceTime(double seconds);
+    void applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame);
+    void setViewportSize(int width, int height);
+
+    [[nodiscard]] Frame buildFrame() const;
+
+    [[nodiscard]] int object() const { return object_; }
+    [[nodiscard]] const Layers& layers() const { return layers_; }
+    [[nodiscard]] FillStyle fillStyle() const { return style_; }
+    [[nodiscard]] bool axesVisible() const { return axes_; }
+    void setAxesVisible(bool visible) { axes_ = visible; }
+    [[nodiscard]] bool animating() const { return animating_; }
+    [[nodiscard]] bool helpVisible() const { return help_; }
+    [[nodiscard]] bool arrayMode() const { return arrayMode_; }
+    [[nodiscard]] int arraySize() const { return arraySize_; }
+    [[nodiscard]] bool lightEnabled(int index) const { return lightOn_[index]; }
+    [[nodiscard]] int materialIndex() const { return material_; }
+    [[nodiscard]] const Camera& camera() const { return camera_; }
+    [[nodiscard]] const std::optional<Selection>& selection() const { return selection_; }
+    [[nodiscard]] double clock() const { return clock_; }
+    [[nodiscard]] int viewportWidth() const { return viewportWidth_; }
+    [[nodiscard]] int viewportHeight() const { return viewportHeight_; }
+    [[nodiscard]] const std::string& loadedModelName() const { return loadedName_; }
+    // Vertex and triangle counts of the current object (all its parts, one copy).
+    [[nodiscard]] std::size_t currentVertexCount() const;
+    [[nodiscard]] std::size_t currentTriangleCount() const;
+    [[nodiscard]] std::string objectName() const;
+
+    // The current object's items in object space (one copy, no array), for export and counts.
+    [[nodiscard]] std::vector<DrawItem> currentObjectItems() const;
+
+  private:
+    struct Objects;
+
+    void showObject(int object);
+    void reframe();
+    [[nodiscard]] Bounds currentObjectBounds() const;
+
+    std::unique_ptr<Objects> objects_;
+    std::string loadedName_;
+    int object_ = 1;
+    Layers layers_;
+    FillStyle style_ = FillStyle::Solid;
+    bool axes_ = true;
+    bool animating_ = false;
+    bool help_ = false;
+    bool arrayMode_ = false;
+    int arraySize_ = 3;
+    bool lightOn_[2] = {true, true};
+    int material_ = 0;
+    double clock_ = 0.0;
+    double lightAngle_ = 0.0;
+    Camera camera_;
+    std::optional<Selection> selection_;
+    int viewportWidth_ = 800;
+    int viewportHeight_ = 600;
+};
+
+}  // namespace igstudio
