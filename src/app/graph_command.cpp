@@ -217,7 +217,9 @@ void writeGraph(const Options& options) {
         throw GraphFailure{"cannot write " + options.output + ": " + error.message()};
     }
     const fs::path directory = destination.parent_path();
-    const std::string hidden = "." + destination.filename().string() + ".";
+    std::string hidden(".");
+    hidden += destination.filename().string();
+    hidden += '.';
     // Written next to the destination and renamed over it, so a failure never leaves a
     // half-written file behind.
     TempFile staged(directory, hidden, destination.extension().string(), options.output);
