@@ -1,5 +1,6 @@
 #include "scene/crane.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -360,6 +361,37 @@ Bounds Crane::bounds() const {
     std::vector<DrawItem> items;
     appendDrawItems(items);
     return computeBounds(items);
+}
+
+Bounds Crane::envelope() const {
+    // Slewing turns about the y axis, so the horizontal distance from it and the height of a
+    // vertex do not depend on DOF 1; they are linear in DOF 2 and DOF 3, so their extremes
+    // are at the ends of those ranges.
+    Crane pose = *this;
+    pose.dofs_[kSlewing].setValue(0.0);
+    float radius = 0.0F;
+    Bounds heights;
+    for (const double travel : {dof(kTrolleyTravel).min(), dof(kTrolleyTravel).max()}) {
+        for (const double hook : {dof(kHookHeight).min(), dof(kHookHeight).max()}) {
+            pose.dofs_[kTrolleyTravel].setValue(travel);
+            pose.dofs_[kHookHeight].setValue(hook);
+            std::vector<DrawItem> items;
+            pose.appendDrawItems(items);
+            for (const DrawItem& item : items) {
+                for (const glm::vec3& position : item.mesh->positions) {
+                    const glm::vec3 world(item.model * glm::vec4(position, 1.0F));
+                    radius = std::max(radius, std::hypot(world.x, world.z));
+                    heights.extend(world);
+                }
+            }
+        }
+    }
+    Bounds box;
+    if (!heights.empty) {
+        box.extend(glm::vec3(-radius, heights.min.y, -radius));
+        box.extend(glm::vec3(radius, heights.max.y, radius));
+    }
+    return box;
 }
 
 std::optional<glm::mat4> Crane::worldMatrix(std::string_view nodeName) const {

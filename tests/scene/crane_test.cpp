@@ -193,6 +193,31 @@ TEST(Crane, EveryPoseFitsTheViewingBox) {
     }
 }
 
+TEST(Crane, TheEnvelopeHoldsEveryPoseAndFitsTheViewingBox) {
+    Crane crane(makePrimitiveMeshes(12));
+    const Bounds envelope = crane.envelope();
+    ASSERT_FALSE(envelope.empty);
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_GE(envelope.min[axis], -1.5F);
+        EXPECT_LE(envelope.max[axis], 1.5F);
+    }
+    for (const double yaw : {0.0, 17.0, 45.0, 123.0, 200.0, 290.0}) {
+        for (const double travel : {0.0, 0.5, 0.9, 10.0}) {
+            for (const double hook : {0.0, 1.0, 10.0}) {
+                crane.dof(kSlewing).setValue(yaw);
+                crane.dof(kTrolley).setValue(travel);
+                crane.dof(kHook).setValue(hook);
+                const Bounds pose = crane.bounds();
+                for (int axis = 0; axis < 3; ++axis) {
+                    EXPECT_GE(pose.min[axis], envelope.min[axis] - 1e-5F);
+                    EXPECT_LE(pose.max[axis], envelope.max[axis] + 1e-5F);
+                }
+            }
+        }
+    }
+    EXPECT_EQ(crane.envelope().min, envelope.min);  // does not depend on the pose
+}
+
 TEST(Crane, DrawItemsShareTheGivenMeshesAndHaveValidColours) {
     const PrimitiveMeshes meshes = cubeOnlyMeshes();
     const Crane crane(meshes);
@@ -315,6 +340,16 @@ TEST(Crane, CopiesHaveTheirOwnDofs) {
     EXPECT_EQ(original.dof(kTrolley).value(), value);
     copy.reset();
     EXPECT_EQ(copy.dof(kTrolley).value(), value);
+}
+
+TEST(Crane, DotShowsTheLiveValuesAndIsDeterministic) {
+    Crane crane(cubeOnlyMeshes());
+    crane.dof(kSlewing).setValue(45.0);
+    crane.dof(kHook).setValue(0.75);
+    const std::string dot = crane.toDot();
+    EXPECT_EQ(dot, crane.toDot());
+    EXPECT_NE(dot.find("slewing = 45°"), std::string::npos);
+    EXPECT_NE(dot.find("hook height = 0.75"), std::string::npos);
 }
 
 TEST(Crane, DotDescribesEveryNodeAndEveryDof) {
