@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
+#include <sstream>
 
 #include "core/primitives.hpp"
 
@@ -364,6 +367,19 @@ TEST(Crane, DotDescribesEveryNodeAndEveryDof) {
     EXPECT_NE(dot.find("[DOF 1 rotation slewing]"), std::string::npos);
     EXPECT_NE(dot.find("[DOF 2 translation trolley travel]"), std::string::npos);
     EXPECT_NE(dot.find("[DOF 3 translation hook height]"), std::string::npos);
+}
+
+// docs/crane-graph.{dot,svg,pdf} are made by `igstudio graph` from this same model; the DOT
+// text is committed too so that a change to the model that is not regenerated fails here.
+TEST(Crane, TheCommittedGraphIsTheModelsGraph) {
+    const std::filesystem::path committed =
+        std::filesystem::path(__FILE__).parent_path() / "../../docs/crane-graph.dot";
+    std::ifstream file(committed, std::ios::binary);
+    ASSERT_TRUE(file) << committed;
+    std::ostringstream text;
+    text << file.rdbuf();
+    EXPECT_EQ(text.str(), Crane(makePrimitiveMeshes()).toDot())
+        << "regenerate: igstudio graph -o docs/crane-graph.dot (and .svg, .pdf)";
 }
 
 }  // namespace
