@@ -1,0 +1,402 @@
+#include "core/ply_ascii_chunk.hpp"
+
+#include <fast_float/fast_float.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/load_error.hpp"
+
+namespace igstudio {
+namespace {
+
+std::int64_t minimumOf(PlyScalarType type) {
+    switch (type) {
+        case PlyScalarType::Int8:
+            return std::numeric_limits<std::int8_t>::min();
+        case PlyScalarType::Int16:
+            return std::numeric_limits<std::int16_t>::min();
+        case PlyScalarType::Int32:
+            return std::numeric_limits<std::int32_t>::min();
+        default:
+            return 0;
+    }
+}
+
+std::int64_t maximumOf(PlyScalarType type) {
+    switch (type) {
+        case PlyScalarType::Int8:
+            return std::numeric_limits<std::int8_t>::max();
+        case PlyScalarType::UInt8:
+            return std::numeric_limits<std::uint8_t>::max();
+        case PlyScalarType::Int16:
+            return std::numeric_limits<std::int16_t>::max();
+        case PlyScalarType::UInt16:
+            return std::numeric_limits<std::uint16_t>::max();
+        case PlyScalarType::Int32:
+            return std::numeric_limits<std::int32_t>::max();
+        default:
+            return std::numeric_limits<std::uint32_t>::max();
+    }
+}
+
+// The offending token as the user would see it in an editor, kept short.
+std::string quoteToken(const char* token, const char* end) {
+    std::string text;
+    for (const char* q = token; q < end && text.size() < 32; ++q) {
+        const char c = *q;
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+            break;
+        }
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
+            static constexpr char kHex[] = "0123456789abcdef";
+            text += "\\x";
+            text += kHex[(static_cast<unsigned char>(c) >> 4) & 0xf];
+            text += kHex[static_cast<unsigned char>(c) & 0xf];
+        } else {
+            text += c;
+        }
+    }
+    return "'" + text + "'";
+}
+
+bool isLineBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\r';
+}
+
+// fast_float, like from_chars, refuses a leading '+' that some writers emit.
+template <class Float>
+fast_float::from_chars_result parseDecimal(const char* token, const char* end, Float& value) {
+    if (*token == '+' && token + 1 < end && token[1] != '+' && token[1] != '-') {
+        ++token;
+    }
+    return fast_float::from_chars(token, end, value);
+}
+
+}  // namespace
+
+AsciiChunk::AsciiChunk(const PlyBodyContext& context,
+                       std::span<const std::uint64_t> elementFirstLines, std::uint64_t linesToRead,
+                       const char* begin, const char* end, std::uint64_t firstLine, bool endsFile,
+                       TriangleSink& sink)
+    : context_(context),
+      elementFirstLines_(elementFirstLines),
+      linesToRead_(linesToRead),
+      p_(begin),
+      end_(end),
+      line_(firstLine),
+      endsFile_(endsFile),
+      sink_(sink) {
+    const PlyElement& vertex = context.header.elements[context.layout.vertexElement];
+    const std::vector<VertexRole>& roles = context.layout.vertexRoles;
+    xyzOnly_ = vertex.properties.size() == 3 && roles[0] == VertexRole::X &&
+               roles[1] == VertexRole::Y && roles[2] == VertexRole::Z;
+    for (const PlyProperty& property : vertex.properties) {
+        xyzOnly_ = xyzOnly_ && !property.isList && property.type == PlyScalarType::Float32;
+    }
+}
+
+void AsciiChunk::parse() {
+    const std::size_t elementCount = context_.header.elements.size();
+    while (true) {
+        if (line_ >= linesToRead_) {
+            if (!context_.verticesOnly) {
+                checkTrailing();
+            }
+            return;
+        }
+        if (p_ >= end_) {
+            if (endsFile_) {
+                while (element_ + 1 < elementCount && line_ >= elementFirstLines_[element_ + 1]) {
+                    ++element_;
+                }
+                instance_ = line_ - elementFirstLines_[element_];
+                fail("unexpected end of file: " +
+                     std::to_string(context_.header.elements[element_].count - instance_) +
+                     " more lines of element " + context_.header.elements[element_].name +
+                     " expected");
+            }
+            return;
+        }
+        while (line_ >= elementFirstLines_[element_ + 1]) {
+            ++element_;
+        }
+        instance_ = line_ - elementFirstLines_[element_];
+        values_ = 0;
+        parseLine();
+        ++line_;
+    }
+}
+
+void AsciiChunk::parseLine() {
+    if (element_ == context_.layout.vertexElement) {
+        if (xyzOnly_) {
+            parseXyzLine();
+        } else {
+            parseVertexLine();
+        }
+    } else if (element_ == context_.layout.faceElement) {
+        parseFaceLine();
+    } else {
+        parseOtherLine();
+    }
+    finishLine();
+}
+
+void AsciiChunk::parseXyzLine() {
+    glm::vec3& position = context_.target.positions[instance_];
+    for (std::size_t i = 0; i < 3; ++i) {
+        const char* token = tokenStart(i, 0);
+        float value = 0.0F;
+        const auto [next, error] = parseDecimal(token, end_, value);
+        if (error != std::errc() || !atDelimiter(next)) {
+            failNotNumber(i, token, "a number");
+        }
+        if (!std::isfinite(value)) {
+            failNotFinite(i, token);
+        }
+        position[static_cast<glm::length_t>(i)] = value;
+        p_ = next;
+        ++values_;
+    }
+}
+
+void AsciiChunk::parseVertexLine() {
+    const PlyElement& vertex = context_.header.elements[element_];
+    for (std::size_t i = 0; i < vertex.properties.size(); ++i) {
+        const PlyProperty& property = vertex.properties[i];
+        const VertexRole role = context_.layout.vertexRoles[i];
+        if (property.isList) {
+            skipList(i);
+        } else if (role == VertexRole::Skip) {
+            skipValue(i, property.type, 0);
+        } else {
+            context_.target.store(role, instance_, parseKept(i));
+        }
+    }
+}
+
+void AsciiChunk::parseFaceLine() {
+    const PlyElement& face = context_.header.elements[element_];
+    for (std::size_t i = 0; i < face.properties.size(); ++i) {
+        const PlyProperty& property = face.properties[i];
+        if (i != context_.layout.faceIndexProperty) {
+            if (property.isList) {
+                skipList(i);
+            } else {
+                skipValue(i, property.type, 0);
+            }
+            continue;
+        }
+        const std::int64_t count = parseInteger(i, property.countType, 1);
+        if (count < 0) {
+            fail("negative list count " + std::to_string(count) + " (property " + property.name +
+                 ")");
+        }
+        const auto items = static_cast<std::uint64_t>(count);
+        if (items == 3) {
+            const std::int64_t a = parseInteger(i, property.type, 3);
+            const std::int64_t b = parseInteger(i, property.type, 2);
+            const std::int64_t c = parseInteger(i, property.type, 1);
+            constexpr std::int64_t kLimit = std::int64_t{1} << 32;
+            if (a >= 0 && b >= 0 && c >= 0 && a < kLimit && b < kLimit && c < kLimit) {
+                sink_.addTriangle(instance_, static_cast<std::uint32_t>(a),
+                                  static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c));
+            } else {
+                const std::int64_t corners[3] = {a, b, c};
+                sink_.addPolygon(instance_, corners);
+            }
+            continue;
+        }
+        // Grown value by value: the count alone must not decide how much memory we take.
+        polygon_.clear();
+        for (std::uint64_t k = 0; k < items; ++k) {
+            polygon_.push_back(parseInteger(i, property.type, items - k));
+        }
+        sink_.addPolygon(instance_, polygon_);
+    }
+}
+
+void AsciiChunk::parseOtherLine() {
+    const PlyElement& element = context_.header.elements[element_];
+    for (std::size_t i = 0; i < element.properties.size(); ++i) {
+        if (element.properties[i].isList) {
+            skipList(i);
+        } else {
+            skipValue(i, element.properties[i].type, 0);
+        }
+    }
+}
+
+void AsciiChunk::skipList(std::size_t property) {
+    const PlyProperty& list = context_.header.elements[element_].properties[property];
+    const std::int64_t count = parseInteger(property, list.countType, 1);
+    if (count < 0) {
+        fail("negative list count " + std::to_string(count) + " (property " + list.name + ")");
+    }
+    for (auto k = static_cast<std::uint64_t>(count); k > 0; --k) {
+        skipValue(property, list.type, k);
+    }
+}
+
+void AsciiChunk::finishLine() {
+    skipBlanks();
+    if (p_ == end_) {
+        return;
+    }
+    if (*p_ != '\n') {
+        failTooMany();
+    }
+    ++p_;
+}
+
+void AsciiChunk::checkTrailing() {
+    std::uint64_t extraLines = 0;
+    for (; p_ < end_; ++p_) {
+        if (*p_ == '\n') {
+            ++extraLines;
+        } else if (!isLineBlank(*p_)) {
+            line_ += extraLines;
+            element_ = context_.header.elements.size();
+            fail(*p_ == '\0' ? std::string("NUL byte after the last element")
+                             : "trailing data after the last element: " + quoteToken(p_, end_));
+        }
+    }
+}
+
+const char* AsciiChunk::tokenStart(std::size_t property, std::uint64_t itemsLeft) {
+    skipBlanks();
+    if (p_ == end_ || *p_ == '\n') {
+        failTooFew(property, itemsLeft);
+    }
+    return p_;
+}
+
+float AsciiChunk::parseFloat32(std::size_t property) {
+    const char* token = tokenStart(property, 0);
+    float value = 0.0F;
+    const auto [next, error] = parseDecimal(token, end_, value);
+    if (error != std::errc() || !atDelimiter(next)) {
+        failNotNumber(property, token, "a number");
+    }
+    p_ = next;
+    ++values_;
+    return value;
+}
+
+double AsciiChunk::parseFloat64(std::size_t property) {
+    const char* token = tokenStart(property, 0);
+    double value = 0.0;
+    const auto [next, error] = parseDecimal(token, end_, value);
+    if (error != std::errc() || !atDelimiter(next)) {
+        failNotNumber(property, token, "a number");
+    }
+    p_ = next;
+    ++values_;
+    return value;
+}
+
+std::int64_t AsciiChunk::parseInteger(std::size_t property, PlyScalarType type,
+                                      std::uint64_t itemsLeft) {
+    const char* token = tokenStart(property, itemsLeft);
+    const char* digits = token;
+    if (*digits == '+' && digits + 1 < end_ && *(digits + 1) != '-') {
+        ++digits;
+    }
+    std::int64_t value = 0;
+    const auto [next, error] = std::from_chars(digits, end_, value);
+    if (error == std::errc::invalid_argument || !atDelimiter(next)) {
+        failNotNumber(property, token, "an integer");
+    }
+    if (error != std::errc() || value < minimumOf(type) || value > maximumOf(type)) {
+        fail("value " + quoteToken(token, end_) + " is out of range for " + scalarTypeName(type) +
+             " (property " + context_.header.elements[element_].properties[property].name + ")");
+    }
+    p_ = next;
+    ++values_;
+    return value;
+}
+
+float AsciiChunk::parseKept(std::size_t property) {
+    const PlyScalarType type = context_.header.elements[element_].properties[property].type;
+    skipBlanks();
+    const char* token = p_;
+    float value = 0.0F;
+    if (type == PlyScalarType::Float32) {
+        value = parseFloat32(property);
+    } else if (type == PlyScalarType::Float64) {
+        value = static_cast<float>(parseFloat64(property));
+    } else {
+        value = static_cast<float>(parseInteger(property, type, 0)) /
+                context_.layout.vertexDivisors[property];
+    }
+    if (!std::isfinite(value)) {
+        failNotFinite(property, token);
+    }
+    return value;
+}
+
+void AsciiChunk::skipValue(std::size_t property, PlyScalarType type, std::uint64_t itemsLeft) {
+    if (type == PlyScalarType::Float32) {
+        static_cast<void>(parseFloat32(property));
+    } else if (type == PlyScalarType::Float64) {
+        static_cast<void>(parseFloat64(property));
+    } else {
+        static_cast<void>(parseInteger(property, type, itemsLeft));
+    }
+}
+
+void AsciiChunk::fail(const std::string& what) const {
+    std::string where = context_.source + ": line " +
+                        std::to_string(context_.header.headerLines + line_ + 1) + ": ";
+    if (element_ < context_.header.elements.size()) {
+        where += context_.header.elements[element_].name + " " + std::to_string(instance_) + ": ";
+    }
+    throw LoadError(where + what);
+}
+
+void AsciiChunk::failTooFew(std::size_t property, std::uint64_t itemsLeft) const {
+    const std::vector<PlyProperty>& properties = context_.header.elements[element_].properties;
+    std::uint64_t expected = values_ + (itemsLeft > 0 ? itemsLeft : 1);
+    bool exact = true;
+    for (std::size_t i = property + 1; i < properties.size(); ++i) {
+        expected += 1;
+        exact = exact && !properties[i].isList;
+    }
+    if (itemsLeft == 0 && properties[property].isList) {
+        exact = false;
+    }
+    fail(std::string("too few values on the line: expected ") + (exact ? "" : "at least ") +
+         std::to_string(expected) + ", found " + std::to_string(values_));
+}
+
+void AsciiChunk::failTooMany() {
+    std::size_t found = values_;
+    const char* extra = p_;
+    while (p_ < end_ && *p_ != '\n') {
+        ++found;
+        while (p_ < end_ && !atDelimiter(p_)) {
+            ++p_;
+        }
+        skipBlanks();
+    }
+    fail("too many values on the line: expected " + std::to_string(values_) + ", found " +
+         std::to_string(found) + " (first extra value " + quoteToken(extra, end_) + ")");
+}
+
+void AsciiChunk::failNotNumber(std::size_t property, const char* token, const char* kind) const {
+    const std::string& name = context_.header.elements[element_].properties[property].name;
+    if (*token == '\0') {
+        fail("NUL byte where a value was expected (property " + name + ")");
+    }
+    fail(quoteToken(token, end_) + " is not " + kind + " (property " + name + ")");
+}
+
+void AsciiChunk::failNotFinite(std::size_t property, const char* token) const {
+    fail("property " + context_.header.elements[element_].properties[property].name +
+         " is not a finite number: " + quoteToken(token, end_));
+}
+
+}  // namespace igstudio

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/ply_body.hpp"
+#include "core/ply_faces.hpp"
+
+namespace igstudio {
+
+// Parses a run of whole lines of an ascii body. `firstLine` is the body line (0-based) the run
+// starts at, which with the header's counts tells which element each line belongs to.
+// `elementFirstLines` has one entry per element plus the total; lines from `linesToRead` on
+// must be blank. The run that ends the file also reports missing lines.
+class AsciiChunk {
+  public:
+    AsciiChunk(const PlyBodyContext& context, std::span<const std::uint64_t> elementFirstLines,
+               std::uint64_t linesToRead, const char* begin, const char* end,
+               std::uint64_t firstLine, bool endsFile, TriangleSink& sink);
+
+    void parse();
+
+  private:
+    void parseLine();
+    void parseXyzLine();
+    void parseVertexLine();
+    void parseFaceLine();
+    void parseOtherLine();
+    void skipList(std::size_t property);
+    void finishLine();
+    void checkTrailing();
+
+    void skipBlanks() {
+        while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r')) {
+            ++p_;
+        }
+    }
+    [[nodiscard]] bool atDelimiter(const char* q) const {
+        return q == end_ || *q == ' ' || *q == '\t' || *q == '\r' || *q == '\n';
+    }
+    const char* tokenStart(std::size_t property, std::uint64_t itemsLeft);
+    float parseFloat32(std::size_t property);
+    double parseFloat64(std::size_t property);
+    std::int64_t parseInteger(std::size_t property, PlyScalarType type, std::uint64_t itemsLeft);
+    float parseKept(std::size_t property);  // a vertex value that goes into the mesh
+    void skipValue(std::size_t property, PlyScalarType type, std::uint64_t itemsLeft);
+
+    [[noreturn]] void fail(const std::string& what) const;
+    [[noreturn]] void failTooFew(std::size_t property, std::uint64_t itemsLeft) const;
+    [[noreturn]] void failTooMany();
+    [[noreturn]] void failNotNumber(std::size_t property, const char* token,
+                                    const char* kind) const;
+    [[noreturn]] void failNotFinite(std::size_t property, const char* token) const;
+
+    const PlyBodyContext& context_;
+    std::span<const std::uint64_t> elementFirstLines_;
+    std::uint64_t linesToRead_;
+    const char* p_;
+    const char* end_;
+    std::uint64_t line_;  // body line being parsed
+    bool endsFile_;
+    TriangleSink& sink_;
+    bool xyzOnly_;
+    std::size_t element_ = 0;
+    std::uint64_t instance_ = 0;
+    std::size_t values_ = 0;  // values read so far on this line
+    std::vector<std::int64_t> polygon_;
+};
+
+}  // namespace igstudio

@@ -1,0 +1,343 @@
+#include "core/ply_binary.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <string>
+
+#include "core/load_error.hpp"
+
+namespace igstudio {
+namespace {
+
+template <class T, bool Swap>
+T load(const char* p) {
+    T value;
+    std::memcpy(&value, p, sizeof(T));
+    if constexpr (Swap && sizeof(T) == 2) {
+        value = std::bit_cast<T>(__builtin_bswap16(std::bit_cast<std::uint16_t>(value)));
+    } else if constexpr (Swap && sizeof(T) == 4) {
+        value = std::bit_cast<T>(__builtin_bswap32(std::bit_cast<std::uint32_t>(value)));
+    } else if constexpr (Swap && sizeof(T) == 8) {
+        value = std::bit_cast<T>(__builtin_bswap64(std::bit_cast<std::uint64_t>(value)));
+    }
+    return value;
+}
+
+template <bool Swap>
+std::int64_t loadInteger(const char* p, PlyScalarType type) {
+    switch (type) {
+        case PlyScalarType::Int8:
+            return load<std::int8_t, Swap>(p);
+        case PlyScalarType::UInt8:
+            return load<std::uint8_t, Swap>(p);
+        case PlyScalarType::Int16:
+            return load<std::int16_t, Swap>(p);
+        case PlyScalarType::UInt16:
+            return load<std::uint16_t, Swap>(p);
+        case PlyScalarType::Int32:
+            return load<std::int32_t, Swap>(p);
+        case PlyScalarType::UInt32:
+            return load<std::uint32_t, Swap>(p);
+        case PlyScalarType::Float32:
+        case PlyScalarType::Float64:
+            break;
+    }
+    return 0;
+}
+
+template <bool Swap>
+float loadAsFloat(const char* p, PlyScalarType type) {
+    switch (type) {
+        case PlyScalarType::Float32:
+            return load<float, Swap>(p);
+        case PlyScalarType::Float64:
+            return static_cast<float>(load<double, Swap>(p));
+        default:
+            return static_cast<float>(loadInteger<Swap>(p, type));
+    }
+}
+
+std::optional<std::size_t> fixedStride(const PlyElement& element) {
+    std::size_t stride = 0;
+    for (const PlyProperty& property : element.properties) {
+        if (property.isList) {
+            return std::nullopt;
+        }
+        stride += scalarSize(property.type);
+    }
+    return stride;
+}
+
+struct VertexField {
+    std::size_t offset;
+    PlyScalarType type;
+    VertexRole role;
+    float divisor;
+    std::size_t property;
+};
+
+template <bool Swap>
+class BinaryReader {
+  public:
+    BinaryReader(const PlyBodyContext& context, TriangleSink& sink)
+        : context_(context),
+          data_(context.bytes.data()),
+          size_(context.bytes.size()),
+          position_(context.header.dataOffset),
+          sink_(sink) {}
+
+    void read() {
+        const std::vector<PlyElement>& elements = context_.header.elements;
+        const std::size_t count =
+            context_.verticesOnly ? context_.layout.vertexElement + 1 : elements.size();
+        for (element_ = 0; element_ < count; ++element_) {
+            instance_ = 0;
+            if (element_ == context_.layout.vertexElement) {
+                readVertices();
+            } else if (element_ == context_.layout.faceElement) {
+                readFaces();
+            } else {
+                skipElement();
+            }
+        }
+        if (!context_.verticesOnly && position_ != size_) {
+            element_ = elements.size();
+            fail(position_, std::to_string(size_ - position_) +
+                                " bytes of trailing data after the last element");
+        }
+    }
+
+  private:
+    [[nodiscard]] const PlyElement& element() const { return context_.header.elements[element_]; }
+
+    [[noreturn]] void fail(std::size_t at, const std::string& what) const {
+        std::string where = context_.source + ": byte " + std::to_string(at) + ": ";
+        if (element_ < context_.header.elements.size()) {
+            where += element().name + " " + std::to_string(instance_) + ": ";
+        }
+        throw LoadError(where + what);
+    }
+
+    void need(std::size_t bytes, const std::string& what) const {
+        if (size_ - position_ < bytes) {
+            fail(position_, "unexpected end of file in " + what + " (" + std::to_string(bytes) +
+                                " bytes needed, " + std::to_string(size_ - position_) + " left)");
+        }
+    }
+
+    // All instances of a list-free element at once, or the one that the file cuts short.
+    void needFixed(std::size_t stride) {
+        const std::uint64_t count = element().count;
+        const std::size_t left = size_ - position_;
+        if (stride > 0 && count > left / stride) {
+            instance_ = left / stride;
+            position_ += static_cast<std::size_t>(instance_) * stride;
+            need(stride, "element " + element().name);
+        }
+    }
+
+    std::uint64_t readCount(const PlyProperty& list) {
+        need(scalarSize(list.countType), "the count of list " + list.name);
+        const std::int64_t count = loadInteger<Swap>(data_ + position_, list.countType);
+        if (count < 0) {
+            fail(position_,
+                 "negative list count " + std::to_string(count) + " (property " + list.name + ")");
+        }
+        const auto items = static_cast<std::uint64_t>(count);
+        position_ += scalarSize(list.countType);
+        const std::size_t itemSize = scalarSize(list.type);
+        if (items > (size_ - position_) / itemSize) {
+            fail(position_, "list count " + std::to_string(items) +
+                                " runs past the end of the file (property " + list.name + ": " +
+                                std::to_string(items * itemSize) + " bytes needed, " +
+                                std::to_string(size_ - position_) + " left)");
+        }
+        return items;
+    }
+
+    void skipProperty(const PlyProperty& property) {
+        if (property.isList) {
+            const std::uint64_t items = readCount(property);
+            position_ += static_cast<std::size_t>(items) * scalarSize(property.type);
+        } else {
+            need(scalarSize(property.type), "property " + property.name);
+            position_ += scalarSize(property.type);
+        }
+    }
+
+    void skipElement() {
+        if (const std::optional<std::size_t> stride = fixedStride(element())) {
+            needFixed(*stride);
+            position_ += static_cast<std::size_t>(element().count) * *stride;
+            return;
+        }
+        for (instance_ = 0; instance_ < element().count; ++instance_) {
+            for (const PlyProperty& property : element().properties) {
+                skipProperty(property);
+            }
+        }
+    }
+
+    std::vector<VertexField> keptFields() const {
+        std::vector<VertexField> fields;
+        std::size_t offset = 0;
+        for (std::size_t i = 0; i < element().properties.size(); ++i) {
+            const PlyProperty& property = element().properties[i];
+            const VertexRole role = context_.layout.vertexRoles[i];
+            if (role != VertexRole::Skip) {
+                fields.push_back(
+                    {offset, property.type, role, context_.layout.vertexDivisors[i], i});
+            }
+            offset += property.isList ? 0 : scalarSize(property.type);
+        }
+        return fields;
+    }
+
+    void store(const VertexField& field, std::size_t at) {
+        const float value = loadAsFloat<Swap>(data_ + at, field.type) / field.divisor;
+        if (!std::isfinite(value)) {
+            fail(at, "property " + element().properties[field.property].name +
+                         " is not a finite number");
+        }
+        context_.target.store(field.role, static_cast<std::size_t>(instance_), value);
+    }
+
+    void readVertices() {
+        const std::optional<std::size_t> stride = fixedStride(element());
+        if (!stride) {
+            readVerticesWithLists();
+            return;
+        }
+        needFixed(*stride);
+        const std::uint64_t count = element().count;
+        const std::vector<VertexField> fields = keptFields();
+        const bool packedXyz =
+            !Swap && *stride == 12 && fields.size() == 3 && fields[0].role == VertexRole::X &&
+            fields[0].offset == 0 && fields[1].role == VertexRole::Y && fields[1].offset == 4 &&
+            fields[2].role == VertexRole::Z && fields[2].offset == 8 &&
+            fields[0].type == PlyScalarType::Float32 && fields[1].type == PlyScalarType::Float32 &&
+            fields[2].type == PlyScalarType::Float32;
+        if (packedXyz) {
+            readPackedXyz(count);
+            return;
+        }
+        for (instance_ = 0; instance_ < count; ++instance_) {
+            const std::size_t base = position_ + static_cast<std::size_t>(instance_) * *stride;
+            for (const VertexField& field : fields) {
+                store(field, base + field.offset);
+            }
+        }
+        position_ += static_cast<std::size_t>(count) * *stride;
+    }
+
+    // The layout of nearly every binary PLY: the file's bytes are the array's bytes.
+    void readPackedXyz(std::uint64_t count) {
+        glm::vec3* positions = context_.target.positions;
+        const auto bytes = static_cast<std::size_t>(count) * 12;
+        if (bytes > 0) {
+            std::memcpy(static_cast<void*>(positions), data_ + position_, bytes);
+        }
+        // Exponent all ones is NaN or infinity; one branch-free pass until something is.
+        const char* first = data_ + position_;
+        bool bad = false;
+        for (std::size_t i = 0; i < count * 3; ++i) {
+            bad |= (load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) == 0x7f800000U;
+        }
+        if (bad) {
+            for (std::size_t i = 0; i < count * 3; ++i) {
+                if ((load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) == 0x7f800000U) {
+                    instance_ = i / 3;
+                    fail(position_ + i * 4,
+                         std::string("property ") + "xyz"[i % 3] + " is not a finite number");
+                }
+            }
+        }
+        position_ += bytes;
+    }
+
+    void readVerticesWithLists() {
+        const std::vector<VertexRole>& roles = context_.layout.vertexRoles;
+        for (instance_ = 0; instance_ < element().count; ++instance_) {
+            for (std::size_t i = 0; i < element().properties.size(); ++i) {
+                const PlyProperty& property = element().properties[i];
+                if (roles[i] == VertexRole::Skip) {
+                    skipProperty(property);
+                    continue;
+                }
+                need(scalarSize(property.type), "property " + property.name);
+                store({0, property.type, roles[i], context_.layout.vertexDivisors[i], i},
+                      position_);
+                position_ += scalarSize(property.type);
+            }
+        }
+    }
+
+    void readFaces() {
+        const std::vector<PlyProperty>& properties = element().properties;
+        const PlyProperty& indices = properties[context_.layout.faceIndexProperty];
+        const bool fastTriangles = properties.size() == 1 && scalarSize(indices.countType) == 1 &&
+                                   scalarSize(indices.type) == 4;
+        const std::uint64_t count = element().count;
+        for (instance_ = 0; instance_ < count; ++instance_) {
+            if (fastTriangles && size_ - position_ >= 13 && data_[position_] == 3) {
+                const char* p = data_ + position_ + 1;
+                sink_.addTriangle(instance_, load<std::uint32_t, Swap>(p),
+                                  load<std::uint32_t, Swap>(p + 4),
+                                  load<std::uint32_t, Swap>(p + 8));
+                position_ += 13;
+                continue;
+            }
+            readFace();
+        }
+    }
+
+    void readFace() {
+        const std::vector<PlyProperty>& properties = element().properties;
+        for (std::size_t i = 0; i < properties.size(); ++i) {
+            if (i != context_.layout.faceIndexProperty) {
+                skipProperty(properties[i]);
+                continue;
+            }
+            const PlyProperty& list = properties[i];
+            const std::uint64_t items = readCount(list);
+            const std::size_t itemSize = scalarSize(list.type);
+            polygon_.clear();
+            for (std::uint64_t k = 0; k < items; ++k) {
+                polygon_.push_back(loadInteger<Swap>(data_ + position_, list.type));
+                position_ += itemSize;
+            }
+            sink_.addPolygon(instance_, polygon_);
+        }
+    }
+
+    const PlyBodyContext& context_;
+    const char* data_;
+    std::size_t size_;
+    std::size_t position_;
+    TriangleSink& sink_;
+    std::size_t element_ = 0;
+    std::uint64_t instance_ = 0;
+    std::vector<std::int64_t> polygon_;
+};
+
+}  // namespace
+
+FaceDropStats readBinaryBody(const PlyBodyContext& context) {
+    const bool fileIsBig = context.header.format == PlyFormat::BinaryBigEndian;
+    const bool swap = fileIsBig != (std::endian::native == std::endian::big);
+    TriangleSink sink(context.triangles.data(), 0, context.triangles.size(),
+                      context.layout.vertexCount);
+    if (swap) {
+        BinaryReader<true>(context, sink).read();
+    } else {
+        BinaryReader<false>(context, sink).read();
+    }
+    if (context.layout.faceElement != kNoIndex) {
+        assembleTriangles(context.triangles, std::span<const TriangleSink>(&sink, 1));
+    }
+    return sink.stats();
+}
+
+}  // namespace igstudio

@@ -1,0 +1,13 @@
+#pragma once
+
+#include "core/ply_body.hpp"
+#include "core/ply_faces.hpp"
+
+namespace igstudio {
+
+// Reads a binary body in either byte order, straight into the mesh arrays; common layouts
+// (float x y z vertices, uchar-counted int faces) take a fast path. Throws LoadError
+// "FILE: byte N: ELEMENT INDEX: ...".
+FaceDropStats readBinaryBody(const PlyBodyContext& context);
+
+}  // namespace igstudio

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+namespace igstudio {
+
+// A whole file's bytes, memory-mapped when it is a regular file (no copy), read into memory
+// otherwise (pipes, /dev/stdin). Throws LoadError "FILE: cannot open: reason".
+class MappedFile {
+  public:
+    explicit MappedFile(const std::filesystem::path& file);
+    ~MappedFile();
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+
+    [[nodiscard]] std::span<const char> bytes() const { return {data_, size_}; }
+
+  private:
+    const char* data_ = nullptr;
+    std::size_t size_ = 0;
+    bool mapped_ = false;
+    std::vector<char> copy_;
+};
+
+}  // namespace igstudio

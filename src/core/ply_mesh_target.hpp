@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstddef>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/mesh.hpp"
+#include "core/ply_layout.hpp"
+
+namespace igstudio {
+
+// The mesh's preallocated vertex arrays, written by index so that several threads can fill
+// disjoint ranges.
+struct PlyMeshTarget {
+    glm::vec3* positions = nullptr;
+    glm::vec3* normals = nullptr;
+    glm::vec4* colors = nullptr;
+    glm::vec2* texcoords = nullptr;
+
+    explicit PlyMeshTarget(Mesh& mesh)
+        : positions(mesh.positions.data()),
+          normals(mesh.normals.empty() ? nullptr : mesh.normals.data()),
+          colors(mesh.colors.empty() ? nullptr : mesh.colors.data()),
+          texcoords(mesh.texcoords.empty() ? nullptr : mesh.texcoords.data()) {}
+
+    void store(VertexRole role, std::size_t vertex, float value) const {
+        switch (role) {
+            case VertexRole::Skip:
+                break;
+            case VertexRole::X:
+                positions[vertex].x = value;
+                break;
+            case VertexRole::Y:
+                positions[vertex].y = value;
+                break;
+            case VertexRole::Z:
+                positions[vertex].z = value;
+                break;
+            case VertexRole::NormalX:
+                normals[vertex].x = value;
+                break;
+            case VertexRole::NormalY:
+                normals[vertex].y = value;
+                break;
+            case VertexRole::NormalZ:
+                normals[vertex].z = value;
+                break;
+            case VertexRole::Red:
+                colors[vertex].x = value;
+                break;
+            case VertexRole::Green:
+                colors[vertex].y = value;
+                break;
+            case VertexRole::Blue:
+                colors[vertex].z = value;
+                break;
+            case VertexRole::Alpha:
+                colors[vertex].w = value;
+                break;
+            case VertexRole::U:
+                texcoords[vertex].x = value;
+                break;
+            case VertexRole::V:
+                texcoords[vertex].y = value;
+                break;
+        }
+    }
+};
+
+}  // namespace igstudio

@@ -1,0 +1,85 @@
+#include "core/ply_reader.hpp"
+
+#include "core/ply_ascii.hpp"
+#include "core/ply_binary.hpp"
+#include "core/ply_body.hpp"
+#include "core/ply_layout.hpp"
+#include "core/ply_mapped_file.hpp"
+#include "core/ply_memory.hpp"
+#include "core/ply_size_check.hpp"
+
+namespace igstudio {
+namespace {
+
+// Sizes the mesh arrays from the header; only called once the file is known to be big enough.
+void allocateMesh(const PlyHeader& header, const PlyMeshLayout& layout, bool verticesOnly,
+                  Mesh& mesh) {
+    const std::size_t vertices = layout.vertexCount;
+    resizeWithHugePages(mesh.positions, vertices);
+    if (verticesOnly) {
+        return;
+    }
+    if (layout.hasNormals) {
+        resizeWithHugePages(mesh.normals, vertices);
+    }
+    if (layout.hasColors) {
+        resizeWithHugePages(mesh.colors, vertices, glm::vec4(0.0F, 0.0F, 0.0F, 1.0F));
+    }
+    if (layout.hasTexcoords) {
+        resizeWithHugePages(mesh.texcoords, vertices);
+    }
+    if (layout.faceElement != kNoIndex) {
+        resizeWithHugePages(mesh.triangles,
+                            static_cast<std::size_t>(header.elements[layout.faceElement].count));
+    }
+}
+
+}  // namespace
+
+PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& sourceName,
+                                const PlyReadOptions& options) {
+    PlyReadResult result;
+    result.header = parsePlyHeader(bytes, sourceName);
+    const PlyHeader& header = result.header;
+    const PlyMeshLayout layout = planMeshLayout(header, sourceName, options.verticesOnly);
+    const std::size_t lastElement =
+        options.verticesOnly ? layout.vertexElement : header.elements.size() - 1;
+    checkDeclaredCounts(header, bytes.size(), sourceName, lastElement);
+    allocateMesh(header, layout, options.verticesOnly, result.mesh);
+
+    const PlyBodyContext context{bytes,
+                                 header,
+                                 layout,
+                                 sourceName,
+                                 PlyMeshTarget(result.mesh),
+                                 result.mesh.triangles,
+                                 options.verticesOnly};
+    const FaceDropStats dropped =
+        header.format == PlyFormat::Ascii
+            ? readAsciiBody(context, {options.threads, options.minBytesPerThread})
+            : readBinaryBody(context);
+
+    if (layout.faceElement != kNoIndex) {
+        result.faceCount = header.elements[layout.faceElement].count;
+    }
+    for (std::string warning : {dropped.outOfRangeWarning(sourceName, layout.vertexCount),
+                                dropped.degenerateWarning(sourceName)}) {
+        if (!warning.empty()) {
+            result.warnings.push_back(std::move(warning));
+        }
+    }
+    return result;
+}
+
+PlyReadResult readPly(const std::filesystem::path& file, const PlyReadOptions& options) {
+    const MappedFile mapped(file);
+    return readPlyFromMemory(mapped.bytes(), file.string(), options);
+}
+
+std::vector<glm::vec3> readPlyPoints(const std::filesystem::path& file) {
+    PlyReadOptions options;
+    options.verticesOnly = true;
+    return std::move(readPly(file, options).mesh.positions);
+}
+
+}  // namespace igstudio

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <glm/vec3.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/mesh.hpp"
+#include "core/ply_header.hpp"
+
+namespace igstudio {
+
+struct PlyReadResult {
+    Mesh mesh;
+    PlyHeader header;
+    std::uint64_t faceCount = 0;  // faces in the file, before triangulation and dropping
+    std::vector<std::string> warnings;
+};
+
+struct PlyReadOptions {
+    // Only the vertex positions; elements after the vertex element are not read at all.
+    bool verticesOnly = false;
+    // 0 = as many as the machine has. Ascii bodies are split between threads.
+    unsigned threads = 0;
+    // Ascii bodies shorter than this per thread are read by fewer threads.
+    std::size_t minBytesPerThread = std::size_t{4} << 20;
+};
+
+// Throws LoadError with a message naming the file and where: "FILE: line N: ..." in the
+// header and ascii bodies, "FILE: byte N: ..." in binary bodies, plus element and index.
+PlyReadResult readPly(const std::filesystem::path& file, const PlyReadOptions& options = {});
+PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& sourceName,
+                                const PlyReadOptions& options = {});
+
+// The vertex positions of a profile; any face element is ignored.
+std::vector<glm::vec3> readPlyPoints(const std::filesystem::path& file);
+
+}  // namespace igstudio
