@@ -132,6 +132,10 @@ void AsciiChunk::parse() {
 
 void AsciiChunk::parseLine() {
     if (element_ == context_.layout.vertexElement) {
+        if (instance_ >= context_.target.vertexCapacity) {
+            // Only a run that starts after an earlier run's error can get here.
+            fail("more vertex lines than the file's size allows");
+        }
         if (xyzOnly_) {
             parseXyzLine();
         } else {

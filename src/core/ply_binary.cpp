@@ -260,6 +260,9 @@ class BinaryReader {
     void readVerticesWithLists() {
         const std::vector<VertexRole>& roles = context_.layout.vertexRoles;
         for (instance_ = 0; instance_ < element().count; ++instance_) {
+            if (instance_ >= context_.target.vertexCapacity) {
+                fail(position_, "more vertices than the file's size allows");
+            }
             for (std::size_t i = 0; i < element().properties.size(); ++i) {
                 const PlyProperty& property = element().properties[i];
                 if (roles[i] == VertexRole::Skip) {

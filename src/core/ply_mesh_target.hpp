@@ -17,12 +17,14 @@ struct PlyMeshTarget {
     glm::vec3* normals = nullptr;
     glm::vec4* colors = nullptr;
     glm::vec2* texcoords = nullptr;
+    std::size_t vertexCapacity = 0;  // at most the declared count, less for a short file
 
     explicit PlyMeshTarget(Mesh& mesh)
         : positions(mesh.positions.data()),
           normals(mesh.normals.empty() ? nullptr : mesh.normals.data()),
           colors(mesh.colors.empty() ? nullptr : mesh.colors.data()),
-          texcoords(mesh.texcoords.empty() ? nullptr : mesh.texcoords.data()) {}
+          texcoords(mesh.texcoords.empty() ? nullptr : mesh.texcoords.data()),
+          vertexCapacity(mesh.positions.size()) {}
 
     void store(VertexRole role, std::size_t vertex, float value) const {
         switch (role) {

@@ -1,5 +1,6 @@
 #include "core/ply_reader.hpp"
 
+#include "core/load_error.hpp"
 #include "core/ply_ascii.hpp"
 #include "core/ply_binary.hpp"
 #include "core/ply_body.hpp"
@@ -12,9 +13,9 @@ namespace igstudio {
 namespace {
 
 // Sizes the mesh arrays from the header; only called once the file is known to be big enough.
-void allocateMesh(const PlyHeader& header, const PlyMeshLayout& layout, bool verticesOnly,
+void allocateMesh(const PlyCapacity& capacity, const PlyMeshLayout& layout, bool verticesOnly,
                   Mesh& mesh) {
-    const std::size_t vertices = layout.vertexCount;
+    const auto vertices = static_cast<std::size_t>(capacity.instances[layout.vertexElement]);
     resizeWithHugePages(mesh.positions, vertices);
     if (verticesOnly) {
         return;
@@ -30,8 +31,31 @@ void allocateMesh(const PlyHeader& header, const PlyMeshLayout& layout, bool ver
     }
     if (layout.faceElement != kNoIndex) {
         resizeWithHugePages(mesh.triangles,
-                            static_cast<std::size_t>(header.elements[layout.faceElement].count));
+                            static_cast<std::size_t>(capacity.instances[layout.faceElement]));
     }
+}
+
+std::string shortageNote(const PlyHeader& header, std::size_t element) {
+    return " (line " + std::to_string(header.elements[element].headerLine) + " declares " +
+           std::to_string(header.elements[element].count) + " " + header.elements[element].name +
+           ", more than the file can hold)";
+}
+
+FaceDropStats readBody(const PlyBodyContext& context, const PlyReadOptions& options,
+                       const PlyCapacity& capacity) {
+    const bool ascii = context.header.format == PlyFormat::Ascii;
+    if (capacity.firstShortElement == kNoIndex) {
+        return ascii ? readAsciiBody(context, {options.threads, options.minBytesPerThread})
+                     : readBinaryBody(context);
+    }
+    // The data must run out somewhere; the body reader finds exactly where.
+    try {
+        static_cast<void>(ascii ? readAsciiBody(context, {1, 0}) : readBinaryBody(context));
+    } catch (const LoadError& error) {
+        throw LoadError(error.what() + shortageNote(context.header, capacity.firstShortElement));
+    }
+    throw LoadError(context.source + ": the file is too small for its header" +
+                    shortageNote(context.header, capacity.firstShortElement));
 }
 
 }  // namespace
@@ -44,8 +68,8 @@ PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& 
     const PlyMeshLayout layout = planMeshLayout(header, sourceName, options.verticesOnly);
     const std::size_t lastElement =
         options.verticesOnly ? layout.vertexElement : header.elements.size() - 1;
-    checkDeclaredCounts(header, bytes.size(), sourceName, lastElement);
-    allocateMesh(header, layout, options.verticesOnly, result.mesh);
+    const PlyCapacity capacity = checkDeclaredCounts(header, bytes.size(), sourceName, lastElement);
+    allocateMesh(capacity, layout, options.verticesOnly, result.mesh);
 
     const PlyBodyContext context{bytes,
                                  header,
@@ -54,10 +78,7 @@ PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& 
                                  PlyMeshTarget(result.mesh),
                                  result.mesh.triangles,
                                  options.verticesOnly};
-    const FaceDropStats dropped =
-        header.format == PlyFormat::Ascii
-            ? readAsciiBody(context, {options.threads, options.minBytesPerThread})
-            : readBinaryBody(context);
+    const FaceDropStats dropped = readBody(context, options, capacity);
 
     if (layout.faceElement != kNoIndex) {
         result.faceCount = header.elements[layout.faceElement].count;
