@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/load_error.hpp"
+#include "core/ply_reader.hpp"
+
+namespace igstudio {
+namespace {
+
+// A body with an unknown element before the vertices, polygons, dropped faces and an
+// unknown element at the end: every way a split between threads can go wrong.
+std::string bigAsciiFile(std::size_t vertices) {
+    std::string text =
+        "ply\nformat ascii 1.0\nelement note 3\nproperty uchar n\nelement vertex " +
+        std::to_string(vertices) +
+        "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+        std::to_string(vertices) +
+        "\nproperty list uchar int vertex_indices\nelement tail 2\nproperty float w\n"
+        "end_header\n1\n2\n3\n";
+    for (std::size_t i = 0; i < vertices; ++i) {
+        text +=
+            std::to_string(i) + " " + std::to_string(i % 7) + ".5 -" + std::to_string(i % 3) + "\n";
+    }
+    for (std::size_t f = 0; f < vertices; ++f) {
+        const std::size_t a = f;
+        const std::size_t b = (f + 1) % vertices;
+        const std::size_t c = (f + 2) % vertices;
+        if (f % 11 == 0) {
+            text += "4 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) +
+                    " " + std::to_string((f + 3) % vertices) + "\n";
+        } else if (f % 13 == 0) {
+            text += "3 " + std::to_string(a) + " " + std::to_string(vertices + f) + " 0\n";
+        } else {
+            text +=
+                "3 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+        }
+    }
+    return text + "0.5\n1.5\n";
+}
+
+PlyReadResult loadWith(const std::string& text, unsigned threads) {
+    PlyReadOptions options;
+    options.threads = threads;
+    options.minBytesPerThread = 1;
+    return readPlyFromMemory({text.data(), text.size()}, "big.ply", options);
+}
+
+std::string errorWith(const std::string& text, unsigned threads) {
+    try {
+        static_cast<void>(loadWith(text, threads));
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+    return "loaded";
+}
+
+TEST(PlyThreads, SplitAsciiBodiesGiveTheSameMeshAndWarnings) {
+    const std::string text = bigAsciiFile(2000);
+    const PlyReadResult single = loadWith(text, 1);
+    ASSERT_EQ(single.mesh.vertexCount(), 2000U);
+    ASSERT_EQ(single.warnings.size(), 1U);
+    for (unsigned threads : {2U, 3U, 7U, 64U}) {
+        SCOPED_TRACE(threads);
+        const PlyReadResult split = loadWith(text, threads);
+        EXPECT_EQ(split.mesh.positions, single.mesh.positions);
+        EXPECT_EQ(split.mesh.triangles, single.mesh.triangles);
+        EXPECT_EQ(split.warnings, single.warnings);
+    }
+}
+
+TEST(PlyThreads, SplitAsciiBodiesReportTheFirstErrorInTheFile) {
+    std::string text = bigAsciiFile(2000);
+    const std::size_t early = text.find("\n17 ");
+    const std::size_t late = text.find("\n1900 ");
+    text[late + 2] = 'x';
+    text[early + 2] = 'y';
+    const std::string single = errorWith(text, 1);
+    EXPECT_EQ(single, "big.ply: line 34: vertex 17: '1y' is not a number (property x)");
+    for (unsigned threads : {2U, 5U, 64U}) {
+        EXPECT_EQ(errorWith(text, threads), single) << threads;
+    }
+    const std::string whole = bigAsciiFile(2000);
+    const std::string truncated = whole.substr(0, whole.rfind('\n', whole.size() - 200) + 1);
+    const std::string message = errorWith(truncated, 1);
+    EXPECT_NE(message.find("unexpected end of file"), std::string::npos) << message;
+    for (unsigned threads : {2U, 5U, 64U}) {
+        EXPECT_EQ(errorWith(truncated, threads), message) << threads;
+    }
+}
+
+}  // namespace
+}  // namespace igstudio
