@@ -353,19 +353,59 @@ TEST(Revolve, InvariantsHoldForRandomProfiles) {
             }
         }
         const int sides = kSideCounts[pick(random)];
-        for (const auto& points : {profile, reversed(profile)}) {
-            try {
-                const Mesh mesh = revolve(points, {axis, sides});
-                ++built;
-                expectWatertightSolid(mesh, "random profile " + std::to_string(trial));
-            } catch (const LoadError& error) {
-                // Only profiles whose every point is on the axis may be refused here.
-                EXPECT_NE(std::string(error.what()).find("every point"), std::string::npos)
-                    << trial << ": " << error.what();
-            }
+        try {
+            const Mesh forward = revolve(profile, {axis, sides});
+            const Mesh backward = revolve(reversed(profile), {axis, sides});
+            ++built;
+            expectWatertightSolid(forward, "random profile " + std::to_string(trial));
+            expectWatertightSolid(backward, "reversed random profile " + std::to_string(trial));
+            EXPECT_EQ(geometry(forward), geometry(backward)) << trial;
+        } catch (const LoadError& error) {
+            // Only profiles whose every point is on the axis may be refused here.
+            EXPECT_NE(std::string(error.what()).find("every point"), std::string::npos)
+                << trial << ": " << error.what();
         }
     }
-    EXPECT_GT(built, 550);
+    EXPECT_GT(built, 275);
+}
+
+TEST(RevolutionBuilder, BuildsACapsuleFromCapsRingsAndStitches) {
+    RevolutionBuilder lathe(Axis::Z, 4);
+    EXPECT_EQ(lathe.sides(), 4);
+    const RevolutionBuilder::Ring south = lathe.addCapVertex(-2.0F);
+    const RevolutionBuilder::Ring low = lathe.addRing(1.0F, -1.0F);
+    const RevolutionBuilder::Ring high = lathe.addRing(1.0F, 1.0F);
+    const RevolutionBuilder::Ring north = lathe.addCapVertex(2.0F);
+    EXPECT_EQ(low.first, 1U);
+    EXPECT_EQ(low.count, 4U);
+    EXPECT_TRUE(north.onAxis);
+    lathe.stitch(south, north);  // nothing between two points of the axis
+    lathe.stitch(south, low);
+    lathe.stitch(low, high);
+    lathe.stitch(high, north);
+    const Mesh capsule = std::move(lathe).finish();
+    EXPECT_EQ(capsule.vertexCount(), 10U);
+    EXPECT_EQ(capsule.triangleCount(), 16U);
+    EXPECT_EQ(capsule.positions[1], glm::vec3(1, 0, -1));  // angle 0 on +x, turning towards +y
+    EXPECT_NEAR(glm::distance(capsule.positions[2], glm::vec3(0, 1, -1)), 0.0F, 1e-6F);
+    expectWatertightSolid(capsule, "capsule");
+    EXPECT_THROW(RevolutionBuilder(Axis::Y, 2), LoadError);
+}
+
+TEST(RevolutionBuilder, TexturedRingsHaveASeamAndCapsOneVertexPerWedge) {
+    RevolutionBuilder lathe(Axis::X, 5, RevolutionBuilder::Style::Textured);
+    const RevolutionBuilder::Ring pole = lathe.addCapVertex(-1.0F, {1.0F, {0.0F, -1.0F}});
+    const RevolutionBuilder::Ring ring = lathe.addRing(1.0F, 0.0F, {0.5F, {1.0F, 0.0F}});
+    EXPECT_EQ(pole.count, 5U);
+    EXPECT_EQ(ring.count, 6U);
+    lathe.stitch(pole, ring);
+    const Mesh mesh = std::move(lathe).finish();
+    EXPECT_EQ(mesh.triangleCount(), 5U);
+    EXPECT_EQ(mesh.normals[0], glm::vec3(-1, 0, 0));
+    EXPECT_EQ(mesh.texcoords[5], glm::vec2(0.0F, 0.5F));
+    EXPECT_EQ(mesh.texcoords[10], glm::vec2(1.0F, 0.5F));
+    EXPECT_EQ(mesh.positions[5], mesh.positions[10]);
+    EXPECT_EQ(mesh.normals[5], glm::vec3(0, 1, 0));  // angle 0 is +y for the X axis
 }
 
 TEST(RevolveTextured, SeamColumnIsDuplicatedWithUZeroAndOne) {
