@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
+#include "scene/crane_dimensions.hpp"
 #include "scene/dof.hpp"
 #include "scene/draw_item.hpp"
 #include "scene/primitive_meshes.hpp"
@@ -36,7 +37,7 @@ class Crane {
 
     static constexpr int kDofCount = 3;
     // Height of the ground (the bottom of the foundation) in model coordinates.
-    static constexpr float kGroundY = -1.39F;
+    static constexpr float kGroundY = crane_dimensions::kGroundY;
 
     // index is 0-based; out of range throws std::out_of_range.
     [[nodiscard]] Dof& dof(int index);

@@ -40,8 +40,11 @@ void Dof::setValue(double value) {
         return;
     }
     const double range = spec_.max - spec_.min;
-    if (wraps() && range > 0.0 && std::isfinite(value)) {
-        value_ = spec_.min + positiveModulo(value - spec_.min, range);
+    if (wraps() && range > 0.0) {
+        // An infinite angle has no place on the circle: keep the current one.
+        if (std::isfinite(value)) {
+            value_ = spec_.min + positiveModulo(value - spec_.min, range);
+        }
     } else {
         value_ = std::clamp(value, spec_.min, spec_.max);
     }

@@ -49,7 +49,8 @@ class Dof {
     // +1 while a ping-pong DOF animates towards max, -1 towards min; always +1 when wrapping.
     [[nodiscard]] int direction() const { return direction_; }
 
-    // Wraps a wrapping DOF into [min, max); clamps any other into [min, max]. NaN is ignored.
+    // Wraps a wrapping DOF into [min, max); clamps any other into [min, max]. NaN is ignored, and
+    // so is an infinite angle.
     void setValue(double value);
     void stepUp() { setValue(value_ + spec_.step); }
     void stepDown() { setValue(value_ - spec_.step); }

@@ -137,14 +137,6 @@ glm::mat4 SceneNode::localMatrix(std::span<const Dof> dofs) const {
     return result;
 }
 
-void MatrixStack::pop() {
-    if (stack_.size() > 1) {
-        stack_.pop_back();
-    } else {
-        stack_.back() = glm::mat4(1.0F);
-    }
-}
-
 void appendDrawItems(const SceneNode& root, std::span<const Dof> dofs, const glm::mat4& parent,
                      std::vector<DrawItem>& out) {
     MatrixStack stack(parent);

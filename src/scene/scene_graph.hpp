@@ -13,6 +13,7 @@
 #include "core/mesh.hpp"
 #include "scene/dof.hpp"
 #include "scene/draw_item.hpp"
+#include "scene/matrix_stack.hpp"
 
 namespace igstudio {
 
@@ -61,22 +62,6 @@ struct SceneNode {
     std::vector<std::shared_ptr<const SceneNode>> children;
 
     [[nodiscard]] glm::mat4 localMatrix(std::span<const Dof> dofs) const;
-};
-
-// A stack of matrices, the CPU form of glPushMatrix / glMultMatrix / glPopMatrix. It always
-// holds at least one matrix; popping the last one leaves the identity.
-class MatrixStack {
-  public:
-    explicit MatrixStack(const glm::mat4& base = glm::mat4(1.0F)) : stack_{base} {}
-
-    [[nodiscard]] const glm::mat4& top() const { return stack_.back(); }
-    void push() { stack_.push_back(stack_.back()); }
-    void pop();
-    void multiply(const glm::mat4& matrix) { stack_.back() = stack_.back() * matrix; }
-    [[nodiscard]] std::size_t depth() const { return stack_.size(); }
-
-  private:
-    std::vector<glm::mat4> stack_;
 };
 
 // Appends one DrawItem per geometry instance, in depth-first order.
