@@ -18,12 +18,14 @@ enum class Axis { X, Y, Z };
 
 inline constexpr int kMinRevolutionSides = 3;
 inline constexpr int kMaxRevolutionSides = 100000;
+// Beyond this many vertices a solid is refused rather than exhausting memory.
+inline constexpr long long kMaxRevolutionVertices = 50'000'000;
 
 // A profile is described in a half-plane bounded by the axis: a point's "radius" is its full
 // perpendicular distance to the axis and its "height" its coordinate along the axis. The
 // half-plane is the one of the profile's reference coordinate: x for the Y and Z axes, y for
 // the X axis (the planes the course's profiles are drawn in: XY for Y and X, XZ for Z).
-//
+
 // Where texturing needs them: the texture v of a vertex and its normal as (radial, axial)
 // components; RevolutionBuilder turns that into 3D for each angle.
 struct RevolutionSurface {
@@ -42,6 +44,8 @@ struct RevolutionRing {
 // rings, then stitch consecutive ones. Stitching `from` to `to` faces outward when the profile
 // runs counter-clockwise in the (radius, height) half-plane, i.e. with the solid on its left:
 // up the outside, down the inside, outward along a bottom cap, inward along a top cap.
+// Every add call appends vertices, so make them in separate statements: the order in which
+// the arguments of one call are evaluated is unspecified.
 class RevolutionBuilder {
   public:
     // Plain: a ring is `sides` shared vertices and a cap vertex is one vertex: the watertight
@@ -72,7 +76,7 @@ class RevolutionBuilder {
     // between rings, one per side in a fan. Stitching two cap vertices adds nothing.
     void stitch(const Ring& from, const Ring& to);
 
-    [[nodiscard]] int sides() const { return sides_; }
+    [[nodiscard]] int sides() const { return static_cast<int>(sides_); }
     [[nodiscard]] Mesh finish() &&;
 
   private:
@@ -106,7 +110,8 @@ struct RevolutionOptions {
 // fewer than two distinct points, every point on the axis, points on both sides of the axis
 // (by the sign of the reference coordinate, for points off the axis by more than the
 // tolerance), a part that encloses no volume, a part whose two ends meet on the axis, a point
-// visited twice, or a side count outside [kMinRevolutionSides, kMaxRevolutionSides].
+// visited twice, a side count outside [kMinRevolutionSides, kMaxRevolutionSides], or more
+// than kMaxRevolutionVertices vertices.
 [[nodiscard]] Mesh revolve(std::span<const glm::vec3> profile, const RevolutionOptions& options);
 
 // The same solid for textured drawing, with normals and texture coordinates: u = 0 .. 1 with
