@@ -83,7 +83,12 @@ TEST(Dof, NonFiniteInputsAreIgnoredOrClamped) {
     dof.setSpeed(std::numeric_limits<double>::quiet_NaN());
     EXPECT_DOUBLE_EQ(dof.speed(), 90.0);
     dof.setValue(std::numeric_limits<double>::infinity());
-    EXPECT_TRUE(std::isfinite(dof.value()));
+    EXPECT_DOUBLE_EQ(dof.value(), 300.0);
+    Dof travel(pingPongSpec());
+    travel.setValue(std::numeric_limits<double>::infinity());
+    EXPECT_DOUBLE_EQ(travel.value(), 1.0);
+    travel.setValue(-std::numeric_limits<double>::infinity());
+    EXPECT_DOUBLE_EQ(travel.value(), 0.0);
     dof.advance(std::numeric_limits<double>::quiet_NaN());
     dof.advance(std::numeric_limits<double>::infinity());
     dof.advance(-1.0);
