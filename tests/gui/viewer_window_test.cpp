@@ -1,0 +1,193 @@
+#include <QApplication>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QWheelEvent>
+#include <thread>
+
+#include "app/main_window.hpp"
+#include "app/viewer_widget.hpp"
+#include "render/framebuffer.hpp"
+#include "render/headless_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/key_table.hpp"
+
+namespace igstudio {
+
+// Drives the real window with real key and mouse events, then checks the state and the frame.
+class ViewerWindowTest : public QObject {
+    Q_OBJECT
+
+private:
+    std::unique_ptr<MainWindow> window_;
+
+    ViewerWidget* view() { return window_->view(); }
+    Viewer& viewer() { return window_->viewer(); }
+
+    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
+
+    static int differingPixels(const QImage& a, const QImage& b) {
+        int count = 0;
+        for (int y = 0; y < a.height(); ++y) {
+            for (int x = 0; x < a.width(); ++x) {
+                count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+            }
+        }
+        return count;
+    }
+
+private slots:
+    void init() {
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(640, 520);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+
+    void cleanup() {
+        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
+        window_.reset();
+    }
+
+    void titleStartsWithIgstudio() { QVERIFY(window_->windowTitle().startsWith("igstudio")); }
+
+    void defaultStateIsTheFoundationDefault() {
+        QCOMPARE(viewer().object(), 1);
+        QVERIFY(viewer().layers().fill);
+        QVERIFY(!viewer().layers().points);
+        QVERIFY(!viewer().layers().lines);
+        QCOMPARE(viewer().fillStyle(), FillStyle::Solid);
+        QCOMPARE(viewer().camera().projection(), Projection::Perspective);
+        QVERIFY(!viewer().animating());
+    }
+
+    void everyP1KeyChangesTheState() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QCOMPARE(viewer().object(), 2);
+        QTest::keyClick(view(), Qt::Key_P);
+        QVERIFY(viewer().layers().points);
+        QTest::keyClick(view(), Qt::Key_L);
+        QVERIFY(viewer().layers().lines);
+        QTest::keyClick(view(), Qt::Key_F);
+        QVERIFY(!viewer().layers().fill);
+        QTest::keyClick(view(), Qt::Key_F);
+        QTest::keyClick(view(), Qt::Key_F2);
+        QCOMPARE(viewer().fillStyle(), FillStyle::Chess);
+        QTest::keyClick(view(), Qt::Key_F1);
+        QCOMPARE(viewer().fillStyle(), FillStyle::Solid);
+        QTest::keyClick(view(), Qt::Key_1);
+        QCOMPARE(viewer().object(), 1);
+        const float yaw = viewer().camera().yawDegrees();
+        QTest::keyClick(view(), Qt::Key_Left);
+        QVERIFY(viewer().camera().yawDegrees() != yaw);
+        const float pitch = viewer().camera().pitchDegrees();
+        QTest::keyClick(view(), Qt::Key_Up);
+        QVERIFY(viewer().camera().pitchDegrees() > pitch);
+        const float distance = viewer().camera().distance();
+        QTest::keyClick(view(), Qt::Key_PageUp);
+        QVERIFY(viewer().camera().distance() < distance);
+        QTest::keyClick(view(), Qt::Key_PageDown);
+        QTest::keyClick(view(), Qt::Key_PageDown);
+        QVERIFY(viewer().camera().distance() > distance);
+    }
+
+    void keysChangeTheFrame() {
+        const QImage before = frame();
+        QTest::keyClick(view(), Qt::Key_2);
+        QTest::keyClick(view(), Qt::Key_F2);
+        const QImage after = frame();
+        QVERIFY(differingPixels(before, after) > 100);
+    }
+
+    void unknownKeysAreIgnored() {
+        const QImage before = frame();
+        QTest::keyClick(view(), Qt::Key_G);
+        QTest::keyClick(view(), Qt::Key_Home);
+        QCOMPARE(differingPixels(before, frame()), 0);
+    }
+
+    void windowShowsTheSamePixelsAsTheHeadlessRenderer() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QTest::keyClick(view(), Qt::Key_L);
+        QTest::keyClick(view(), Qt::Key_F2);
+        const QImage shown = frame();
+        Viewer headless;
+        for (const char* key : {"2", "l", "F2"}) {
+            headless.pressKey(key);
+        }
+        headless.setViewportSize(shown.width(), shown.height());
+        RgbaImage image;
+        // glvnd allows one window-system API per thread, and this one has Qt's GLX context.
+        std::thread([&] {
+            HeadlessContext context;
+            Renderer renderer;
+            Framebuffer target(Framebuffer::Kind::Colour, shown.width(), shown.height());
+            renderer.render(headless.buildFrame(), shown.width(), shown.height(), target.id());
+            image = target.readColour();
+        }).join();
+        const QImage drawn(image.pixels.data(), image.width, image.height, image.width * 4,
+                           QImage::Format_RGBA8888);
+        QCOMPARE(differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
+    }
+
+    void leftDragTurnsTheCameraAndWheelMovesIt() {
+        const float yaw = viewer().camera().yawDegrees();
+        const float pitch = viewer().camera().pitchDegrees();
+        const QPoint centre = view()->rect().center();
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, centre);
+        QTest::mouseMove(view(), centre + QPoint(60, 20));
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, centre + QPoint(60, 20));
+        QVERIFY(viewer().camera().yawDegrees() != yaw);
+        QVERIFY(viewer().camera().pitchDegrees() > pitch);
+
+        const float distance = viewer().camera().distance();
+        QWheelEvent wheel(QPointF(centre), view()->mapToGlobal(QPointF(centre)), QPoint(),
+                          QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view(), &wheel);
+        QVERIFY(viewer().camera().distance() < distance);
+    }
+
+    void rightClickPicksATriangleAndTheBackgroundClearsIt() {
+        QTest::keyClick(view(), Qt::Key_2);
+        const QPoint centre = view()->rect().center();
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, centre);
+        QVERIFY(viewer().selection().has_value());
+        QVERIFY(viewer().selection()->triangle < 12U);
+        const QImage picked = frame();
+        const QRgb atCentre = picked.pixel(centre * view()->devicePixelRatioF());
+        QCOMPARE(qRed(atCentre), 255);
+        QCOMPARE(qGreen(atCentre), 255);
+        QCOMPARE(qBlue(atCentre), 0);
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, QPoint(3, 3));
+        QVERIFY(!viewer().selection().has_value());
+    }
+
+    void statusLineFollowsTheState() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QVERIFY(window_->statusLine().contains("cube"));
+        QVERIFY(window_->statusLine().contains("12 triangles"));
+    }
+
+    void aFailedLoadKeepsTheScene() {
+        QTest::keyClick(view(), Qt::Key_2);
+        const QString message = window_->openModel("/nonexistent/model.ply");
+        QVERIFY(!message.isEmpty());
+        QVERIFY(message.contains("/nonexistent/model.ply"));
+        QCOMPARE(viewer().object(), 2);
+    }
+};
+
+}  // namespace igstudio
+
+int main(int argc, char** argv) {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication application(argc, argv);
+    igstudio::ViewerWindowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "viewer_window_test.moc"
