@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 #include <set>
 #include <sstream>
 
@@ -233,6 +234,19 @@ TEST(Crane, DrawItemsShareTheGivenMeshesAndHaveValidColours) {
         for (int c = 0; c < 3; ++c) {
             EXPECT_GE(item.colour[c], 0.0F);
             EXPECT_LE(item.colour[c], 1.0F);
+        }
+    }
+}
+
+// Back-face culling and outward normals rely on no instance being mirrored, in any pose.
+TEST(Crane, NoInstanceIsMirroredOrDegenerate) {
+    Crane crane(cubeOnlyMeshes());
+    for (const double hook : {0.0, 1.0, 10.0}) {
+        crane.dof(kHook).setValue(hook);
+        std::vector<DrawItem> items;
+        crane.appendDrawItems(items);
+        for (const DrawItem& item : items) {
+            EXPECT_GT(glm::determinant(glm::mat3(item.model)), 1e-9F);
         }
     }
 }
