@@ -90,15 +90,17 @@ Bounds Crane::bounds() const {
 }
 
 Bounds Crane::envelope() const {
-    // Slewing turns about the y axis, so the horizontal distance from it and the height of a
-    // vertex do not depend on DOF 1; they are linear in DOF 2 and DOF 3, so their extremes
-    // are at the ends of those ranges.
+    // Slewing turns about the y axis, so a vertex's height and its distance from that axis do
+    // not depend on DOF 1. DOF 2 and DOF 3 move vertices affinely: the height is linear and
+    // the distance convex in them, so both are extreme at the ends of their ranges.
     Crane pose = *this;
     pose.dofs_[kSlewing].setValue(0.0);
     float radius = 0.0F;
     Bounds heights;
-    for (const double travel : {dof(kTrolleyTravel).min(), dof(kTrolleyTravel).max()}) {
-        for (const double hook : {dof(kHookHeight).min(), dof(kHookHeight).max()}) {
+    const Dof& trolley = dofs_[kTrolleyTravel];
+    const Dof& hookHeight = dofs_[kHookHeight];
+    for (const double travel : {trolley.min(), trolley.max()}) {
+        for (const double hook : {hookHeight.min(), hookHeight.max()}) {
             pose.dofs_[kTrolleyTravel].setValue(travel);
             pose.dofs_[kHookHeight].setValue(hook);
             std::vector<DrawItem> items;
