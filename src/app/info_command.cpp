@@ -25,51 +25,57 @@ std::string shortest(float value) {
     return {text, result.ptr};
 }
 
-std::string propertyLine(const PlyProperty& property) {
-    if (property.isList) {
-        return "  property list " + scalarTypeName(property.countType) + " " +
-               scalarTypeName(property.type) + " " + property.name;
-    }
-    return "  property " + scalarTypeName(property.type) + " " + property.name;
+// Appends each piece in turn; building lines with operator+ on short literals trips a GCC 12
+// -Wrestrict false positive.
+template <class... Pieces>
+void appendLine(std::string& out, const Pieces&... pieces) {
+    (out.append(pieces), ...);
+    out += '\n';
 }
 
 void printReport(const std::string& file, const PlyReadResult& result, double seconds,
                  std::uintmax_t bytes) {
     const Mesh& mesh = result.mesh;
     std::string out;
-    out += "file: " + file + "\n";
-    out += "format: " + formatName(result.header.format) + "\n";
-    out += "vertices: " + std::to_string(mesh.vertexCount()) + "\n";
-    out += "faces: " + std::to_string(result.faceCount) + "\n";
-    out += "triangles: " + std::to_string(mesh.triangleCount()) + "\n";
+    appendLine(out, "file: ", file);
+    appendLine(out, "format: ", formatName(result.header.format));
+    appendLine(out, "vertices: ", std::to_string(mesh.vertexCount()));
+    appendLine(out, "faces: ", std::to_string(result.faceCount));
+    appendLine(out, "triangles: ", std::to_string(mesh.triangleCount()));
     const Bounds bounds = computeBounds(mesh);
-    out += "bbox:";
+    std::string box;
     for (const glm::vec3& corner : {bounds.min, bounds.max}) {
         for (int c = 0; c < 3; ++c) {
-            out += " " + shortest(corner[c]);
+            box += ' ';
+            box += shortest(corner[c]);
         }
     }
-    out += "\n";
-    out += std::string("normals: ") + (mesh.hasNormals() ? "yes" : "no") + "\n";
-    out += std::string("colors: ") + (mesh.hasColors() ? "yes" : "no") + "\n";
-    out += std::string("texcoords: ") + (mesh.hasTexcoords() ? "yes" : "no") + "\n";
+    appendLine(out, "bbox:", box);
+    appendLine(out, "normals: ", mesh.hasNormals() ? "yes" : "no");
+    appendLine(out, "colors: ", mesh.hasColors() ? "yes" : "no");
+    appendLine(out, "texcoords: ", mesh.hasTexcoords() ? "yes" : "no");
     for (const std::string& comment : result.header.comments) {
-        out += "comment " + comment + "\n";
+        appendLine(out, "comment ", comment);
     }
     for (const std::string& info : result.header.objInfo) {
-        out += "obj_info " + info + "\n";
+        appendLine(out, "obj_info ", info);
     }
     for (const PlyElement& element : result.header.elements) {
-        out += "element " + element.name + " " + std::to_string(element.count) + "\n";
+        appendLine(out, "element ", element.name, " ", std::to_string(element.count));
         for (const PlyProperty& property : element.properties) {
-            out += propertyLine(property) + "\n";
+            if (property.isList) {
+                appendLine(out, "  property list ", scalarTypeName(property.countType), " ",
+                           scalarTypeName(property.type), " ", property.name);
+            } else {
+                appendLine(out, "  property ", scalarTypeName(property.type), " ", property.name);
+            }
         }
     }
     const double megabytes = static_cast<double>(bytes) / 1e6;
     char timing[96];
-    std::snprintf(timing, sizeof(timing), "load: %.1f ms (%.0f MB/s)\n", seconds * 1e3,
+    std::snprintf(timing, sizeof(timing), "load: %.1f ms (%.0f MB/s)", seconds * 1e3,
                   seconds > 0 ? megabytes / seconds : 0.0);
-    out += timing;
+    appendLine(out, timing);
     std::cout << out;
 }
 

@@ -1,37 +1,43 @@
 #include "core/ply_ascii.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <system_error>
 #include <thread>
 #include <vector>
 
 #include "core/ply_ascii_chunk.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace igstudio {
 namespace {
 
-// Eight bytes at a time: about 10x faster than memchr per line on ~30-byte lines.
+// Sixteen bytes per step: the count pass must be cheap next to parsing, and a memchr call
+// per ~30-byte line is not.
 std::uint64_t countLineBreaks(const char* begin, const char* end) {
-    constexpr std::uint64_t kLow7 = 0x7f7f7f7f7f7f7f7fULL;
-    constexpr std::uint64_t kNewlines = 0x0a0a0a0a0a0a0a0aULL;
-    constexpr std::uint64_t kEvenBytes = 0x00ff00ff00ff00ffULL;
     std::uint64_t total = 0;
     const char* p = begin;
-    while (end - p >= 8) {
-        // Per-byte counters in one word, flushed before any of them can reach 256.
-        std::uint64_t counters = 0;
-        for (int block = 0; block < 255 && end - p >= 8; ++block, p += 8) {
-            std::uint64_t word = 0;
-            std::memcpy(&word, p, 8);
-            const std::uint64_t x = word ^ kNewlines;
-            const std::uint64_t zero = ~(((x & kLow7) + kLow7) | x | kLow7);
-            counters += zero >> 7;
+#if defined(__SSE2__)
+    const __m128i newline = _mm_set1_epi8('\n');
+    while (end - p >= 16) {
+        // Byte counters go down by one per line break, summed before any can wrap.
+        __m128i counters = _mm_setzero_si128();
+        for (int block = 0; block < 255 && end - p >= 16; ++block, p += 16) {
+            const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+            counters = _mm_sub_epi8(counters, _mm_cmpeq_epi8(bytes, newline));
         }
-        const std::uint64_t pairs = (counters & kEvenBytes) + ((counters >> 8) & kEvenBytes);
-        total += (pairs * 0x0001000100010001ULL) >> 48;
+        const __m128i sums = _mm_sad_epu8(counters, _mm_setzero_si128());
+        total += static_cast<std::uint64_t>(_mm_cvtsi128_si64(sums)) +
+                 static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(sums, sums)));
     }
+#endif
     for (; p < end; ++p) {
         total += *p == '\n' ? 1 : 0;
     }
@@ -100,42 +106,41 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyAsciiThreadi
     bounds.push_back(bodyEnd);
     const std::size_t chunks = bounds.size() - 1;
 
-    std::vector<std::uint64_t> chunkLines(chunks + 1, 0);
-    if (chunks > 1) {
-        std::vector<std::uint64_t> breaks(chunks, 0);
-        runInParallel(chunks - 1, [&](std::size_t k) {
-            breaks[k] = countLineBreaks(bounds[k], bounds[k + 1]);
-        });
-        for (std::size_t k = 0; k < chunks; ++k) {
-            chunkLines[k + 1] = chunkLines[k] + breaks[k];
-        }
+    // Job k counts the line breaks of chunk k - 1 and then parses chunk k, which starts at the
+    // line all earlier chunks' breaks add up to; job 0 starts parsing at once. Job k only
+    // waits for jobs before it, so running jobs in order on one thread cannot deadlock.
+    constexpr std::uint64_t kNotCounted = ~std::uint64_t{0};
+    std::vector<std::atomic<std::uint64_t>> breaks(chunks);
+    for (std::atomic<std::uint64_t>& count : breaks) {
+        count.store(kNotCounted);
     }
-
     const std::size_t face = context.layout.faceElement;
     const std::uint64_t faceBegin = face == kNoIndex ? 0 : firstLines[face];
     const std::uint64_t faceEnd = face == kNoIndex ? 0 : firstLines[face + 1];
-    std::vector<TriangleSink> sinks;
-    sinks.reserve(chunks);
-    for (std::size_t k = 0; k < chunks; ++k) {
-        const std::uint64_t from = std::clamp(chunkLines[k], faceBegin, faceEnd);
-        const std::uint64_t to =
-            k + 1 < chunks ? std::clamp(chunkLines[k + 1], faceBegin, faceEnd) : faceEnd;
-        const auto offset = static_cast<std::size_t>(from - faceBegin);
-        sinks.emplace_back(context.triangles.data() + offset, offset,
-                           static_cast<std::size_t>(to - from), context.layout.vertexCount);
-    }
-
+    std::vector<std::optional<TriangleSink>> sinks(chunks);
     std::vector<std::exception_ptr> errors(chunks);
-    auto parseChunk = [&](std::size_t k) {
+    auto job = [&](std::size_t k) {
+        std::uint64_t firstLine = 0;
+        if (k > 0) {
+            breaks[k - 1].store(countLineBreaks(bounds[k - 1], bounds[k]));
+            breaks[k - 1].notify_all();
+            for (std::size_t j = 0; j < k; ++j) {
+                breaks[j].wait(kNotCounted);
+                firstLine += breaks[j].load();
+            }
+        }
+        const std::uint64_t firstFace = std::clamp(firstLine, faceBegin, faceEnd) - faceBegin;
+        sinks[k].emplace(context.triangles, static_cast<std::size_t>(firstFace),
+                         context.layout.vertexCount);
         try {
-            AsciiChunk chunk(context, firstLines, linesToRead, bounds[k], bounds[k + 1],
-                             chunkLines[k], k + 1 == chunks, sinks[k]);
+            AsciiChunk chunk(context, firstLines, linesToRead, bounds[k], bounds[k + 1], firstLine,
+                             k + 1 == chunks, *sinks[k]);
             chunk.parse();
         } catch (...) {
             errors[k] = std::current_exception();
         }
     };
-    runInParallel(chunks, parseChunk);
+    runInParallel(chunks, job);
     // The first error in file order is the one a sequential reader would have met.
     for (const std::exception_ptr& error : errors) {
         if (error) {
@@ -143,12 +148,17 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyAsciiThreadi
         }
     }
 
+    std::vector<TriangleSink> finished;
+    finished.reserve(chunks);
+    for (std::optional<TriangleSink>& sink : sinks) {
+        finished.push_back(std::move(*sink));
+    }
     FaceDropStats stats;
-    for (const TriangleSink& sink : sinks) {
+    for (const TriangleSink& sink : finished) {
         stats.merge(sink.stats());
     }
     if (face != kNoIndex) {
-        assembleTriangles(context.triangles, sinks);
+        assembleTriangles(context.triangles, finished);
     }
     return stats;
 }

@@ -2,8 +2,9 @@
 
 #include <fast_float/fast_float.h>
 
-#include <charconv>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -60,6 +61,31 @@ std::string quoteToken(const char* token, const char* end) {
         }
     }
     return "'" + text + "'";
+}
+
+constexpr std::uint64_t kPowersOfTen[9] = {1,      10,      100,      1000,     10000,
+                                           100000, 1000000, 10000000, 100000000};
+
+// How many of the eight bytes (first in the lowest byte) are digits before the first
+// non-digit. Per-byte arithmetic that cannot carry between bytes.
+std::size_t leadingDigits(std::uint64_t word) {
+    const std::uint64_t t = word ^ 0x3030303030303030ULL;
+    const std::uint64_t highNibble = t & 0xF0F0F0F0F0F0F0F0ULL;
+    const std::uint64_t atLeastTen =
+        ((t & 0x0F0F0F0F0F0F0F0FULL) + 0x0606060606060606ULL) & 0x1010101010101010ULL;
+    const std::uint64_t bad = highNibble | atLeastTen;
+    const std::uint64_t badBytes =
+        (((bad & 0x7F7F7F7F7F7F7F7FULL) + 0x7F7F7F7F7F7F7F7FULL) | bad) & 0x8080808080808080ULL;
+    return badBytes == 0 ? 8 : static_cast<std::size_t>(std::countr_zero(badBytes)) / 8;
+}
+
+// The value of the first `count` (1..8) digit bytes of `word`.
+std::uint64_t digitValue(std::uint64_t word, std::size_t count) {
+    // Move the digits to the top so that the bytes below them read as leading zeros.
+    std::uint64_t v = (word & 0x0F0F0F0F0F0F0F0FULL) << (8 * (8 - count));
+    v = (v * 10 + (v >> 8)) & 0x00FF00FF00FF00FFULL;
+    v = (v * 100 + (v >> 16)) & 0x0000FFFF0000FFFFULL;
+    return (v * 10000 + (v >> 32)) & 0xFFFFFFFFULL;
 }
 
 bool isLineBlank(char c) {
@@ -305,20 +331,47 @@ double AsciiChunk::parseFloat64(std::size_t property) {
 std::int64_t AsciiChunk::parseInteger(std::size_t property, PlyScalarType type,
                                       std::uint64_t itemsLeft) {
     const char* token = tokenStart(property, itemsLeft);
-    const char* digits = token;
-    if (*digits == '+' && digits + 1 < end_ && *(digits + 1) != '-') {
-        ++digits;
+    const char* q = token;
+    const bool negative = *q == '-';
+    if (negative || *q == '+') {
+        ++q;
     }
-    std::int64_t value = 0;
-    const auto [next, error] = std::from_chars(digits, end_, value);
-    if (error == std::errc::invalid_argument || !atDelimiter(next)) {
+    // Indices are most of an ascii mesh's tokens, so digits are read here, eight at a time
+    // where the buffer allows; more than 18 digits cannot be in range for any PLY integer
+    // type anyway.
+    const char* digits = q;
+    std::uint64_t magnitude = 0;
+    while (end_ - q >= 8 && q - digits < 16) {
+        std::uint64_t word = 0;
+        std::memcpy(&word, q, 8);
+        const std::size_t run = leadingDigits(word);
+        if (run == 0) {
+            break;
+        }
+        magnitude = magnitude * kPowersOfTen[run] + digitValue(word, run);
+        q += run;
+        if (run < 8) {
+            break;
+        }
+    }
+    while (q < end_ && static_cast<unsigned char>(*q - '0') < 10 && q - digits < 19) {
+        magnitude = magnitude * 10 + static_cast<unsigned char>(*q - '0');
+        ++q;
+    }
+    const bool tooLong = q < end_ && static_cast<unsigned char>(*q - '0') < 10;
+    while (q < end_ && static_cast<unsigned char>(*q - '0') < 10) {
+        ++q;
+    }
+    if (q == digits || !atDelimiter(q)) {
         failNotNumber(property, token, "an integer");
     }
-    if (error != std::errc() || value < minimumOf(type) || value > maximumOf(type)) {
+    const std::int64_t value =
+        negative ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
+    if (tooLong || value < minimumOf(type) || value > maximumOf(type)) {
         fail("value " + quoteToken(token, end_) + " is out of range for " + scalarTypeName(type) +
              " (property " + context_.header.elements[element_].properties[property].name + ")");
     }
-    p_ = next;
+    p_ = q;
     ++values_;
     return value;
 }

@@ -330,8 +330,7 @@ class BinaryReader {
 FaceDropStats readBinaryBody(const PlyBodyContext& context) {
     const bool fileIsBig = context.header.format == PlyFormat::BinaryBigEndian;
     const bool swap = fileIsBig != (std::endian::native == std::endian::big);
-    TriangleSink sink(context.triangles.data(), 0, context.triangles.size(),
-                      context.layout.vertexCount);
+    TriangleSink sink(context.triangles, 0, context.layout.vertexCount);
     if (swap) {
         BinaryReader<true>(context, sink).read();
     } else {

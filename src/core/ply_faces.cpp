@@ -65,8 +65,8 @@ void TriangleSink::addPolygon(std::uint64_t face, std::span<const std::int64_t> 
     // A fan around the first corner: exact for the convex polygons files contain.
     const auto first = static_cast<std::uint32_t>(indices[0]);
     for (std::size_t i = 1; i + 1 < indices.size(); ++i) {
-        push(glm::uvec3(first, static_cast<std::uint32_t>(indices[i]),
-                        static_cast<std::uint32_t>(indices[i + 1])));
+        push(face, glm::uvec3(first, static_cast<std::uint32_t>(indices[i]),
+                              static_cast<std::uint32_t>(indices[i + 1])));
     }
 }
 

@@ -25,18 +25,15 @@ struct FaceDropStats {
     [[nodiscard]] std::string degenerateWarning(const std::string& source) const;
 };
 
-// Receives the faces of one contiguous run of the face element and writes triangles into a
-// preallocated region (one slot per face), spilling into its own vector only when polygons
-// make more triangles than there were faces. Faces that reference a missing vertex or have
-// fewer than 3 indices are dropped and counted.
+// Receives the faces of one contiguous run of the face element, starting at face
+// `firstFace`, and writes their triangles into the shared array at one slot per face. A
+// polygon makes more triangles than it has slots, and the slots after it may belong to the
+// next run (another thread), so from then on the run's triangles go to its own vector.
+// Faces that reference a missing vertex or have fewer than 3 indices are dropped and counted.
 class TriangleSink {
   public:
-    TriangleSink(glm::uvec3* region, std::size_t regionOffset, std::size_t capacity,
-                 std::uint32_t vertexCount)
-        : region_(region),
-          regionOffset_(regionOffset),
-          capacity_(capacity),
-          vertexCount_(vertexCount) {}
+    TriangleSink(std::span<glm::uvec3> triangles, std::size_t firstFace, std::uint32_t vertexCount)
+        : triangles_(triangles), firstFace_(firstFace), vertexCount_(vertexCount) {}
 
     // Indices as read from a 32-bit field: a negative int32 reinterpreted is >= any count we
     // accept, so one unsigned comparison checks both ends.
@@ -48,29 +45,30 @@ class TriangleSink {
                                      : static_cast<std::int64_t>(bad));
             return;
         }
-        push(glm::uvec3(a, b, c));
+        push(face, glm::uvec3(a, b, c));
     }
 
     void addPolygon(std::uint64_t face, std::span<const std::int64_t> indices);
 
     [[nodiscard]] const FaceDropStats& stats() const { return stats_; }
-    [[nodiscard]] std::size_t regionOffset() const { return regionOffset_; }
+    [[nodiscard]] std::size_t regionOffset() const { return firstFace_; }
     [[nodiscard]] std::size_t written() const { return written_; }
     [[nodiscard]] const std::vector<glm::uvec3>& overflow() const { return overflow_; }
 
   private:
-    void push(const glm::uvec3& triangle) {
-        if (written_ < capacity_) {
-            region_[written_++] = triangle;
+    void push(std::uint64_t face, const glm::uvec3& triangle) {
+        const std::size_t slot = firstFace_ + written_;
+        if (slot <= face && slot < triangles_.size() && overflow_.empty()) {
+            triangles_[slot] = triangle;
+            ++written_;
         } else {
             overflow_.push_back(triangle);
         }
     }
     void dropOutOfRange(std::uint64_t face, std::int64_t index);
 
-    glm::uvec3* region_;
-    std::size_t regionOffset_;
-    std::size_t capacity_;
+    std::span<glm::uvec3> triangles_;
+    std::size_t firstFace_;
     std::size_t written_ = 0;
     std::uint32_t vertexCount_;
     std::vector<glm::uvec3> overflow_;
