@@ -6,11 +6,11 @@
 #include <cstring>
 #include <exception>
 #include <optional>
-#include <system_error>
 #include <thread>
 #include <vector>
 
 #include "core/ply_ascii_chunk.hpp"
+#include "core/ply_parallel.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -55,31 +55,9 @@ unsigned chooseThreads(std::size_t bodyBytes, unsigned requested, std::size_t mi
         std::clamp<std::size_t>(bySize, 1, std::max<std::size_t>(available, 1)));
 }
 
-// Runs job(0) .. job(count - 1), job(0) on this thread. A thread that cannot be started
-// leaves its job to this thread rather than failing the load.
-template <class Job>
-void runInParallel(std::size_t count, const Job& job) {
-    std::vector<std::thread> workers;
-    std::vector<std::size_t> leftOver;
-    for (std::size_t k = 1; k < count; ++k) {
-        try {
-            workers.emplace_back(job, k);
-        } catch (const std::system_error&) {
-            leftOver.push_back(k);
-        }
-    }
-    job(0);
-    for (const std::size_t k : leftOver) {
-        job(k);
-    }
-    for (std::thread& worker : workers) {
-        worker.join();
-    }
-}
-
 }  // namespace
 
-FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyAsciiThreading& threading) {
+FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& threading) {
     const PlyHeader& header = context.header;
     std::vector<std::uint64_t> firstLines(header.elements.size() + 1, 0);
     for (std::size_t i = 0; i < header.elements.size(); ++i) {

@@ -3,10 +3,14 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <optional>
 #include <string>
+#include <thread>
+#include <utility>
 
 #include "core/load_error.hpp"
+#include "core/ply_parallel.hpp"
 
 namespace igstudio {
 namespace {
@@ -88,7 +92,8 @@ class BinaryReader {
           position_(context.header.dataOffset),
           sink_(sink) {}
 
-    void read() {
+    // Reads the whole body; or, given the byte range of the face element, all but the faces.
+    void read(std::optional<std::pair<std::size_t, std::size_t>> facesToJump = std::nullopt) {
         const std::vector<PlyElement>& elements = context_.header.elements;
         const std::size_t count =
             context_.verticesOnly ? context_.layout.vertexElement + 1 : elements.size();
@@ -97,7 +102,11 @@ class BinaryReader {
             if (element_ == context_.layout.vertexElement) {
                 readVertices();
             } else if (element_ == context_.layout.faceElement) {
-                readFaces();
+                if (facesToJump) {
+                    position_ = facesToJump->second;
+                } else {
+                    readFaces();
+                }
             } else {
                 skipElement();
             }
@@ -107,6 +116,24 @@ class BinaryReader {
             fail(position_, std::to_string(size_ - position_) +
                                 " bytes of trailing data after the last element");
         }
+    }
+
+    // Faces known to fill [begin, begin + 13 * count) exactly; false as soon as one of them is
+    // not a triangle, and then only a sequential read can tell where each face starts.
+    bool readPackedTriangles(std::size_t begin) {
+        element_ = context_.layout.faceElement;
+        position_ = begin;
+        const std::uint64_t count = element().count;
+        for (instance_ = 0; instance_ < count; ++instance_) {
+            const char* p = data_ + position_;
+            if (*p != 3) {
+                return false;
+            }
+            sink_.addTriangle(instance_, load<std::uint32_t, Swap>(p + 1),
+                              load<std::uint32_t, Swap>(p + 5), load<std::uint32_t, Swap>(p + 9));
+            position_ += 13;
+        }
+        return true;
     }
 
   private:
@@ -325,21 +352,84 @@ class BinaryReader {
     std::vector<std::int64_t> polygon_;
 };
 
-}  // namespace
-
-FaceDropStats readBinaryBody(const PlyBodyContext& context) {
-    const bool fileIsBig = context.header.format == PlyFormat::BinaryBigEndian;
-    const bool swap = fileIsBig != (std::endian::native == std::endian::big);
-    TriangleSink sink(context.triangles, 0, context.layout.vertexCount);
-    if (swap) {
-        BinaryReader<true>(context, sink).read();
-    } else {
-        BinaryReader<false>(context, sink).read();
+// The byte range of the face element when the faces can be read apart from the rest: every
+// other element has a fixed size, faces are uchar-counted 32-bit indices, and the bytes left
+// for them are exactly 13 per face, as they are when all of them are triangles.
+std::optional<std::pair<std::size_t, std::size_t>> separableFaces(const PlyBodyContext& context) {
+    const std::size_t face = context.layout.faceElement;
+    if (face == kNoIndex || context.verticesOnly) {
+        return std::nullopt;
     }
+    const PlyElement& faces = context.header.elements[face];
+    if (faces.properties.size() != 1 || scalarSize(faces.properties[0].countType) != 1 ||
+        scalarSize(faces.properties[0].type) != 4) {
+        return std::nullopt;
+    }
+    const std::size_t size = context.bytes.size() - context.header.dataOffset;
+    std::size_t before = 0;
+    std::size_t others = 0;
+    for (std::size_t i = 0; i < context.header.elements.size(); ++i) {
+        if (i == face) {
+            before = others;
+            continue;
+        }
+        const PlyElement& element = context.header.elements[i];
+        const std::optional<std::size_t> stride = fixedStride(element);
+        if (!stride || (*stride > 0 && element.count > (size - others) / *stride)) {
+            return std::nullopt;
+        }
+        others += static_cast<std::size_t>(element.count) * *stride;
+    }
+    if (faces.count > (size - others) / 13 || (size - others) != faces.count * 13) {
+        return std::nullopt;
+    }
+    const std::size_t begin = context.header.dataOffset + before;
+    return std::make_pair(begin, begin + static_cast<std::size_t>(faces.count) * 13);
+}
+
+template <bool Swap>
+FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& threading) {
+    TriangleSink sink(context.triangles, 0, context.layout.vertexCount);
+    const auto faces = separableFaces(context);
+    const unsigned threads =
+        threading.threads > 0 ? threading.threads : std::thread::hardware_concurrency();
+    if (faces && threads > 1 && faces->second - faces->first >= threading.minBytesPerThread) {
+        bool trianglesOnly = false;
+        std::exception_ptr error;
+        runInParallel(2, [&](std::size_t job) {
+            try {
+                if (job == 0) {
+                    BinaryReader<Swap>(context, sink).read(faces);
+                } else {
+                    trianglesOnly =
+                        BinaryReader<Swap>(context, sink).readPackedTriangles(faces->first);
+                }
+            } catch (...) {
+                if (job == 0) {
+                    error = std::current_exception();
+                }
+            }
+        });
+        if (!error && trianglesOnly) {
+            assembleTriangles(context.triangles, std::span<const TriangleSink>(&sink, 1));
+            return sink.stats();
+        }
+        // Polygons or a malformed file: the sequential read finds where, as it always does.
+        sink = TriangleSink(context.triangles, 0, context.layout.vertexCount);
+    }
+    BinaryReader<Swap>(context, sink).read();
     if (context.layout.faceElement != kNoIndex) {
         assembleTriangles(context.triangles, std::span<const TriangleSink>(&sink, 1));
     }
     return sink.stats();
+}
+
+}  // namespace
+
+FaceDropStats readBinaryBody(const PlyBodyContext& context, const PlyThreading& threading) {
+    const bool fileIsBig = context.header.format == PlyFormat::BinaryBigEndian;
+    const bool swap = fileIsBig != (std::endian::native == std::endian::big);
+    return swap ? readBody<true>(context, threading) : readBody<false>(context, threading);
 }
 
 }  // namespace igstudio

@@ -6,8 +6,9 @@
 namespace igstudio {
 
 // Reads a binary body in either byte order, straight into the mesh arrays; common layouts
-// (float x y z vertices, uchar-counted int faces) take a fast path. Throws LoadError
-// "FILE: byte N: ELEMENT INDEX: ...".
-FaceDropStats readBinaryBody(const PlyBodyContext& context);
+// (float x y z vertices, uchar-counted int faces) take a fast path, and when every face is
+// a triangle the faces are read by a second thread while the first reads the rest. Throws
+// LoadError "FILE: byte N: ELEMENT INDEX: ...".
+FaceDropStats readBinaryBody(const PlyBodyContext& context, const PlyThreading& threading);
 
 }  // namespace igstudio

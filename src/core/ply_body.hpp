@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <glm/vec3.hpp>
 #include <span>
 #include <string>
@@ -11,6 +12,11 @@
 #include "core/ply_mesh_target.hpp"
 
 namespace igstudio {
+
+struct PlyThreading {
+    unsigned threads = 0;  // 0: as many as the machine has
+    std::size_t minBytesPerThread = std::size_t{4} << 20;
+};
 
 // What a body reader needs: the whole file, what the header said, where values go. The mesh
 // arrays are already sized from the header (after checkDeclaredCounts); `triangles` holds one

@@ -45,12 +45,12 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyReadOptions& opti
                        const PlyCapacity& capacity) {
     const bool ascii = context.header.format == PlyFormat::Ascii;
     if (capacity.firstShortElement == kNoIndex) {
-        return ascii ? readAsciiBody(context, {options.threads, options.minBytesPerThread})
-                     : readBinaryBody(context);
+        const PlyThreading threading{options.threads, options.minBytesPerThread};
+        return ascii ? readAsciiBody(context, threading) : readBinaryBody(context, threading);
     }
     // The data must run out somewhere; the body reader finds exactly where.
     try {
-        static_cast<void>(ascii ? readAsciiBody(context, {1, 0}) : readBinaryBody(context));
+        static_cast<void>(ascii ? readAsciiBody(context, {1, 0}) : readBinaryBody(context, {1, 0}));
     } catch (const LoadError& error) {
         throw LoadError(error.what() + shortageNote(context.header, capacity.firstShortElement));
     }

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "core/load_error.hpp"
 #include "core/ply_reader.hpp"
@@ -87,6 +90,46 @@ TEST(PlyThreads, SplitAsciiBodiesReportTheFirstErrorInTheFile) {
     for (unsigned threads : {2U, 5U, 64U}) {
         EXPECT_EQ(errorWith(truncated, threads), message) << threads;
     }
+}
+
+// Binary with the faces read by their own thread: every face 13 bytes, so the byte count alone
+// cannot tell triangles from a quad next to a two-index face.
+std::string binaryFile(const std::vector<std::vector<std::int32_t>>& faces, float lastZ) {
+    std::string text =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+        "property float y\nproperty float z\nelement face " +
+        std::to_string(faces.size()) +
+        "\nproperty list uchar int vertex_indices\nelement tail 1\nproperty short w\n"
+        "end_header\n";
+    for (int i = 0; i < 4; ++i) {
+        const float xyz[3] = {static_cast<float>(i), 1.0F, i == 3 ? lastZ : 0.0F};
+        text.append(reinterpret_cast<const char*>(xyz), sizeof(xyz));
+    }
+    for (const std::vector<std::int32_t>& face : faces) {
+        text += static_cast<char>(face.size());
+        text.append(reinterpret_cast<const char*>(face.data()), face.size() * 4);
+    }
+    return text + "ab";
+}
+
+TEST(PlyThreads, BinaryFacesOnTheirOwnThreadGiveTheSameResult) {
+    const std::vector<std::vector<std::vector<std::int32_t>>> cases = {
+        {{0, 1, 2}, {1, 2, 3}, {0, 9, 1}, {3, 2, 1}},
+        {{0, 1, 2, 3}, {0, 1}, {1, 2, 3}},
+    };
+    for (const auto& faces : cases) {
+        const std::string text = binaryFile(faces, 0.5F);
+        const PlyReadResult single = loadWith(text, 1);
+        const PlyReadResult split = loadWith(text, 2);
+        EXPECT_EQ(split.mesh.positions, single.mesh.positions);
+        EXPECT_EQ(split.mesh.triangles, single.mesh.triangles);
+        EXPECT_EQ(split.warnings, single.warnings);
+        EXPECT_EQ(single.mesh.triangleCount(), 3U);
+    }
+    const std::string bad = binaryFile({{0, 1, 2}}, std::numeric_limits<float>::infinity());
+    EXPECT_NE(errorWith(bad, 1).find("vertex 3: property z is not a finite number"),
+              std::string::npos);
+    EXPECT_EQ(errorWith(bad, 2), errorWith(bad, 1));
 }
 
 }  // namespace
