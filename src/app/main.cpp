@@ -2,6 +2,9 @@
 #include <string>
 #include <vector>
 
+#include "app/export_command.hpp"
+#include "app/graph_command.hpp"
+#include "app/info_command.hpp"
 #include "app/render_command.hpp"
 #include "app/viewer_app.hpp"
 
@@ -39,6 +42,15 @@ int main(int argc, char** argv) {
     }
     if (command == "render") {
         return igstudio::runRenderCommand(rest);
+    }
+    if (command == "export") {
+        return igstudio::runExportCommand(rest);
+    }
+    if (command == "info") {
+        return igstudio::runInfoCommand(rest);
+    }
+    if (command == "graph") {
+        return igstudio::runGraphCommand(rest);
     }
     return igstudio::runViewerApp(argc, argv, args);
 }

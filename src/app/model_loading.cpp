@@ -1,15 +1,54 @@
 #include "app/model_loading.hpp"
 
+#include <filesystem>
+
 #include "core/load_error.hpp"
+#include "core/normals.hpp"
+#include "core/ply_reader.hpp"
+#include "core/revolution.hpp"
 
 namespace igstudio {
 
-LoadedModel loadModel(const std::string& file) {
-    throw LoadError(file + ": PLY loading is not available in this build yet");
+namespace {
+
+std::string displayName(const std::string& file) {
+    return std::filesystem::path(file).filename().string();
 }
 
-LoadedModel loadProfile(const std::string& file, const std::string& /*axis*/, int /*sides*/) {
-    throw LoadError(file + ": profiles are not available in this build yet");
+}  // namespace
+
+LoadedModel loadModel(const std::string& file) {
+    PlyReadResult result = readPly(file);
+    ensureVertexNormals(result.mesh);
+    LoadedModel model;
+    model.name = displayName(file);
+    model.warnings = std::move(result.warnings);
+    model.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
+    return model;
+}
+
+LoadedModel loadProfile(const std::string& file, const std::string& axis, int sides) {
+    const std::optional<Axis> parsed = parseAxis(axis);
+    if (!parsed) {
+        throw LoadError("'" + axis + "' is not an axis: use x, y or z");
+    }
+    const std::vector<glm::vec3> profile = readPlyPoints(file);
+    const RevolutionOptions options{*parsed, sides};
+    Mesh solid;
+    Mesh textured;
+    try {
+        solid = revolve(profile, options);
+        textured = revolveTextured(profile, options);
+    } catch (const LoadError& error) {
+        throw LoadError(file + ": " + error.what());
+    }
+    ensureVertexNormals(solid);
+    ensureVertexNormals(textured);
+    LoadedModel model;
+    model.name = displayName(file) + " revolved about " + std::string(1, axisName(*parsed));
+    model.mesh = std::make_shared<const Mesh>(std::move(solid));
+    model.texturedMesh = std::make_shared<const Mesh>(std::move(textured));
+    return model;
 }
 
 }  // namespace igstudio

@@ -10,8 +10,9 @@ namespace igstudio {
 
 struct LoadedModel {
     std::shared_ptr<const Mesh> mesh;
-    std::string name;                   // shown in the status line
-    std::vector<std::string> warnings;  // e.g. dropped faces
+    std::shared_ptr<const Mesh> texturedMesh;  // for the textured modes; null: use `mesh`
+    std::string name;                          // shown in the status line
+    std::vector<std::string> warnings;         // e.g. dropped faces
 };
 
 // A PLY model for object 6. Throws LoadError with a located message.

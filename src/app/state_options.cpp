@@ -1,6 +1,7 @@
 #include "app/state_options.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <stdexcept>
 
 #include "app/model_loading.hpp"
@@ -115,11 +116,15 @@ void applyStateOptions(Viewer& viewer, const StateOptions& options) {
     viewer.setViewportSize(options.width, options.height);
     if (options.plyFile) {
         LoadedModel model = loadModel(*options.plyFile);
+        for (const std::string& warning : model.warnings) {
+            std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
+        }
         viewer.setLoadedModel(std::move(model.mesh), std::move(model.name));
     }
     if (options.profileFile) {
         LoadedModel model = loadProfile(*options.profileFile, options.axis, options.sides);
-        viewer.setLoadedModel(std::move(model.mesh), std::move(model.name));
+        viewer.setLoadedModel(std::move(model.mesh), std::move(model.name),
+                              std::move(model.texturedMesh));
     }
 }
 

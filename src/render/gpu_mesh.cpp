@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <vector>
 
+#include "core/normals.hpp"
 #include "core/topology.hpp"
 #include "render/gl.hpp"
 
@@ -29,34 +30,6 @@ void attribute(GLuint index, GLuint buffer, GLint components) {
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
     glEnableVertexAttribArray(index);
     glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, 0, nullptr);
-}
-
-std::vector<glm::vec3> unitFaceNormals(const Mesh& mesh) {
-    std::vector<glm::vec3> normals;
-    normals.reserve(mesh.triangles.size());
-    for (const glm::uvec3& t : mesh.triangles) {
-        const glm::vec3 n = glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
-                                       mesh.positions[t.z] - mesh.positions[t.x]);
-        const float length = glm::length(n);
-        normals.push_back(length > 0.0F ? n / length : glm::vec3(0.0F, 0.0F, 1.0F));
-    }
-    return normals;
-}
-
-std::vector<glm::vec3> meanVertexNormals(const Mesh& mesh) {
-    std::vector<glm::vec3> sums(mesh.positions.size(), glm::vec3(0.0F));
-    const std::vector<glm::vec3> faces = unitFaceNormals(mesh);
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        const glm::uvec3& t = mesh.triangles[i];
-        sums[t.x] += faces[i];
-        sums[t.y] += faces[i];
-        sums[t.z] += faces[i];
-    }
-    for (glm::vec3& n : sums) {
-        const float length = glm::length(n);
-        n = length > 0.0F ? n / length : glm::vec3(0.0F, 0.0F, 1.0F);
-    }
-    return sums;
 }
 
 template <typename T>
@@ -89,8 +62,8 @@ GpuMesh::GpuMesh(const Mesh& mesh)
     glBindVertexArray(trianglesVao_);
     positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);
     attribute(kPositionAttribute, positionBuffer_, 3);
-    normalBuffer_ =
-        uploadBuffer(GL_ARRAY_BUFFER, mesh.hasNormals() ? mesh.normals : meanVertexNormals(mesh));
+    normalBuffer_ = uploadBuffer(
+        GL_ARRAY_BUFFER, mesh.hasNormals() ? mesh.normals : vertexNormals(mesh, faceNormals(mesh)));
     attribute(kNormalAttribute, normalBuffer_, 3);
     if (hasColours_) {
         colourBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.colors);
@@ -158,8 +131,7 @@ void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {
 
 void GpuMesh::bindFaceNormals(const Mesh& mesh, int unit) {
     if (faceNormals_.texture == 0) {
-        makeBufferTexture(faceNormals_.buffer, faceNormals_.texture, GL_RGB32F,
-                          unitFaceNormals(mesh));
+        makeBufferTexture(faceNormals_.buffer, faceNormals_.texture, GL_RGB32F, faceNormals(mesh));
     }
     bindBufferTexture(faceNormals_.texture, unit);
 }

@@ -6,9 +6,13 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <numbers>
 
+#include "core/normals.hpp"
 #include "core/primitives.hpp"
+#include "core/solids.hpp"
+#include "scene/crane.hpp"
 #include "scene/default_model.hpp"
 #include "scene/key_table.hpp"
+#include "scene/primitive_meshes.hpp"
 
 namespace igstudio {
 
@@ -24,27 +28,46 @@ const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
 
 }  // namespace
 
+namespace {
+
+constexpr int kSolidSides = 32;
+
+std::shared_ptr<const Mesh> withNormals(Mesh mesh) {
+    ensureVertexNormals(mesh);
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
+
+}  // namespace
+
 struct Viewer::Objects {
+    // Object i's mesh; the textured modes draw texturedMeshes[i] instead (the same mesh where
+    // no seam variant exists). Object 7 is the crane, drawn from its own parts.
     std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> meshes{};
+    std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> texturedMeshes{};
+    Crane crane{makePrimitiveMeshes()};
 };
 
 Viewer::Viewer() : objects_(std::make_unique<Objects>()) {
     auto& meshes = objects_->meshes;
-    meshes[1] = std::make_shared<const Mesh>(makeTetrahedron());
-    meshes[2] = std::make_shared<const Mesh>(makeCube());
-    meshes[3] = meshes[2];
-    meshes[4] = meshes[2];
-    meshes[5] = meshes[2];
-    meshes[6] = std::make_shared<const Mesh>(makeTrefoilKnot());
-    meshes[7] = meshes[2];
-    meshes[8] = meshes[2];
+    meshes[1] = withNormals(makeTetrahedron());
+    meshes[2] = withNormals(makeCube());
+    meshes[3] = withNormals(makeCone(kSolidSides));
+    meshes[4] = withNormals(makeCylinder(kSolidSides));
+    meshes[5] = withNormals(makeSphere(kSolidSides, kSolidSides / 2));
+    meshes[6] = withNormals(makeTrefoilKnot());
+    meshes[8] = withNormals(makeChessBoard());
+    objects_->texturedMeshes = meshes;
+    objects_->texturedMeshes[4] = withNormals(makeTexturedCylinder(kSolidSides));
+    objects_->texturedMeshes[5] = withNormals(makeTexturedSphere(kSolidSides, kSolidSides / 2));
     loadedName_ = "trefoil knot";
     reframe();
 }
 
 Viewer::~Viewer() = default;
 
-void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name) {
+void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
+                            std::shared_ptr<const Mesh> texturedMesh) {
+    objects_->texturedMeshes[6] = texturedMesh ? std::move(texturedMesh) : mesh;
     objects_->meshes[6] = std::move(mesh);
     loadedName_ = std::move(name);
     if (object_ == 6) {
@@ -62,7 +85,8 @@ void Viewer::showObject(int object) {
 }
 
 void Viewer::reframe() {
-    Bounds bounds = currentObjectBounds();
+    // The crane is framed by the box of all its poses, so animating it never moves the camera.
+    Bounds bounds = object_ == 7 ? objects_->crane.envelope() : currentObjectBounds();
     if (arrayMode_ && !bounds.empty) {
         const float step = kArraySpacing * bounds.radius();
         const float span = step * static_cast<float>(arraySize_ - 1);
@@ -74,11 +98,20 @@ void Viewer::reframe() {
 
 std::vector<DrawItem> Viewer::currentObjectItems() const {
     std::vector<DrawItem> items;
+    if (object_ == 7) {
+        objects_->crane.appendDrawItems(items);
+        return items;
+    }
     DrawItem item;
-    item.mesh = objects_->meshes[static_cast<std::size_t>(object_)];
+    const auto index = static_cast<std::size_t>(object_);
+    item.mesh = isTextured(style_) ? objects_->texturedMeshes[index] : objects_->meshes[index];
     item.colour = kObjectColour;
     items.push_back(item);
     return items;
+}
+
+const Crane& Viewer::crane() const {
+    return objects_->crane;
 }
 
 Bounds Viewer::currentObjectBounds() const {
@@ -252,17 +285,41 @@ void Viewer::apply(Action action) {
             help_ = !help_;
             break;
         case Action::Dof1Up:
+            objects_->crane.dof(0).stepUp();
+            break;
         case Action::Dof1Down:
+            objects_->crane.dof(0).stepDown();
+            break;
         case Action::Dof2Up:
+            objects_->crane.dof(1).stepUp();
+            break;
         case Action::Dof2Down:
+            objects_->crane.dof(1).stepDown();
+            break;
         case Action::Dof3Up:
+            objects_->crane.dof(2).stepUp();
+            break;
         case Action::Dof3Down:
+            objects_->crane.dof(2).stepDown();
+            break;
         case Action::Dof1Faster:
+            objects_->crane.dof(0).speedUp();
+            break;
         case Action::Dof1Slower:
+            objects_->crane.dof(0).speedDown();
+            break;
         case Action::Dof2Faster:
+            objects_->crane.dof(1).speedUp();
+            break;
         case Action::Dof2Slower:
+            objects_->crane.dof(1).speedDown();
+            break;
         case Action::Dof3Faster:
+            objects_->crane.dof(2).speedUp();
+            break;
         case Action::Dof3Slower:
+            objects_->crane.dof(2).speedDown();
+            break;
         case Action::SaveScreenshot:
         case Action::OpenModel:
             break;

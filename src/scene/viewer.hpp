@@ -14,6 +14,8 @@
 
 namespace igstudio {
 
+class Crane;
+
 // What the pick pass found under a pixel: which draw item of the frame and which of its triangles.
 struct PickHit {
     std::uint32_t item = 0;
@@ -33,7 +35,9 @@ class Viewer {
     Viewer& operator=(const Viewer&) = delete;
 
     // Object 6: a loaded model (or a revolved profile), shown from now on when 6 is pressed.
-    void setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name);
+    // `texturedMesh`, if given, is drawn in the textured modes (a revolved profile's seam variant).
+    void setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
+                        std::shared_ptr<const Mesh> texturedMesh = nullptr);
 
     void apply(Action action);
     // A key by name; keys that are not in the key table are ignored. Returns whether it was bound.
@@ -67,6 +71,8 @@ class Viewer {
     [[nodiscard]] std::size_t currentVertexCount() const;
     [[nodiscard]] std::size_t currentTriangleCount() const;
     [[nodiscard]] std::string objectName() const;
+    // The hierarchical model (object 7) with its degrees of freedom.
+    [[nodiscard]] const Crane& crane() const;
 
     // The current object's items in object space (one copy, no array), for export and counts.
     [[nodiscard]] std::vector<DrawItem> currentObjectItems() const;

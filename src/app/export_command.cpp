@@ -1,0 +1,91 @@
+#include "app/export_command.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "app/state_options.hpp"
+#include "app/usage_error.hpp"
+#include "core/load_error.hpp"
+#include "core/ply_writer.hpp"
+#include "render/framebuffer.hpp"
+#include "render/headless_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/flatten.hpp"
+#include "scene/replay.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: igstudio export [STATE] -o OUT.ply [--ascii]\n"
+    "Writes the current object's mesh (world space; the hierarchical model flattened) as PLY,\n"
+    "binary little endian unless --ascii.\n";
+
+// Picks need the GPU: an off-screen context is made only when the events contain one.
+class LazyPicker {
+  public:
+    explicit LazyPicker(const StateOptions& options) : options_(options) {}
+
+    std::optional<PickHit> operator()(const Frame& frame, int x, int y) {
+        if (!renderer_) {
+            context_ = std::make_unique<HeadlessContext>();
+            renderer_ = std::make_unique<Renderer>();
+            target_ = std::make_unique<Framebuffer>(Framebuffer::Kind::Colour, options_.width,
+                                                    options_.height);
+        }
+        return renderer_->pick(frame, options_.width, options_.height, x, y, target_->id());
+    }
+
+    ~LazyPicker() {
+        target_.reset();
+        renderer_.reset();
+        context_.reset();
+    }
+    LazyPicker(const LazyPicker&) = delete;
+    LazyPicker& operator=(const LazyPicker&) = delete;
+
+  private:
+    const StateOptions& options_;
+    std::unique_ptr<HeadlessContext> context_;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<Framebuffer> target_;
+};
+
+}  // namespace
+
+int runExportCommand(const std::vector<std::string>& args) {
+    StateOptions options;
+    try {
+        options = parseStateOptions(args, false, true);
+        if (options.help) {
+            std::cout << kUsage << stateOptionsHelp();
+            return 0;
+        }
+        if (!options.output) {
+            throw UsageError("export needs -o OUT.ply");
+        }
+    } catch (const UsageError& error) {
+        std::cerr << "igstudio: " << error.what() << "\n" << kUsage;
+        return 2;
+    }
+    try {
+        Viewer viewer;
+        applyStateOptions(viewer, options);
+        LazyPicker picker(options);
+        replayEvents(
+            viewer, options.events,
+            [&picker](const Frame& frame, int x, int y) { return picker(frame, x, y); }, std::cout);
+        const Mesh mesh = flattenItems(viewer.currentObjectItems());
+        writePly(mesh, *options.output,
+                 options.ascii ? PlyFormat::Ascii : PlyFormat::BinaryLittleEndian);
+        return 0;
+    } catch (const std::exception& error) {
+        const std::string text = error.what();
+        std::cerr << (text.starts_with("igstudio:") ? "" : "igstudio: ") << text << "\n";
+        return 1;
+    }
+}
+
+}  // namespace igstudio
