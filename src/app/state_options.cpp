@@ -1,5 +1,6 @@
 #include "app/state_options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <stdexcept>
@@ -24,11 +25,17 @@ int parseInteger(const std::string& text, const std::string& option) {
 
 void parseSize(const std::string& text, StateOptions& options) {
     const std::size_t x = text.find('x');
-    if (x == std::string::npos) {
-        throw UsageError("--size needs WIDTHxHEIGHT, not '" + text + "'");
+    const auto side = [&](std::size_t from, std::size_t count, int& out) {
+        const char* begin = text.data() + from;
+        const char* end = begin + std::min(count, text.size() - from);
+        const auto [stop, error] = std::from_chars(begin, end, out);
+        return error == std::errc() && stop == end && begin != end;
+    };
+    if (x == std::string::npos || !side(0, x, options.width) ||
+        !side(x + 1, std::string::npos, options.height)) {
+        throw UsageError("--size needs WIDTHxHEIGHT in whole pixels, e.g. 800x600, not '" + text +
+                         "'");
     }
-    options.width = parseInteger(text.substr(0, x), "--size");
-    options.height = parseInteger(text.substr(x + 1), "--size");
     if (options.width < 1 || options.height < 1 || options.width > kMaxSide ||
         options.height > kMaxSide) {
         throw UsageError("--size " + text + " is out of range: each side from 1 to " +

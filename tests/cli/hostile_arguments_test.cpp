@@ -1,0 +1,125 @@
+// Bad command lines and bad auxiliary files (textures, profiles): exit 2 for what cannot be
+// understood, 1 for what cannot be used, a message naming the culprit, never a signal.
+#include <filesystem>
+
+#include "cli_fixture.hpp"
+
+namespace igstudio::cli {
+namespace {
+
+using Args = std::vector<std::string>;
+
+Args render(const std::string& output, const Args& state) {
+    Args args = {"render", "-o", output};
+    args.insert(args.end(), state.begin(), state.end());
+    return args;
+}
+
+TEST_F(CliTest, BadKeysNameTheToken) {
+    for (const std::string command : {"render", "export"}) {
+        const std::string out = path(command == "render" ? "out.png" : "out.ply");
+        for (const std::string token : {"bogus", "drag:1", "drag:a,b", "wheel:nan",
+                                        "wheel:", "pick:-1,3", "wait:-2", "wait:inf", "F99"}) {
+            const ProcessResult result = igstudio({command, "--keys", "p " + token, "-o", out});
+            EXPECT_TRUE(failedWith(result, 2, {"'" + token + "'"})) << command << " " << token;
+        }
+        EXPECT_FALSE(std::filesystem::exists(out));
+    }
+}
+
+TEST_F(CliTest, BadSizesAreUsageErrors) {
+    for (const std::string size :
+         {"0x0", "100000x100000", "-5x10", "10x", "x10", "800", "1e3x2", "99999999999x1"}) {
+        EXPECT_TRUE(
+            failedWith(igstudio(render(path("out.png"), {"--size", size})), 2, {"--size", size}))
+            << size;
+    }
+}
+
+TEST_F(CliTest, BadOptionsAreUsageErrors) {
+    EXPECT_TRUE(
+        failedWith(igstudio(render(path("out.png"), {"--frobnicate"})), 2, {"'--frobnicate'"}));
+    EXPECT_TRUE(failedWith(igstudio({"render", "--keys"}), 2, {"--keys"}));
+    EXPECT_TRUE(failedWith(igstudio({"render"}), 2, {"-o"}));
+    EXPECT_TRUE(failedWith(igstudio(render(path("out.png"), {"--sides", "2"})), 2, {"--sides"}));
+    EXPECT_TRUE(failedWith(igstudio(render(path("out.png"), {"--axis", "w"})), 2, {"'w'"}));
+    EXPECT_TRUE(failedWith(igstudio(render(path("out.png"), {"--frames", "0"})), 2, {"--frames"}));
+    EXPECT_TRUE(failedWith(igstudio({"info"}), 2, {"info"}));
+    EXPECT_TRUE(failedWith(igstudio({"info", "a.ply", "b.ply"}), 2, {"info"}));
+    EXPECT_FALSE(std::filesystem::exists(path("out.png")));
+}
+
+TEST_F(CliTest, UnusableTexturesNameTheFile) {
+    const std::string notAnImage = write("texture.png", "ply\nformat ascii 1.0\n");
+    for (const std::string& texture : {path("missing.png"), dir_.string(), notAnImage}) {
+        EXPECT_TRUE(
+            failedWith(igstudio(render(path("out.png"), {"--texture", texture, "--keys", "4 F5"})),
+                       1, {texture}))
+            << texture;
+    }
+    EXPECT_FALSE(std::filesystem::exists(path("out.png")));
+}
+
+TEST_F(CliTest, UnwritableOutputIsBadInput) {
+    EXPECT_TRUE(failedWith(igstudio(render(path("no/such/folder/out.png"), {})), 1,
+                           {"no/such/folder/out.png"}));
+    EXPECT_TRUE(failedWith(igstudio({"export", "-o", path("no/such/folder/out.ply")}), 1,
+                           {"no/such/folder/out.ply"}));
+}
+
+std::string profile(const std::string& points, int count) {
+    return "ply\nformat ascii 1.0\nelement vertex " + std::to_string(count) +
+           "\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + points;
+}
+
+TEST_F(CliTest, BadProfilesNameTheFile) {
+    const std::vector<std::pair<std::string, std::string>> profiles = {
+        {"empty.ply", ""},
+        {"none.ply", profile("", 0)},
+        {"one.ply", profile("1 0 0\n", 1)},
+        {"on_axis.ply", profile("0 0 0\n0 1 0\n0 2 0\n", 3)},
+        {"same_point.ply", profile("1 1 0\n1 1 0\n", 2)},
+        {"nan.ply", profile("1 0 0\nnan 1 0\n", 2)},
+        {"huge.ply", profile("1 0 0\n", 2000000000)},
+        {"mesh_as_text.ply", "0 0 0\n1 1 1\n"},
+    };
+    for (const auto& [name, bytes] : profiles) {
+        const std::string file = write(name, bytes);
+        for (const std::string command : {"render", "export"}) {
+            const std::string out = path(command == "render" ? "out.png" : "out.ply");
+            EXPECT_TRUE(failedWith(igstudio({command, "--profile", file, "-o", out}), 1, {file}))
+                << command << " " << name;
+            EXPECT_FALSE(std::filesystem::exists(out));
+        }
+    }
+    EXPECT_TRUE(failedWith(igstudio(render(path("out.png"), {"--profile", dir_.string()})), 1,
+                           {dir_.string(), "directory"}));
+    EXPECT_TRUE(failedWith(igstudio(render(path("out.png"), {"--profile", path("missing.ply")})), 1,
+                           {path("missing.ply"), "cannot open"}));
+}
+
+// Extreme but well-formed events are not errors: the frame is drawn and the state stays sane.
+TEST_F(CliTest, ExtremeEventsStillRender) {
+    for (const std::string keys :
+         {"wheel:1e308", "wheel:-1e308", "drag:1e308,-1e308", "7 A wait:1e308 wait:1e308",
+          "pick:1000000000,1000000000", "C wheel:400 V wheel:-400 pick:5,5"}) {
+        const std::string out = path("out.png");
+        const ProcessResult result = igstudio(render(out, {"--size", "64x48", "--keys", keys}));
+        EXPECT_TRUE(result.exited && result.exitCode == 0) << keys << ": " << result.err;
+        EXPECT_TRUE(std::filesystem::exists(out)) << keys;
+        std::filesystem::remove(out);
+    }
+}
+
+TEST_F(CliTest, SmallestAndLargestSizesRender) {
+    for (const std::string size : {"1x1", "1x4000", "4000x1"}) {
+        const std::string out = path("out.png");
+        const ProcessResult result = igstudio(render(out, {"--size", size, "--keys", "2 l p"}));
+        EXPECT_TRUE(result.exited && result.exitCode == 0) << size << ": " << result.err;
+        EXPECT_TRUE(std::filesystem::exists(out)) << size;
+        std::filesystem::remove(out);
+    }
+}
+
+}  // namespace
+}  // namespace igstudio::cli
