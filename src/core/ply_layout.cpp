@@ -210,7 +210,14 @@ PlyMeshLayout planMeshLayout(const PlyHeader& header, const std::string& sourceN
                         ": the header declares no 'vertex' element");
     }
     planVertices(header, sourceName, layout);
-    if (!verticesOnly) {
+    if (verticesOnly) {
+        for (VertexRole& role : layout.vertexRoles) {
+            if (role != VertexRole::X && role != VertexRole::Y && role != VertexRole::Z) {
+                role = VertexRole::Skip;
+            }
+        }
+        layout.hasNormals = layout.hasColors = layout.hasTexcoords = false;
+    } else {
         layout.faceElement = header.findElement("face");
         if (layout.faceElement != kNoIndex) {
             planFaces(header, sourceName, layout);

@@ -139,6 +139,12 @@ TEST(PlyFormats, NormalsColorsAndTexcoordsInEveryFormat) {
             }
             ply.value(PlyScalarType::Float32, 0.25).value(PlyScalarType::Float32, 0.75).endLine();
         }
+        PlyReadOptions pointsOnly;
+        pointsOnly.verticesOnly = true;
+        const Mesh points =
+            readPlyFromMemory({ply.str().data(), ply.str().size()}, "test.ply", pointsOnly).mesh;
+        EXPECT_EQ(points.positions.at(1), glm::vec3(1.5F, 2.5F, 3.5F));
+        EXPECT_FALSE(points.hasNormals() || points.hasColors() || points.hasTexcoords());
         const Mesh mesh = load(ply.str()).mesh;
         ASSERT_EQ(mesh.vertexCount(), 2U);
         EXPECT_EQ(mesh.positions[1], glm::vec3(1.5F, 2.5F, 3.5F));
