@@ -109,7 +109,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
         }
         const std::uint64_t firstFace = std::clamp(firstLine, faceBegin, faceEnd) - faceBegin;
         sinks[k].emplace(context.triangles, static_cast<std::size_t>(firstFace),
-                         context.layout.vertexCount);
+                         context.layout.vertexCount, chunks == 1);
         try {
             AsciiChunk chunk(context, firstLines, linesToRead, bounds[k], bounds[k + 1], firstLine,
                              k + 1 == chunks, *sinks[k]);

@@ -389,7 +389,7 @@ std::optional<std::pair<std::size_t, std::size_t>> separableFaces(const PlyBodyC
 
 template <bool Swap>
 FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& threading) {
-    TriangleSink sink(context.triangles, 0, context.layout.vertexCount);
+    TriangleSink sink(context.triangles, 0, context.layout.vertexCount, true);
     const auto faces = separableFaces(context);
     const unsigned threads =
         threading.threads > 0 ? threading.threads : std::thread::hardware_concurrency();
@@ -415,7 +415,7 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
             return sink.stats();
         }
         // Polygons or a malformed file: the sequential read finds where, as it always does.
-        sink = TriangleSink(context.triangles, 0, context.layout.vertexCount);
+        sink = TriangleSink(context.triangles, 0, context.layout.vertexCount, true);
     }
     BinaryReader<Swap>(context, sink).read();
     if (context.layout.faceElement != kNoIndex) {

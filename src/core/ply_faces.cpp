@@ -4,6 +4,8 @@
 #include <cstring>
 #include <utility>
 
+#include "core/ply_memory.hpp"
+
 namespace igstudio {
 
 void FaceDropStats::merge(const FaceDropStats& later) {
@@ -92,6 +94,7 @@ void assembleTriangles(std::vector<glm::uvec3>& triangles, std::span<const Trian
     }
     std::vector<glm::uvec3> joined;
     joined.reserve(total);
+    adviseHugePages(joined.data(), total * sizeof(glm::uvec3));
     for (const TriangleSink& sink : sinks) {
         const auto begin = triangles.begin() + static_cast<std::ptrdiff_t>(sink.regionOffset());
         joined.insert(joined.end(), begin, begin + static_cast<std::ptrdiff_t>(sink.written()));

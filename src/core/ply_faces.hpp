@@ -28,12 +28,17 @@ struct FaceDropStats {
 // Receives the faces of one contiguous run of the face element, starting at face
 // `firstFace`, and writes their triangles into the shared array at one slot per face. A
 // polygon makes more triangles than it has slots, and the slots after it may belong to the
-// next run (another thread), so from then on the run's triangles go to its own vector.
+// next run (another thread), so from then on the run's triangles go to its own vector; a run
+// that is the only one may use every slot.
 // Faces that reference a missing vertex or have fewer than 3 indices are dropped and counted.
 class TriangleSink {
   public:
-    TriangleSink(std::span<glm::uvec3> triangles, std::size_t firstFace, std::uint32_t vertexCount)
-        : triangles_(triangles), firstFace_(firstFace), vertexCount_(vertexCount) {}
+    TriangleSink(std::span<glm::uvec3> triangles, std::size_t firstFace, std::uint32_t vertexCount,
+                 bool onlyRun)
+        : triangles_(triangles),
+          firstFace_(firstFace),
+          vertexCount_(vertexCount),
+          onlyRun_(onlyRun) {}
 
     // Indices as read from a 32-bit field: a negative int32 reinterpreted is >= any count we
     // accept, so one unsigned comparison checks both ends.
@@ -58,7 +63,7 @@ class TriangleSink {
   private:
     void push(std::uint64_t face, const glm::uvec3& triangle) {
         const std::size_t slot = firstFace_ + written_;
-        if (slot <= face && slot < triangles_.size() && overflow_.empty()) {
+        if ((slot <= face || onlyRun_) && slot < triangles_.size() && overflow_.empty()) {
             triangles_[slot] = triangle;
             ++written_;
         } else {
@@ -71,6 +76,7 @@ class TriangleSink {
     std::size_t firstFace_;
     std::size_t written_ = 0;
     std::uint32_t vertexCount_;
+    bool onlyRun_;
     std::vector<glm::uvec3> overflow_;
     FaceDropStats stats_;
 };
