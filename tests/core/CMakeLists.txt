@@ -5,3 +5,5 @@ target_link_libraries(core_tests PRIVATE igstudio_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE
   IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+# `igstudio info` is plain C++ on core: tested here so that core-only builds cover it too.
+target_sources(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/app/info_command.cpp)
