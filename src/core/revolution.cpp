@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,20 +38,19 @@ class AxisVertices {
         : builder_(builder), tolerance_(tolerance) {}
 
     Ring at(float height) {
-        for (const auto& [known, ring] : vertices_) {
-            if (std::abs(known - height) <= tolerance_) {
-                return ring;
-            }
+        const auto near = vertices_.lower_bound(height - tolerance_);
+        if (near != vertices_.end() && near->first <= height + tolerance_) {
+            return near->second;
         }
         const Ring ring = builder_.addCapVertex(height);
-        vertices_.emplace_back(height, ring);
+        vertices_.emplace(height, ring);
         return ring;
     }
 
   private:
     RevolutionBuilder& builder_;
     float tolerance_;
-    std::vector<std::pair<float, Ring>> vertices_;
+    std::map<float, Ring> vertices_;
 };
 
 // The outward unit normal, as (radial, axial), of a segment run with the solid on its left.
@@ -76,8 +76,11 @@ std::vector<glm::vec2> smoothNormals(const ProfileShell& shell) {
         const float length = glm::length(sum);
         normals[i] = length > 1e-6F ? sum / length : (useBefore ? before : after);
     }
-    normals.front() = outwardNormal(points[0], points[1]);
-    normals.back() = outwardNormal(points[last - 1], points[last]);
+    // On the axis the mean of the faces around is along the axis, whatever their slope: a
+    // pole's normal leaning into one wedge would shade the pole as a cone.
+    auto alongAxis = [](const glm::vec2& n) { return glm::vec2(0.0F, n.y < 0.0F ? -1.0F : 1.0F); };
+    normals.front() = alongAxis(outwardNormal(points[0], points[1]));
+    normals.back() = alongAxis(outwardNormal(points[last - 1], points[last]));
     return normals;
 }
 

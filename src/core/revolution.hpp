@@ -117,9 +117,10 @@ struct RevolutionOptions {
 // The same solid for textured drawing, with normals and texture coordinates: u = 0 .. 1 with
 // the angle (seam column duplicated), v by arc length along the profile, 0 at its highest end
 // and 1 at its lowest (v = 0 is the image's first row, so the image stands upright with +axis
-// up). Normals are smooth along the profile (mean of the adjacent segments' normals). Points
-// on the axis get one vertex per wedge; flat caps get their own discs with planar texture
-// coordinates. Not watertight; accepts and rejects exactly the profiles revolve() does.
+// up). Normals are smooth along the profile (mean of the adjacent segments' normals) and
+// along the axis at points on it, which get one vertex per wedge. Flat caps get discs of
+// their own with planar texture coordinates. Not watertight; accepts and rejects exactly the
+// profiles revolve() does.
 [[nodiscard]] Mesh revolveTextured(std::span<const glm::vec3> profile,
                                    const RevolutionOptions& options);
 

@@ -445,7 +445,12 @@ TEST(RevolveTextured, VRunsByArcLengthFromTheTopAndPolesHaveAVertexPerWedge) {
             EXPECT_FLOAT_EQ(mesh.texcoords[i].y, expectedV) << i;
             EXPECT_NEAR(glm::length(mesh.normals[i]), 1.0F, 1e-5F) << i;
         }
-        // Pole vertices sit at the middle of their wedge in u.
+        // Poles face along the axis, each pole vertex at the middle of its wedge in u.
+        for (int j = 0; j < sides; ++j) {
+            EXPECT_EQ(mesh.normals[static_cast<std::size_t>(j)], glm::vec3(0, -1, 0));
+            EXPECT_EQ(mesh.normals[mesh.vertexCount() - 1 - static_cast<std::size_t>(j)],
+                      glm::vec3(0, 1, 0));
+        }
         EXPECT_FLOAT_EQ(mesh.texcoords[0].x, 0.5F / sides);
         EXPECT_FLOAT_EQ(mesh.texcoords[sides - 1].x, 1.0F - 0.5F / sides);
     }
