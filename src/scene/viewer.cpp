@@ -344,6 +344,7 @@ void Viewer::advanceTime(double seconds) {
     clock_ += seconds;
     if (animating_) {
         lightAngle_ = std::fmod(lightAngle_ + kLightOrbitSpeed * seconds, 2.0 * std::numbers::pi);
+        objects_->crane.advance(seconds);
     }
 }
 

@@ -1,0 +1,214 @@
+#include "scene/viewer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "scene/crane.hpp"
+#include "scene/input_event.hpp"
+#include "scene/key_table.hpp"
+#include "scene/replay.hpp"
+
+namespace igstudio {
+namespace {
+
+TEST(KeyTable, LettersAreCaseInsensitiveAndUnknownKeysHaveNoBinding) {
+    ASSERT_NE(findKeyBinding("P"), nullptr);
+    EXPECT_EQ(findKeyBinding("P"), findKeyBinding("p"));
+    EXPECT_EQ(findKeyBinding("pgup"), findKeyBinding("PgUp"));
+    EXPECT_EQ(findKeyBinding("g"), nullptr);
+    EXPECT_EQ(findKeyBinding("F13"), nullptr);
+}
+
+TEST(KeyTable, EveryKeyIsBoundOnceAndHasHelp) {
+    const auto table = keyTable();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        EXPECT_FALSE(table[i].help.empty()) << table[i].key;
+        for (std::size_t j = i + 1; j < table.size(); ++j) {
+            EXPECT_NE(table[i].key, table[j].key);
+        }
+    }
+}
+
+TEST(InputEvents, ParsesEveryTokenKind) {
+    const auto events = parseInputEvents("  P F2 drag:10,-4 wheel:2 pick:400,300 wait:1.5  PgUp +");
+    ASSERT_EQ(events.size(), 8U);
+    EXPECT_EQ(events[0].kind, InputEvent::Kind::Key);
+    EXPECT_EQ(events[0].key, "p");
+    EXPECT_EQ(events[1].key, "F2");
+    EXPECT_EQ(events[2].kind, InputEvent::Kind::Drag);
+    EXPECT_EQ(events[2].x, 10.0);
+    EXPECT_EQ(events[2].y, -4.0);
+    EXPECT_EQ(events[3].kind, InputEvent::Kind::Wheel);
+    EXPECT_EQ(events[3].amount, 2.0);
+    EXPECT_EQ(events[4].kind, InputEvent::Kind::Pick);
+    EXPECT_EQ(events[4].x, 400.0);
+    EXPECT_EQ(events[5].kind, InputEvent::Kind::Wait);
+    EXPECT_EQ(events[5].amount, 1.5);
+    EXPECT_EQ(events[6].key, "PgUp");
+    EXPECT_EQ(events[7].key, "+");
+}
+
+TEST(InputEvents, UnknownTokensAreErrorsThatNameThem) {
+    for (const char* bad :
+         {"jump", "drag:1", "pick:-1,2", "wheel:x", "wait:-1", "F99", "wait:nan"}) {
+        try {
+            (void)parseInputEvents(std::string("p ") + bad);
+            ADD_FAILURE() << bad << " was accepted";
+        } catch (const std::invalid_argument& error) {
+            EXPECT_NE(std::string(error.what()).find(bad), std::string::npos) << error.what();
+        }
+    }
+}
+
+TEST(Viewer, DefaultStateIsObjectOneSolidFillPerspective) {
+    const Viewer viewer;
+    EXPECT_EQ(viewer.object(), 1);
+    EXPECT_TRUE(viewer.layers().fill);
+    EXPECT_FALSE(viewer.layers().lines);
+    EXPECT_FALSE(viewer.layers().points);
+    EXPECT_EQ(viewer.fillStyle(), FillStyle::Solid);
+    EXPECT_EQ(viewer.camera().projection(), Projection::Perspective);
+    EXPECT_FALSE(viewer.animating());
+    EXPECT_TRUE(viewer.axesVisible());
+}
+
+TEST(Viewer, ObjectKeysSelectObjectsAndLayersToggle) {
+    Viewer viewer;
+    for (int object = 1; object <= 8; ++object) {
+        EXPECT_TRUE(viewer.pressKey(std::to_string(object)));
+        EXPECT_EQ(viewer.object(), object);
+        EXPECT_GT(viewer.currentTriangleCount(), 0U);
+    }
+    viewer.pressKey("l");
+    viewer.pressKey("p");
+    viewer.pressKey("f");
+    EXPECT_TRUE(viewer.layers().lines);
+    EXPECT_TRUE(viewer.layers().points);
+    EXPECT_FALSE(viewer.layers().fill);
+    EXPECT_FALSE(viewer.pressKey("g"));
+}
+
+TEST(Viewer, CameraKeysOrbitClampAtThePolesAndNeverReachTheTarget) {
+    Viewer viewer;
+    for (int i = 0; i < 100; ++i) {
+        viewer.pressKey("Up");
+    }
+    EXPECT_FLOAT_EQ(viewer.camera().pitchDegrees(), Camera::kMaxPitchDegrees);
+    for (int i = 0; i < 200; ++i) {
+        viewer.pressKey("Down");
+    }
+    EXPECT_FLOAT_EQ(viewer.camera().pitchDegrees(), -Camera::kMaxPitchDegrees);
+    for (int i = 0; i < 1000; ++i) {
+        viewer.pressKey("PgUp");
+    }
+    const Camera& camera = viewer.camera();
+    EXPECT_GT(camera.distance(), 0.0F);
+    EXPECT_GT(glm::length(camera.eye() - camera.target()), 0.0F);
+    const Frame frame = viewer.buildFrame();
+    for (int i = 0; i < 16; ++i) {
+        EXPECT_TRUE(std::isfinite(frame.view[i / 4][i % 4]));
+        EXPECT_TRUE(std::isfinite(frame.projection[i / 4][i % 4]));
+    }
+    const float yaw = camera.yawDegrees();
+    viewer.pressKey("Left");
+    EXPECT_NE(camera.yawDegrees(), yaw);
+}
+
+TEST(Viewer, ObjectsAreFramedAlikeWhateverTheirSize) {
+    Viewer viewer;
+    viewer.pressKey("2");
+    const float cubeRatio = viewer.camera().distance() / viewer.camera().sceneRadius();
+    Mesh big;
+    big.positions = {{1000, 1000, 1000}, {1010, 1000, 1000}, {1000, 1020, 1000}};
+    big.triangles = {{0, 1, 2}};
+    viewer.setLoadedModel(std::make_shared<const Mesh>(big), "big");
+    viewer.pressKey("6");
+    EXPECT_FLOAT_EQ(viewer.camera().distance() / viewer.camera().sceneRadius(), cubeRatio);
+    EXPECT_NEAR(viewer.camera().target().x, 1005.0F, 1e-3F);
+    EXPECT_NEAR(viewer.camera().target().y, 1010.0F, 1e-3F);
+}
+
+TEST(Viewer, DofKeysMoveTheirDofAndSpeedKeysTheirSpeed) {
+    Viewer viewer;
+    viewer.pressKey("7");
+    const auto values = [&] {
+        return std::array<double, 3>{viewer.crane().dof(0).value(), viewer.crane().dof(1).value(),
+                                     viewer.crane().dof(2).value()};
+    };
+    const char* keys[3][2] = {{"q", "w"}, {"s", "d"}, {"z", "x"}};
+    for (int dof = 0; dof < 3; ++dof) {
+        // Start away from both limits so either direction is free to move.
+        viewer.pressKey(keys[dof][1]);
+        const auto before = values();
+        viewer.pressKey(keys[dof][0]);
+        const auto after = values();
+        for (int other = 0; other < 3; ++other) {
+            if (other == dof) {
+                EXPECT_NE(after[static_cast<std::size_t>(other)],
+                          before[static_cast<std::size_t>(other)]);
+            } else {
+                EXPECT_EQ(after[static_cast<std::size_t>(other)],
+                          before[static_cast<std::size_t>(other)]);
+            }
+        }
+    }
+    const char* speedKeys[3][2] = {{"e", "r"}, {"t", "y"}, {"u", "i"}};
+    for (int dof = 0; dof < 3; ++dof) {
+        const double speed = viewer.crane().dof(dof).speed();
+        viewer.pressKey(speedKeys[dof][0]);
+        EXPECT_GT(viewer.crane().dof(dof).speed(), speed);
+        for (int i = 0; i < 100; ++i) {
+            viewer.pressKey(speedKeys[dof][1]);
+        }
+        EXPECT_EQ(viewer.crane().dof(dof).speed(), 0.0);
+    }
+}
+
+TEST(Viewer, AnimationIsTimeBasedAndOnlyRunsWhenOn) {
+    Viewer still;
+    still.pressKey("7");
+    const double before = still.crane().dof(0).value();
+    still.advanceTime(2.0);
+    EXPECT_EQ(still.crane().dof(0).value(), before);
+
+    Viewer once;
+    Viewer inSteps;
+    for (Viewer* viewer : {&once, &inSteps}) {
+        viewer->pressKey("7");
+        viewer->pressKey("a");
+    }
+    once.advanceTime(1.0);
+    for (int i = 0; i < 4; ++i) {
+        inSteps.advanceTime(0.25);
+    }
+    for (int dof = 0; dof < 3; ++dof) {
+        EXPECT_NEAR(once.crane().dof(dof).value(), inSteps.crane().dof(dof).value(), 1e-9);
+    }
+    EXPECT_NE(once.crane().dof(0).value(), before);
+}
+
+TEST(Replay, PicksWithoutAGpuReportNone) {
+    Viewer viewer;
+    std::ostringstream log;
+    replayEvents(viewer, parseInputEvents("2 pick:10,10"), {}, log);
+    EXPECT_EQ(log.str(), "pick: none\n");
+}
+
+TEST(Replay, PicksReportTheObjectAndTheFlattenedTriangle) {
+    Viewer viewer;
+    std::ostringstream log;
+    const PickFunction pick = [](const Frame& frame, int, int) -> std::optional<PickHit> {
+        return PickHit{static_cast<std::uint32_t>(frame.items.size() - 1), 3};
+    };
+    replayEvents(viewer, parseInputEvents("2 9 pick:1,1"), pick, log);
+    EXPECT_EQ(log.str(), "pick: object 8 triangle 3\n");
+    ASSERT_TRUE(viewer.selection().has_value());
+    EXPECT_EQ(viewer.selection()->object, 8U);
+}
+
+}  // namespace
+}  // namespace igstudio
