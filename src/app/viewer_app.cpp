@@ -46,7 +46,8 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
         return 2;
     }
     if (!displayAvailable()) {
-        std::cerr << "igstudio: no display to open a window on (DISPLAY is not set); run "
+        std::cerr << "igstudio: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
+                     "unset, or QT_QPA_PLATFORM names a platform without windows); run "
                      "`xvfb-run -a igstudio` for a virtual one, or `igstudio render -o out.png` "
                      "for a picture\n";
         return 2;

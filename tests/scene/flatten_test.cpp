@@ -1,0 +1,63 @@
+#include "scene/flatten.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+
+#include "core/normals.hpp"
+#include "core/primitives.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+namespace {
+
+TEST(Flatten, OneItemWithIdentityIsTheMeshItself) {
+    Mesh cube = makeCube();
+    ensureVertexNormals(cube);
+    DrawItem item;
+    item.mesh = std::make_shared<const Mesh>(cube);
+    const Mesh flat = flattenItems({item});
+    EXPECT_EQ(flat.positions, cube.positions);
+    EXPECT_EQ(flat.triangles, cube.triangles);
+    EXPECT_EQ(flat.normals, cube.normals);
+}
+
+TEST(Flatten, ItemsAreTransformedAndNumberedOneAfterTheOther) {
+    const auto cube = std::make_shared<const Mesh>(makeCube());
+    DrawItem first;
+    first.mesh = cube;
+    DrawItem second;
+    second.mesh = cube;
+    second.model = glm::translate(glm::mat4(1.0F), glm::vec3(10.0F, 0.0F, 0.0F));
+    const Mesh flat = flattenItems({first, second});
+    ASSERT_EQ(flat.vertexCount(), 16U);
+    ASSERT_EQ(flat.triangleCount(), 24U);
+    EXPECT_EQ(flat.positions[8], cube->positions[0] + glm::vec3(10.0F, 0.0F, 0.0F));
+    EXPECT_EQ(flat.triangles[12], cube->triangles[0] + glm::uvec3(8U));
+}
+
+TEST(Flatten, AMirroringTransformKeepsTrianglesFacingOutward) {
+    DrawItem item;
+    item.mesh = std::make_shared<const Mesh>(makeCube());
+    item.model = glm::scale(glm::mat4(1.0F), glm::vec3(-1.0F, 1.0F, 1.0F));
+    const Mesh flat = flattenItems({item});
+    for (const glm::uvec3& t : flat.triangles) {
+        const glm::vec3 centroid =
+            (flat.positions[t.x] + flat.positions[t.y] + flat.positions[t.z]) / 3.0F;
+        const glm::vec3 normal = glm::cross(flat.positions[t.y] - flat.positions[t.x],
+                                            flat.positions[t.z] - flat.positions[t.x]);
+        EXPECT_GT(glm::dot(normal, centroid), 0.0F);
+    }
+}
+
+TEST(Flatten, TheCraneFlattensToEveryPartsTriangles) {
+    Viewer viewer;
+    viewer.pressKey("7");
+    const Mesh flat = flattenItems(viewer.currentObjectItems());
+    EXPECT_EQ(flat.triangleCount(), viewer.currentTriangleCount());
+    EXPECT_EQ(describeInvalidMesh(flat), "");
+}
+
+}  // namespace
+}  // namespace igstudio
