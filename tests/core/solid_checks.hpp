@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <glm/geometric.hpp>
-#include <map>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -36,6 +36,10 @@ inline double signedVolume(const Mesh& mesh) {
     return signedVolume(mesh, all);
 }
 
+inline std::uint64_t edgeKey(unsigned from, unsigned to) {
+    return (static_cast<std::uint64_t>(from) << 32U) | to;
+}
+
 // Triangles grouped into parts connected through edges (not through lone vertices).
 inline std::vector<std::vector<std::size_t>> edgeConnectedParts(const Mesh& mesh) {
     std::vector<std::size_t> parent(mesh.triangles.size());
@@ -47,25 +51,32 @@ inline std::vector<std::vector<std::size_t>> edgeConnectedParts(const Mesh& mesh
         }
         return i;
     };
-    std::map<std::pair<unsigned, unsigned>, std::size_t> owner;
+    // Each undirected edge with the triangle it came from; equal edges end up side by side.
+    std::vector<std::pair<std::uint64_t, std::size_t>> edges;
+    edges.reserve(3 * mesh.triangles.size());
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
         const glm::uvec3& t = mesh.triangles[i];
         for (const auto& [a, b] : {std::pair{t.x, t.y}, std::pair{t.y, t.z}, std::pair{t.z, t.x}}) {
-            const auto [it, inserted] = owner.emplace(std::minmax(a, b), i);
-            if (!inserted) {
-                parent[root(i)] = root(it->second);
-            }
+            edges.emplace_back(edgeKey(std::min(a, b), std::max(a, b)), i);
         }
     }
-    std::map<std::size_t, std::vector<std::size_t>> parts;
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t k = 1; k < edges.size(); ++k) {
+        if (edges[k].first == edges[k - 1].first) {
+            parent[root(edges[k].second)] = root(edges[k - 1].second);
+        }
+    }
+    std::vector<std::vector<std::size_t>> parts;
+    std::vector<std::size_t> index(mesh.triangles.size(), SIZE_MAX);
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        parts[root(i)].push_back(i);
+        std::size_t& slot = index[root(i)];
+        if (slot == SIZE_MAX) {
+            slot = parts.size();
+            parts.emplace_back();
+        }
+        parts[slot].push_back(i);
     }
-    std::vector<std::vector<std::size_t>> result;
-    for (auto& [key, part] : parts) {
-        result.push_back(std::move(part));
-    }
-    return result;
+    return parts;
 }
 
 // Every invariant of revolve()'s solids; `what` names the case in failure messages.
@@ -97,7 +108,8 @@ inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
 
     // No degenerate triangles, no unused vertices, each directed edge once with its opposite.
     std::vector<bool> used(mesh.positions.size(), false);
-    std::map<std::pair<unsigned, unsigned>, int> directed;
+    std::vector<std::uint64_t> directed;
+    directed.reserve(3 * mesh.triangles.size());
     std::size_t degenerate = 0;
     for (const glm::uvec3& t : mesh.triangles) {
         const glm::dvec3 a = mesh.positions[t.x];
@@ -107,16 +119,19 @@ inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
         degenerate +=
             (t.x == t.y || t.y == t.z || t.z == t.x || area <= 1e-12 * size * size) ? 1 : 0;
         used[t.x] = used[t.y] = used[t.z] = true;
-        ++directed[{t.x, t.y}];
-        ++directed[{t.y, t.z}];
-        ++directed[{t.z, t.x}];
+        directed.insert(directed.end(), {edgeKey(t.x, t.y), edgeKey(t.y, t.z), edgeKey(t.z, t.x)});
     }
     EXPECT_EQ(degenerate, 0U) << "degenerate triangles";
     EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << "unused vertices";
+    std::sort(directed.begin(), directed.end());
     std::size_t badEdges = 0;
-    for (const auto& [edge, count] : directed) {
-        const auto opposite = directed.find({edge.second, edge.first});
-        badEdges += (count != 1 || opposite == directed.end() || opposite->second != 1) ? 1 : 0;
+    for (std::size_t k = 0; k < directed.size(); ++k) {
+        const std::uint64_t edge = directed[k];
+        const bool repeated = k > 0 && directed[k - 1] == edge;
+        const std::uint64_t opposite =
+            edgeKey(static_cast<unsigned>(edge & 0xFFFFFFFFU), static_cast<unsigned>(edge >> 32U));
+        const bool paired = std::binary_search(directed.begin(), directed.end(), opposite);
+        badEdges += (repeated || !paired) ? 1 : 0;
     }
     EXPECT_EQ(badEdges, 0U) << "edges not shared by exactly two opposite triangles";
 
