@@ -20,7 +20,11 @@ TEST(Flatten, OneItemWithIdentityIsTheMeshItself) {
     const Mesh flat = flattenItems({item});
     EXPECT_EQ(flat.positions, cube.positions);
     EXPECT_EQ(flat.triangles, cube.triangles);
-    EXPECT_EQ(flat.normals, cube.normals);
+    ASSERT_EQ(flat.normals.size(), cube.normals.size());
+    for (std::size_t i = 0; i < cube.normals.size(); ++i) {
+        // Renormalised after the (identity) normal matrix: equal to rounding.
+        EXPECT_LT(glm::length(flat.normals[i] - cube.normals[i]), 1e-6F) << i;
+    }
 }
 
 TEST(Flatten, ItemsAreTransformedAndNumberedOneAfterTheOther) {
