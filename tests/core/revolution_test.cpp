@@ -456,6 +456,26 @@ TEST(RevolveTextured, VRunsByArcLengthFromTheTopAndPolesHaveAVertexPerWedge) {
     }
 }
 
+TEST(RevolveTextured, PartsMeetingOnTheAxisEachGetPolesAndVAcrossTheWholeProfile) {
+    const int sides = 5;
+    const std::vector<glm::vec3> hourglass = {{-1, 0, 0}, {0, 1, 0}, {-1, 2, 0}};
+    const Mesh mesh = revolveTextured(hourglass, {Axis::Y, sides});
+    EXPECT_EQ(describeInvalidMesh(mesh), "");
+    // Per part: a disc (centre + sides + 1), a side ring (sides + 1), a pole (sides).
+    EXPECT_EQ(mesh.vertexCount(), static_cast<std::size_t>(2 * (1 + 3 * sides + 2)));
+    EXPECT_GT(signedVolume(mesh), 0.0);
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+        const glm::vec3& p = mesh.positions[i];
+        const bool onAxis = p.x == 0.0F && p.z == 0.0F;
+        if (onAxis && p.y == 1.0F) {
+            EXPECT_FLOAT_EQ(mesh.texcoords[i].y, 0.5F);  // the waist: half-way along
+        }
+        if (!onAxis && mesh.normals[i].y == 0.0F) {
+            ADD_FAILURE() << "side normal without slope at " << i;
+        }
+    }
+}
+
 TEST(RevolveTextured, VIsMonotoneAlongThePawnAndNormalsFaceOutward) {
     for (Axis axis : kAxes) {
         const std::vector<glm::vec3> profile = placed(halfPlaneOf(kPawn), axis);
