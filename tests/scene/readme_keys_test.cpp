@@ -16,7 +16,9 @@ TEST(ReadmeKeys, EveryKeyOfTheTableIsInTheReadme) {
     text << file.rdbuf();
     const std::string readme = text.str();
     for (const KeyBinding& binding : keyTable()) {
-        EXPECT_NE(readme.find("`" + std::string(binding.key) + "`"), std::string::npos)
+        std::string quoted(1, '`');
+        quoted.append(binding.key).push_back('`');
+        EXPECT_NE(readme.find(quoted), std::string::npos)
             << "README.md does not list the key " << binding.key;
     }
 }
