@@ -289,3 +289,33 @@ TEST(PlyFormats, AsciiNumberSpellings) {
 
 }  // namespace
 }  // namespace igstudio
+
+namespace igstudio {
+namespace {
+
+TEST(PlyFormats, HeaderOddsThatRealFilesHave) {
+    const std::string text =
+        "ply\ncomment before the format line\nformat ascii 1\n\nobj_info scanner 7\n"
+        "element empty 0\nproperty float unused\nelement vertex 1\nproperty float x\n"
+        "comment between properties\nproperty float y\nproperty float z\nend_header\n"
+        "1 2 3\n";
+    const PlyReadResult result = readPlyFromMemory({text.data(), text.size()}, "odd.ply");
+    EXPECT_EQ(result.header.version, "1");
+    EXPECT_EQ(result.header.comments.size(), 2U);
+    EXPECT_EQ(result.header.objInfo.at(0), "scanner 7");
+    EXPECT_EQ(result.header.elements.size(), 2U);
+    EXPECT_EQ(result.mesh.positions.at(0), glm::vec3(1, 2, 3));
+    EXPECT_EQ(result.header.dataOffset, text.size() - 6);
+}
+
+TEST(PlyFormats, IntegerColorsOfOtherWidths) {
+    const std::string text =
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+        "property float z\nproperty ushort red\nproperty ushort green\nproperty ushort blue\n"
+        "property ushort alpha\nend_header\n0 0 0 65535 0 13107 65535\n";
+    const Mesh mesh = readPlyFromMemory({text.data(), text.size()}, "c.ply").mesh;
+    EXPECT_EQ(mesh.colors.at(0), glm::vec4(1.0F, 0.0F, 0.2F, 1.0F));
+}
+
+}  // namespace
+}  // namespace igstudio
