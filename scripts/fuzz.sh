@@ -24,7 +24,7 @@ for target in "${targets[@]}"; do
     mkdir -p "$out/corpus/$name"
     # -rss_limit_mb: an input that needs more memory than this is a bug, as a crash is.
     "$out/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-        -max_len=16384 -print_final_stats=1 -artifact_prefix="$out/$target-" \
+        -max_len=65536 -print_final_stats=1 -artifact_prefix="$out/$target-" \
         "$out/corpus/$name" "$root/tests/corpus/$name" >"$out/$target.log" 2>&1 &
     pids+=($!)
 done
