@@ -67,6 +67,8 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
         context.verticesOnly ? context.layout.vertexElement : header.elements.size() - 1;
     const std::uint64_t linesToRead = firstLines[lastElement + 1];
 
+    sizeVertexArrays(context);
+    sizeTriangles(context);
     const char* body = context.bytes.data() + header.dataOffset;
     const char* bodyEnd = context.bytes.data() + context.bytes.size();
     const unsigned threads =
@@ -108,7 +110,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
             }
         }
         const std::uint64_t firstFace = std::clamp(firstLine, faceBegin, faceEnd) - faceBegin;
-        sinks[k].emplace(context.triangles, static_cast<std::size_t>(firstFace),
+        sinks[k].emplace(context.mesh.triangles, static_cast<std::size_t>(firstFace),
                          context.layout.vertexCount, chunks == 1);
         try {
             AsciiChunk chunk(context, firstLines, linesToRead, bounds[k], bounds[k + 1], firstLine,
@@ -136,7 +138,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
         stats.merge(sink.stats());
     }
     if (face != kNoIndex) {
-        assembleTriangles(context.triangles, finished);
+        assembleTriangles(context.mesh.triangles, finished);
     }
     return stats;
 }

@@ -342,37 +342,47 @@ std::optional<std::pair<std::size_t, std::size_t>> separableFaces(const PlyBodyC
 
 template <bool Swap>
 FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& threading) {
-    TriangleSink sink(context.triangles, 0, context.layout.vertexCount, true);
+    const std::uint32_t vertexCount = context.layout.vertexCount;
     const auto faces = separableFaces(context);
     const unsigned threads =
         threading.threads > 0 ? threading.threads : std::thread::hardware_concurrency();
     if (faces && threads > 1 && faces->second - faces->first >= threading.minBytesPerThread) {
+        // Each job also sizes the arrays it fills: first touch of fresh memory is a large
+        // part of the whole load, and this way the two threads share it.
+        std::optional<TriangleSink> faceSink;
         bool trianglesOnly = false;
         std::exception_ptr error;
         runInParallel(2, [&](std::size_t job) {
             try {
                 if (job == 0) {
-                    BinaryReader<Swap>(context, sink).read(faces);
+                    sizeVertexArrays(context);
+                    TriangleSink unused({}, 0, vertexCount, true);
+                    BinaryReader<Swap>(context, unused).read(faces);
                 } else {
+                    sizeTriangles(context);
+                    faceSink.emplace(context.mesh.triangles, 0, vertexCount, true);
                     trianglesOnly =
-                        BinaryReader<Swap>(context, sink).readPackedTriangles(faces->first);
+                        BinaryReader<Swap>(context, *faceSink).readPackedTriangles(faces->first);
                 }
             } catch (...) {
+                // A failure of the face job only means the sequential read has to decide.
                 if (job == 0) {
                     error = std::current_exception();
                 }
             }
         });
         if (!error && trianglesOnly) {
-            assembleTriangles(context.triangles, std::span<const TriangleSink>(&sink, 1));
-            return sink.stats();
+            assembleTriangles(context.mesh.triangles, std::span<const TriangleSink>(&*faceSink, 1));
+            return faceSink->stats();
         }
         // Polygons or a malformed file: the sequential read finds where, as it always does.
-        sink = TriangleSink(context.triangles, 0, context.layout.vertexCount, true);
     }
+    sizeVertexArrays(context);
+    sizeTriangles(context);
+    TriangleSink sink(context.mesh.triangles, 0, vertexCount, true);
     BinaryReader<Swap>(context, sink).read();
     if (context.layout.faceElement != kNoIndex) {
-        assembleTriangles(context.triangles, std::span<const TriangleSink>(&sink, 1));
+        assembleTriangles(context.mesh.triangles, std::span<const TriangleSink>(&sink, 1));
     }
     return sink.stats();
 }

@@ -2,10 +2,12 @@
 
 #include <cstddef>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "core/mesh.hpp"
 #include "core/ply_faces.hpp"
 #include "core/ply_header.hpp"
 #include "core/ply_layout.hpp"
@@ -19,16 +21,38 @@ struct PlyThreading {
 };
 
 // What a body reader needs: the whole file, what the header said, where values go. The mesh
-// arrays are already sized from the header (after checkDeclaredCounts); `triangles` holds one
+// arrays have their capacity from the header (after checkDeclaredCounts) but no elements
+// yet: the reader sizes them, from the threads that fill them. `mesh.triangles` gets one
 // slot per declared face and is trimmed to the triangles actually made.
 struct PlyBodyContext {
     std::span<const char> bytes;
     const PlyHeader& header;
     const PlyMeshLayout& layout;
     const std::string& source;
+    Mesh& mesh;
     PlyMeshTarget target;
-    std::vector<glm::uvec3>& triangles;
+    std::size_t vertexSlots = 0;
+    std::size_t triangleSlots = 0;
     bool verticesOnly = false;
 };
+
+// First touch of the vertex arrays, within the capacity already reserved.
+inline void sizeVertexArrays(const PlyBodyContext& context) {
+    Mesh& mesh = context.mesh;
+    mesh.positions.resize(context.vertexSlots);
+    if (context.target.normals != nullptr) {
+        mesh.normals.resize(context.vertexSlots);
+    }
+    if (context.target.colors != nullptr) {
+        mesh.colors.resize(context.vertexSlots, glm::vec4(0.0F, 0.0F, 0.0F, 1.0F));
+    }
+    if (context.target.texcoords != nullptr) {
+        mesh.texcoords.resize(context.vertexSlots);
+    }
+}
+
+inline void sizeTriangles(const PlyBodyContext& context) {
+    context.mesh.triangles.resize(context.triangleSlots);
+}
 
 }  // namespace igstudio

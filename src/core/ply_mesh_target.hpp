@@ -19,12 +19,13 @@ struct PlyMeshTarget {
     glm::vec2* texcoords = nullptr;
     std::size_t vertexCapacity = 0;  // at most the declared count, less for a short file
 
-    explicit PlyMeshTarget(Mesh& mesh)
+    // Built once the arrays have their capacity: the pointers stay valid as they grow to it.
+    PlyMeshTarget(Mesh& mesh, const PlyMeshLayout& layout, std::size_t vertexSlots)
         : positions(mesh.positions.data()),
-          normals(mesh.normals.empty() ? nullptr : mesh.normals.data()),
-          colors(mesh.colors.empty() ? nullptr : mesh.colors.data()),
-          texcoords(mesh.texcoords.empty() ? nullptr : mesh.texcoords.data()),
-          vertexCapacity(mesh.positions.size()) {}
+          normals(layout.hasNormals ? mesh.normals.data() : nullptr),
+          colors(layout.hasColors ? mesh.colors.data() : nullptr),
+          texcoords(layout.hasTexcoords ? mesh.texcoords.data() : nullptr),
+          vertexCapacity(vertexSlots) {}
 
     void store(VertexRole role, std::size_t vertex, float value) const {
         switch (role) {

@@ -12,27 +12,24 @@
 namespace igstudio {
 namespace {
 
-// Sizes the mesh arrays from the header; only called once the file is known to be big enough.
-void allocateMesh(const PlyCapacity& capacity, const PlyMeshLayout& layout, bool verticesOnly,
-                  Mesh& mesh) {
-    const auto vertices = static_cast<std::size_t>(capacity.instances[layout.vertexElement]);
-    resizeWithHugePages(mesh.positions, vertices);
+// Reserves the mesh arrays from the header; only called once the file is known to be big
+// enough for what is reserved.
+void reserveMesh(const PlyMeshLayout& layout, std::size_t vertexSlots, std::size_t triangleSlots,
+                 bool verticesOnly, Mesh& mesh) {
+    reserveWithHugePages(mesh.positions, vertexSlots);
     if (verticesOnly) {
         return;
     }
     if (layout.hasNormals) {
-        resizeWithHugePages(mesh.normals, vertices);
+        reserveWithHugePages(mesh.normals, vertexSlots);
     }
     if (layout.hasColors) {
-        resizeWithHugePages(mesh.colors, vertices, glm::vec4(0.0F, 0.0F, 0.0F, 1.0F));
+        reserveWithHugePages(mesh.colors, vertexSlots);
     }
     if (layout.hasTexcoords) {
-        resizeWithHugePages(mesh.texcoords, vertices);
+        reserveWithHugePages(mesh.texcoords, vertexSlots);
     }
-    if (layout.faceElement != kNoIndex) {
-        resizeWithHugePages(mesh.triangles,
-                            static_cast<std::size_t>(capacity.instances[layout.faceElement]));
-    }
+    reserveWithHugePages(mesh.triangles, triangleSlots);
 }
 
 std::string shortageNote(const PlyHeader& header, std::size_t element) {
@@ -69,15 +66,17 @@ PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& 
     const std::size_t lastElement =
         options.verticesOnly ? layout.vertexElement : header.elements.size() - 1;
     const PlyCapacity capacity = checkDeclaredCounts(header, bytes.size(), sourceName, lastElement);
-    allocateMesh(capacity, layout, options.verticesOnly, result.mesh);
+    const auto vertexSlots = static_cast<std::size_t>(capacity.instances[layout.vertexElement]);
+    const auto triangleSlots =
+        layout.faceElement == kNoIndex
+            ? std::size_t{0}
+            : static_cast<std::size_t>(capacity.instances[layout.faceElement]);
+    reserveMesh(layout, vertexSlots, triangleSlots, options.verticesOnly, result.mesh);
 
-    const PlyBodyContext context{bytes,
-                                 header,
-                                 layout,
-                                 sourceName,
-                                 PlyMeshTarget(result.mesh),
-                                 result.mesh.triangles,
-                                 options.verticesOnly};
+    const PlyBodyContext context{
+        bytes,       header,        layout,
+        sourceName,  result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
+        vertexSlots, triangleSlots, options.verticesOnly};
     const FaceDropStats dropped = readBody(context, options, capacity);
 
     if (layout.faceElement != kNoIndex) {
