@@ -2,96 +2,174 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QFileDialog>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QFontDatabase>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
+#include <QVBoxLayout>
 
-#include "app/model_loading.hpp"
+#include "app/control_panel.hpp"
+#include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
-#include "core/load_error.hpp"
 #include "scene/status_text.hpp"
 
 namespace igstudio {
 
 MainWindow::MainWindow() {
     setWindowTitle("igstudio");
+    setAcceptDrops(true);
     view_ = new ViewerWidget(viewer_, this);
     setCentralWidget(view_);
+    panel_ = new ControlPanel(viewer_, this);
+    addDockWidget(Qt::RightDockWidgetArea, panel_);
     status_ = new QLabel(this);
     message_ = new QLabel(this);
+    message_->setObjectName("message");
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(message_);
     buildMenus();
     connect(view_, &ViewerWidget::stateChanged, this, &MainWindow::refreshStatus);
+    connect(view_, &ViewerWidget::stateChanged, panel_, &ControlPanel::refresh);
+    connect(view_, &QOpenGLWidget::frameSwapped, this, &MainWindow::refreshStatus);
     connect(view_, &ViewerWidget::pickReported, this, &MainWindow::showMessage);
+    connect(panel_, &ControlPanel::changed, view_, &ViewerWidget::sceneChanged);
     view_->setApplicationActionHandler([this](Action action) {
         if (action == Action::OpenModel) {
             chooseModel();
+        } else if (action == Action::SaveScreenshot) {
+            saveScreenshot();
         }
     });
-    resize(1024, 768);
+    resize(1180, 800);
+    const QSettings settings;
+    restoreGeometry(settings.value(settings_keys::kGeometry).toByteArray());
+    restoreState(settings.value(settings_keys::kWindowState).toByteArray());
     refreshStatus();
     view_->setFocus();
 }
 
 MainWindow::~MainWindow() = default;
 
-void MainWindow::buildMenus() {
-    QMenu* file = menuBar()->addMenu("&File");
-    QAction* open = file->addAction("&Open model...");
-    open->setShortcut(QKeySequence::Open);
-    connect(open, &QAction::triggered, this, &MainWindow::chooseModel);
-    file->addSeparator();
-    QAction* quit = file->addAction("&Quit");
-    quit->setShortcut(QKeySequence::Quit);
-    connect(quit, &QAction::triggered, this, &QWidget::close);
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QSettings settings;
+    settings.setValue(settings_keys::kGeometry, saveGeometry());
+    settings.setValue(settings_keys::kWindowState, saveState());
+    QMainWindow::closeEvent(event);
+}
 
+void MainWindow::buildMenus() {
+    buildFileMenu();
+    buildViewMenu();
+    buildHelpMenu();
+}
+
+void MainWindow::buildFileMenu() {
+    QMenu* file = menuBar()->addMenu("&File");
+    file->setObjectName("fileMenu");
+    const auto add = [&](const char* name, const QString& text, auto slot) {
+        QAction* action = file->addAction(text);
+        action->setObjectName(name);
+        connect(action, &QAction::triggered, this, slot);
+        return action;
+    };
+    add("openModel", "&Open model...", &MainWindow::chooseModel)->setShortcut(QKeySequence::Open);
+    add("openProfile", "Open &profile...", &MainWindow::chooseProfile);
+    add("openTexture", "Open &texture...", &MainWindow::chooseTexture);
+    file->addSeparator();
+    add("exportPly", "&Export PLY...", &MainWindow::chooseExport);
+    add("saveScreenshot", "Save &screenshot", [this] {
+        saveScreenshot();
+    })->setShortcut(QKeySequence(Qt::Key_F12));
+    file->addSeparator();
+    add("quit", "&Quit", &QWidget::close)->setShortcut(QKeySequence::Quit);
+}
+
+void MainWindow::buildViewMenu() {
     QMenu* viewMenu = menuBar()->addMenu("&View");
+    viewMenu->setObjectName("viewMenu");
     QAction* axes = viewMenu->addAction("&Axes");
+    axes->setObjectName("axes");
     axes->setCheckable(true);
     axes->setChecked(viewer_.axesVisible());
     connect(axes, &QAction::toggled, this, [this](bool on) {
         viewer_.setAxesVisible(on);
-        view_->update();
+        view_->sceneChanged();
     });
+    QAction* panel = panel_->toggleViewAction();
+    panel->setText("&Panel");
+    panel->setObjectName("panel");
+    viewMenu->addAction(panel);
+    helpAction_ = viewMenu->addAction("&Help overlay");
+    helpAction_->setObjectName("helpOverlay");
+    helpAction_->setCheckable(true);
+    connect(helpAction_, &QAction::toggled, this, [this](bool on) {
+        if (viewer_.helpVisible() != on) {
+            view_->apply(Action::ToggleHelp);
+        }
+    });
+}
+
+void MainWindow::buildHelpMenu() {
+    QMenu* help = menuBar()->addMenu("&Help");
+    help->setObjectName("helpMenu");
+    QAction* keys = help->addAction("&Keys");
+    keys->setObjectName("keys");
+    connect(keys, &QAction::triggered, this, &MainWindow::showKeys);
+    QAction* about = help->addAction("&About igstudio");
+    about->setObjectName("about");
+    connect(about, &QAction::triggered, this, &MainWindow::showAbout);
+}
+
+void MainWindow::showKeys() {
+    if (keysDialog_ == nullptr) {
+        keysDialog_ = new QDialog(this);
+        keysDialog_->setObjectName("keysDialog");
+        keysDialog_->setWindowTitle("igstudio keys");
+        auto* text = new QPlainTextEdit(QString::fromStdString(helpText()), keysDialog_);
+        text->setReadOnly(true);
+        text->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+        auto* layout = new QVBoxLayout(keysDialog_);
+        layout->addWidget(text);
+        keysDialog_->resize(560, 640);
+    }
+    keysDialog_->show();
+    keysDialog_->raise();
+}
+
+void MainWindow::showAbout() {
+    auto* box = new QMessageBox(QMessageBox::Information, "About igstudio",
+                                QString("igstudio %1\n\nA computer-graphics teaching viewer: "
+                                        "simple objects, PLY models, solids of revolution, a "
+                                        "hierarchical model, lighting, textures and picking.")
+                                    .arg(IGSTUDIO_VERSION),
+                                QMessageBox::Ok, this);
+    box->setObjectName("aboutBox");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
 }
 
 QString MainWindow::statusLine() const {
     return status_->text();
 }
 
+QString MainWindow::message() const {
+    return message_->text();
+}
+
 void MainWindow::refreshStatus() {
-    status_->setText(QString::fromStdString(statusText(viewer_)));
+    status_->setText(QString::fromStdString(statusText(viewer_)) +
+                     QString(" | frame %1 ms").arg(view_->lastFrameMilliseconds(), 0, 'f', 1));
+    const QSignalBlocker block(helpAction_);
+    helpAction_->setChecked(viewer_.helpVisible());
 }
 
 void MainWindow::showMessage(const QString& message) {
     message_->setText(message);
-}
-
-void MainWindow::chooseModel() {
-    const QString file =
-        QFileDialog::getOpenFileName(this, "Open a PLY model", QString(), "PLY models (*.ply)");
-    if (!file.isEmpty()) {
-        openModel(file);
-    }
-}
-
-QString MainWindow::openModel(const QString& file) {
-    try {
-        LoadedModel model = loadModel(file.toStdString());
-        viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name));
-        viewer_.apply(Action::ShowLoadedModel);
-        showMessage(model.warnings.empty() ? "loaded " + file
-                                           : QString::fromStdString(model.warnings.front()));
-        view_->update();
-        refreshStatus();
-        return {};
-    } catch (const LoadError& error) {
-        const QString message = QString::fromStdString(error.what());
-        showMessage(message);
-        fprintf(stderr, "igstudio: %s\n", error.what());
-        return message;
-    }
 }
 
 }  // namespace igstudio

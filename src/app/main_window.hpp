@@ -5,11 +5,18 @@
 
 #include "scene/viewer.hpp"
 
+class QAction;
+class QDialog;
+
 namespace igstudio {
 
+class ControlPanel;
 class ViewerWidget;
 
-// The main window: menus, the 3D view and a status line. Owns the Viewer.
+// The main window: menus, the 3D view, the side panel and a status line. Owns the Viewer.
+// Every file operation has a method without a dialog (used by the menus after their dialog,
+// by drag and drop, and by tests); each returns an empty string on success, else the message
+// it showed, and on failure the scene stays as it was.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
@@ -17,22 +24,51 @@ class MainWindow : public QMainWindow {
     MainWindow();
     ~MainWindow() override;
 
-    // Loads a PLY file as object 6 and shows it. On failure the message is shown and returned,
-    // and the scene stays as it was. Returns an empty string on success.
-    QString openModel(const QString& file);
+    // Loads a PLY file as object 6 and, if `show`, shows it.
+    QString openModel(const QString& file, bool show = true);
+    // Revolves a profile PLY about `axis` ("x", "y" or "z") with `sides` sides into object 6.
+    QString openProfile(const QString& file, const QString& axis = "y", int sides = 32);
+    // An image for the textured modes.
+    QString openTexture(const QString& file);
+    // Writes the current object (world space, the hierarchical model flattened) as binary PLY.
+    QString exportPly(const QString& file);
+    // Saves the 3D view as a PNG with a timestamped name in `directory` (default: the current
+    // directory if writable, else the Pictures folder). Returns the file written, or empty.
+    QString saveScreenshot(const QString& directory = QString());
 
     [[nodiscard]] Viewer& viewer() { return viewer_; }
     [[nodiscard]] ViewerWidget* view() { return view_; }
+    [[nodiscard]] ControlPanel* panel() { return panel_; }
     [[nodiscard]] QString statusLine() const;
+    [[nodiscard]] QString message() const;
+
+  protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
   private:
     void buildMenus();
+    void buildFileMenu();
+    void buildViewMenu();
+    void buildHelpMenu();
     void refreshStatus();
     void chooseModel();
+    void chooseProfile();
+    void chooseTexture();
+    void chooseExport();
+    void showKeys();
+    void showAbout();
     void showMessage(const QString& message);
+    QString fail(const QString& message);
+    void rememberDirectory(const QString& file);
+    [[nodiscard]] QString lastDirectory() const;
 
     Viewer viewer_;
     ViewerWidget* view_ = nullptr;
+    ControlPanel* panel_ = nullptr;
+    QAction* helpAction_ = nullptr;
+    QDialog* keysDialog_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* message_ = nullptr;
 };

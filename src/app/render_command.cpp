@@ -4,6 +4,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "app/help_overlay.hpp"
 #include "app/image_io.hpp"
 #include "app/state_options.hpp"
 #include "app/usage_error.hpp"
@@ -60,6 +61,9 @@ int runRenderCommand(const std::vector<std::string>& args) {
             return renderer.pick(frame, options.width, options.height, x, y, target.id());
         };
         replayEvents(viewer, options.events, pick, std::cout);
+        if (viewer.helpVisible()) {
+            renderer.setOverlay(drawHelpOverlayHeadless(options.width, options.height));
+        }
         const Frame frame = viewer.buildFrame();
         const int count = options.frames.value_or(1);
         std::vector<double> times;

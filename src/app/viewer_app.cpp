@@ -1,12 +1,16 @@
 #include "app/viewer_app.hpp"
 
 #include <QApplication>
+#include <QFileInfo>
+#include <QIcon>
+#include <QSettings>
 #include <QSurfaceFormat>
 #include <cstdlib>
 #include <iostream>
 #include <string_view>
 
 #include "app/main_window.hpp"
+#include "app/settings_keys.hpp"
 
 namespace igstudio {
 
@@ -54,10 +58,18 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     requestCoreProfile();
     QApplication application(argc, argv);
     QApplication::setApplicationName("igstudio");
+    QApplication::setOrganizationName("igstudio");
     QApplication::setApplicationVersion(IGSTUDIO_VERSION);
+    QApplication::setWindowIcon(QIcon::fromTheme("igstudio"));
     MainWindow window;
     if (!args.empty()) {
         window.openModel(QString::fromStdString(args.front()));
+    } else {
+        // The last model opened becomes object 6 again, without being shown.
+        const QString last = QSettings().value(settings_keys::kLastModel).toString();
+        if (!last.isEmpty() && QFileInfo::exists(last)) {
+            window.openModel(last, false);
+        }
     }
     window.show();
     return QApplication::exec();

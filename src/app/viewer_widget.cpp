@@ -7,6 +7,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "app/help_overlay.hpp"
 #include "app/qt_key_names.hpp"
 #include "render/renderer.hpp"
 #include "scene/key_table.hpp"
@@ -46,6 +47,15 @@ void ViewerWidget::setTexture(const RgbaImage& image) {
     update();
 }
 
+void ViewerWidget::apply(Action action) {
+    viewer_.apply(action);
+    changed();
+}
+
+void ViewerWidget::sceneChanged() {
+    changed();
+}
+
 void ViewerWidget::releaseGl() {
     if (renderer_ && context() != nullptr) {
         makeCurrent();
@@ -59,6 +69,7 @@ void ViewerWidget::initializeGL() {
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewerWidget::releaseGl,
             Qt::UniqueConnection);
     renderer_ = std::make_unique<Renderer>();
+    overlaySize_ = QSize();
 }
 
 void ViewerWidget::paintGL() {
@@ -74,6 +85,10 @@ void ViewerWidget::paintGL() {
     const int width = static_cast<int>(this->width() * ratio);
     const int height = static_cast<int>(this->height() * ratio);
     viewer_.setViewportSize(width, height);
+    if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {
+        renderer_->setOverlay(drawHelpOverlay(width, height, ratio));
+        overlaySize_ = QSize(width, height);
+    }
     renderer_->render(viewer_.buildFrame(), width, height, defaultFramebufferObject());
     for (const std::string& error : renderer_->takeErrors()) {
         glErrors_.append(QString::fromStdString(error));

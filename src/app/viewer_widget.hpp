@@ -27,6 +27,11 @@ class ViewerWidget : public QOpenGLWidget {
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
     void setTexture(const RgbaImage& image);
+    // Applies a scene action as its key would (menus and the panel use it).
+    void apply(Action action);
+    // The Viewer was changed from outside (the panel, a loaded file): redraw, restart or stop
+    // the animation clock, and emit stateChanged.
+    void sceneChanged();
     // Right-button release at a widget pixel (logical coordinates): the pick.
     void pickAt(const QPoint& position);
     // Frames drawn so far (for tests and the status line).
@@ -56,6 +61,7 @@ class ViewerWidget : public QOpenGLWidget {
     Viewer& viewer_;
     std::unique_ptr<Renderer> renderer_;
     std::optional<RgbaImage> pendingTexture_;
+    QSize overlaySize_;  // of the help overlay image the renderer holds
     std::function<void(Action)> applicationActions_;
     QTimer animationTimer_;
     QElapsedTimer clock_;

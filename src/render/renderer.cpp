@@ -10,6 +10,7 @@
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/overlay_pass.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
 
@@ -32,7 +33,7 @@ struct AxesVertex {
 };
 
 const char* passName(int pass) {
-    static const char* kNames[] = {"fill", "lines", "points", "axes", "pick"};
+    static const char* kNames[] = {"fill", "lines", "points", "axes", "pick", "overlay"};
     return kNames[pass];
 }
 
@@ -52,6 +53,7 @@ struct Renderer::State {
     unsigned axesVao = 0;
     unsigned axesBuffer = 0;
     std::unique_ptr<Framebuffer> pickTarget;
+    OverlayPass overlay;
     std::vector<std::string> errors;
 
     State() {
@@ -234,6 +236,10 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     if (frame.axes) {
         s.drawAxes(frame, viewProjection);
     }
+    if (frame.helpOverlay) {
+        s.overlay.draw(width, height);
+        s.checkErrors(5);
+    }
     glBindVertexArray(0);
 }
 
@@ -276,6 +282,14 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         return std::nullopt;
     }
     return PickHit{ids[0] - 1, ids[1]};
+}
+
+void Renderer::setOverlay(const RgbaImage& image) {
+    state_->overlay.setImage(image);
+}
+
+bool Renderer::hasOverlay() const {
+    return state_->overlay.hasImage();
 }
 
 void Renderer::setTexture(const RgbaImage& image) {

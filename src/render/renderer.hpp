@@ -30,6 +30,10 @@ class Renderer {
                                               int y, unsigned restoreFramebuffer);
 
     void setTexture(const RgbaImage& image);
+    // The image drawn over frames whose helpOverlay is on (top-left aligned, alpha-blended,
+    // one image pixel per framebuffer pixel). Uploaded once per call.
+    void setOverlay(const RgbaImage& image);
+    [[nodiscard]] bool hasOverlay() const;
 
     // GL errors seen since the last call, each naming the pass it followed.
     [[nodiscard]] std::vector<std::string> takeErrors();

@@ -56,6 +56,8 @@ struct Frame {
     Material material{};
     std::vector<DrawItem> items;
     std::optional<Selection> selection;
+    // The help overlay is drawn over the view (the renderer is given its image separately).
+    bool helpOverlay = false;
 };
 
 }  // namespace igstudio

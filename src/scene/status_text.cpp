@@ -1,7 +1,9 @@
 #include "scene/status_text.hpp"
 
+#include <iomanip>
 #include <sstream>
 
+#include "scene/crane.hpp"
 #include "scene/key_table.hpp"
 
 namespace igstudio {
@@ -28,6 +30,14 @@ std::string fillStyleName(FillStyle style) {
     return "?";
 }
 
+std::string dofText(const Dof& dof) {
+    const bool degrees = dof.kind() == DofKind::rotation;
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(degrees ? 0 : 2) << dof.name() << " " << dof.value()
+         << (degrees ? "\u00b0" : "") << " (" << dof.speed() << (degrees ? "\u00b0" : "") << "/s)";
+    return text.str();
+}
+
 std::string statusText(const Viewer& viewer) {
     std::ostringstream text;
     text << viewer.object() << " " << viewer.objectName() << " (" << viewer.currentVertexCount()
@@ -44,6 +54,10 @@ std::string statusText(const Viewer& viewer) {
     text << " | "
          << (viewer.camera().projection() == Projection::Perspective ? "perspective" : "parallel");
     text << " | animation " << (viewer.animating() ? "on" : "off");
+    text << " |";
+    for (const Dof& dof : viewer.crane().dofs()) {
+        text << " " << dofText(dof);
+    }
     if (const auto& selection = viewer.selection()) {
         text << " | selected object " << selection->object << " triangle " << selection->triangle;
     }

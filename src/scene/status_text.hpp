@@ -2,17 +2,22 @@
 
 #include <string>
 
+#include "scene/dof.hpp"
 #include "scene/viewer.hpp"
 
 namespace igstudio {
 
 // One line describing the viewer's state: object and counts, layers, style, lights, material,
-// projection, animation.
+// projection, animation, and each degree of freedom of the hierarchical model.
 [[nodiscard]] std::string statusText(const Viewer& viewer);
 
 // The help overlay: every key of the key table, grouped by practical.
 [[nodiscard]] std::string helpText();
 
 [[nodiscard]] std::string fillStyleName(FillStyle style);
+
+// A degree of freedom's name, value and speed, e.g. "slewing 30° (15°/s)" or
+// "trolley travel 0.80 (0.15/s)" (UTF-8).
+[[nodiscard]] std::string dofText(const Dof& dof);
 
 }  // namespace igstudio

@@ -356,6 +356,14 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
     selection_ = Selection{item.pickObject, item.firstTriangle + hit->triangle};
 }
 
+void Viewer::setDofValue(int index, double value) {
+    objects_->crane.dof(index).setValue(value);
+}
+
+void Viewer::setDofSpeed(int index, double speed) {
+    objects_->crane.dof(index).setSpeed(speed);
+}
+
 void Viewer::setViewportSize(int width, int height) {
     viewportWidth_ = std::max(width, 1);
     viewportHeight_ = std::max(height, 1);
@@ -372,6 +380,7 @@ Frame Viewer::buildFrame() const {
     frame.layers = layers_;
     frame.style = style_;
     frame.selection = selection_;
+    frame.helpOverlay = help_;
 
     const std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();

@@ -47,6 +47,10 @@ class Viewer {
     void advanceTime(double seconds);
     void applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame);
     void setViewportSize(int width, int height);
+    // Sets the hierarchical model's DOF `index` (0-based) to a value or speed, kept within its
+    // limits as the keys keep it (see Dof). An index out of range throws std::out_of_range.
+    void setDofValue(int index, double value);
+    void setDofSpeed(int index, double speed);
 
     [[nodiscard]] Frame buildFrame() const;
 

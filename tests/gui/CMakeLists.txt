@@ -1,9 +1,21 @@
 # Tests of the real window: they need a display (make test runs ctest under xvfb-run).
 set(CMAKE_AUTOMOC ON)
-file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(gui_tests ${IGSTUDIO_GUI_TEST_SOURCES})
-target_link_libraries(gui_tests PRIVATE igstudio_app Qt6::Test)
-target_compile_definitions(gui_tests PRIVATE
-  IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
-add_test(NAME gui_tests COMMAND gui_tests)
-set_tests_properties(gui_tests PROPERTIES TIMEOUT 300)
+
+function(igstudio_gui_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE igstudio_app Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
+    IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+igstudio_gui_test(gui_tests viewer_window_test.cpp)
+igstudio_gui_test(window_features_tests window_features_test.cpp)
+
+# HiDPI: the same window at a device pixel ratio of 2 (pixels, picking and the overlay).
+add_test(NAME window_features_tests_hidpi
+         COMMAND window_features_tests pickingUsesDevicePixels helpOverlayAppearsWithHAndGoesWithASecondH
+                 helpOverlayInTheWindowEqualsTheHeadlessOne)
+set_tests_properties(window_features_tests_hidpi PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "QT_SCALE_FACTOR=2")

@@ -1,0 +1,22 @@
+# `cpack -G DEB` in the build folder makes a Debian package of what `cmake --install` puts in
+# place. Library dependencies are found by dpkg-shlibdeps from the binary itself.
+set(CPACK_PACKAGE_NAME "igstudio")
+set(CPACK_PACKAGE_VENDOR "igstudio")
+set(CPACK_PACKAGE_CONTACT "igstudio maintainers <igstudio@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Computer-graphics teaching viewer for PLY models")
+set(CPACK_PACKAGE_DESCRIPTION
+    "igstudio shows simple objects, PLY models, solids of revolution and an articulated crane\n"
+    "in points, lines, chess and lit fill modes, with textures, two lights, three materials,\n"
+    "perspective and parallel cameras and colour-ID picking; it also renders any state to PNG\n"
+    "and exports meshes as PLY from the command line.")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_GENERATOR "DEB")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION "graphics")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# OpenGL comes from Mesa's drivers, loaded at run time by glvnd (not a link dependency); the
+# help overlay draws with DejaVu Sans Mono.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, libegl-mesa0, libglx-mesa0, fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "graphviz")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

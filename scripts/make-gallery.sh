@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Regenerates docs/gallery: one picture per practical feature, each drawn by `igstudio render`
+# from a --keys line, so every picture can be reproduced by hand with the line shown below.
+# Usage: scripts/make-gallery.sh BINARY OUTDIR   (MODELS=folder of the shared models, optional)
+set -euo pipefail
+
+if [[ $# -ne 2 ]]; then
+  echo "usage: $0 BINARY OUTDIR" >&2
+  exit 2
+fi
+binary=$1
+out=$2
+here=$(cd "$(dirname "$0")/.." && pwd)
+models=${MODELS:-$here/../shared/models}
+size=640x480
+mkdir -p "$out"
+
+# picture NAME KEYS [STATE OPTIONS...]
+picture() {
+  local name=$1 keys=$2
+  shift 2
+  "$binary" render --size "$size" "$@" --keys "$keys" -o "$out/$name.png" >/dev/null
+  echo "$out/$name.png"
+}
+
+# Pictures of the user's models need the shared model folder; without it they are left out.
+have() { [[ -f "$models/$1" ]]; }
+
+picture p1-cube-chess "2 F2 Left Left Up"
+picture p1-layers "2 p l Left Left Up"
+picture p1-tetrahedron-lines "1 f l p"
+picture p2-sphere-wireframe "5 l F4"
+picture p2-cone-cylinder-lit "4 F3 Up Up"
+if have meshes/beethoven.ply; then
+  picture p2-ply-beethoven "6 F4" --ply "$models/meshes/beethoven.ply"
+fi
+if have profiles/peon.ply; then
+  picture p2-revolved-pawn "6 l F4" --profile "$models/profiles/peon.ply" --sides 24
+fi
+picture p3-crane "7 F4 q q q q q q s s s s z z z z Up"
+picture p4-flat-shading "5 F3"
+picture p4-gouraud-shading "5 F4"
+picture p4-material "3 F4 m Up"
+picture p4-phong "5 F8 m m"
+if have textures/chess.jpg; then
+  picture p4-textured-board "8 F6 Up Up Up" --texture "$models/textures/chess.jpg"
+fi
+if have textures/UV.jpg; then
+  picture p4-textured-sphere "5 F7" --texture "$models/textures/UV.jpg"
+fi
+picture p5-parallel-projection "2 v Left Up"
+picture p5-array-pick "2 9 + pick:330,235 Up"
+picture viewer-help-overlay "7 F4 h"

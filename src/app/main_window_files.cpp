@@ -1,0 +1,216 @@
+// MainWindow's file operations: open, export, screenshot, drag and drop, remembered folders.
+#include <QDateTime>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QImageReader>
+#include <QMimeData>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QUrl>
+#include <cstdio>
+
+#include "app/image_io.hpp"
+#include "app/main_window.hpp"
+#include "app/model_loading.hpp"
+#include "app/profile_dialog.hpp"
+#include "app/settings_keys.hpp"
+#include "app/viewer_widget.hpp"
+#include "core/load_error.hpp"
+#include "core/ply_writer.hpp"
+#include "scene/flatten.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr const char* kPlyFilter = "PLY files (*.ply)";
+
+bool isPly(const QString& file) {
+    return QFileInfo(file).suffix().compare("ply", Qt::CaseInsensitive) == 0;
+}
+
+bool isImage(const QString& file) {
+    return QImageReader::supportedImageFormats().contains(
+        QFileInfo(file).suffix().toLower().toUtf8());
+}
+
+// The local files among a drag's URLs that the window can open.
+QStringList openableFiles(const QMimeData* data) {
+    QStringList files;
+    if (data == nullptr || !data->hasUrls()) {
+        return files;
+    }
+    for (const QUrl& url : data->urls()) {
+        const QString file = url.toLocalFile();
+        if (!file.isEmpty() && (isPly(file) || isImage(file))) {
+            files.append(file);
+        }
+    }
+    return files;
+}
+
+QString imageFilter() {
+    QStringList patterns;
+    for (const QByteArray& format : QImageReader::supportedImageFormats()) {
+        patterns.append("*." + QString::fromLatin1(format));
+    }
+    return "Images (" + patterns.join(' ') + ")";
+}
+
+}  // namespace
+
+QString MainWindow::fail(const QString& message) {
+    showMessage(message);
+    std::fprintf(stderr, "igstudio: %s\n", qPrintable(message));
+    return message;
+}
+
+QString MainWindow::lastDirectory() const {
+    return QSettings().value(settings_keys::kLastDirectory, QDir::homePath()).toString();
+}
+
+void MainWindow::rememberDirectory(const QString& file) {
+    QSettings().setValue(settings_keys::kLastDirectory, QFileInfo(file).absolutePath());
+}
+
+QString MainWindow::openModel(const QString& file, bool show) {
+    try {
+        LoadedModel model = loadModel(file.toStdString());
+        const QString name = QString::fromStdString(model.name);
+        viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
+                               std::move(model.texturedMesh));
+        if (show) {
+            viewer_.apply(Action::ShowLoadedModel);
+        }
+        showMessage(model.warnings.empty() ? (show ? "loaded " : "object 6 (press 6): ") + file
+                                           : QString::fromStdString(model.warnings.front()));
+        rememberDirectory(file);
+        QSettings().setValue(settings_keys::kLastModel, QFileInfo(file).absoluteFilePath());
+        view_->sceneChanged();
+        return {};
+    } catch (const LoadError& error) {
+        return fail(QString::fromStdString(error.what()));
+    }
+}
+
+QString MainWindow::openProfile(const QString& file, const QString& axis, int sides) {
+    try {
+        LoadedModel model = loadProfile(file.toStdString(), axis.toStdString(), sides);
+        viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
+                               std::move(model.texturedMesh));
+        viewer_.apply(Action::ShowLoadedModel);
+        showMessage(model.warnings.empty() ? "revolved " + file
+                                           : QString::fromStdString(model.warnings.front()));
+        rememberDirectory(file);
+        view_->sceneChanged();
+        return {};
+    } catch (const LoadError& error) {
+        return fail(QString::fromStdString(error.what()));
+    }
+}
+
+QString MainWindow::openTexture(const QString& file) {
+    try {
+        view_->setTexture(loadImage(file.toStdString()));
+        showMessage("texture " + file + " (F5-F7 show it)");
+        rememberDirectory(file);
+        return {};
+    } catch (const LoadError& error) {
+        return fail(QString::fromStdString(error.what()));
+    }
+}
+
+QString MainWindow::exportPly(const QString& file) {
+    try {
+        writePly(flattenItems(viewer_.currentObjectItems()), file.toStdString(),
+                 PlyFormat::BinaryLittleEndian);
+        showMessage("exported " + QString::fromStdString(viewer_.objectName()) + " to " + file);
+        rememberDirectory(file);
+        return {};
+    } catch (const std::exception& error) {
+        return fail(QString::fromStdString(error.what()));
+    }
+}
+
+QString MainWindow::saveScreenshot(const QString& directory) {
+    QString folder = directory;
+    if (folder.isEmpty()) {
+        folder = QFileInfo(QDir::currentPath()).isWritable()
+                     ? QDir::currentPath()
+                     : QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
+    }
+    const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
+    QString file = QDir(folder).filePath("igstudio-" + stamp + ".png");
+    for (int copy = 2; QFileInfo::exists(file); ++copy) {
+        file = QDir(folder).filePath(QString("igstudio-%1-%2.png").arg(stamp).arg(copy));
+    }
+    if (!view_->grabFramebuffer().save(file, "PNG")) {
+        fail("cannot write the screenshot " + file);
+        return {};
+    }
+    showMessage("screenshot saved to " + file);
+    return file;
+}
+
+void MainWindow::chooseModel() {
+    const QString file =
+        QFileDialog::getOpenFileName(this, "Open a PLY model", lastDirectory(), kPlyFilter);
+    if (!file.isEmpty()) {
+        openModel(file);
+    }
+}
+
+void MainWindow::chooseProfile() {
+    const QString file = QFileDialog::getOpenFileName(
+        this, "Open a profile to revolve (PLY vertices)", lastDirectory(), kPlyFilter);
+    if (file.isEmpty()) {
+        return;
+    }
+    if (const auto choice = askRevolution(this)) {
+        openProfile(file, choice->axis, choice->sides);
+    }
+}
+
+void MainWindow::chooseTexture() {
+    const QString file =
+        QFileDialog::getOpenFileName(this, "Open a texture image", lastDirectory(), imageFilter());
+    if (!file.isEmpty()) {
+        openTexture(file);
+    }
+}
+
+void MainWindow::chooseExport() {
+    const QString suggested =
+        QDir(lastDirectory()).filePath(QString::fromStdString(viewer_.objectName()) + ".ply");
+    const QString file = QFileDialog::getSaveFileName(this, "Export the current object as PLY",
+                                                      suggested, kPlyFilter);
+    if (!file.isEmpty()) {
+        exportPly(file);
+    }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (!openableFiles(event->mimeData()).isEmpty()) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QStringList files = openableFiles(event->mimeData());
+    if (files.isEmpty()) {
+        return;
+    }
+    event->acceptProposedAction();
+    for (const QString& file : files) {
+        if (isPly(file)) {
+            openModel(file);
+        } else {
+            openTexture(file);
+        }
+    }
+}
+
+}  // namespace igstudio

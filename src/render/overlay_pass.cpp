@@ -1,0 +1,47 @@
+#include "render/overlay_pass.hpp"
+
+#include "render/gl.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr int kOverlayUnit = 4;
+
+}  // namespace
+
+OverlayPass::OverlayPass() {
+    // A core profile draws nothing without a bound vertex array, even with no attributes.
+    glGenVertexArrays(1, &vao_);
+}
+
+OverlayPass::~OverlayPass() {
+    glDeleteVertexArrays(1, &vao_);
+}
+
+void OverlayPass::setImage(const RgbaImage& image) {
+    texture_.emplace(image);
+    imageHeight_ = image.height;
+}
+
+void OverlayPass::draw(int width, int height) {
+    if (!texture_) {
+        return;
+    }
+    glViewport(0, 0, width, height);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    // The framebuffer's alpha stays opaque, so a compositor never shows the desktop through.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    program_.use();
+    program_.set("uOverlay", kOverlayUnit);
+    program_.set("uBottom", height - imageHeight_);
+    texture_->bind(kOverlayUnit);
+    glBindVertexArray(vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+}
+
+}  // namespace igstudio

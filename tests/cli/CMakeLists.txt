@@ -1,0 +1,7 @@
+# The installed program as a user runs it: the igstudio binary, started as a process.
+add_executable(cli_tests cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE Qt6::Gui GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE IGSTUDIO_BINARY="$<TARGET_FILE:igstudio>"
+                                             IGSTUDIO_VERSION="${PROJECT_VERSION}")
+add_dependencies(cli_tests igstudio)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

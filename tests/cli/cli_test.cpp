@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <QImage>
+#include <QTemporaryDir>
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace {
+
+struct Run {
+    int status = -1;
+    std::string output;
+};
+
+// Runs igstudio with `arguments` (shell words) without any display, as a script or CI would.
+Run igstudio(const std::string& arguments) {
+    const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " +
+                                std::string(IGSTUDIO_BINARY) + " " + arguments + " 2>&1";
+    Run run;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) {
+        return run;
+    }
+    std::array<char, 4096> buffer{};
+    while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+        run.output += buffer.data();
+    }
+    const int status = pclose(pipe);
+    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+int differingPixels(const QImage& a, const QImage& b) {
+    int count = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+class Cli : public ::testing::Test {
+  protected:
+    QTemporaryDir folder_;
+    std::string file(const char* name) { return folder_.filePath(name).toStdString(); }
+
+    QImage render(const std::string& keys, const char* name) {
+        const Run run = igstudio("render --size 320x240 --keys \"" + keys + "\" -o " + file(name));
+        EXPECT_EQ(run.status, 0) << run.output;
+        EXPECT_EQ(run.output, "");
+        return QImage(QString::fromStdString(file(name)));
+    }
+};
+
+TEST_F(Cli, VersionIsOneLine) {
+    const Run run = igstudio("--version");
+    EXPECT_EQ(run.status, 0);
+    EXPECT_EQ(run.output, "igstudio " IGSTUDIO_VERSION "\n");
+}
+
+TEST_F(Cli, HelpNamesEveryCommand) {
+    const Run run = igstudio("--help");
+    EXPECT_EQ(run.status, 0);
+    for (const char* command : {"render", "export", "info", "graph", "--version"}) {
+        EXPECT_NE(run.output.find(command), std::string::npos) << command;
+    }
+}
+
+TEST_F(Cli, RenderShowsTheHelpOverlayOnlyAfterH) {
+    const QImage plain = render("2", "plain.png");
+    const QImage help = render("2 H", "help.png");
+    const QImage hidden = render("2 H h", "hidden.png");
+    ASSERT_EQ(plain.size(), QSize(320, 240));
+    ASSERT_EQ(help.size(), plain.size());
+    // The overlay's panel and text cover much of the frame; a second H takes all of it away.
+    EXPECT_GT(differingPixels(plain, help), 320 * 240 / 10);
+    EXPECT_EQ(differingPixels(plain, hidden), 0);
+    // Text is drawn: the panel holds both dark and light pixels.
+    int light = 0;
+    int dark = 0;
+    for (int y = 10; y < 120; ++y) {
+        for (int x = 10; x < 150; ++x) {
+            const int grey = qGray(help.pixel(x, y));
+            light += grey > 200 ? 1 : 0;
+            dark += grey < 60 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(light, 50);
+    EXPECT_GT(dark, 1000);
+}
+
+}  // namespace

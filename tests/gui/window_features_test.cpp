@@ -1,0 +1,345 @@
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialog>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QImage>
+#include <QLabel>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUrl>
+#include <thread>
+
+#include "app/control_panel.hpp"
+#include "app/help_overlay.hpp"
+#include "app/main_window.hpp"
+#include "app/settings_keys.hpp"
+#include "app/viewer_widget.hpp"
+#include "core/ply_reader.hpp"
+#include "render/framebuffer.hpp"
+#include "render/headless_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/crane.hpp"
+
+namespace igstudio {
+
+namespace {
+
+const QString kModels = IGSTUDIO_SHARED_MODELS;
+
+int differingPixels(const QImage& a, const QImage& b) {
+    int count = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+// Drags `files` onto `target` and drops them, as the window system delivers a drop.
+bool dropFiles(QWidget* target, const QStringList& files) {
+    QMimeData data;
+    QList<QUrl> urls;
+    for (const QString& file : files) {
+        urls.append(QUrl::fromLocalFile(file));
+    }
+    data.setUrls(urls);
+    const QPointF where(target->width() / 2.0, target->height() / 2.0);
+    QDragEnterEvent enter(where.toPoint(), Qt::CopyAction, &data, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(target, &enter);
+    if (!enter.isAccepted()) {
+        return false;
+    }
+    QDropEvent drop(where, Qt::CopyAction, &data, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(target, &drop);
+    return drop.isAccepted();
+}
+
+}  // namespace
+
+// The window's features beyond the keys: overlay, panel, menus, files, drag and drop, settings.
+class WindowFeaturesTest : public QObject {
+    Q_OBJECT
+
+  private:
+    std::unique_ptr<MainWindow> window_;
+    std::unique_ptr<QTemporaryDir> folder_;
+
+    ViewerWidget* view() { return window_->view(); }
+    Viewer& viewer() { return window_->viewer(); }
+    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
+    template <typename T>
+    T* child(const char* name) {
+        T* found = window_->findChild<T*>(name);
+        if (found == nullptr) {
+            qFatal("no child named %s", name);
+        }
+        return found;
+    }
+
+  private slots:
+    void init() {
+        QSettings().clear();
+        folder_ = std::make_unique<QTemporaryDir>();
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(900, 640);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+
+    void cleanup() {
+        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
+        window_.reset();
+        folder_.reset();
+    }
+
+    void helpOverlayAppearsWithHAndGoesWithASecondH() {
+        const QImage before = frame();
+        QTest::keyClick(view(), Qt::Key_H);
+        QVERIFY(viewer().helpVisible());
+        const QImage shown = frame();
+        // Text over a dark panel: a large part of the view changes.
+        QVERIFY(differingPixels(before, shown) > before.width() * before.height() / 10);
+        QVERIFY(child<QAction>("helpOverlay")->isChecked());
+        QTest::keyClick(view(), Qt::Key_H);
+        QCOMPARE(differingPixels(before, frame()), 0);
+        QVERIFY(!child<QAction>("helpOverlay")->isChecked());
+    }
+
+    void helpOverlayInTheWindowEqualsTheHeadlessOne() {
+        QTest::keyClick(view(), Qt::Key_H);
+        const QImage shown = frame();
+        Viewer headless;
+        headless.pressKey("h");
+        headless.setViewportSize(shown.width(), shown.height());
+        const RgbaImage overlay =
+            drawHelpOverlay(shown.width(), shown.height(), view()->devicePixelRatioF());
+        RgbaImage image;
+        // glvnd allows one window-system API per thread, and this one has Qt's GLX context.
+        std::thread([&] {
+            HeadlessContext context;
+            Renderer renderer;
+            renderer.setOverlay(overlay);
+            Framebuffer target(Framebuffer::Kind::Colour, shown.width(), shown.height());
+            renderer.render(headless.buildFrame(), shown.width(), shown.height(), target.id());
+            image = target.readColour();
+        }).join();
+        const QImage drawn(image.pixels.data(), image.width, image.height, image.width * 4,
+                           QImage::Format_RGBA8888);
+        QCOMPARE(differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
+    }
+
+    void panelControlsChangeTheViewer() {
+        auto* object = child<QComboBox>("object");
+        QTest::keyClick(object, Qt::Key_Down);
+        QCOMPARE(viewer().object(), 2);
+        QTest::mouseClick(child<QCheckBox>("points"), Qt::LeftButton);
+        QVERIFY(viewer().layers().points);
+        QTest::mouseClick(child<QCheckBox>("fill"), Qt::LeftButton);
+        QVERIFY(!viewer().layers().fill);
+        QTest::keyClick(child<QComboBox>("style"), Qt::Key_End);
+        QCOMPARE(viewer().fillStyle(), FillStyle::PhongLit);
+        QTest::mouseClick(child<QCheckBox>("light1"), Qt::LeftButton);
+        QVERIFY(!viewer().lightEnabled(1));
+        QTest::keyClick(child<QComboBox>("material"), Qt::Key_End);
+        QCOMPARE(viewer().materialIndex(), kMaterialCount - 1);
+        QTest::keyClick(child<QComboBox>("projection"), Qt::Key_Down);
+        QCOMPARE(viewer().camera().projection(), Projection::Parallel);
+        QTest::mouseClick(child<QCheckBox>("array"), Qt::LeftButton);
+        QVERIFY(viewer().arrayMode());
+        child<QSpinBox>("arraySize")->setValue(7);
+        QCOMPARE(viewer().arraySize(), 7);
+        QTest::mouseClick(child<QCheckBox>("animation"), Qt::LeftButton);
+        QVERIFY(viewer().animating());
+
+        const Dof& trolley = viewer().crane().dof(1);
+        QTest::keyClick(child<QSlider>("dof2"), Qt::Key_End);
+        QCOMPARE(trolley.value(), trolley.max());
+        QTest::keyClick(child<QSlider>("dof2"), Qt::Key_Home);
+        QCOMPARE(trolley.value(), trolley.min());
+        const double speed = viewer().crane().dof(0).speed();
+        QTest::keyClick(child<QDoubleSpinBox>("dofSpeed1"), Qt::Key_Up);
+        QCOMPARE(viewer().crane().dof(0).speed(), speed + viewer().crane().dof(0).speedStep());
+        // The panel's change reaches the status line too.
+        QVERIFY(window_->statusLine().contains("parallel"));
+    }
+
+    void keysUpdateThePanel() {
+        QTest::keyClick(view(), Qt::Key_7);
+        QCOMPARE(child<QComboBox>("object")->currentIndex(), 6);
+        QTest::keyClick(view(), Qt::Key_L);
+        QVERIFY(child<QCheckBox>("lines")->isChecked());
+        QTest::keyClick(view(), Qt::Key_F4);
+        QCOMPARE(child<QComboBox>("style")->currentIndex(),
+                 static_cast<int>(FillStyle::GouraudLit));
+        QTest::keyClick(view(), Qt::Key_J);
+        QVERIFY(!child<QCheckBox>("light0")->isChecked());
+        QTest::keyClick(view(), Qt::Key_M);
+        QCOMPARE(child<QComboBox>("material")->currentIndex(), 1);
+        QTest::keyClick(view(), Qt::Key_V);
+        QCOMPARE(child<QComboBox>("projection")->currentIndex(), 1);
+        QTest::keyClick(view(), Qt::Key_9);
+        QTest::keyClick(view(), Qt::Key_Plus);
+        QVERIFY(child<QCheckBox>("array")->isChecked());
+        QCOMPARE(child<QSpinBox>("arraySize")->value(), 4);
+        auto* slewing = child<QSlider>("dof1");
+        const int position = slewing->value();
+        QTest::keyClick(view(), Qt::Key_Q);
+        QVERIFY(slewing->value() > position);
+        const double speed = child<QDoubleSpinBox>("dofSpeed3")->value();
+        QTest::keyClick(view(), Qt::Key_U);
+        QVERIFY(child<QDoubleSpinBox>("dofSpeed3")->value() > speed);
+        QCOMPARE(child<QDoubleSpinBox>("dofSpeed3")->value(), viewer().crane().dof(2).speed());
+    }
+
+    void viewMenuTogglesAxesPanelAndOverlay() {
+        const QImage before = frame();
+        child<QAction>("axes")->trigger();
+        QVERIFY(!viewer().axesVisible());
+        QVERIFY(differingPixels(before, frame()) > 0);
+        QVERIFY(window_->panel()->isVisible());
+        child<QAction>("panel")->trigger();
+        QVERIFY(!window_->panel()->isVisible());
+        child<QAction>("panel")->trigger();
+        QVERIFY(window_->panel()->isVisible());
+        child<QAction>("helpOverlay")->trigger();
+        QVERIFY(viewer().helpVisible());
+        child<QAction>("helpOverlay")->trigger();
+        QVERIFY(!viewer().helpVisible());
+    }
+
+    void helpMenuShowsTheKeysAndAbout() {
+        child<QAction>("keys")->trigger();
+        auto* keys = child<QDialog>("keysDialog");
+        QVERIFY(keys->isVisible());
+        QVERIFY(keys->findChild<QPlainTextEdit*>()->toPlainText().contains("F12"));
+        keys->close();
+        child<QAction>("about")->trigger();
+        auto* about = child<QMessageBox>("aboutBox");
+        QVERIFY(about->isVisible());
+        QVERIFY(about->text().contains(IGSTUDIO_VERSION));
+        about->close();
+    }
+
+    void screenshotMenuAndF12SaveTimestampedPngs() {
+        const QString previous = QDir::currentPath();
+        QDir::setCurrent(folder_->path());
+        child<QAction>("saveScreenshot")->trigger();
+        QTest::keyClick(view(), Qt::Key_F12);
+        QDir::setCurrent(previous);
+        const QStringList shots = QDir(folder_->path()).entryList({"igstudio-*.png"}, QDir::Files);
+        QCOMPARE(shots.size(), 2);
+        QVERIFY(window_->message().contains(folder_->path()));
+        const QImage shot(QDir(folder_->path()).filePath(shots.front()));
+        QCOMPARE(shot.size(), frame().size());
+    }
+
+    void exportWritesTheCurrentObject() {
+        QTest::keyClick(view(), Qt::Key_7);
+        const QString file = folder_->filePath("crane.ply");
+        QCOMPARE(window_->exportPly(file), QString());
+        const Mesh mesh = readPly(file.toStdString()).mesh;
+        QCOMPARE(mesh.triangleCount(), viewer().currentTriangleCount());
+        QVERIFY(window_->message().contains(file));
+        QVERIFY(!window_->exportPly("/nonexistent/dir/x.ply").isEmpty());
+    }
+
+    void openProfileRevolvesIntoObject6() {
+        QCOMPARE(window_->openProfile(kModels + "/profiles/peon.ply", "y", 12), QString());
+        QCOMPARE(viewer().object(), 6);
+        QVERIFY(window_->statusLine().contains("revolved"));
+        QVERIFY(!window_->openProfile(kModels + "/profiles/peon.ply", "w", 12).isEmpty());
+        QCOMPARE(viewer().object(), 6);
+    }
+
+    void droppingAPlyLoadsObject6() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QVERIFY(dropFiles(window_.get(), {kModels + "/meshes/icosahedron_ascii.ply"}));
+        QCOMPARE(viewer().object(), 6);
+        QCOMPARE(viewer().currentTriangleCount(), std::size_t{20});
+        QCOMPARE(QSettings().value(settings_keys::kLastDirectory).toString(),
+                 QDir::cleanPath(kModels + "/meshes"));
+    }
+
+    void droppingAnImageSetsTheTexture() {
+        QTest::keyClick(view(), Qt::Key_8);
+        QTest::keyClick(view(), Qt::Key_F5);
+        const QImage before = frame();
+        QVERIFY(dropFiles(window_.get(), {kModels + "/textures/UV.jpg"}));
+        QVERIFY(window_->message().contains("UV.jpg"));
+        QVERIFY(differingPixels(before, frame()) > 1000);
+    }
+
+    void droppingOtherFilesIsRefused() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QVERIFY(!dropFiles(window_.get(), {kModels + "/README.md"}));
+        QCOMPARE(viewer().object(), 2);
+    }
+
+    void settingsRememberGeometryAndLastModel() {
+        window_->resize(700, 500);
+        const QSize size = window_->size();
+        QCOMPARE(window_->openModel(kModels + "/meshes/icosahedron_ascii.ply"), QString());
+        window_->close();
+        QCOMPARE(QSettings().value(settings_keys::kLastModel).toString(),
+                 QDir::cleanPath(kModels + "/meshes/icosahedron_ascii.ply"));
+        MainWindow again;
+        QCOMPARE(again.size(), size);
+    }
+
+    // The pick under a logical widget point is the headless pick at the device pixel under it.
+    void pickingUsesDevicePixels() {
+        QTest::keyClick(view(), Qt::Key_5);
+        const QPoint point(view()->width() / 2 + 7, view()->height() / 2 - 11);
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, point);
+        QVERIFY(viewer().selection().has_value());
+        const qreal ratio = view()->devicePixelRatioF();
+        const int width = static_cast<int>(view()->width() * ratio);
+        const int height = static_cast<int>(view()->height() * ratio);
+        Viewer headless;
+        headless.pressKey("5");
+        headless.setViewportSize(width, height);
+        std::optional<PickHit> hit;
+        std::thread([&] {
+            HeadlessContext context;
+            Renderer renderer;
+            Framebuffer target(Framebuffer::Kind::Colour, width, height);
+            hit = renderer.pick(headless.buildFrame(), width, height,
+                                static_cast<int>(point.x() * ratio),
+                                static_cast<int>(point.y() * ratio), target.id());
+        }).join();
+        QVERIFY(hit.has_value());
+        QCOMPARE(viewer().selection()->triangle, hit->triangle);
+    }
+};
+
+}  // namespace igstudio
+
+int main(int argc, char** argv) {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    // Settings go to a test location, never the user's.
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("igstudio-tests");
+    QApplication::setApplicationName("window-features");
+    igstudio::WindowFeaturesTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "window_features_test.moc"
