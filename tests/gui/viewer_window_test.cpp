@@ -18,7 +18,7 @@ namespace igstudio {
 class ViewerWindowTest : public QObject {
     Q_OBJECT
 
-  private:
+private:
     std::unique_ptr<MainWindow> window_;
 
     ViewerWidget* view() { return window_->view(); }
@@ -36,7 +36,7 @@ class ViewerWindowTest : public QObject {
         return count;
     }
 
-  private slots:
+private slots:
     void init() {
         window_ = std::make_unique<MainWindow>();
         window_->resize(640, 520);
