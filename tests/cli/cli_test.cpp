@@ -9,16 +9,16 @@
 
 namespace {
 
-struct Run {
+struct Result {
     int status = -1;
     std::string output;
 };
 
 // Runs igstudio with `arguments` (shell words) without any display, as a script or CI would.
-Run igstudio(const std::string& arguments) {
+Result igstudio(const std::string& arguments) {
     const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " +
                                 std::string(IGSTUDIO_BINARY) + " " + arguments + " 2>&1";
-    Run run;
+    Result run;
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) {
         return run;
@@ -48,7 +48,8 @@ class Cli : public ::testing::Test {
     std::string file(const char* name) { return folder_.filePath(name).toStdString(); }
 
     QImage render(const std::string& keys, const char* name) {
-        const Run run = igstudio("render --size 320x240 --keys \"" + keys + "\" -o " + file(name));
+        const Result run =
+            igstudio("render --size 640x480 --keys \"" + keys + "\" -o " + file(name));
         EXPECT_EQ(run.status, 0) << run.output;
         EXPECT_EQ(run.output, "");
         return QImage(QString::fromStdString(file(name)));
@@ -56,13 +57,13 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, VersionIsOneLine) {
-    const Run run = igstudio("--version");
+    const Result run = igstudio("--version");
     EXPECT_EQ(run.status, 0);
     EXPECT_EQ(run.output, "igstudio " IGSTUDIO_VERSION "\n");
 }
 
 TEST_F(Cli, HelpNamesEveryCommand) {
-    const Run run = igstudio("--help");
+    const Result run = igstudio("--help");
     EXPECT_EQ(run.status, 0);
     for (const char* command : {"render", "export", "info", "graph", "--version"}) {
         EXPECT_NE(run.output.find(command), std::string::npos) << command;
@@ -73,23 +74,23 @@ TEST_F(Cli, RenderShowsTheHelpOverlayOnlyAfterH) {
     const QImage plain = render("2", "plain.png");
     const QImage help = render("2 H", "help.png");
     const QImage hidden = render("2 H h", "hidden.png");
-    ASSERT_EQ(plain.size(), QSize(320, 240));
+    ASSERT_EQ(plain.size(), QSize(640, 480));
     ASSERT_EQ(help.size(), plain.size());
     // The overlay's panel and text cover much of the frame; a second H takes all of it away.
-    EXPECT_GT(differingPixels(plain, help), 320 * 240 / 10);
+    EXPECT_GT(differingPixels(plain, help), 640 * 480 / 10);
     EXPECT_EQ(differingPixels(plain, hidden), 0);
     // Text is drawn: the panel holds both dark and light pixels.
     int light = 0;
     int dark = 0;
-    for (int y = 10; y < 120; ++y) {
-        for (int x = 10; x < 150; ++x) {
+    for (int y = 20; y < 240; ++y) {
+        for (int x = 20; x < 300; ++x) {
             const int grey = qGray(help.pixel(x, y));
             light += grey > 200 ? 1 : 0;
-            dark += grey < 60 ? 1 : 0;
+            dark += grey < 100 ? 1 : 0;
         }
     }
-    EXPECT_GT(light, 50);
-    EXPECT_GT(dark, 1000);
+    EXPECT_GT(light, 200);
+    EXPECT_GT(dark, 20000);
 }
 
 }  // namespace
