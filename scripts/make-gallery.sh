@@ -37,17 +37,41 @@ fi
 if have profiles/peon.ply; then
   picture p2-revolved-pawn "6 l F4" --profile "$models/profiles/peon.ply" --sides 24
 fi
-picture p3-crane "7 F4 q q q q q q s s s s z z z z Up"
+picture p3-crane "7 F4 q q q q q q s s s s z z z z PgUp PgUp PgUp PgUp PgUp Up"
 picture p4-flat-shading "5 F3"
 picture p4-gouraud-shading "5 F4"
 picture p4-material "3 F4 m Up"
 picture p4-phong "5 F8 m m"
 if have textures/chess.jpg; then
-  picture p4-textured-board "8 F6 Up Up Up" --texture "$models/textures/chess.jpg"
+  picture p4-textured-board "8 F5 Up Up" --texture "$models/textures/chess.jpg"
 fi
 if have textures/UV.jpg; then
   picture p4-textured-sphere "5 F7" --texture "$models/textures/UV.jpg"
 fi
 picture p5-parallel-projection "2 v Left Up"
-picture p5-array-pick "2 9 + pick:330,235 Up"
-picture viewer-help-overlay "7 F4 h"
+picture p5-array-pick "2 9 pick:320,240 Left"
+picture viewer-help-overlay "7 F4 PgUp PgUp PgUp h"
+
+# The whole window (panel, status line), when a virtual X server and its tools are there. It
+# starts with fresh settings, so nothing the user opened before shows up.
+window_picture() {
+  local config
+  config=$(mktemp -d)
+  XDG_CONFIG_HOME=$config xvfb-run -a -s "-screen 0 1180x800x24" bash -c '
+    "$1" & app=$!
+    for _ in $(seq 100); do
+      window=$(xdotool search --onlyvisible --name "^igstudio$" 2>/dev/null | head -1)
+      [[ -n $window ]] && break
+      sleep 0.1
+    done
+    xdotool windowsize --sync "$window" 1180 800 windowmove --sync "$window" 0 0
+    xdotool key --window "$window" 7 F4 q q q q s s s z z Prior Prior Prior Prior Up 2>/dev/null
+    sleep 1
+    import -window root "$2"
+    kill $app' _ "$binary" "$out/viewer-window.png"
+  rm -rf "$config"
+  echo "$out/viewer-window.png"
+}
+if command -v xvfb-run >/dev/null && command -v xdotool >/dev/null && command -v import >/dev/null; then
+  window_picture
+fi

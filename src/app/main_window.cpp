@@ -28,10 +28,14 @@ MainWindow::MainWindow() {
     panel_ = new ControlPanel(viewer_, this);
     addDockWidget(Qt::RightDockWidgetArea, panel_);
     status_ = new QLabel(this);
+    // The whole state is one long line: on a narrow window it wraps rather than being cut.
+    status_->setWordWrap(true);
+    frameTime_ = new QLabel(this);
     message_ = new QLabel(this);
     message_->setObjectName("message");
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(message_);
+    statusBar()->addPermanentWidget(frameTime_);
     buildMenus();
     connect(view_, &ViewerWidget::stateChanged, this, &MainWindow::refreshStatus);
     connect(view_, &ViewerWidget::stateChanged, panel_, &ControlPanel::refresh);
@@ -157,13 +161,17 @@ QString MainWindow::statusLine() const {
     return status_->text();
 }
 
+QString MainWindow::frameTimeText() const {
+    return frameTime_->text();
+}
+
 QString MainWindow::message() const {
     return message_->text();
 }
 
 void MainWindow::refreshStatus() {
-    status_->setText(QString::fromStdString(statusText(viewer_)) +
-                     QString(" | frame %1 ms").arg(view_->lastFrameMilliseconds(), 0, 'f', 1));
+    status_->setText(QString::fromStdString(statusText(viewer_)));
+    frameTime_->setText(QString("frame %1 ms").arg(view_->lastFrameMilliseconds(), 0, 'f', 1));
     const QSignalBlocker block(helpAction_);
     helpAction_->setChecked(viewer_.helpVisible());
 }

@@ -41,6 +41,7 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] ControlPanel* panel() { return panel_; }
     [[nodiscard]] QString statusLine() const;
     [[nodiscard]] QString message() const;
+    [[nodiscard]] QString frameTimeText() const;
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -71,6 +72,7 @@ class MainWindow : public QMainWindow {
     QDialog* keysDialog_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* message_ = nullptr;
+    QLabel* frameTime_ = nullptr;
 };
 
 }  // namespace igstudio

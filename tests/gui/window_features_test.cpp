@@ -31,6 +31,7 @@
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
 #include "scene/crane.hpp"
+#include "scene/status_text.hpp"
 
 namespace igstudio {
 
@@ -174,6 +175,17 @@ class WindowFeaturesTest : public QObject {
         QCOMPARE(viewer().crane().dof(0).speed(), speed + viewer().crane().dof(0).speedStep());
         // The panel's change reaches the status line too.
         QVERIFY(window_->statusLine().contains("parallel"));
+    }
+
+    void statusLineShowsTheDofsAndTheFrameTime() {
+        QTest::keyClick(view(), Qt::Key_Q);
+        QVERIFY(window_->statusLine().contains(
+            QString::fromStdString(dofText(viewer().crane().dof(0)))));
+        QVERIFY(window_->statusLine().contains("slewing"));
+        QVERIFY(window_->statusLine().contains("hook height"));
+        view()->grabFramebuffer();
+        QVERIFY(window_->frameTimeText().startsWith("frame "));
+        QVERIFY(window_->frameTimeText().endsWith(" ms"));
     }
 
     void keysUpdateThePanel() {
