@@ -4,11 +4,11 @@ set(CPACK_PACKAGE_NAME "igstudio")
 set(CPACK_PACKAGE_VENDOR "igstudio")
 set(CPACK_PACKAGE_CONTACT "igstudio maintainers <igstudio@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Computer-graphics teaching viewer for PLY models")
-set(CPACK_PACKAGE_DESCRIPTION
-    "igstudio shows simple objects, PLY models, solids of revolution and an articulated crane\n"
-    "in points, lines, chess and lit fill modes, with textures, two lights, three materials,\n"
-    "perspective and parallel cameras and colour-ID picking; it also renders any state to PNG\n"
-    "and exports meshes as PLY from the command line.")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+       "igstudio shows simple objects, PLY models, solids of revolution and an articulated\n"
+       "crane in points, lines, chess and lit fill modes, with textures, two lights, three\n"
+       "materials, perspective and parallel cameras and colour-ID picking; it also renders any\n"
+       "state to PNG and exports meshes as PLY from the command line.")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_GENERATOR "DEB")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)

@@ -5,3 +5,8 @@ target_compile_definitions(cli_tests PRIVATE IGSTUDIO_BINARY="$<TARGET_FILE:igst
                                              IGSTUDIO_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_tests igstudio)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME install_puts_the_desktop_files_in_place
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install-check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
