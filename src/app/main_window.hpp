@@ -28,8 +28,11 @@ class MainWindow : public QMainWindow {
     QString openModel(const QString& file, bool show = true);
     // Revolves a profile PLY about `axis` ("x", "y" or "z") with `sides` sides into object 6.
     QString openProfile(const QString& file, const QString& axis = "y", int sides = 32);
-    // An image for the textured modes.
+    // An image for the textured modes; on failure the current texture stays.
     QString openTexture(const QString& file);
+    // A dropped file: a .ply becomes object 6, an image the texture; anything else is refused
+    // with a message.
+    QString openDroppedFile(const QString& file);
     // Writes the current object (world space, the hierarchical model flattened) as binary PLY.
     QString exportPly(const QString& file);
     // Saves the 3D view as a PNG with a timestamped name in `directory` (default: the current

@@ -119,8 +119,18 @@ QString MainWindow::openTexture(const QString& file) {
         rememberDirectory(file);
         return {};
     } catch (const LoadError& error) {
-        return fail(QString::fromStdString(error.what()));
+        return fail(QString::fromStdString(error.what()) + " (the current texture stays)");
     }
+}
+
+QString MainWindow::openDroppedFile(const QString& file) {
+    if (isPly(file)) {
+        return openModel(file);
+    }
+    if (isImage(file)) {
+        return openTexture(file);
+    }
+    return fail(file + ": not a PLY model (.ply) or an image igstudio can read");
 }
 
 QString MainWindow::exportPly(const QString& file) {
@@ -205,11 +215,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     }
     event->acceptProposedAction();
     for (const QString& file : files) {
-        if (isPly(file)) {
-            openModel(file);
-        } else {
-            openTexture(file);
-        }
+        openDroppedFile(file);
     }
 }
 

@@ -1,8 +1,8 @@
 # Tests of the real window: they need a display (make test runs ctest under xvfb-run).
 set(CMAKE_AUTOMOC ON)
 
-function(igstudio_gui_test name source)
-  add_executable(${name} ${source})
+function(igstudio_gui_test name)
+  add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE igstudio_app Qt6::Test)
   target_compile_definitions(${name} PRIVATE
     IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
@@ -10,7 +10,10 @@ function(igstudio_gui_test name source)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction()
 
-igstudio_gui_test(gui_tests viewer_window_test.cpp)
+# window_features_test.cpp has its own main(); every other file is part of gui_tests.
+file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp)
+igstudio_gui_test(gui_tests ${IGSTUDIO_GUI_TEST_SOURCES})
 igstudio_gui_test(window_features_tests window_features_test.cpp)
 
 # HiDPI: the same window at a device pixel ratio of 2 (pixels, picking and the overlay).

@@ -298,6 +298,8 @@ class WindowFeaturesTest : public QObject {
         QTest::keyClick(view(), Qt::Key_2);
         QVERIFY(!dropFiles(window_.get(), {kModels + "/README.md"}));
         QCOMPARE(viewer().object(), 2);
+        QVERIFY(window_->openDroppedFile(kModels + "/README.md").contains("README.md"));
+        QCOMPARE(viewer().object(), 2);
     }
 
     void settingsRememberGeometryAndLastModel() {
