@@ -208,7 +208,7 @@ QWidget* ControlPanel::buildDofGroup() {
         controls.speed->setRange(0.0, dof.maxSpeed());
         controls.speed->setSingleStep(dof.speedStep());
         controls.speed->setDecimals(dof.kind() == DofKind::rotation ? 0 : 2);
-        controls.speed->setSuffix("/s");
+        controls.speed->setSuffix(dof.kind() == DofKind::rotation ? "\u00b0/s" : "/s");
         connect(controls.slider, &QSlider::valueChanged, this,
                 [this, i](int position) { setDofFromSlider(i, position); });
         connect(controls.speed, &QDoubleSpinBox::valueChanged, this, [this, i](double speed) {
