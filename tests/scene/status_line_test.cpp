@@ -1,9 +1,8 @@
-#include "scene/status_text.hpp"
-
 #include <gtest/gtest.h>
 
 #include "scene/crane.hpp"
 #include "scene/key_table.hpp"
+#include "scene/status_text.hpp"
 
 namespace igstudio {
 namespace {
