@@ -1,9 +1,15 @@
-# The real igstudio binary fed hostile files and arguments: exit status and message, never a signal.
+# The program as a user runs it: the igstudio binary, started as a process. hostile_* feed it
+# hostile files and arguments: exit status and message, never a signal.
 file(GLOB IGSTUDIO_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(cli_tests ${IGSTUDIO_CLI_TEST_SOURCES})
-target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
-add_dependencies(cli_tests igstudio)
-target_compile_definitions(cli_tests PRIVATE
-  IGSTUDIO_BINARY="$<TARGET_FILE:igstudio>"
+target_link_libraries(cli_tests PRIVATE Qt6::Gui GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE IGSTUDIO_BINARY="$<TARGET_FILE:igstudio>"
+                                             IGSTUDIO_VERSION="${PROJECT_VERSION}"
   IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
+add_dependencies(cli_tests igstudio)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME install_puts_the_desktop_files_in_place
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install-check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

@@ -1,13 +1,29 @@
-# Tests of the real window: they need a display (make test runs ctest under xvfb-run). Each
-# *_test.cpp is its own QTest program with its own main().
+# Tests of the real window: they need a display (make test runs ctest under xvfb-run).
 set(CMAKE_AUTOMOC ON)
-file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(source ${IGSTUDIO_GUI_TEST_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(gui_${name} ${source})
-  target_link_libraries(gui_${name} PRIVATE igstudio_app Qt6::Test)
-  target_compile_definitions(gui_${name} PRIVATE
+
+function(igstudio_gui_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE igstudio_app Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
     IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
-  add_test(NAME gui_${name} COMMAND gui_${name})
-  set_tests_properties(gui_${name} PROPERTIES TIMEOUT 600)
-endforeach()
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+# window_features_test.cpp and viewer_robustness_test.cpp have their own main(); every other
+# file is part of gui_tests.
+file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/viewer_robustness_test.cpp)
+igstudio_gui_test(gui_tests ${IGSTUDIO_GUI_TEST_SOURCES})
+igstudio_gui_test(window_features_tests window_features_test.cpp)
+# Survival and the monkey test; slow under the sanitizers.
+igstudio_gui_test(viewer_robustness_tests viewer_robustness_test.cpp)
+set_tests_properties(viewer_robustness_tests PROPERTIES TIMEOUT 900)
+
+# HiDPI: the same window at a device pixel ratio of 2 (pixels, picking and the overlay).
+add_test(NAME window_features_tests_hidpi
+         COMMAND window_features_tests pickingUsesDevicePixels helpOverlayAppearsWithHAndGoesWithASecondH
+                 helpOverlayInTheWindowEqualsTheHeadlessOne)
+set_tests_properties(window_features_tests_hidpi PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "QT_SCALE_FACTOR=2")
