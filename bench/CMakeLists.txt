@@ -1,9 +1,27 @@
 # Benchmarks: Google Benchmark programs and the tools used to time whole processes.
+# scripts/run-benchmarks.sh runs them all (`make bench`).
 find_package(benchmark REQUIRED)
 
+add_library(igstudio_bench_meshes STATIC bench_meshes.cpp)
+target_link_libraries(igstudio_bench_meshes PUBLIC igstudio_core)
+
 add_executable(ply_bench ply_bench.cpp)
-target_link_libraries(ply_bench PRIVATE igstudio_core benchmark::benchmark)
+target_link_libraries(ply_bench PRIVATE igstudio_bench_meshes benchmark::benchmark)
+
+add_executable(geometry_bench geometry_bench.cpp)
+target_link_libraries(geometry_bench PRIVATE igstudio_bench_meshes benchmark::benchmark)
 
 # `igstudio info` without Qt, so core-only builds can time loading as a whole process.
 add_executable(ply_info ply_info_main.cpp ${PROJECT_SOURCE_DIR}/src/app/info_command.cpp)
 target_link_libraries(ply_info PRIVATE igstudio_core)
+
+# Peak memory of the viewer's load path, in a process of its own.
+add_executable(ply_peak_memory ply_peak_memory.cpp
+                               ${PROJECT_SOURCE_DIR}/src/app/model_loading.cpp)
+target_link_libraries(ply_peak_memory PRIVATE igstudio_bench_meshes)
+
+if(NOT IGSTUDIO_CORE_ONLY)
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE igstudio_bench_meshes igstudio_render
+                                             benchmark::benchmark)
+endif()

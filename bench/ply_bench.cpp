@@ -4,41 +4,17 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "bench_meshes.hpp"
 #include "core/mesh.hpp"
 #include "core/ply_reader.hpp"
 #include "core/ply_writer.hpp"
 
 namespace igstudio {
 namespace {
-
-// A wavy grid: 1415 x 1415 vertices, 2 x 1414 x 1414 = 3,998,792 triangles, coordinates with
-// full-length decimal expansions as scanned models have.
-Mesh makeGrid() {
-    constexpr unsigned kSide = 1415;
-    Mesh mesh;
-    mesh.positions.reserve(kSide * kSide);
-    for (unsigned j = 0; j < kSide; ++j) {
-        for (unsigned i = 0; i < kSide; ++i) {
-            const float x = static_cast<float>(i) / 7.3F;
-            const float y = static_cast<float>(j) / 7.3F;
-            mesh.positions.emplace_back(x, y, std::sin(x) * std::cos(y) * 3.7F);
-        }
-    }
-    mesh.triangles.reserve(2 * (kSide - 1) * (kSide - 1));
-    for (unsigned j = 0; j + 1 < kSide; ++j) {
-        for (unsigned i = 0; i + 1 < kSide; ++i) {
-            const unsigned a = j * kSide + i;
-            mesh.triangles.emplace_back(a, a + 1, a + kSide + 1);
-            mesh.triangles.emplace_back(a, a + kSide + 1, a + kSide);
-        }
-    }
-    return mesh;
-}
 
 std::filesystem::path benchFile(PlyFormat format) {
     return std::filesystem::temp_directory_path() /
@@ -47,7 +23,8 @@ std::filesystem::path benchFile(PlyFormat format) {
 
 void makeFilesOnce() {
     static const bool made = [] {
-        const Mesh mesh = makeGrid();
+        // 1415 x 1415 vertices: 3,998,792 triangles.
+        const Mesh mesh = makeWavyGrid(1415);
         for (PlyFormat format :
              {PlyFormat::Ascii, PlyFormat::BinaryLittleEndian, PlyFormat::BinaryBigEndian}) {
             writePly(mesh, benchFile(format), format);

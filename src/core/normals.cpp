@@ -5,6 +5,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "core/ply_memory.hpp"
+
 namespace igstudio {
 namespace {
 
@@ -28,18 +30,20 @@ bool isUsable(const glm::vec3& normal) {
 }  // namespace
 
 std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
+    // Big meshes: fresh memory is slow to touch here without huge pages (see ply_memory.hpp).
     std::vector<glm::vec3> normals;
-    normals.reserve(mesh.triangles.size());
-    for (const glm::uvec3& t : mesh.triangles) {
+    resizeWithHugePages(normals, mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const glm::uvec3& t = mesh.triangles[i];
         const glm::vec3& p0 = mesh.positions[t.x];
-        normals.push_back(
-            unitOrZero(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0)));
+        normals[i] = unitOrZero(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0));
     }
     return normals;
 }
 
 std::vector<glm::vec3> vertexNormals(const Mesh& mesh, std::span<const glm::vec3> faceNormals) {
-    std::vector<glm::vec3> sums(mesh.positions.size(), glm::vec3(0.0F));
+    std::vector<glm::vec3> sums;
+    resizeWithHugePages(sums, mesh.positions.size(), glm::vec3(0.0F));
     const std::size_t count = std::min(mesh.triangles.size(), faceNormals.size());
     for (std::size_t i = 0; i < count; ++i) {
         const glm::uvec3& t = mesh.triangles[i];
@@ -49,7 +53,8 @@ std::vector<glm::vec3> vertexNormals(const Mesh& mesh, std::span<const glm::vec3
     }
     // Dividing by the number of triangles (the seed's mean) does not change the direction,
     // but it makes "the mean vanishes" a test independent of the vertex's valence.
-    std::vector<unsigned> valence(mesh.positions.size(), 0U);
+    std::vector<unsigned> valence;
+    resizeWithHugePages(valence, mesh.positions.size(), 0U);
     for (std::size_t i = 0; i < count; ++i) {
         ++valence[mesh.triangles[i].x];
         ++valence[mesh.triangles[i].y];

@@ -1,116 +1,212 @@
 #include "core/topology.hpp"
 
 #include <algorithm>
-#include <deque>
+#include <glm/geometric.hpp>
+#include <utility>
+
+#include "core/ply_memory.hpp"
 
 namespace igstudio {
 
 namespace {
 
-struct HalfEdgeKey {
-    std::uint64_t key;  // (min << 32) | max
-    std::uint32_t triangle;
+// The half-edges of a mesh grouped by their smaller vertex (a counting sort, linear time) and,
+// within a group, sorted by (larger vertex, triangle): the uses of one undirected edge end up
+// next to each other without sorting all 3T half-edges globally, which cost most of the time.
+// Each entry packs (larger vertex << 32) | (triangle << 1) | (1 when it runs small to large);
+// 2^31 triangles would need 24 GB of indices, so the shift cannot overflow in practice.
+struct HalfEdgeGroups {
+    std::vector<std::uint32_t> start;  // group of vertex v: entries [start[v], start[v + 1])
+    std::vector<std::uint64_t> entries;
+
+    [[nodiscard]] static std::uint32_t other(std::uint64_t entry) {
+        return static_cast<std::uint32_t>(entry >> 32U);
+    }
+    [[nodiscard]] static std::uint32_t triangle(std::uint64_t entry) {
+        return static_cast<std::uint32_t>(entry & 0xFFFFFFFFU) >> 1U;
+    }
+    [[nodiscard]] static bool forward(std::uint64_t entry) { return (entry & 1U) != 0; }
 };
 
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
-    const std::uint64_t low = std::min(a, b);
-    const std::uint64_t high = std::max(a, b);
-    return (low << 32U) | high;
+constexpr std::size_t kInsertionSortLimit = 24;
+
+void sortGroup(std::uint64_t* begin, std::uint64_t* end) {
+    if (static_cast<std::size_t>(end - begin) > kInsertionSortLimit) {
+        std::sort(begin, end);
+        return;
+    }
+    for (std::uint64_t* i = begin + 1; i < end; ++i) {
+        const std::uint64_t value = *i;
+        std::uint64_t* j = i;
+        for (; j > begin && *(j - 1) > value; --j) {
+            *j = *(j - 1);
+        }
+        *j = value;
+    }
 }
 
-std::vector<HalfEdgeKey> sortedHalfEdges(const Mesh& mesh) {
-    std::vector<HalfEdgeKey> edges;
-    edges.reserve(mesh.triangles.size() * 3);
+enum class Degenerate { KeepTheirEdges, Skip };
+
+// Calls visit(from, to, triangle) for each edge of each triangle, skipping edges whose two ends
+// are the same vertex (they bound nothing) and, if asked, every triangle with a repeated index.
+template <class Visit>
+void forEachEdge(const Mesh& mesh, Degenerate degenerate, Visit&& visit) {
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::uvec3& tri = mesh.triangles[t];
-        edges.push_back({edgeKey(tri.x, tri.y), t});
-        edges.push_back({edgeKey(tri.y, tri.z), t});
-        edges.push_back({edgeKey(tri.z, tri.x), t});
+        if (degenerate == Degenerate::Skip &&
+            (tri.x == tri.y || tri.y == tri.z || tri.z == tri.x)) {
+            continue;
+        }
+        const std::uint32_t corners[4] = {tri.x, tri.y, tri.z, tri.x};
+        for (int i = 0; i < 3; ++i) {
+            if (corners[i] != corners[i + 1]) {
+                visit(corners[i], corners[i + 1], t);
+            }
+        }
     }
-    std::sort(edges.begin(), edges.end(), [](const HalfEdgeKey& a, const HalfEdgeKey& b) {
-        return a.key != b.key ? a.key < b.key : a.triangle < b.triangle;
+}
+
+HalfEdgeGroups groupHalfEdges(const Mesh& mesh, Degenerate degenerate) {
+    HalfEdgeGroups groups;
+    resizeWithHugePages(groups.start, mesh.positions.size() + 1);
+    forEachEdge(mesh, degenerate, [&](std::uint32_t a, std::uint32_t b, std::uint32_t) {
+        ++groups.start[std::min(a, b) + 1];
     });
-    return edges;
+    for (std::size_t v = 1; v < groups.start.size(); ++v) {
+        groups.start[v] += groups.start[v - 1];
+    }
+    // Fresh memory is slow to touch here (see ply_memory.hpp) and this is the biggest array.
+    resizeWithHugePages(groups.entries, groups.start.back());
+    std::vector<std::uint32_t> next;
+    resizeWithHugePages(next, groups.start.size() - 1);
+    std::copy(groups.start.begin(), groups.start.end() - 1, next.begin());
+    forEachEdge(mesh, degenerate, [&](std::uint32_t a, std::uint32_t b, std::uint32_t t) {
+        const std::uint64_t forward = a < b ? 1U : 0U;
+        groups.entries[next[std::min(a, b)]++] =
+            (std::uint64_t{std::max(a, b)} << 32U) | (std::uint64_t{t} << 1U) | forward;
+    });
+    for (std::size_t v = 0; v + 1 < groups.start.size(); ++v) {
+        sortGroup(groups.entries.data() + groups.start[v],
+                  groups.entries.data() + groups.start[v + 1]);
+    }
+    return groups;
+}
+
+// Calls visit(smaller, larger, first, last) once per undirected edge, with [first, last) its
+// entries (one per triangle using it, triangles in increasing order).
+template <class Visit>
+void forEachUndirectedEdge(const HalfEdgeGroups& groups, Visit&& visit) {
+    for (std::uint32_t v = 0; v + 1 < groups.start.size(); ++v) {
+        const std::uint32_t end = groups.start[v + 1];
+        for (std::uint32_t first = groups.start[v]; first < end;) {
+            const std::uint32_t other = HalfEdgeGroups::other(groups.entries[first]);
+            std::uint32_t last = first + 1;
+            while (last < end && HalfEdgeGroups::other(groups.entries[last]) == other) {
+                ++last;
+            }
+            visit(v, other, first, last);
+            first = last;
+        }
+    }
 }
 
 }  // namespace
 
 std::vector<glm::uvec2> uniqueEdges(const Mesh& mesh) {
-    std::vector<std::uint64_t> keys;
-    keys.reserve(mesh.triangles.size() * 3);
-    for (const glm::uvec3& tri : mesh.triangles) {
-        keys.push_back(edgeKey(tri.x, tri.y));
-        keys.push_back(edgeKey(tri.y, tri.z));
-        keys.push_back(edgeKey(tri.z, tri.x));
-    }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    const HalfEdgeGroups groups = groupHalfEdges(mesh, Degenerate::KeepTheirEdges);
     std::vector<glm::uvec2> edges;
-    edges.reserve(keys.size());
-    for (const std::uint64_t key : keys) {
-        const auto low = static_cast<std::uint32_t>(key >> 32U);
-        const auto high = static_cast<std::uint32_t>(key & 0xFFFFFFFFU);
-        if (low != high) {
-            edges.emplace_back(low, high);
-        }
-    }
+    edges.reserve(groups.entries.size() / 2 + 1);
+    forEachUndirectedEdge(groups, [&](std::uint32_t a, std::uint32_t b, std::uint32_t,
+                                      std::uint32_t) { edges.emplace_back(a, b); });
     return edges;
 }
 
 std::vector<std::uint8_t> chessColouring(const Mesh& mesh) {
     const std::size_t count = mesh.triangles.size();
-    const std::vector<HalfEdgeKey> halfEdges = sortedHalfEdges(mesh);
+    const HalfEdgeGroups groups = groupHalfEdges(mesh, Degenerate::KeepTheirEdges);
 
-    // Compressed adjacency: triangles that share an edge key are neighbours.
-    std::vector<std::uint32_t> degree(count + 1, 0);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-    pairs.reserve(halfEdges.size());
-    for (std::size_t begin = 0; begin < halfEdges.size();) {
-        std::size_t end = begin + 1;
-        while (end < halfEdges.size() && halfEdges[end].key == halfEdges[begin].key) {
-            ++end;
-        }
-        for (std::size_t i = begin; i + 1 < end; ++i) {
-            pairs.emplace_back(halfEdges[i].triangle, halfEdges[i + 1].triangle);
-        }
-        begin = end;
-    }
-    for (const auto& [a, b] : pairs) {
-        ++degree[a + 1];
-        ++degree[b + 1];
-    }
+    // Compressed adjacency: consecutive triangles around an edge are neighbours.
+    std::vector<std::uint32_t> offset;
+    resizeWithHugePages(offset, count + 1);
+    forEachUndirectedEdge(
+        groups, [&](std::uint32_t, std::uint32_t, std::uint32_t first, std::uint32_t last) {
+            for (std::uint32_t i = first; i + 1 < last; ++i) {
+                ++offset[HalfEdgeGroups::triangle(groups.entries[i]) + 1];
+                ++offset[HalfEdgeGroups::triangle(groups.entries[i + 1]) + 1];
+            }
+        });
     for (std::size_t i = 1; i <= count; ++i) {
-        degree[i] += degree[i - 1];
+        offset[i] += offset[i - 1];
     }
-    std::vector<std::uint32_t> neighbours(degree[count]);
-    std::vector<std::uint32_t> fill(degree.begin(), degree.end() - 1);
-    for (const auto& [a, b] : pairs) {
-        neighbours[fill[a]++] = b;
-        neighbours[fill[b]++] = a;
-    }
+    std::vector<std::uint32_t> neighbours;
+    resizeWithHugePages(neighbours, offset[count]);
+    std::vector<std::uint32_t> fill;
+    resizeWithHugePages(fill, count);
+    std::copy(offset.begin(), offset.end() - 1, fill.begin());
+    forEachUndirectedEdge(
+        groups, [&](std::uint32_t, std::uint32_t, std::uint32_t first, std::uint32_t last) {
+            for (std::uint32_t i = first; i + 1 < last; ++i) {
+                const std::uint32_t a = HalfEdgeGroups::triangle(groups.entries[i]);
+                const std::uint32_t b = HalfEdgeGroups::triangle(groups.entries[i + 1]);
+                neighbours[fill[a]++] = b;
+                neighbours[fill[b]++] = a;
+            }
+        });
 
+    // Breadth-first; every triangle enters the queue once, so a plain array serves as the queue.
     constexpr std::uint8_t kUnvisited = 0xFF;
-    std::vector<std::uint8_t> colour(count, kUnvisited);
-    std::deque<std::uint32_t> queue;
+    std::vector<std::uint8_t> colour;
+    resizeWithHugePages(colour, count, kUnvisited);
+    std::vector<std::uint32_t> queue;
+    resizeWithHugePages(queue, count);
     for (std::uint32_t start = 0; start < count; ++start) {
         if (colour[start] != kUnvisited) {
             continue;
         }
         colour[start] = 0;
-        queue.push_back(start);
-        while (!queue.empty()) {
-            const std::uint32_t t = queue.front();
-            queue.pop_front();
-            for (std::uint32_t n = degree[t]; n < degree[t + 1]; ++n) {
+        std::size_t head = 0;
+        std::size_t tail = 0;
+        queue[tail++] = start;
+        while (head < tail) {
+            const std::uint32_t t = queue[head++];
+            for (std::uint32_t n = offset[t]; n < offset[t + 1]; ++n) {
                 const std::uint32_t other = neighbours[n];
                 if (colour[other] == kUnvisited) {
                     colour[other] = static_cast<std::uint8_t>(1U - colour[t]);
-                    queue.push_back(other);
+                    queue[tail++] = other;
                 }
             }
         }
     }
     return colour;
+}
+
+bool isClosedAndConsistentlyOriented(const Mesh& mesh) {
+    const HalfEdgeGroups groups = groupHalfEdges(mesh, Degenerate::Skip);
+    if (groups.entries.empty()) {
+        return false;
+    }
+    bool closed = true;
+    forEachUndirectedEdge(
+        groups, [&](std::uint32_t, std::uint32_t, std::uint32_t first, std::uint32_t last) {
+            closed = closed && last - first == 2 &&
+                     HalfEdgeGroups::forward(groups.entries[first]) !=
+                         HalfEdgeGroups::forward(groups.entries[first + 1]);
+        });
+    return closed;
+}
+
+double signedVolume(const Mesh& mesh) {
+    // Each triangle spans a tetrahedron with the origin; their signed volumes add up to the
+    // enclosed one. Double precision: a million small terms of both signs.
+    double sixTimesVolume = 0.0;
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::dvec3 a(mesh.positions[t.x]);
+        const glm::dvec3 b(mesh.positions[t.y]);
+        const glm::dvec3 c(mesh.positions[t.z]);
+        sixTimesVolume += glm::dot(a, glm::cross(b, c));
+    }
+    return sixTimesVolume / 6.0;
 }
 
 }  // namespace igstudio

@@ -18,4 +18,14 @@ namespace igstudio {
 // colouring still alternates along the search. Disconnected parts are coloured separately.
 [[nodiscard]] std::vector<std::uint8_t> chessColouring(const Mesh& mesh);
 
+// Whether the triangles (those with three distinct indices) form closed surfaces with one
+// consistent orientation: every directed edge (a, b) is used by exactly one triangle and its
+// reverse (b, a) by exactly one other. Such a mesh shows only one side of its triangles from
+// outside, which is what makes back-face culling safe. False for a mesh without triangles.
+[[nodiscard]] bool isClosedAndConsistentlyOriented(const Mesh& mesh);
+
+// The volume enclosed by a closed mesh, positive when its triangles face outward
+// (counter-clockwise seen from outside), negative when it is inside out.
+[[nodiscard]] double signedVolume(const Mesh& mesh);
+
 }  // namespace igstudio

@@ -37,10 +37,12 @@ void makeBufferTexture(unsigned& buffer, unsigned& texture, GLenum format,
                        const std::vector<T>& data) {
     glGenBuffers(1, &buffer);
     glBindBuffer(GL_TEXTURE_BUFFER, buffer);
-    // An empty buffer texture is still a valid binding; give it one element.
-    const std::vector<T> safe = data.empty() ? std::vector<T>(1) : data;
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(safe.size() * sizeof(T)), safe.data(),
-                 GL_STATIC_DRAW);
+    // An empty buffer texture is still a valid binding; give it one element (no copy of the
+    // data otherwise: it can be tens of MB).
+    const T one{};
+    const bool empty = data.empty();
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>((empty ? 1 : data.size()) * sizeof(T)),
+                 empty ? &one : data.data(), GL_STATIC_DRAW);
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_BUFFER, texture);
     glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
@@ -57,7 +59,8 @@ GpuMesh::GpuMesh(const Mesh& mesh)
     : vertexCount_(mesh.positions.size()),
       triangleCount_(mesh.triangles.size()),
       hasColours_(mesh.hasColors()),
-      hasTexcoords_(mesh.hasTexcoords()) {
+      hasTexcoords_(mesh.hasTexcoords()),
+      cullsBackFaces_(isClosedAndConsistentlyOriented(mesh) && signedVolume(mesh) > 0.0) {
     glGenVertexArrays(1, &trianglesVao_);
     glBindVertexArray(trianglesVao_);
     positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);

@@ -9,7 +9,9 @@ namespace igstudio {
 // One mesh on the GPU, uploaded once: a vertex array for the triangles and one for the unique
 // edges (GL_LINES), the points drawn from the same vertex buffer, and per-triangle data (face
 // normals, chess colours) in buffer textures read with gl_PrimitiveID, so no vertex is duplicated.
-// Edges and per-triangle data are built the first time a frame needs them.
+// Edges and per-triangle data are built the first time a frame needs them. Whether back faces
+// may be culled is decided once, at upload: only for closed, consistently oriented meshes
+// whose triangles face outward (an open mesh like the chess board shows both sides).
 class GpuMesh {
   public:
     explicit GpuMesh(const Mesh& mesh);
@@ -29,6 +31,7 @@ class GpuMesh {
     [[nodiscard]] bool hasColours() const { return hasColours_; }
     [[nodiscard]] bool hasTexcoords() const { return hasTexcoords_; }
     [[nodiscard]] std::size_t triangleCount() const { return triangleCount_; }
+    [[nodiscard]] bool cullsBackFaces() const { return cullsBackFaces_; }
 
   private:
     struct BufferTexture {
@@ -52,6 +55,7 @@ class GpuMesh {
     bool edgesBuilt_ = false;
     bool hasColours_ = false;
     bool hasTexcoords_ = false;
+    bool cullsBackFaces_ = false;
 };
 
 }  // namespace igstudio

@@ -31,6 +31,24 @@ struct AxesVertex {
     glm::vec4 colour;
 };
 
+// Back faces of a closed mesh facing outward are always hidden behind its front faces, so they
+// are not drawn: about half the triangles of such a mesh never reach the rasteriser. A model
+// matrix that mirrors turns the triangles' counter-clockwise order into clockwise.
+void cullBackFacesIfClosed(const GpuMesh& gpu, const glm::mat4& model) {
+    if (!gpu.cullsBackFaces()) {
+        glDisable(GL_CULL_FACE);
+        return;
+    }
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(glm::determinant(glm::mat3(model)) < 0.0F ? GL_CW : GL_CCW);
+}
+
+void stopCulling() {
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
+}
+
 const char* passName(int pass) {
     static const char* kNames[] = {"fill", "lines", "points", "axes", "pick"};
     return kNames[pass];
@@ -164,8 +182,10 @@ struct Renderer::State {
             if (frame.style == FillStyle::FlatLit || frame.style == FillStyle::TextureFlatLit) {
                 gpu.bindFaceNormals(*item.mesh, kFaceNormalUnit);
             }
+            cullBackFacesIfClosed(gpu, item.model);
             gpu.drawTriangles();
         }
+        stopCulling();
         glDisable(GL_POLYGON_OFFSET_FILL);
         checkErrors(0);
     }
@@ -264,8 +284,10 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         GpuMesh& gpu = s.gpuMesh(frame.items[i].mesh);
         s.pickProgram.set("uModel", frame.items[i].model);
         s.pickProgram.set("uItem", static_cast<unsigned>(i));
+        cullBackFacesIfClosed(gpu, frame.items[i].model);
         gpu.drawTriangles();
     }
+    stopCulling();
     unsigned ids[2] = {0, 0};
     s.pickTarget->readIds(x, y, ids);
     glDisable(GL_SCISSOR_TEST);

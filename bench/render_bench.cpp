@@ -1,0 +1,254 @@
+// Off-screen frame times at 1024x768 on 1M-triangle meshes (a closed sphere and an open grid),
+// per layer and fill style, next to the floor: a minimal loop in the same program that draws the
+// same buffers with the same shaders and nothing else. Also the pick latency and the first
+// frame (upload plus the per-mesh data built on first use).
+#include <benchmark/benchmark.h>
+
+#include <glm/matrix.hpp>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench_meshes.hpp"
+#include "core/normals.hpp"
+#include "render/framebuffer.hpp"
+#include "render/gl.hpp"
+#include "render/gpu_mesh.hpp"
+#include "render/headless_context.hpp"
+#include "render/render_sync.hpp"
+#include "render/renderer.hpp"
+#include "render/shader_program.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+namespace {
+
+constexpr int kWidth = 1024;
+constexpr int kHeight = 768;
+constexpr unsigned kTriangles = 1'000'000;
+
+struct Mode {
+    const char* name;
+    const char* keys;  // pressed after 6 (the loaded model), as in --keys
+};
+
+// Fill styles first: the floor loop draws those with the mesh shader.
+const Mode kModes[] = {
+    {"fill solid", ""}, {"fill chess", "F2"}, {"fill flat", "F3"}, {"fill gouraud", "F4"},
+    {"lines", "f l"},   {"points", "f p"},    {"fill+lines", "l"},
+};
+constexpr int kModeCount = static_cast<int>(std::size(kModes));
+const char* const kMeshNames[] = {"closed sphere", "open grid"};
+
+std::shared_ptr<const Mesh> makeMesh(int index) {
+    Mesh mesh = index == 0 ? makeClosedSphere(kTriangles) : makeWavyGrid(708);
+    ensureVertexNormals(mesh);
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
+
+// One context for the whole program; meshes made once.
+struct Bench {
+    HeadlessContext context;
+    Renderer renderer;
+    Framebuffer target{Framebuffer::Kind::Colour, kWidth, kHeight};
+    std::shared_ptr<const Mesh> meshes[2] = {makeMesh(0), makeMesh(1)};
+};
+
+Bench& bench() {
+    static Bench instance;
+    return instance;
+}
+
+Frame frameFor(const std::shared_ptr<const Mesh>& mesh, const Mode& mode) {
+    Viewer viewer;
+    viewer.setViewportSize(kWidth, kHeight);
+    viewer.setLoadedModel(mesh, "bench");
+    viewer.setAxesVisible(false);
+    viewer.pressKey("6");
+    std::istringstream keys(mode.keys);
+    for (std::string key; keys >> key;) {
+        viewer.pressKey(key);
+    }
+    return viewer.buildFrame();
+}
+
+void label(benchmark::State& state, int mesh, int mode, const char* suffix = "") {
+    state.SetLabel(std::string(kMeshNames[mesh]) + ", " + kModes[mode].name + suffix);
+}
+
+void frame(benchmark::State& state) {
+    Bench& b = bench();
+    const int mesh = static_cast<int>(state.range(0));
+    const int mode = static_cast<int>(state.range(1));
+    const Frame frame = frameFor(b.meshes[mesh], kModes[mode]);
+    b.renderer.render(frame, kWidth, kHeight, b.target.id());  // upload, lazy data
+    waitForGpu();
+    for (auto _ : state) {
+        b.renderer.render(frame, kWidth, kHeight, b.target.id());
+        waitForGpu();
+    }
+    label(state, mesh, mode);
+}
+
+// The floor: the same shaders, uniforms set once, one draw call per layer, no other state.
+class FloorLoop {
+  public:
+    FloorLoop(const Mesh& mesh, const Frame& frame) : mesh_(mesh), gpu_(mesh) {
+        const glm::mat4 viewProjection = frame.projection * frame.view;
+        const glm::mat4& model = frame.items.front().model;
+        meshProgram_.use();
+        meshProgram_.set("uViewProjection", viewProjection);
+        meshProgram_.set("uModel", model);
+        meshProgram_.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(model))));
+        meshProgram_.set("uStyle", static_cast<int>(frame.style));
+        meshProgram_.set("uColour", frame.items.front().colour);
+        meshProgram_.set("uSelectedTriangle", -1);
+        meshProgram_.set("uChessClasses", 1);
+        meshProgram_.set("uFaceNormals", 2);
+        meshProgram_.set("uChessColours[1]", glm::vec3(1.0F));
+        for (int i = 0; i < 2; ++i) {
+            const Light& light = frame.lights[static_cast<std::size_t>(i)];
+            const std::string prefix = "uLights[" + std::to_string(i) + "].";
+            meshProgram_.set(prefix + "enabled", light.enabled);
+            meshProgram_.set(prefix + "position", light.position);
+            meshProgram_.set(prefix + "ambient", light.ambient);
+            meshProgram_.set(prefix + "diffuse", light.diffuse);
+            meshProgram_.set(prefix + "specular", light.specular);
+        }
+        meshProgram_.set("uMaterial.ambient", frame.material.ambient);
+        meshProgram_.set("uMaterial.diffuse", frame.material.diffuse);
+        meshProgram_.set("uMaterial.specular", frame.material.specular);
+        meshProgram_.set("uMaterial.shininess", frame.material.shininess);
+        meshProgram_.set("uEye", frame.eye);
+        gpu_.bindChessClasses(mesh, 1);
+        gpu_.bindFaceNormals(mesh, 2);
+        lineProgram_.use();
+        lineProgram_.set("uViewProjection", viewProjection);
+        lineProgram_.set("uModel", model);
+        lineProgram_.set("uPointSize", 6.0F);
+        fill_ = frame.layers.fill;
+        lines_ = frame.layers.lines;
+        points_ = frame.layers.points;
+    }
+
+    void draw(bool cull) {
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        if (cull) {
+            glEnable(GL_CULL_FACE);
+        } else {
+            glDisable(GL_CULL_FACE);
+        }
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (fill_) {
+            meshProgram_.use();
+            gpu_.drawTriangles();
+        }
+        if (lines_) {
+            lineProgram_.use();
+            lineProgram_.set("uRoundPoints", false);
+            gpu_.drawEdges(mesh_);
+        }
+        if (points_) {
+            lineProgram_.use();
+            lineProgram_.set("uRoundPoints", true);
+            gpu_.drawPoints();
+        }
+    }
+
+  private:
+    const Mesh& mesh_;
+    GpuMesh gpu_;
+    ShaderProgram meshProgram_{"mesh.vert", "mesh.frag", {"lighting"}};
+    ShaderProgram lineProgram_{"line.vert", "line.frag", {}};
+    bool fill_ = true;
+    bool lines_ = false;
+    bool points_ = false;
+};
+
+void floorLoop(benchmark::State& state) {
+    Bench& b = bench();
+    const int mesh = static_cast<int>(state.range(0));
+    const int mode = static_cast<int>(state.range(1));
+    const bool cull = state.range(2) != 0;
+    FloorLoop loop(*b.meshes[mesh], frameFor(b.meshes[mesh], kModes[mode]));
+    glBindFramebuffer(GL_FRAMEBUFFER, b.target.id());
+    glViewport(0, 0, kWidth, kHeight);
+    loop.draw(cull);
+    waitForGpu();
+    for (auto _ : state) {
+        loop.draw(cull);
+        waitForGpu();
+    }
+    glDisable(GL_CULL_FACE);
+    label(state, mesh, mode, cull ? ", culled" : "");
+}
+
+void pick(benchmark::State& state) {
+    Bench& b = bench();
+    const int mesh = static_cast<int>(state.range(0));
+    const Frame frame = frameFor(b.meshes[mesh], kModes[0]);
+    bool hit =
+        b.renderer.pick(frame, kWidth, kHeight, kWidth / 2, kHeight / 2, b.target.id()).has_value();
+    for (auto _ : state) {
+        hit = b.renderer.pick(frame, kWidth, kHeight, kWidth / 2, kHeight / 2, b.target.id())
+                  .has_value();
+    }
+    state.SetLabel(std::string(kMeshNames[mesh]) + (hit ? ", centre pixel hit" : ", missed"));
+}
+
+// A fresh renderer's first frame of a mode: mesh upload plus the data that mode builds on first
+// use (edges, chess colouring, face normals, closedness). Shader compilation is not timed.
+void firstFrame(benchmark::State& state) {
+    Bench& b = bench();
+    const int mesh = static_cast<int>(state.range(0));
+    const int mode = static_cast<int>(state.range(1));
+    const Frame frame = frameFor(b.meshes[mesh], kModes[mode]);
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto renderer = std::make_unique<Renderer>();
+        waitForGpu();
+        state.ResumeTiming();
+        renderer->render(frame, kWidth, kHeight, b.target.id());
+        waitForGpu();
+        state.PauseTiming();
+        renderer.reset();
+        state.ResumeTiming();
+    }
+    label(state, mesh, mode);
+}
+
+void frameArguments(benchmark::internal::Benchmark* benchmark) {
+    for (int mesh = 0; mesh < 2; ++mesh) {
+        for (int mode = 0; mode < kModeCount; ++mode) {
+            benchmark->Args({mesh, mode});
+        }
+    }
+}
+
+void floorArguments(benchmark::internal::Benchmark* benchmark) {
+    for (int mesh = 0; mesh < 2; ++mesh) {
+        for (int mode = 0; mode < kModeCount; ++mode) {
+            benchmark->Args({mesh, mode, 0});
+        }
+        benchmark->Args({mesh, 0, 1});
+    }
+}
+
+BENCHMARK(frame)->Apply(frameArguments)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(floorLoop)->Apply(floorArguments)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pick)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(firstFrame)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({0, 4})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace igstudio
+
+BENCHMARK_MAIN();
