@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <utility>
 
 #include "core/ply_memory.hpp"
 
@@ -27,38 +28,29 @@ bool isUsable(const glm::vec3& normal) {
            glm::dot(normal, normal) > 0.0F;
 }
 
-}  // namespace
-
-std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
-    // Big meshes: fresh memory is slow to touch here without huge pages (see ply_memory.hpp).
-    std::vector<glm::vec3> normals;
-    resizeWithHugePages(normals, mesh.triangles.size());
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        const glm::uvec3& t = mesh.triangles[i];
-        const glm::vec3& p0 = mesh.positions[t.x];
-        normals[i] = unitOrZero(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0));
-    }
-    return normals;
+glm::vec3 unitFaceNormal(const Mesh& mesh, const glm::uvec3& t) {
+    const glm::vec3& p0 = mesh.positions[t.x];
+    return unitOrZero(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0));
 }
 
-std::vector<glm::vec3> vertexNormals(const Mesh& mesh, std::span<const glm::vec3> faceNormals) {
+// The mean of the first `count` triangles' normals at each vertex, normalised; normalOf(i) gives
+// triangle i's. Dividing by the number of triangles (the seed's mean) does not change the
+// direction, but it makes "the mean vanishes" a test independent of the vertex's valence.
+template <class NormalOf>
+std::vector<glm::vec3> meanNormals(const Mesh& mesh, std::size_t count, NormalOf&& normalOf) {
     std::vector<glm::vec3> sums;
     resizeWithHugePages(sums, mesh.positions.size(), glm::vec3(0.0F));
-    const std::size_t count = std::min(mesh.triangles.size(), faceNormals.size());
-    for (std::size_t i = 0; i < count; ++i) {
-        const glm::uvec3& t = mesh.triangles[i];
-        sums[t.x] += faceNormals[i];
-        sums[t.y] += faceNormals[i];
-        sums[t.z] += faceNormals[i];
-    }
-    // Dividing by the number of triangles (the seed's mean) does not change the direction,
-    // but it makes "the mean vanishes" a test independent of the vertex's valence.
     std::vector<unsigned> valence;
     resizeWithHugePages(valence, mesh.positions.size(), 0U);
     for (std::size_t i = 0; i < count; ++i) {
-        ++valence[mesh.triangles[i].x];
-        ++valence[mesh.triangles[i].y];
-        ++valence[mesh.triangles[i].z];
+        const glm::uvec3& t = mesh.triangles[i];
+        const glm::vec3 normal = normalOf(i);
+        sums[t.x] += normal;
+        sums[t.y] += normal;
+        sums[t.z] += normal;
+        ++valence[t.x];
+        ++valence[t.y];
+        ++valence[t.z];
     }
     for (std::size_t v = 0; v < sums.size(); ++v) {
         const glm::vec3 mean = valence[v] > 0 ? sums[v] / static_cast<float>(valence[v]) : sums[v];
@@ -67,15 +59,37 @@ std::vector<glm::vec3> vertexNormals(const Mesh& mesh, std::span<const glm::vec3
     return sums;
 }
 
+}  // namespace
+
+std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
+    // Big meshes: fresh memory is slow to touch here without huge pages (see ply_memory.hpp).
+    std::vector<glm::vec3> normals;
+    resizeWithHugePages(normals, mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        normals[i] = unitFaceNormal(mesh, mesh.triangles[i]);
+    }
+    return normals;
+}
+
+std::vector<glm::vec3> vertexNormals(const Mesh& mesh, std::span<const glm::vec3> faceNormals) {
+    return meanNormals(mesh, std::min(mesh.triangles.size(), faceNormals.size()),
+                       [&](std::size_t i) { return faceNormals[i]; });
+}
+
+std::vector<glm::vec3> vertexNormals(const Mesh& mesh) {
+    return meanNormals(mesh, mesh.triangles.size(),
+                       [&](std::size_t i) { return unitFaceNormal(mesh, mesh.triangles[i]); });
+}
+
 void ensureVertexNormals(Mesh& mesh) {
     const bool complete = mesh.normals.size() == mesh.positions.size() &&
                           std::all_of(mesh.normals.begin(), mesh.normals.end(), isUsable);
     if (complete) {
         return;
     }
-    const std::vector<glm::vec3> computed = vertexNormals(mesh, faceNormals(mesh));
+    std::vector<glm::vec3> computed = vertexNormals(mesh);
     if (mesh.normals.size() != mesh.positions.size()) {
-        mesh.normals = computed;
+        mesh.normals = std::move(computed);
         return;
     }
     for (std::size_t v = 0; v < mesh.normals.size(); ++v) {

@@ -21,6 +21,9 @@ namespace igstudio {
 inline constexpr glm::vec3 kFallbackNormal{0.0F, 0.0F, 1.0F};
 [[nodiscard]] std::vector<glm::vec3> vertexNormals(const Mesh& mesh,
                                                    std::span<const glm::vec3> faceNormals);
+// The same as vertexNormals(mesh, faceNormals(mesh)) without the array of face normals, which
+// for a big mesh is the largest temporary of a load.
+[[nodiscard]] std::vector<glm::vec3> vertexNormals(const Mesh& mesh);
 
 // Gives the mesh vertex normals: normals it already has (from a file) are kept, except that
 // one which is not finite or has no length is replaced by the computed one; without normals

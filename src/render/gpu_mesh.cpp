@@ -65,8 +65,9 @@ GpuMesh::GpuMesh(const Mesh& mesh)
     glBindVertexArray(trianglesVao_);
     positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);
     attribute(kPositionAttribute, positionBuffer_, 3);
-    normalBuffer_ = uploadBuffer(
-        GL_ARRAY_BUFFER, mesh.hasNormals() ? mesh.normals : vertexNormals(mesh, faceNormals(mesh)));
+    // Meshes normally come with normals (ensureVertexNormals); uploaded without a copy.
+    normalBuffer_ = mesh.hasNormals() ? uploadBuffer(GL_ARRAY_BUFFER, mesh.normals)
+                                      : uploadBuffer(GL_ARRAY_BUFFER, vertexNormals(mesh));
     attribute(kNormalAttribute, normalBuffer_, 3);
     if (hasColours_) {
         colourBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.colors);

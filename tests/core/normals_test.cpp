@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include "core/ply_reader.hpp"
 #include "core/primitives.hpp"
 #include "core/solids.hpp"
 
@@ -113,6 +114,14 @@ TEST(EnsureVertexNormals, KeepsGoodNormalsAndRepairsOnlyBadOnes) {
     wrongCount.normals.assign(3, odd);
     ensureVertexNormals(wrongCount);
     EXPECT_EQ(wrongCount.normals, cube.normals);
+}
+
+TEST(VertexNormals, WithoutTheFaceNormalArrayTheyAreTheSame) {
+    Mesh beethoven = readPly(IGSTUDIO_SHARED_MODELS "/meshes/beethoven.ply").mesh;
+    beethoven.triangles.emplace_back(0, 0, 1);  // a degenerate triangle adds nothing
+    for (const Mesh& mesh : {beethoven, makeCube(), makeCone(7), Mesh{}}) {
+        EXPECT_EQ(vertexNormals(mesh), vertexNormals(mesh, faceNormals(mesh)));
+    }
 }
 
 }  // namespace
