@@ -25,3 +25,14 @@ if(NOT IGSTUDIO_CORE_ONLY)
   target_link_libraries(render_bench PRIVATE igstudio_bench_meshes igstudio_render
                                              benchmark::benchmark)
 endif()
+
+if(NOT IGSTUDIO_CORE_ONLY)
+  # A fresh process's first frames, with and without igstudio's allocator policy.
+  add_executable(first_frames first_frames.cpp)
+  target_link_libraries(first_frames PRIVATE igstudio_app)
+endif()
+if(NOT IGSTUDIO_CORE_ONLY)
+  # The window's first frame and the next ones (run under xvfb-run).
+  add_executable(window_startup window_startup.cpp)
+  target_link_libraries(window_startup PRIVATE igstudio_app)
+endif()

@@ -17,6 +17,8 @@ bool environmentSet(const char* name) {
     return value != nullptr && *value != '\0';
 }
 
+}  // namespace
+
 void requestCoreProfile() {
     QSurfaceFormat format;
     format.setVersion(3, 3);
@@ -25,8 +27,6 @@ void requestCoreProfile() {
     format.setSamples(0);
     QSurfaceFormat::setDefaultFormat(format);
 }
-
-}  // namespace
 
 bool displayAvailable() {
     if (const char* platform = std::getenv("QT_QPA_PLATFORM")) {

@@ -13,4 +13,7 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args);
 // Qt platform, if forced, is one that can show an OpenGL window).
 [[nodiscard]] bool displayAvailable();
 
+// The OpenGL 3.3 core format every window asks for; must be set before the QApplication exists.
+void requestCoreProfile();
+
 }  // namespace igstudio

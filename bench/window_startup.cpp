@@ -1,0 +1,75 @@
+// The window's startup on the default scene: from main() to the end of the first paint, then
+// the interval between the next frames when redrawing as fast as possible (each includes Qt's
+// composition of the widget, so it is what a user sees). Needs a display (run under xvfb-run).
+//   window_startup [--keep-freed-memory] [--frames N]
+// --keep-freed-memory: see first_frames.cpp.
+#include <malloc.h>
+#include <sys/resource.h>
+
+#include <QApplication>
+#include <QTimer>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/main_window.hpp"
+#include "app/viewer_app.hpp"
+#include "app/viewer_widget.hpp"
+
+int main(int argc, char** argv) {
+    const auto start = std::chrono::steady_clock::now();
+    int frames = 10;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--keep-freed-memory") {
+            mallopt(M_MMAP_THRESHOLD, 32 << 20);
+            mallopt(M_TRIM_THRESHOLD, 1 << 30);
+        } else if (arg == "--frames" && i + 1 < argc) {
+            frames = std::stoi(argv[++i]);
+        } else {
+            std::fprintf(stderr, "usage: window_startup [--keep-freed-memory] [--frames N]\n");
+            return 2;
+        }
+    }
+    const auto sinceStart = [&] {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    };
+    igstudio::requestCoreProfile();
+    int qtArgc = 1;
+    QApplication application(qtArgc, argv);
+    igstudio::MainWindow window;
+    window.resize(1024, 768);
+    window.show();
+    igstudio::ViewerWidget& view = *window.view();
+    const auto pageFaults = [] {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        return usage.ru_minflt + usage.ru_majflt;
+    };
+    std::vector<double> paintEnds;
+    std::vector<long> faults;
+    QTimer poll;
+    poll.setInterval(0);
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        if (view.framesDrawn() <= static_cast<int>(paintEnds.size())) {
+            return;
+        }
+        paintEnds.push_back(sinceStart());
+        faults.push_back(pageFaults());
+        if (static_cast<int>(paintEnds.size()) >= frames) {
+            QApplication::quit();
+            return;
+        }
+        view.update();
+    });
+    poll.start();
+    QApplication::exec();
+    std::printf("first frame painted: %.1f ms after main()\n", paintEnds.front());
+    for (std::size_t i = 1; i < paintEnds.size(); ++i) {
+        std::printf("frame %zu: %.2f ms after the previous one, %ld page faults\n", i + 1,
+                    paintEnds[i] - paintEnds[i - 1], faults[i] - faults[i - 1]);
+    }
+    return 0;
+}
