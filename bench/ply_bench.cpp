@@ -1,5 +1,6 @@
-// PLY loading speed on a generated 4M-triangle mesh in each format, next to the time it
-// takes just to read the same file's bytes from the page cache.
+// PLY loading speed on generated meshes of 250K, 1M and 4M triangles in each format, next to
+// the time it takes just to read the same file's bytes from the page cache. Arguments:
+// (format, grid side); the label says the format, the counters the file size and triangles.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,31 +17,58 @@
 namespace igstudio {
 namespace {
 
-std::filesystem::path benchFile(PlyFormat format) {
+// Grid sides: 2 (side - 1)^2 triangles, about 250K, 1M and 4M.
+constexpr unsigned kSides[] = {354, 708, 1415};
+
+std::filesystem::path benchFile(PlyFormat format, unsigned side) {
     return std::filesystem::temp_directory_path() /
-           ("igstudio_bench_" + formatName(format) + ".ply");
+           ("igstudio_bench_" + formatName(format) + "_" + std::to_string(side) + ".ply");
 }
 
-void makeFilesOnce() {
-    static const bool made = [] {
-        // 1415 x 1415 vertices: 3,998,792 triangles.
-        const Mesh mesh = makeWavyGrid(1415);
-        for (PlyFormat format :
-             {PlyFormat::Ascii, PlyFormat::BinaryLittleEndian, PlyFormat::BinaryBigEndian}) {
-            writePly(mesh, benchFile(format), format);
-        }
-        return true;
-    }();
-    static_cast<void>(made);
+void makeFilesOnce(unsigned side) {
+    const PlyFormat formats[] = {PlyFormat::Ascii, PlyFormat::BinaryLittleEndian,
+                                 PlyFormat::BinaryBigEndian};
+    bool missing = false;
+    for (PlyFormat format : formats) {
+        missing = missing || !std::filesystem::exists(benchFile(format, side));
+    }
+    if (!missing) {
+        return;
+    }
+    const Mesh mesh = makeWavyGrid(side);
+    for (PlyFormat format : formats) {
+        writePly(mesh, benchFile(format, side), format);
+    }
 }
 
 PlyFormat formatOf(const benchmark::State& state) {
     return static_cast<PlyFormat>(state.range(0));
 }
 
+std::filesystem::path fileOf(const benchmark::State& state) {
+    const auto side = static_cast<unsigned>(state.range(1));
+    makeFilesOnce(side);
+    return benchFile(formatOf(state), side);
+}
+
+void describe(benchmark::State& state, std::size_t size) {
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * size));
+    state.SetLabel(formatName(formatOf(state)));
+    const auto side = static_cast<double>(state.range(1));
+    state.counters["file_bytes"] = static_cast<double>(size);
+    state.counters["triangles"] = 2.0 * (side - 1.0) * (side - 1.0);
+}
+
+void allSizes(benchmark::internal::Benchmark* benchmark) {
+    for (const unsigned side : kSides) {
+        for (int format = 0; format < 3; ++format) {
+            benchmark->Args({format, side});
+        }
+    }
+}
+
 void readFileBytes(benchmark::State& state) {
-    makeFilesOnce();
-    const std::filesystem::path file = benchFile(formatOf(state));
+    const std::filesystem::path file = fileOf(state);
     const auto size = static_cast<std::size_t>(std::filesystem::file_size(file));
     std::vector<char> buffer(size);
     for (auto _ : state) {
@@ -56,24 +84,21 @@ void readFileBytes(benchmark::State& state) {
         close(fd);
         benchmark::DoNotOptimize(buffer.data());
     }
-    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * size));
-    state.SetLabel(formatName(formatOf(state)));
+    describe(state, size);
 }
 
 void loadPly(benchmark::State& state) {
-    makeFilesOnce();
-    const std::filesystem::path file = benchFile(formatOf(state));
+    const std::filesystem::path file = fileOf(state);
     const auto size = static_cast<std::size_t>(std::filesystem::file_size(file));
     for (auto _ : state) {
         PlyReadResult result = readPly(file);
         benchmark::DoNotOptimize(result.mesh.positions.data());
     }
-    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * size));
-    state.SetLabel(formatName(formatOf(state)));
+    describe(state, size);
 }
 
-BENCHMARK(readFileBytes)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(loadPly)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(readFileBytes)->Apply(allSizes)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(loadPly)->Apply(allSizes)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace igstudio

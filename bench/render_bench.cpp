@@ -1,9 +1,13 @@
 // Off-screen frame times at 1024x768 on 1M-triangle meshes (a closed sphere and an open grid),
-// per layer and fill style, next to the floor: a minimal loop in the same program that draws the
-// same buffers with the same shaders and nothing else. Also the pick latency and the first
-// frame (upload plus the per-mesh data built on first use).
+// per layer and fill style, against the floor: a minimal loop in the same benchmark that draws
+// the same buffers with the same shaders and nothing else, frame for frame in turn with
+// igstudio's. Also the pick latency against a fill frame, and the first frame of a fresh
+// renderer (upload plus the per-mesh data built on first use).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <functional>
 #include <glm/matrix.hpp>
 #include <memory>
 #include <sstream>
@@ -77,20 +81,6 @@ void label(benchmark::State& state, int mesh, int mode, const char* suffix = "")
     state.SetLabel(std::string(kMeshNames[mesh]) + ", " + kModes[mode].name + suffix);
 }
 
-void frame(benchmark::State& state) {
-    Bench& b = bench();
-    const int mesh = static_cast<int>(state.range(0));
-    const int mode = static_cast<int>(state.range(1));
-    const Frame frame = frameFor(b.meshes[mesh], kModes[mode]);
-    b.renderer.render(frame, kWidth, kHeight, b.target.id());  // upload, lazy data
-    waitForGpu();
-    for (auto _ : state) {
-        b.renderer.render(frame, kWidth, kHeight, b.target.id());
-        waitForGpu();
-    }
-    label(state, mesh, mode);
-}
-
 // The floor: the same shaders, uniforms set once, one draw call per layer, no other state.
 class FloorLoop {
   public:
@@ -132,6 +122,9 @@ class FloorLoop {
         points_ = frame.layers.points;
     }
 
+    // What igstudio decides for this mesh (closed and facing outward).
+    [[nodiscard]] bool culls() const { return gpu_.cullsBackFaces(); }
+
     void draw(bool cull) {
         glEnable(GL_DEPTH_TEST);
         glEnable(GL_PROGRAM_POINT_SIZE);
@@ -167,34 +160,73 @@ class FloorLoop {
     bool points_ = false;
 };
 
-void floorLoop(benchmark::State& state) {
+double timeMs(const std::function<void()>& draw) {
+    const auto start = std::chrono::steady_clock::now();
+    draw();
+    waitForGpu();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+// One iteration draws igstudio's frame, then the floor loop with the same culling, then the
+// floor without culling, so all three see the same machine load; the counters are each one's
+// fastest frame (the least disturbed by other processes) and their ratios.
+void frameAgainstFloor(benchmark::State& state) {
     Bench& b = bench();
     const int mesh = static_cast<int>(state.range(0));
     const int mode = static_cast<int>(state.range(1));
-    const bool cull = state.range(2) != 0;
-    FloorLoop loop(*b.meshes[mesh], frameFor(b.meshes[mesh], kModes[mode]));
-    glBindFramebuffer(GL_FRAMEBUFFER, b.target.id());
-    glViewport(0, 0, kWidth, kHeight);
-    loop.draw(cull);
-    waitForGpu();
+    const Frame frame = frameFor(b.meshes[mesh], kModes[mode]);
+    FloorLoop loop(*b.meshes[mesh], frame);
+    const auto ours = [&] { b.renderer.render(frame, kWidth, kHeight, b.target.id()); };
+    const auto floor = [&](bool cull) {
+        return [&, cull] {
+            glBindFramebuffer(GL_FRAMEBUFFER, b.target.id());
+            glViewport(0, 0, kWidth, kHeight);
+            loop.draw(cull);
+            glDisable(GL_CULL_FACE);
+        };
+    };
+    const bool culls = loop.culls();
+    timeMs(ours);  // upload and first-use data, not timed
+    timeMs(floor(culls));
+    double best[3] = {1e300, 1e300, 1e300};
     for (auto _ : state) {
-        loop.draw(cull);
-        waitForGpu();
+        const double times[3] = {timeMs(ours), timeMs(floor(culls)), timeMs(floor(false))};
+        for (int i = 0; i < 3; ++i) {
+            best[i] = std::min(best[i], times[i]);
+        }
+        state.SetIterationTime(times[0] / 1e3);
     }
-    glDisable(GL_CULL_FACE);
-    label(state, mesh, mode, cull ? ", culled" : "");
+    state.counters["igstudio_ms"] = best[0];
+    state.counters["floor_ms"] = best[1];
+    state.counters["floor_unculled_ms"] = best[2];
+    state.counters["ratio"] = best[0] / best[1];
+    label(state, mesh, mode, culls ? ", culled" : "");
 }
 
-void pick(benchmark::State& state) {
+// The pick pass at the centre pixel, interleaved with the solid fill frame it is compared with.
+void pickAgainstFill(benchmark::State& state) {
     Bench& b = bench();
     const int mesh = static_cast<int>(state.range(0));
     const Frame frame = frameFor(b.meshes[mesh], kModes[0]);
-    bool hit =
-        b.renderer.pick(frame, kWidth, kHeight, kWidth / 2, kHeight / 2, b.target.id()).has_value();
-    for (auto _ : state) {
+    bool hit = false;
+    const auto pick = [&] {
         hit = b.renderer.pick(frame, kWidth, kHeight, kWidth / 2, kHeight / 2, b.target.id())
                   .has_value();
+    };
+    const auto fill = [&] { b.renderer.render(frame, kWidth, kHeight, b.target.id()); };
+    timeMs(pick);
+    timeMs(fill);
+    double best[2] = {1e300, 1e300};
+    for (auto _ : state) {
+        const double times[2] = {timeMs(pick), timeMs(fill)};
+        best[0] = std::min(best[0], times[0]);
+        best[1] = std::min(best[1], times[1]);
+        state.SetIterationTime(times[0] / 1e3);
     }
+    state.counters["pick_ms"] = best[0];
+    state.counters["fill_ms"] = best[1];
+    state.counters["ratio"] = best[0] / best[1];
     state.SetLabel(std::string(kMeshNames[mesh]) + (hit ? ", centre pixel hit" : ", missed"));
 }
 
@@ -227,18 +259,17 @@ void frameArguments(benchmark::internal::Benchmark* benchmark) {
     }
 }
 
-void floorArguments(benchmark::internal::Benchmark* benchmark) {
-    for (int mesh = 0; mesh < 2; ++mesh) {
-        for (int mode = 0; mode < kModeCount; ++mode) {
-            benchmark->Args({mesh, mode, 0});
-        }
-        benchmark->Args({mesh, 0, 1});
-    }
-}
-
-BENCHMARK(frame)->Apply(frameArguments)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(floorLoop)->Apply(floorArguments)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(pick)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+constexpr int kIterations = 5;
+BENCHMARK(frameAgainstFloor)
+    ->Apply(frameArguments)
+    ->Iterations(kIterations)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(pickAgainstFill)
+    ->DenseRange(0, 1)
+    ->Iterations(kIterations)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(firstFrame)
     ->Args({0, 0})
     ->Args({0, 1})
@@ -251,4 +282,14 @@ BENCHMARK(firstFrame)
 }  // namespace
 }  // namespace igstudio
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+        return 1;
+    }
+    // The renderer that made the figures, in the report's context (GL version and Mesa's).
+    benchmark::AddCustomContext("gl", igstudio::bench().context.description());
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -155,9 +155,12 @@ struct Renderer::State {
         meshProgram.set("uChessColours[1]", kChessColours[1]);
         setLights(frame);
         texture.bind(kTextureUnit);
-        // Lines and points drawn over the fill must win the depth test.
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0F, 1.0F);
+        // Lines and points drawn over the fill must win the depth test. Only then: the offset
+        // costs llvmpipe work on every triangle.
+        if (frame.layers.lines || frame.layers.points) {
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0F, 1.0F);
+        }
         for (const DrawItem& item : frame.items) {
             GpuMesh& gpu = gpuMesh(item.mesh);
             meshProgram.set("uModel", item.model);
