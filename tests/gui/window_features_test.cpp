@@ -31,6 +31,7 @@
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
 #include "scene/crane.hpp"
+#include "scene/status_text.hpp"
 
 namespace igstudio {
 
@@ -176,6 +177,17 @@ class WindowFeaturesTest : public QObject {
         QVERIFY(window_->statusLine().contains("parallel"));
     }
 
+    void statusLineShowsTheDofsAndTheFrameTime() {
+        QTest::keyClick(view(), Qt::Key_Q);
+        QVERIFY(window_->statusLine().contains(
+            QString::fromStdString(dofText(viewer().crane().dof(0)))));
+        QVERIFY(window_->statusLine().contains("slewing"));
+        QVERIFY(window_->statusLine().contains("hook height"));
+        view()->grabFramebuffer();
+        QVERIFY(window_->frameTimeText().startsWith("frame "));
+        QVERIFY(window_->frameTimeText().endsWith(" ms"));
+    }
+
     void keysUpdateThePanel() {
         QTest::keyClick(view(), Qt::Key_7);
         QCOMPARE(child<QComboBox>("object")->currentIndex(), 6);
@@ -285,6 +297,8 @@ class WindowFeaturesTest : public QObject {
     void droppingOtherFilesIsRefused() {
         QTest::keyClick(view(), Qt::Key_2);
         QVERIFY(!dropFiles(window_.get(), {kModels + "/README.md"}));
+        QCOMPARE(viewer().object(), 2);
+        QVERIFY(window_->openDroppedFile(kModels + "/README.md").contains("README.md"));
         QCOMPARE(viewer().object(), 2);
     }
 
