@@ -201,7 +201,9 @@ void frameAgainstFloor(benchmark::State& state) {
     state.counters["floor_ms"] = best[1];
     state.counters["floor_unculled_ms"] = best[2];
     state.counters["ratio"] = best[0] / best[1];
-    label(state, mesh, mode, culls ? ", culled" : "");
+    // Culling changes nothing for lines and points: only fills say it.
+    const bool fills = std::string(kModes[mode].name).starts_with("fill");
+    label(state, mesh, mode, culls && fills ? ", culled" : "");
 }
 
 // The pick pass at the centre pixel, interleaved with the solid fill frame it is compared with.

@@ -126,58 +126,54 @@ def plot_load(ply_runs, path, subtitle):
 
 
 def frame_rows(render_runs):
-    """(mesh, mode, igstudio ms, floor ms) for every mode measured, in benchmark order."""
+    """(mesh, mode, igstudio ms, floor ms, floor without culling ms) per mode, in run order."""
     rows = []
     for key, run in render_runs.items():
-        parts = key.split("/")
-        if parts[0] != "frame":
-            continue
-        floor = render_runs.get(f"floorLoop/{parts[1]}/{parts[2]}/0/real_time")
-        mesh, mode = run["label"].split(", ", 1)
-        rows.append((mesh, mode, milliseconds(run), milliseconds(floor) if floor else None))
+        if key.startswith("frameAgainstFloor/"):
+            mesh, mode = run["label"].split(", ", 1)
+            rows.append((mesh, mode, run["igstudio_ms"], run["floor_ms"], run["floor_unculled_ms"]))
     return rows
 
 
-def culled_floor(render_runs, mesh_index):
-    run = render_runs.get(f"floorLoop/{mesh_index}/0/1/real_time")
-    return milliseconds(run) if run else None
+def pick_rows(render_runs):
+    """(mesh, pick ms, fill ms) per mesh."""
+    return [
+        (run["label"].split(", ")[0], run["pick_ms"], run["fill_ms"])
+        for key, run in render_runs.items()
+        if key.startswith("pickAgainstFill/")
+    ]
 
 
 def plot_frames(render_runs, path, subtitle):
-    """Horizontal bars: igstudio's frame and the floor loop's, per mesh and mode, and the pick."""
-    rows = frame_rows(render_runs)
-    for index, mesh in enumerate(("closed sphere", "open grid")):
-        floor = culled_floor(render_runs, index)
-        pick = render_runs.get(f"pick/{index}/real_time")
-        if pick:
-            rows.append((mesh, "pick (one pixel)", milliseconds(pick), None))
-        if floor:
-            rows.append((mesh, "floor, culled", None, floor))
-    bar, gap = 11, 8
-    top, left, right = 60, 190, 620
-    height = top + len(rows) * (2 * bar + gap) + 50
+    """Horizontal bars per mesh and mode: igstudio's frame, the floor loop's with the same
+    culling, the floor loop's without culling; then the pick."""
+    rows = [(f"{mesh}: {mode}", (ours, floor, unculled)) for mesh, mode, ours, floor, unculled in frame_rows(render_runs)]
+    rows += [(f"{mesh}: pick (one pixel)", (pick, None, None)) for mesh, pick, _ in pick_rows(render_runs)]
+    bar, gap = 9, 8
+    top, left, right = 60, 250, 640
+    height = top + len(rows) * (3 * bar + gap) + 50
     svg = Svg(760, height)
     svg.text(20, 22, "Frame time per mode, 1M triangles at 1024x768 (ms, lower is better)", bold=True)
     svg.text(20, 38, subtitle)
-    max_ms = nice_ceiling(max(v for row in rows for v in row[2:] if v is not None))
-    bottom = top + len(rows) * (2 * bar + gap)
+    max_ms = nice_ceiling(max(v for _, values in rows for v in values if v is not None))
+    bottom = top + len(rows) * (3 * bar + gap)
     for i in range(6):
         x = left + (right - left) * i / 5
         svg.line(x, top - 4, x, bottom, "#ddd")
         svg.text(x, bottom + 16, f"{max_ms * i / 5:g}", "middle")
+    colours = (COLOURS[1], COLOURS[3], "#c7c7c7")
     y = top
-    for mesh, mode, ours, floor in rows:
-        svg.text(left - 8, y + bar + 4, f"{mesh}: {mode}", "end")
-        for value, colour, offset in ((ours, COLOURS[1], 0), (floor, COLOURS[3], bar)):
+    for name, values in rows:
+        svg.text(left - 8, y + 1.5 * bar + 4, name, "end")
+        for n, value in enumerate(values):
             if value is not None:
-                svg.rect(left, y + offset, (right - left) * value / max_ms, bar - 1, colour)
-                svg.text(left + (right - left) * value / max_ms + 4, y + offset + bar - 2,
-                         f"{value:.0f}")
-        y += 2 * bar + gap
-    svg.rect(right - 150, height - 26, 12, 10, COLOURS[1])
-    svg.text(right - 134, height - 17, "igstudio")
-    svg.rect(right - 70, height - 26, 12, 10, COLOURS[3])
-    svg.text(right - 54, height - 17, "minimal loop")
+                width = (right - left) * value / max_ms
+                svg.rect(left, y + n * bar, width, bar - 1, colours[n])
+                svg.text(left + width + 4, y + n * bar + bar - 1, f"{value:.0f}")
+        y += 3 * bar + gap
+    for n, name in enumerate(("igstudio", "minimal loop", "minimal loop, no culling")):
+        svg.rect(left + n * 150, height - 26, 12, 10, colours[n])
+        svg.text(left + n * 150 + 16, height - 17, name)
     svg.save(path)
 
 
@@ -189,20 +185,20 @@ def summary(results, render_runs, ply_runs, geometry_runs):
     lines = ["### Environment", "", "```"]
     lines += (results / "environment.txt").read_text().strip().splitlines()
     lines += ["```", "", "### Frames, 1M triangles at 1024x768 (ms)", ""]
-    lines += ["| mesh | mode | igstudio | minimal loop | ratio | vs igstudio's fill |", "|---|---|---|---|---|---|"]
+    lines += [
+        "| mesh | mode | igstudio | minimal loop | ratio | minimal loop, no culling | vs igstudio's solid fill |",
+        "|---|---|---|---|---|---|---|",
+    ]
     fills = {}
-    for mesh, mode, ours, floor in frame_rows(render_runs):
+    for mesh, mode, ours, floor, unculled in frame_rows(render_runs):
         fills.setdefault(mesh, ours)
         lines.append(
-            f"| {mesh} | {mode} | {ours:.1f} | {floor:.1f} | {ratio(ours, floor)} | {ratio(ours, fills[mesh])} |"
+            f"| {mesh} | {mode} | {ours:.1f} | {floor:.1f} | {ratio(ours, floor)} | {unculled:.1f} | "
+            f"{ratio(ours, fills[mesh])} |"
         )
-    for index, mesh in enumerate(("closed sphere", "open grid")):
-        floor = culled_floor(render_runs, index)
-        if floor:
-            lines.append(f"| {mesh} | minimal loop with culling | | {floor:.1f} | | {ratio(floor, fills.get(mesh))} |")
-        pick = render_runs.get(f"pick/{index}/real_time")
-        if pick:
-            lines.append(f"| {mesh} | pick | {milliseconds(pick):.1f} | | | {ratio(milliseconds(pick), fills.get(mesh))} |")
+    lines += ["", "| mesh | pick (ms) | solid fill frame (ms) | ratio |", "|---|---|---|---|"]
+    for mesh, pick, fill in pick_rows(render_runs):
+        lines.append(f"| {mesh} | {pick:.1f} | {fill:.1f} | {ratio(pick, fill)} |")
     first = [run for key, run in render_runs.items() if key.startswith("firstFrame/")]
     if first:
         lines += ["", "### First frame of a fresh renderer (upload + data built on first use, ms)", ""]
