@@ -28,6 +28,8 @@ ViewerWidget::ViewerWidget(Viewer& viewer, QWidget* parent)
     animationTimer_.setInterval(kAnimationIntervalMs);
     connect(&animationTimer_, &QTimer::timeout, this, [this] {
         advanceClock();
+        // A camera glide ends by itself: the timer stops with it unless animation is on.
+        updateAnimationTimer();
         update();
         emit stateChanged();
     });
@@ -95,10 +97,10 @@ void ViewerWidget::advanceClock() {
 }
 
 void ViewerWidget::updateAnimationTimer() {
-    if (viewer_.animating() && !animationTimer_.isActive()) {
+    if (viewer_.moving() && !animationTimer_.isActive()) {
         clock_.start();
         animationTimer_.start();
-    } else if (!viewer_.animating() && animationTimer_.isActive()) {
+    } else if (!viewer_.moving() && animationTimer_.isActive()) {
         animationTimer_.stop();
     }
 }

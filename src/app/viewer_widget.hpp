@@ -33,6 +33,8 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] int framesDrawn() const { return framesDrawn_; }
     [[nodiscard]] double lastFrameMilliseconds() const { return lastFrameMilliseconds_; }
     [[nodiscard]] QStringList glErrors() const { return glErrors_; }
+    // Whether the clock is running: animation on, or the camera gliding to a picked object.
+    [[nodiscard]] bool clockRunning() const { return animationTimer_.isActive(); }
 
   signals:
     void stateChanged();

@@ -12,8 +12,7 @@ namespace {
 
 constexpr float kMinDistanceFraction = 0.02F;  // of the scene radius
 constexpr float kMaxDistanceFactor = 200.0F;   // of the scene radius
-// The bounding sphere spans about half the view height when framed.
-constexpr float kFramedFraction = 0.5F;
+constexpr float kMaxFramedFraction = 0.9F;
 
 float wrapDegrees(float degrees) {
     float wrapped = std::fmod(degrees, 360.0F);
@@ -38,12 +37,44 @@ void Camera::dolly(float factor) {
                            sceneRadius_ * kMaxDistanceFactor);
 }
 
-void Camera::frame(const Bounds& bounds) {
+void Camera::setTarget(const glm::vec3& target) {
+    glide_.reset();
+    target_ = target;
+}
+
+void Camera::glideTargetTo(const glm::vec3& goal, double seconds) {
+    if (!(seconds > 0.0) || !std::isfinite(seconds)) {
+        setTarget(goal);
+        return;
+    }
+    glide_ = Glide{target_, goal, seconds, 0.0};
+}
+
+void Camera::advance(double seconds) {
+    if (!glide_ || !(seconds > 0.0) || !std::isfinite(seconds)) {
+        return;
+    }
+    glide_->elapsed += seconds;
+    if (glide_->elapsed >= glide_->duration) {
+        target_ = glide_->to;
+        glide_.reset();
+        return;
+    }
+    // Smoothstep: starts and stops without a jolt.
+    const auto t = static_cast<float>(glide_->elapsed / glide_->duration);
+    const float eased = t * t * (3.0F - 2.0F * t);
+    target_ = glide_->from + (glide_->to - glide_->from) * eased;
+}
+
+void Camera::frame(const Bounds& bounds, float fraction) {
+    glide_.reset();
     const float radius = bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F);
     target_ = bounds.empty ? glm::vec3(0.0F) : bounds.center();
     sceneRadius_ = radius;
     const float halfFov = glm::radians(kFovyDegrees) * 0.5F;
-    distance_ = radius / (kFramedFraction * std::tan(halfFov));
+    const float filled = std::isfinite(fraction) ? std::clamp(fraction, 0.01F, kMaxFramedFraction)
+                                                 : kMaxFramedFraction;
+    distance_ = radius / (filled * std::tan(halfFov));
 }
 
 glm::vec3 Camera::eye() const {

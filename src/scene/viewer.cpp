@@ -22,7 +22,14 @@ constexpr float kOrbitStepDegrees = 5.0F;
 constexpr float kDollyStep = 0.9F;               // PgUp and one wheel notch: 10% closer
 constexpr double kDragDegreesPerHeight = 180.0;  // a drag over the full view height turns 180
 constexpr double kLightOrbitSpeed = 0.8;         // radians per second while animating
-constexpr float kArraySpacing = 3.0F;            // in bounding radii: neighbours never overlap
+// Array neighbours are this many bounding radii apart: 2 would let their bounding spheres
+// touch, and an oblique view foreshortens the gap, so 3 keeps them apart on screen.
+constexpr float kArraySpacing = 3.0F;
+constexpr double kTargetGlideSeconds = 0.5;  // the camera turning to a picked array object
+// A single object's bounding sphere spans half the view height. An array is a flat slab whose
+// bounding sphere is much larger than what it shows, so it is framed tighter.
+constexpr float kObjectFraming = 0.5F;
+constexpr float kArrayFraming = 0.8F;
 
 const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
 
@@ -84,16 +91,35 @@ void Viewer::showObject(int object) {
     reframe();
 }
 
-void Viewer::reframe() {
+Bounds Viewer::framingBounds() const {
     // The crane is framed by the box of all its poses, so animating it never moves the camera.
-    Bounds bounds = object_ == 7 ? objects_->crane.envelope() : currentObjectBounds();
+    return object_ == 7 ? objects_->crane.envelope() : currentObjectBounds();
+}
+
+float Viewer::arrayStep() const {
+    // From the framing bounds, so the crane's array keeps its spacing whatever its pose.
+    const Bounds bounds = framingBounds();
+    return kArraySpacing * (bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F));
+}
+
+glm::vec3 Viewer::arrayOffset(std::uint32_t object) const {
+    const int rows = arrayMode_ ? arraySize_ : 1;
+    const auto row = static_cast<int>(object) / rows;
+    const auto column = static_cast<int>(object) % rows;
+    const float step = arrayStep();
+    const float half = 0.5F * step * static_cast<float>(rows - 1);
+    // Row 0 at the top, as the array is read; the array lies in the XY plane.
+    return {static_cast<float>(column) * step - half, half - static_cast<float>(row) * step, 0.0F};
+}
+
+void Viewer::reframe() {
+    Bounds bounds = framingBounds();
     if (arrayMode_ && !bounds.empty) {
-        const float step = kArraySpacing * bounds.radius();
-        const float span = step * static_cast<float>(arraySize_ - 1);
+        const float span = arrayStep() * static_cast<float>(arraySize_ - 1);
         bounds.min -= glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
         bounds.max += glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
     }
-    camera_.frame(bounds);
+    camera_.frame(bounds, arrayMode_ && arraySize_ > 1 ? kArrayFraming : kObjectFraming);
 }
 
 std::vector<DrawItem> Viewer::currentObjectItems() const {
@@ -210,14 +236,15 @@ void Viewer::apply(Action action) {
             break;
         case Action::GrowArray:
         case Action::ShrinkArray: {
+            if (!arrayMode_) {
+                break;
+            }
             const int size =
                 std::clamp(arraySize_ + (action == Action::GrowArray ? 1 : -1), 1, kMaxArraySize);
             if (size != arraySize_) {
                 arraySize_ = size;
-                if (arrayMode_) {
-                    selection_.reset();
-                    reframe();
-                }
+                selection_.reset();
+                reframe();
             }
             break;
         }
@@ -342,6 +369,7 @@ void Viewer::advanceTime(double seconds) {
         return;
     }
     clock_ += seconds;
+    camera_.advance(seconds);
     if (animating_) {
         lightAngle_ = std::fmod(lightAngle_ + kLightOrbitSpeed * seconds, 2.0 * std::numbers::pi);
     }
@@ -349,11 +377,18 @@ void Viewer::advanceTime(double seconds) {
 
 void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame) {
     if (!hit || hit->item >= pickedFrame.items.size()) {
+        // The camera keeps its target: deselecting should not move the view.
         selection_.reset();
         return;
     }
     const DrawItem& item = pickedFrame.items[hit->item];
     selection_ = Selection{item.pickObject, item.firstTriangle + hit->triangle};
+    if (arrayMode_ && arraySize_ > 1) {
+        // Orbit around the picked object from now on (P5.5).
+        const Bounds bounds = framingBounds();
+        const glm::vec3 centre = bounds.empty ? glm::vec3(0.0F) : bounds.center();
+        camera_.glideTargetTo(centre + arrayOffset(item.pickObject), kTargetGlideSeconds);
+    }
 }
 
 void Viewer::setViewportSize(int width, int height) {
@@ -389,26 +424,19 @@ Frame Viewer::buildFrame() const {
     frame.material = materials()[static_cast<std::size_t>(material_)];
 
     const int rows = arrayMode_ ? arraySize_ : 1;
-    const float step = kArraySpacing * radius;
-    const float half = 0.5F * step * static_cast<float>(rows - 1);
-    for (int row = 0; row < rows; ++row) {
-        for (int column = 0; column < rows; ++column) {
-            const auto objectIndex = static_cast<std::uint32_t>(row * rows + column);
-            // Row 0 at the top, as the array is read.
-            const glm::vec3 offset(static_cast<float>(column) * step - half,
-                                   half - static_cast<float>(row) * step, 0.0F);
-            const glm::mat4 place = glm::translate(glm::mat4(1.0F), offset);
-            std::uint32_t firstTriangle = 0;
-            for (DrawItem item : objectItems) {
-                if (!item.mesh) {
-                    continue;
-                }
-                item.model = place * item.model;
-                item.pickObject = objectIndex;
-                item.firstTriangle = firstTriangle;
-                firstTriangle += static_cast<std::uint32_t>(item.mesh->triangleCount());
-                frame.items.push_back(std::move(item));
+    const auto objectCount = static_cast<std::uint32_t>(rows * rows);
+    for (std::uint32_t objectIndex = 0; objectIndex < objectCount; ++objectIndex) {
+        const glm::mat4 place = glm::translate(glm::mat4(1.0F), arrayOffset(objectIndex));
+        std::uint32_t firstTriangle = 0;
+        for (DrawItem item : objectItems) {
+            if (!item.mesh) {
+                continue;
             }
+            item.model = place * item.model;
+            item.pickObject = objectIndex;
+            item.firstTriangle = firstTriangle;
+            firstTriangle += static_cast<std::uint32_t>(item.mesh->triangleCount());
+            frame.items.push_back(std::move(item));
         }
     }
     return frame;

@@ -56,6 +56,9 @@ class Viewer {
     [[nodiscard]] bool axesVisible() const { return axes_; }
     void setAxesVisible(bool visible) { axes_ = visible; }
     [[nodiscard]] bool animating() const { return animating_; }
+    // Whether time changes what is shown (animation on, or the camera gliding to a new target):
+    // the window keeps its clock and redraws running while this holds.
+    [[nodiscard]] bool moving() const { return animating_ || camera_.gliding(); }
     [[nodiscard]] bool helpVisible() const { return help_; }
     [[nodiscard]] bool arrayMode() const { return arrayMode_; }
     [[nodiscard]] int arraySize() const { return arraySize_; }
@@ -83,6 +86,11 @@ class Viewer {
     void showObject(int object);
     void reframe();
     [[nodiscard]] Bounds currentObjectBounds() const;
+    // What the camera frames for one copy of the current object.
+    [[nodiscard]] Bounds framingBounds() const;
+    // Distance between neighbours of the n x n array, and where copy `object` sits.
+    [[nodiscard]] float arrayStep() const;
+    [[nodiscard]] glm::vec3 arrayOffset(std::uint32_t object) const;
 
     std::unique_ptr<Objects> objects_;
     std::string loadedName_;

@@ -11,6 +11,7 @@
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
 #include "scene/key_table.hpp"
+#include "window_test_main.hpp"
 
 namespace igstudio {
 
@@ -18,7 +19,7 @@ namespace igstudio {
 class ViewerWindowTest : public QObject {
     Q_OBJECT
 
-private:
+  private:
     std::unique_ptr<MainWindow> window_;
 
     ViewerWidget* view() { return window_->view(); }
@@ -36,7 +37,7 @@ private:
         return count;
     }
 
-private slots:
+  private slots:
     void init() {
         window_ = std::make_unique<MainWindow>();
         window_->resize(640, 520);
@@ -180,14 +181,7 @@ private slots:
 }  // namespace igstudio
 
 int main(int argc, char** argv) {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
-    QApplication application(argc, argv);
-    igstudio::ViewerWindowTest test;
-    return QTest::qExec(&test, argc, argv);
+    return igstudio::runWindowTest<igstudio::ViewerWindowTest>(argc, argv);
 }
 
 #include "viewer_window_test.moc"

@@ -5,3 +5,14 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(render_tests PRIVATE
   IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+# The command line's pick lines (CLI.md), from the built program itself.
+add_test(NAME cli_render_pick_cube
+         COMMAND igstudio render --keys "2 pick:400,300" -o ${CMAKE_CURRENT_BINARY_DIR}/cli_pick_cube.png)
+set_tests_properties(cli_render_pick_cube PROPERTIES
+                     PASS_REGULAR_EXPRESSION "^pick: object 0 triangle 2\n$")
+add_test(NAME cli_render_pick_array
+         COMMAND igstudio render --keys "2 9 pick:400,300 pick:2,2 pick:285,140 pick:520,465"
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_pick_array.png)
+set_tests_properties(cli_render_pick_array PROPERTIES PASS_REGULAR_EXPRESSION
+  "^pick: object 4 triangle 2\npick: none\npick: object 0 triangle [0-9]+\npick: object 8 triangle [0-9]+\n$")

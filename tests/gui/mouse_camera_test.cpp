@@ -1,0 +1,174 @@
+#include <QApplication>
+#include <QImage>
+#include <QTest>
+#include <QWheelEvent>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "app/main_window.hpp"
+#include "app/viewer_widget.hpp"
+#include "window_test_main.hpp"
+
+namespace igstudio {
+
+// Real mouse events on the real view: drags turn the camera, the wheel moves it, right clicks
+// pick. Run once at the screen's own pixel ratio and once at twice that (QT_SCALE_FACTOR=2),
+// where widget coordinates are half the device pixels the pick pass works in.
+class MouseCameraTest : public QObject {
+    Q_OBJECT
+
+  private:
+    std::unique_ptr<MainWindow> window_;
+
+    ViewerWidget* view() { return window_->view(); }
+    Viewer& viewer() { return window_->viewer(); }
+    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
+
+    // The widget position (logical pixels) over the centre of copy `object` of the array.
+    QPoint positionOfCopy(std::uint32_t object) {
+        const Frame frame = viewer().buildFrame();
+        for (const DrawItem& item : frame.items) {
+            if (item.pickObject != object) {
+                continue;
+            }
+            const glm::vec3 centre(item.model * glm::vec4(0.0F, 0.0F, 0.0F, 1.0F));
+            const glm::vec4 clip = frame.projection * frame.view * glm::vec4(centre, 1.0F);
+            const double ratio = view()->devicePixelRatioF();
+            const double x = (clip.x / clip.w + 1.0) * 0.5 * viewer().viewportWidth() / ratio;
+            const double y = (1.0 - clip.y / clip.w) * 0.5 * viewer().viewportHeight() / ratio;
+            return {static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y))};
+        }
+        return {-1, -1};
+    }
+
+    void sendWheel(int angle) {
+        const QPointF centre(view()->rect().center());
+        QWheelEvent wheel(centre, view()->mapToGlobal(centre), QPoint(), QPoint(0, angle),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view(), &wheel);
+    }
+
+  private slots:
+    void init() {
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(480, 400);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        // The viewer learns the view's device size when the first frame is drawn.
+        QTRY_VERIFY(view()->framesDrawn() > 0);
+    }
+
+    void cleanup() {
+        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
+        window_.reset();
+    }
+
+    void pixelRatioIsTheOneAskedFor() {
+        const QByteArray expected = qgetenv("IGSTUDIO_EXPECT_PIXEL_RATIO");
+        if (!expected.isEmpty()) {
+            QCOMPARE(view()->devicePixelRatioF(), expected.toDouble());
+        }
+        QCOMPARE(viewer().viewportWidth(),
+                 static_cast<int>(view()->width() * view()->devicePixelRatioF()));
+        QCOMPARE(viewer().viewportHeight(),
+                 static_cast<int>(view()->height() * view()->devicePixelRatioF()));
+    }
+
+    void dragWithTheButtonHeldTurnsTheCamera() {
+        QTest::keyClick(view(), Qt::Key_2);
+        const QImage before = frame();
+        const float yaw = viewer().camera().yawDegrees();
+        const float pitch = viewer().camera().pitchDegrees();
+        const QPoint start = view()->rect().center();
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, start);
+        QTest::mouseMove(view(), start + QPoint(20, 5));
+        QTest::mouseMove(view(), start + QPoint(40, 10));
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, start + QPoint(40, 10));
+        // 180 degrees per view height, in device pixels on both sides.
+        const double degreesPerLogicalPixel =
+            180.0 * view()->devicePixelRatioF() / viewer().viewportHeight();
+        QVERIFY(std::abs(viewer().camera().yawDegrees() - (yaw - 40.0 * degreesPerLogicalPixel)) <
+                1e-3);
+        QVERIFY(std::abs(viewer().camera().pitchDegrees() -
+                         (pitch + 10.0 * degreesPerLogicalPixel)) < 1e-3);
+        QVERIFY(frame() != before);
+        // Moving with no button held does nothing.
+        const float turned = viewer().camera().yawDegrees();
+        QMouseEvent move(QEvent::MouseMove, QPointF(start), view()->mapToGlobal(QPointF(start)),
+                         Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(view(), &move);
+        QCOMPARE(viewer().camera().yawDegrees(), turned);
+    }
+
+    void wheelMovesCloserAndFarther() {
+        QTest::keyClick(view(), Qt::Key_2);
+        const float distance = viewer().camera().distance();
+        sendWheel(240);
+        QCOMPARE(viewer().camera().distance(), distance * 0.9F * 0.9F);
+        sendWheel(-120);
+        QVERIFY(std::abs(viewer().camera().distance() - distance * 0.9F) < 1e-5F * distance);
+        // In parallel projection too, and the view grows with it.
+        QTest::keyClick(view(), Qt::Key_V);
+        const QImage far = frame();
+        sendWheel(360);
+        const auto covered = [](const QImage& image) {
+            int count = 0;
+            for (int y = 0; y < image.height(); ++y) {
+                for (int x = 0; x < image.width(); ++x) {
+                    count += image.pixel(x, y) != image.pixel(0, 0) ? 1 : 0;
+                }
+            }
+            return count;
+        };
+        QVERIFY(covered(frame()) > covered(far) * 1.3);
+    }
+
+    void rightClickPicksTheCopyUnderTheCursor() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QTest::keyClick(view(), Qt::Key_9);
+        QTest::keyClick(view(), Qt::Key_Plus);
+        for (const std::uint32_t object : {0U, 5U, 10U, 15U, 3U}) {
+            const QPoint position = positionOfCopy(object);
+            QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, position);
+            QVERIFY2(viewer().selection().has_value(), qPrintable(QString::number(object)));
+            QCOMPARE(viewer().selection()->object, object);
+        }
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, QPoint(2, 2));
+        QVERIFY(!viewer().selection().has_value());
+    }
+
+    void pickedCopyBecomesTheCentreWhileTheViewKeepsDrawing() {
+        QTest::keyClick(view(), Qt::Key_5);
+        QTest::keyClick(view(), Qt::Key_9);
+        QVERIFY(!viewer().animating());
+        QVERIFY(!view()->clockRunning());
+        const QPoint position = positionOfCopy(2);
+        const Frame frame = viewer().buildFrame();
+        glm::vec3 goal(0.0F);
+        for (const DrawItem& item : frame.items) {
+            if (item.pickObject == 2) {
+                goal = glm::vec3(item.model[3]);
+            }
+        }
+        const int framesBefore = view()->framesDrawn();
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, position);
+        QCOMPARE(viewer().selection()->object, 2U);
+        QVERIFY(view()->clockRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(!view()->clockRunning(), 20000);
+        QVERIFY(glm::length(viewer().camera().target() - goal) < 1e-5F);
+        // Frames were drawn along the way, not just one at the end.
+        QVERIFY(view()->framesDrawn() > framesBefore + 2);
+        // The picked copy now sits in the middle of the view.
+        const QPoint middle = positionOfCopy(2);
+        const QPoint centre(view()->width() / 2, view()->height() / 2);
+        QVERIFY((middle - centre).manhattanLength() <= 2);
+    }
+};
+
+}  // namespace igstudio
+
+int main(int argc, char** argv) {
+    return igstudio::runWindowTest<igstudio::MouseCameraTest>(argc, argv);
+}
+
+#include "mouse_camera_test.moc"
