@@ -372,6 +372,7 @@ void Viewer::advanceTime(double seconds) {
     camera_.advance(seconds);
     if (animating_) {
         lightAngle_ = std::fmod(lightAngle_ + kLightOrbitSpeed * seconds, 2.0 * std::numbers::pi);
+        objects_->crane.advance(seconds);
     }
 }
 
