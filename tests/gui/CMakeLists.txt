@@ -1,17 +1,27 @@
-# Tests of the real window: they need a display (make test runs ctest under xvfb-run). Each
-# *_test.cpp is its own QTest executable.
+# Tests of the real window: they need a display (make test runs ctest under xvfb-run).
 set(CMAKE_AUTOMOC ON)
-file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(source ${IGSTUDIO_GUI_TEST_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(gui_${name} ${source})
-  target_link_libraries(gui_${name} PRIVATE igstudio_app Qt6::Test)
-  target_compile_definitions(gui_${name} PRIVATE
+
+function(igstudio_gui_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE igstudio_app Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
     IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
-  add_test(NAME gui_${name} COMMAND gui_${name})
-  set_tests_properties(gui_${name} PROPERTIES TIMEOUT 300)
-endforeach()
-# The mouse tests again on a HiDPI screen: widget coordinates are half the device pixels.
-add_test(NAME gui_mouse_camera_test_hidpi COMMAND gui_mouse_camera_test)
-set_tests_properties(gui_mouse_camera_test_hidpi PROPERTIES TIMEOUT 300
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+igstudio_gui_test(gui_tests viewer_window_test.cpp)
+igstudio_gui_test(window_features_tests window_features_test.cpp)
+
+# HiDPI: the same window at a device pixel ratio of 2 (pixels, picking and the overlay).
+add_test(NAME window_features_tests_hidpi
+         COMMAND window_features_tests pickingUsesDevicePixels helpOverlayAppearsWithHAndGoesWithASecondH
+                 helpOverlayInTheWindowEqualsTheHeadlessOne)
+set_tests_properties(window_features_tests_hidpi PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "QT_SCALE_FACTOR=2")
+
+# Mouse camera and picking, at the screen's pixel ratio and again at 2 (HiDPI).
+igstudio_gui_test(mouse_camera_tests mouse_camera_test.cpp)
+add_test(NAME mouse_camera_tests_hidpi COMMAND mouse_camera_tests)
+set_tests_properties(mouse_camera_tests_hidpi PROPERTIES TIMEOUT 300
                      ENVIRONMENT "QT_SCALE_FACTOR=2;IGSTUDIO_EXPECT_PIXEL_RATIO=2")

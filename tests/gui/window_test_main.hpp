@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QApplication>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTest>
 
@@ -14,6 +15,8 @@ int runWindowTest(int argc, char** argv) {
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
     QSurfaceFormat::setDefaultFormat(format);
+    // Settings go to a test location, never the user's.
+    QStandardPaths::setTestModeEnabled(true);
     QApplication application(argc, argv);
     Test test;
     return QTest::qExec(&test, argc, argv);
