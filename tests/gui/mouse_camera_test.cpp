@@ -150,14 +150,23 @@ class MouseCameraTest : public QObject {
                 goal = glm::vec3(item.model[3]);
             }
         }
-        const int framesBefore = view()->framesDrawn();
+        const glm::vec3 start = viewer().camera().target();
+        // Frames drawn while the target was on its way, neither at the start nor at the goal.
+        int framesOnTheWay = 0;
+        const QMetaObject::Connection counting =
+            connect(view(), &QOpenGLWidget::frameSwapped, this, [&] {
+                const glm::vec3 target = viewer().camera().target();
+                framesOnTheWay += target != start && target != goal ? 1 : 0;
+            });
         QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, position);
         QCOMPARE(viewer().selection()->object, 2U);
+        QVERIFY(viewer().camera().target() == start);
         QVERIFY(view()->clockRunning());
         QTRY_VERIFY_WITH_TIMEOUT(!view()->clockRunning(), 20000);
+        disconnect(counting);
         QVERIFY(glm::length(viewer().camera().target() - goal) < 1e-5F);
-        // Frames were drawn along the way, not just one at the end.
-        QVERIFY(view()->framesDrawn() > framesBefore + 2);
+        // The view was redrawn along the way, not just once at the end.
+        QVERIFY(framesOnTheWay > 0);
         // The picked copy now sits in the middle of the view.
         const QPoint middle = positionOfCopy(2);
         const QPoint centre(view()->width() / 2, view()->height() / 2);
