@@ -10,9 +10,11 @@ function(igstudio_gui_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction()
 
-# window_features_test.cpp has its own main(); every other file is part of gui_tests.
+# window_features_test.cpp and mouse_camera_test.cpp have their own main(); every other file is
+# part of gui_tests.
 file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp)
+list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/mouse_camera_test.cpp)
 igstudio_gui_test(gui_tests ${IGSTUDIO_GUI_TEST_SOURCES})
 igstudio_gui_test(window_features_tests window_features_test.cpp)
 
@@ -22,3 +24,9 @@ add_test(NAME window_features_tests_hidpi
                  helpOverlayInTheWindowEqualsTheHeadlessOne)
 set_tests_properties(window_features_tests_hidpi PROPERTIES TIMEOUT 300
                      ENVIRONMENT "QT_SCALE_FACTOR=2")
+
+# Mouse camera and picking, at the screen's pixel ratio and again at 2 (HiDPI).
+igstudio_gui_test(mouse_camera_tests mouse_camera_test.cpp)
+add_test(NAME mouse_camera_tests_hidpi COMMAND mouse_camera_tests)
+set_tests_properties(mouse_camera_tests_hidpi PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "QT_SCALE_FACTOR=2;IGSTUDIO_EXPECT_PIXEL_RATIO=2")
