@@ -268,6 +268,8 @@ void ControlPanel::refresh() {
     {
         const QSignalBlocker block(arraySize_);
         arraySize_->setValue(viewer_.arraySize());
+        // n only matters while the array is shown, as with + and -.
+        arraySize_->setEnabled(viewer_.arrayMode());
     }
     const auto dofs = viewer_.crane().dofs();
     for (std::size_t i = 0; i < dofs_.size(); ++i) {

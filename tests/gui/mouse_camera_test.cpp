@@ -1,5 +1,6 @@
 #include <QApplication>
 #include <QImage>
+#include <QSpinBox>
 #include <QTest>
 #include <QWheelEvent>
 #include <cmath>
@@ -121,6 +122,19 @@ class MouseCameraTest : public QObject {
             return count;
         };
         QVERIFY(covered(frame()) > covered(far) * 1.3);
+    }
+
+    void arraySizeOnlyChangesInArrayMode() {
+        auto* size = window_->findChild<QSpinBox*>("arraySize");
+        QVERIFY(size != nullptr);
+        QVERIFY(!size->isEnabled());
+        QTest::keyClick(view(), Qt::Key_Plus);
+        QCOMPARE(viewer().arraySize(), 3);
+        QTest::keyClick(view(), Qt::Key_9);
+        QVERIFY(size->isEnabled());
+        QTest::keyClick(view(), Qt::Key_Plus);
+        QCOMPARE(viewer().arraySize(), 4);
+        QCOMPARE(size->value(), 4);
     }
 
     void rightClickPicksTheCopyUnderTheCursor() {
