@@ -1,0 +1,25 @@
+#pragma once
+
+#include <QApplication>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTest>
+
+namespace igstudio {
+
+// main() of a window test: the core-profile format must be the default before QApplication.
+template <typename Test>
+int runWindowTest(int argc, char** argv) {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    // Settings go to a test location, never the user's.
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication application(argc, argv);
+    Test test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+}  // namespace igstudio
