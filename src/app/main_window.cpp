@@ -2,16 +2,59 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QImageReader>
 #include <QMenuBar>
+#include <QMimeData>
 #include <QStatusBar>
+#include <QUrl>
 
+#include "app/image_io.hpp"
 #include "app/model_loading.hpp"
 #include "app/viewer_widget.hpp"
 #include "core/load_error.hpp"
 #include "scene/status_text.hpp"
 
 namespace igstudio {
+
+namespace {
+
+enum class DroppedKind { Model, Image, Unknown };
+
+DroppedKind kindOf(const QString& file) {
+    const QByteArray suffix = QFileInfo(file).suffix().toLower().toLatin1();
+    if (suffix == "ply") {
+        return DroppedKind::Model;
+    }
+    return QImageReader::supportedImageFormats().contains(suffix) ? DroppedKind::Image
+                                                                  : DroppedKind::Unknown;
+}
+
+// The first local file of a drag, if any.
+QString droppedFile(const QMimeData* mime) {
+    if (mime == nullptr) {
+        return {};
+    }
+    for (const QUrl& url : mime->urls()) {
+        if (url.isLocalFile()) {
+            return url.toLocalFile();
+        }
+    }
+    return {};
+}
+
+QString imageFilter() {
+    QStringList patterns;
+    for (const QByteArray& format : QImageReader::supportedImageFormats()) {
+        patterns << "*." + QString::fromLatin1(format);
+    }
+    return "Images (" + patterns.join(' ') + ")";
+}
+
+}  // namespace
 
 MainWindow::MainWindow() {
     setWindowTitle("igstudio");
@@ -29,6 +72,7 @@ MainWindow::MainWindow() {
             chooseModel();
         }
     });
+    setAcceptDrops(true);
     resize(1024, 768);
     refreshStatus();
     view_->setFocus();
@@ -41,6 +85,8 @@ void MainWindow::buildMenus() {
     QAction* open = file->addAction("&Open model...");
     open->setShortcut(QKeySequence::Open);
     connect(open, &QAction::triggered, this, &MainWindow::chooseModel);
+    QAction* openTextureAction = file->addAction("Open &texture...");
+    connect(openTextureAction, &QAction::triggered, this, &MainWindow::chooseTexture);
     file->addSeparator();
     QAction* quit = file->addAction("&Quit");
     quit->setShortcut(QKeySequence::Quit);
@@ -92,6 +138,57 @@ QString MainWindow::openModel(const QString& file) {
         fprintf(stderr, "igstudio: %s\n", error.what());
         return message;
     }
+}
+
+void MainWindow::chooseTexture() {
+    const QString file =
+        QFileDialog::getOpenFileName(this, "Open a texture image", QString(), imageFilter());
+    if (!file.isEmpty()) {
+        openTexture(file);
+    }
+}
+
+QString MainWindow::openTexture(const QString& file) {
+    try {
+        view_->setTexture(loadImage(file.toStdString()));
+        showMessage("texture " + file);
+        return {};
+    } catch (const LoadError& error) {
+        const QString message =
+            QString::fromStdString(error.what()) + " (the current texture stays)";
+        showMessage(message);
+        fprintf(stderr, "igstudio: %s\n", qPrintable(message));
+        return message;
+    }
+}
+
+QString MainWindow::openDroppedFile(const QString& file) {
+    switch (kindOf(file)) {
+        case DroppedKind::Model:
+            return openModel(file);
+        case DroppedKind::Image:
+            return openTexture(file);
+        case DroppedKind::Unknown:
+            break;
+    }
+    const QString message = file + ": not a PLY model (.ply) or an image igstudio can read";
+    showMessage(message);
+    return message;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (!droppedFile(event->mimeData()).isEmpty()) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QString file = droppedFile(event->mimeData());
+    if (file.isEmpty()) {
+        return;
+    }
+    event->acceptProposedAction();
+    openDroppedFile(file);
 }
 
 }  // namespace igstudio

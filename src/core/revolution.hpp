@@ -115,11 +115,12 @@ struct RevolutionOptions {
 [[nodiscard]] Mesh revolve(std::span<const glm::vec3> profile, const RevolutionOptions& options);
 
 // The same solid for textured drawing, with normals and texture coordinates: u = 0 .. 1 with
-// the angle (seam column duplicated), v by arc length along the profile, 0 at its highest end
-// and 1 at its lowest (v = 0 is the image's first row, so the image stands upright with +axis
-// up). Normals are smooth along the profile (mean of the adjacent segments' normals). Points
-// on the axis get one vertex per wedge; flat caps get their own discs with planar texture
-// coordinates. Not watertight; accepts and rejects exactly the profiles revolve() does.
+// the angle (seam column duplicated), v by arc length along the profile, 0 at its lowest end
+// and 1 at its highest (v = 1 is the image's top row once the renderer flips the rows on upload,
+// so the image stands upright with +axis up). Normals are smooth along the profile (mean of the
+// adjacent segments' normals). Points on the axis get one vertex per wedge; flat caps get their own
+// discs with planar texture coordinates. Not watertight; accepts and rejects exactly the profiles
+// revolve() does.
 [[nodiscard]] Mesh revolveTextured(std::span<const glm::vec3> profile,
                                    const RevolutionOptions& options);
 

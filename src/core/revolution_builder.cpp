@@ -114,9 +114,9 @@ RevolutionBuilder::Ring RevolutionBuilder::addDiscRing(float radius, float heigh
     for (unsigned j = 0; j <= sides_; ++j) {
         const glm::vec3 radial = direction(j);
         // Seen from outside the disc, first_ points right and outward * second_ up; v grows
-        // downwards because v = 0 is the image's first (top) row.
+        // upwards because v = 1 is the image's top row (rows are flipped on upload).
         const glm::vec2 texcoord{0.5F + 0.5F * glm::dot(radial, first_),
-                                 0.5F - 0.5F * outward * glm::dot(radial, second_)};
+                                 0.5F + 0.5F * outward * glm::dot(radial, second_)};
         addVertex(radius * radial + height * axis_, outward * axis_, texcoord);
     }
     return ring;

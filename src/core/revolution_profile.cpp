@@ -156,7 +156,8 @@ void rejectRevisits(std::span<const glm::vec3> profile, const std::vector<Profil
     }
 }
 
-// v by arc length along the profile, 0 at its highest end, so images stand upright.
+// v by arc length along the profile, 0 at its lowest end and 1 at its highest, so images stand
+// upright (v = 1 is the image's top row once the renderer has flipped the rows).
 void assignTextureV(std::vector<ProfilePoint>& points) {
     std::vector<double> length(points.size(), 0.0);
     for (std::size_t i = 1; i < points.size(); ++i) {
@@ -166,7 +167,7 @@ void assignTextureV(std::vector<ProfilePoint>& points) {
     const bool risesAlong = points.back().at.y >= points.front().at.y;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const double along = length[i] / total;
-        points[i].v = static_cast<float>(risesAlong ? 1.0 - along : along);
+        points[i].v = static_cast<float>(risesAlong ? along : 1.0 - along);
     }
 }
 

@@ -17,7 +17,7 @@ struct ProfilePoint {
     glm::vec2 at{0.0F};  // (radius, height); radius exactly 0 on the axis
     bool onAxis = false;
     std::size_t source = 0;  // index in the caller's profile, for messages
-    float v = 0.0F;          // texture v by arc length: 0 at the highest profile end
+    float v = 0.0F;  // texture v by arc length: 0 at the lowest profile end, 1 at the highest
 };
 
 // One closed part: the first and last points lie on the axis and all others off it, in the

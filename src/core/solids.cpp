@@ -85,8 +85,8 @@ Mesh makeTexturedCylinder(int sides) {
     // Each call adds vertices, so they are sequenced one per statement.
     const Builder::Ring bottomCentre = lathe.addDiscCentre(-1.0F, -1.0F);
     lathe.stitch(bottomCentre, lathe.addDiscRing(1.0F, -1.0F, -1.0F));
-    const Builder::Ring bottom = lathe.addRing(1.0F, -1.0F, {1.0F, radial});
-    lathe.stitch(bottom, lathe.addRing(1.0F, 1.0F, {0.0F, radial}));
+    const Builder::Ring bottom = lathe.addRing(1.0F, -1.0F, {0.0F, radial});
+    lathe.stitch(bottom, lathe.addRing(1.0F, 1.0F, {1.0F, radial}));
     const Builder::Ring topDisc = lathe.addDiscRing(1.0F, 1.0F, 1.0F);
     lathe.stitch(topDisc, lathe.addDiscCentre(1.0F, 1.0F));
     return std::move(lathe).finish();
@@ -95,9 +95,7 @@ Mesh makeTexturedCylinder(int sides) {
 Mesh makeTexturedSphere(int sides, int rings) {
     rings = std::max(rings, 2);
     Builder lathe(Axis::Y, atLeast3(sides), Builder::Style::Textured);
-    auto v = [rings](int band) {
-        return 1.0F - static_cast<float>(band) / static_cast<float>(rings);
-    };
+    auto v = [rings](int band) { return static_cast<float>(band) / static_cast<float>(rings); };
     // On the unit sphere a point's (radial, axial) coordinates are its normal's.
     Builder::Ring previous = lathe.addCapVertex(-1.0F, {v(0), meridianPoint(0, rings)});
     for (int band = 1; band < rings; ++band) {
@@ -118,8 +116,8 @@ Mesh makeChessBoard() {
         {-1.0F, -1.0F, 0.0F}, {1.0F, -1.0F, 0.0F}, {1.0F, 1.0F, 0.0F}, {-1.0F, 1.0F, 0.0F}};
     mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
     mesh.normals.assign(4, glm::vec3(0.0F, 0.0F, 1.0F));
-    // v flipped against y: row 0 of the image file (v = 0) is the board's top edge, y = +1.
-    mesh.texcoords = {{0.0F, 1.0F}, {1.0F, 1.0F}, {1.0F, 0.0F}, {0.0F, 0.0F}};
+    // u with x and v with y: v = 1 is the image's top row once the renderer has flipped it.
+    mesh.texcoords = {{0.0F, 0.0F}, {1.0F, 0.0F}, {1.0F, 1.0F}, {0.0F, 1.0F}};
     return mesh;
 }
 

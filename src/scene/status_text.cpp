@@ -38,6 +38,9 @@ std::string statusText(const Viewer& viewer) {
     const Layers& layers = viewer.layers();
     text << " | layers " << (layers.points ? "p" : "-") << (layers.lines ? "l" : "-")
          << (layers.fill ? "f" : "-") << " | " << fillStyleName(viewer.fillStyle());
+    if (isTextured(viewer.fillStyle()) && !viewer.currentObjectHasTexcoords()) {
+        text << " (no texture coordinates: lit with the material)";
+    }
     text << " | lights " << (viewer.lightEnabled(0) ? "0" : "-")
          << (viewer.lightEnabled(1) ? "1" : "-") << " | material "
          << materials()[static_cast<std::size_t>(viewer.materialIndex())].name;

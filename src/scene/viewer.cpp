@@ -100,9 +100,13 @@ std::vector<DrawItem> Viewer::currentObjectItems() const {
     std::vector<DrawItem> items;
     if (object_ == 7) {
         objects_->crane.appendDrawItems(items);
+        for (DrawItem& part : items) {
+            part.closed = true;  // the crane is built of closed solids
+        }
         return items;
     }
     DrawItem item;
+    item.closed = object_ != 6 && object_ != 8;
     const auto index = static_cast<std::size_t>(object_);
     item.mesh = isTextured(style_) ? objects_->texturedMeshes[index] : objects_->meshes[index];
     item.colour = kObjectColour;
@@ -148,6 +152,13 @@ std::size_t Viewer::currentTriangleCount() const {
         count += item.mesh ? item.mesh->triangleCount() : 0;
     }
     return count;
+}
+
+bool Viewer::currentObjectHasTexcoords() const {
+    const std::vector<DrawItem> items = currentObjectItems();
+    return std::all_of(items.begin(), items.end(), [](const DrawItem& item) {
+        return !item.mesh || item.mesh->hasTexcoords();
+    });
 }
 
 std::string Viewer::objectName() const {

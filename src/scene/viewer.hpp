@@ -70,6 +70,9 @@ class Viewer {
     // Vertex and triangle counts of the current object (all its parts, one copy).
     [[nodiscard]] std::size_t currentVertexCount() const;
     [[nodiscard]] std::size_t currentTriangleCount() const;
+    // Whether every part of the current object, as drawn in the current style, has texture
+    // coordinates; the textured modes light the parts without them with the material instead.
+    [[nodiscard]] bool currentObjectHasTexcoords() const;
     [[nodiscard]] std::string objectName() const;
     // The hierarchical model (object 7) with its degrees of freedom.
     [[nodiscard]] const Crane& crane() const;

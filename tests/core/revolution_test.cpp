@@ -385,11 +385,11 @@ TEST(RevolveTextured, SeamColumnIsDuplicatedWithUZeroAndOne) {
         EXPECT_EQ(mesh.texcoords[ring + sides].x, 1.0F);
         EXPECT_EQ(mesh.normals[ring], mesh.normals[ring + sides]);
     }
-    EXPECT_EQ(mesh.texcoords[sides + 2].y, 1.0F);      // bottom of the side
-    EXPECT_EQ(mesh.texcoords[2 * sides + 3].y, 0.0F);  // top
+    EXPECT_EQ(mesh.texcoords[sides + 2].y, 0.0F);      // bottom of the side
+    EXPECT_EQ(mesh.texcoords[2 * sides + 3].y, 1.0F);  // top
 }
 
-TEST(RevolveTextured, VRunsByArcLengthFromTheTopAndPolesHaveAVertexPerWedge) {
+TEST(RevolveTextured, VRunsByArcLengthFromTheBottomAndPolesHaveAVertexPerWedge) {
     const int sides = 8;
     // Both ends on the axis; lengths 1, 2, 1 along the profile.
     const std::vector<glm::vec3> profile = {{0, 0, 0}, {1, 0, 0}, {1, 2, 0}, {0, 2, 0}};
@@ -400,8 +400,8 @@ TEST(RevolveTextured, VRunsByArcLengthFromTheTopAndPolesHaveAVertexPerWedge) {
         EXPECT_GT(signedVolume(mesh), 0.0);
         for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
             const glm::vec3& p = mesh.positions[i];
-            const float expectedV = p.y == 0.0F ? (p.x == 0.0F && p.z == 0.0F ? 1.0F : 0.75F)
-                                                : (p.x == 0.0F && p.z == 0.0F ? 0.0F : 0.25F);
+            const float expectedV = p.y == 0.0F ? (p.x == 0.0F && p.z == 0.0F ? 0.0F : 0.25F)
+                                                : (p.x == 0.0F && p.z == 0.0F ? 1.0F : 0.75F);
             EXPECT_FLOAT_EQ(mesh.texcoords[i].y, expectedV) << i;
             EXPECT_NEAR(glm::length(mesh.normals[i]), 1.0F, 1e-5F) << i;
         }
@@ -419,13 +419,13 @@ TEST(RevolveTextured, VIsMonotoneAlongThePawnAndNormalsFaceOutward) {
             EXPECT_EQ(describeInvalidMesh(mesh), "");
             EXPECT_GT(signedVolume(mesh), 0.0);
             const int along = axis == Axis::X ? 0 : axis == Axis::Y ? 1 : 2;
-            // Along the side rings (after the bottom disc) v falls strictly.
+            // Along the side rings (after the bottom disc) v rises strictly.
             const std::size_t firstRing = 1 + 17;
-            float previous = 2.0F;
+            float previous = -1.0F;
             for (std::size_t k = 0; k < kPawn.size(); ++k) {
                 const std::size_t vertex = firstRing + k * 17;
                 const float v = mesh.texcoords[vertex].y;
-                EXPECT_LT(v, previous);
+                EXPECT_GT(v, previous);
                 EXPECT_GE(v, 0.0F);
                 EXPECT_LE(v, 1.0F);
                 previous = v;

@@ -107,7 +107,7 @@ TEST(Solids, TexturedCylinderHasASeamExactNormalsAndPlanarCaps) {
     EXPECT_EQ(mesh.texcoords[1], glm::vec2(1.0F, 0.5F));
     EXPECT_EQ(mesh.normals.back(), glm::vec3(0, 1, 0));
     for (unsigned first : {6U, 11U}) {
-        const float v = first == 6U ? 1.0F : 0.0F;
+        const float v = first == 6U ? 0.0F : 1.0F;  // v = 0 at the bottom (y = -1)
         for (unsigned j = 0; j <= sides; ++j) {
             const glm::vec3& p = mesh.positions[first + j];
             EXPECT_FLOAT_EQ(mesh.texcoords[first + j].x, static_cast<float>(j) / sides);
@@ -117,12 +117,12 @@ TEST(Solids, TexturedCylinderHasASeamExactNormalsAndPlanarCaps) {
         }
         EXPECT_EQ(mesh.positions[first], mesh.positions[first + sides]);
     }
-    // Seen from above, the top disc's image is upright: +x right (u up), -z up (v down).
+    // Seen from above, the top disc's image is upright: +x right (u up), -z up (v up).
     const std::size_t topRing = 16;
     EXPECT_EQ(mesh.positions[topRing], glm::vec3(1, 1, 0));
     EXPECT_EQ(mesh.texcoords[topRing], glm::vec2(1.0F, 0.5F));
     EXPECT_NEAR(mesh.positions[topRing + 1].z, -1.0F, 1e-6F);
-    EXPECT_NEAR(mesh.texcoords[topRing + 1].y, 0.0F, 1e-6F);
+    EXPECT_NEAR(mesh.texcoords[topRing + 1].y, 1.0F, 1e-6F);
 }
 
 TEST(Solids, TexturedSphereHasPerWedgePolesAndExactNormals) {
@@ -138,9 +138,9 @@ TEST(Solids, TexturedSphereHasPerWedgePolesAndExactNormals) {
         EXPECT_EQ(mesh.normals[i], glm::normalize(mesh.positions[i]));
         EXPECT_GE(mesh.texcoords[i].x, 0.0F);
         EXPECT_LE(mesh.texcoords[i].x, 1.0F);
-        // v follows the latitude: 0 at the north pole, 1 at the south pole.
+        // v follows the latitude: 0 at the south pole, 1 at the north pole.
         EXPECT_NEAR(mesh.texcoords[i].y,
-                    0.5F - std::asin(mesh.positions[i].y) / std::numbers::pi_v<float>, 1e-6F);
+                    0.5F + std::asin(mesh.positions[i].y) / std::numbers::pi_v<float>, 1e-6F);
     }
     for (int j = 0; j < sides; ++j) {
         EXPECT_EQ(mesh.positions[static_cast<std::size_t>(j)], glm::vec3(0, -1, 0));
@@ -160,9 +160,10 @@ TEST(Solids, ChessBoardCoversTheSquareWithTheImageUpright) {
     const std::vector<glm::vec3> corners = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
     EXPECT_EQ(board.positions, corners);
     for (std::size_t i = 0; i < 4; ++i) {
-        // u grows with x; v = 0 (the image's first row) at the top edge y = +1.
+        // u grows with x, v with y: v = 1 (the image's top row after the renderer's flip) at the
+        // top edge y = +1, so the top-left corner (-1, +1) has (0, 1).
         EXPECT_EQ(board.texcoords[i].x, (corners[i].x + 1.0F) / 2.0F);
-        EXPECT_EQ(board.texcoords[i].y, (1.0F - corners[i].y) / 2.0F);
+        EXPECT_EQ(board.texcoords[i].y, (corners[i].y + 1.0F) / 2.0F);
         EXPECT_EQ(board.normals[i], glm::vec3(0, 0, 1));
     }
     for (const glm::uvec3& t : board.triangles) {

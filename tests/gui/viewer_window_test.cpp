@@ -11,6 +11,7 @@
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
 #include "scene/key_table.hpp"
+#include "window_test_suites.hpp"
 
 namespace igstudio {
 
@@ -18,7 +19,7 @@ namespace igstudio {
 class ViewerWindowTest : public QObject {
     Q_OBJECT
 
-private:
+  private:
     std::unique_ptr<MainWindow> window_;
 
     ViewerWidget* view() { return window_->view(); }
@@ -36,7 +37,7 @@ private:
         return count;
     }
 
-private slots:
+  private slots:
     void init() {
         window_ = std::make_unique<MainWindow>();
         window_->resize(640, 520);
@@ -187,7 +188,8 @@ int main(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(format);
     QApplication application(argc, argv);
     igstudio::ViewerWindowTest test;
-    return QTest::qExec(&test, argc, argv);
+    const int failures = QTest::qExec(&test, argc, argv);
+    return failures + igstudio::runLightingWindowTests(argc, argv);
 }
 
 #include "viewer_window_test.moc"

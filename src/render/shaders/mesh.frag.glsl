@@ -40,21 +40,21 @@ void main() {
     }
     bool textured = uHasTexcoords &&
         (uStyle == kTextureUnlit || uStyle == kTextureFlatLit || uStyle == kTextureGouraudLit);
+    // Lit textured modes: the texel modulates the lighting of a white material (GL_MODULATE).
     vec3 texel = textured ? texture(uTexture, vTexcoord).rgb : vec3(1.0);
+    vec3 diffuse = textured ? vec3(1.0) : uMaterial.diffuse;
     vec3 colour;
     if (uStyle == kSolid) {
         colour = vColour.rgb;
     } else if (uStyle == kChess) {
         colour = uChessColours[texelFetch(uChessClasses, gl_PrimitiveID).r & 1u];
     } else if (uStyle == kTextureUnlit) {
-        colour = textured ? texel : shade(vPosition, smoothNormal(), uMaterial.diffuse);
+        colour = textured ? texel : vGouraud;
     } else if (uStyle == kFlatLit || uStyle == kTextureFlatLit) {
-        colour = shade(vFlatPosition, faceNormal(), textured ? texel : uMaterial.diffuse);
-    } else if (uStyle == kGouraudLit) {
-        colour = vGouraud;
-    } else if (uStyle == kTextureGouraudLit) {
-        colour = textured ? min(vGouraud * texel, vec3(1.0))
-                          : shade(vPosition, smoothNormal(), uMaterial.diffuse);
+        // Every input is constant over the triangle, so is the colour.
+        colour = shade(vFlatPosition, faceNormal(), diffuse) * texel;
+    } else if (uStyle == kGouraudLit || uStyle == kTextureGouraudLit) {
+        colour = vGouraud * texel;
     } else {
         colour = shade(vPosition, smoothNormal(), uMaterial.diffuse);
     }

@@ -9,6 +9,7 @@ uniform mat3 uNormalMatrix;
 uniform int uStyle;
 uniform bool uUseVertexColour;
 uniform vec3 uColour;
+uniform bool uHasTexcoords;
 
 out vec3 vPosition;
 out vec3 vNormal;
@@ -19,6 +20,7 @@ out vec3 vGouraud;
 flat out vec3 vFlatPosition;
 
 const int kGouraudLit = 3;
+const int kTextureUnlit = 4;
 const int kTextureGouraudLit = 6;
 
 void main() {
@@ -29,10 +31,13 @@ void main() {
     vColour = uUseVertexColour ? aColour : vec4(uColour, 1.0);
     vTexcoord = aTexcoord;
     vGouraud = vec3(0.0);
-    if (uStyle == kGouraudLit) {
-        vGouraud = shade(vPosition, vNormal, uMaterial.diffuse);
-    } else if (uStyle == kTextureGouraudLit) {
-        vGouraud = shade(vPosition, vNormal, vec3(1.0));
+    // A texture modulates the lit colour of a white material (Kd = 1), as OpenGL's GL_MODULATE
+    // did; without texture coordinates the object is lit with its material instead, and the
+    // unlit texture mode falls back to Gouraud.
+    bool textured = uHasTexcoords && (uStyle == kTextureUnlit || uStyle == kTextureGouraudLit);
+    if (uStyle == kGouraudLit || uStyle == kTextureGouraudLit ||
+        (uStyle == kTextureUnlit && !textured)) {
+        vGouraud = shade(vPosition, vNormal, textured ? vec3(1.0) : uMaterial.diffuse);
     }
     gl_Position = uViewProjection * world;
 }

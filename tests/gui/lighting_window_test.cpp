@@ -1,0 +1,178 @@
+#include <QDropEvent>
+#include <QImage>
+#include <QMimeData>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUrl>
+
+#include "app/main_window.hpp"
+#include "app/viewer_widget.hpp"
+#include "window_test_suites.hpp"
+
+namespace igstudio {
+
+// Lights, materials and textures through the real window: real key events, drops and files.
+class LightingWindowTest : public QObject {
+    Q_OBJECT
+
+  private:
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir folder_;
+
+    ViewerWidget* view() { return window_->view(); }
+    Viewer& viewer() { return window_->viewer(); }
+    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
+
+    static int differingPixels(const QImage& a, const QImage& b) {
+        int count = 0;
+        for (int y = 0; y < a.height(); ++y) {
+            for (int x = 0; x < a.width(); ++x) {
+                count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+            }
+        }
+        return count;
+    }
+
+    // A solid-colour PNG in the test's folder.
+    QString imageFile(const QString& name, QColor colour) {
+        QImage image(32, 32, QImage::Format_RGB32);
+        image.fill(colour);
+        const QString path = folder_.filePath(name);
+        image.save(path);
+        return path;
+    }
+
+    void drop(const QString& file) {
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(file)});
+        const QPoint centre = window_->rect().center();
+        QDragEnterEvent enter(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window_.get(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent dropped(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window_.get(), &dropped);
+    }
+
+  private slots:
+    void init() {
+        QVERIFY(folder_.isValid());
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(640, 520);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+
+    void cleanup() {
+        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
+        window_.reset();
+    }
+
+    void lightAndMaterialKeysChangeTheStateTheStatusAndTheFrame() {
+        QTest::keyClick(view(), Qt::Key_5);
+        QTest::keyClick(view(), Qt::Key_F4);
+        QVERIFY(viewer().lightEnabled(0));
+        QVERIFY(viewer().lightEnabled(1));
+        QVERIFY(window_->statusLine().contains("lights 01"));
+        QImage before = frame();
+
+        QTest::keyClick(view(), Qt::Key_J);
+        QVERIFY(!viewer().lightEnabled(0));
+        QVERIFY(window_->statusLine().contains("lights -1"));
+        QImage after = frame();
+        QVERIFY(differingPixels(before, after) > 1000);
+
+        before = after;
+        QTest::keyClick(view(), Qt::Key_K);
+        QVERIFY(!viewer().lightEnabled(1));
+        QVERIFY(window_->statusLine().contains("lights --"));
+        after = frame();
+        QVERIFY(differingPixels(before, after) > 1000);
+
+        QTest::keyClick(view(), Qt::Key_J);
+        QTest::keyClick(view(), Qt::Key_K);
+        QVERIFY(viewer().lightEnabled(0) && viewer().lightEnabled(1));
+        for (int material = 1; material <= 3; ++material) {
+            before = frame();
+            const QString name = QString::fromUtf8(
+                materials()[static_cast<std::size_t>(viewer().materialIndex())].name.data());
+            QVERIFY(window_->statusLine().contains("material " + name));
+            QTest::keyClick(view(), Qt::Key_M);
+            QCOMPARE(viewer().materialIndex(), material % 3);
+            QVERIFY(differingPixels(before, frame()) > 1000);
+        }
+    }
+
+    void openTextureShowsTheImageOnTheChessBoard() {
+        QTest::keyClick(view(), Qt::Key_8);
+        QTest::keyClick(view(), Qt::Key_F5);
+        QVERIFY(!window_->statusLine().contains("no texture coordinates"));
+        const QImage checker = frame();
+        QCOMPARE(window_->openTexture(imageFile("green.png", QColor(0, 255, 0))), QString());
+        const QImage green = frame();
+        QVERIFY(differingPixels(checker, green) > 1000);
+        const QRgb centre = green.pixel(green.width() / 2, green.height() / 2);
+        QCOMPARE(qRed(centre), 0);
+        QCOMPARE(qGreen(centre), 255);
+        QCOMPARE(qBlue(centre), 0);
+    }
+
+    void aMissingTextureGivesAMessageAndKeepsTheCurrentOne() {
+        QTest::keyClick(view(), Qt::Key_8);
+        QTest::keyClick(view(), Qt::Key_F5);
+        const QImage before = frame();
+        const QString message = window_->openTexture("/nonexistent/picture.png");
+        QVERIFY(message.contains("/nonexistent/picture.png"));
+        QCOMPARE(differingPixels(before, frame()), 0);
+        // Not an image at all: the same.
+        const QString junk = folder_.filePath("junk.png");
+        QFile file(junk);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("this is no PNG");
+        file.close();
+        QVERIFY(window_->openTexture(junk).contains(junk));
+        QCOMPARE(differingPixels(before, frame()), 0);
+    }
+
+    void anObjectWithoutTextureCoordinatesSaysSoInTheTexturedModes() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QTest::keyClick(view(), Qt::Key_F6);
+        QVERIFY(window_->statusLine().contains("no texture coordinates"));
+        QTest::keyClick(view(), Qt::Key_8);
+        QVERIFY(!window_->statusLine().contains("no texture coordinates"));
+    }
+
+    void droppingAnImageSetsTheTextureAndAPlyLoadsTheModel() {
+        QTest::keyClick(view(), Qt::Key_8);
+        QTest::keyClick(view(), Qt::Key_F5);
+        drop(imageFile("red.png", QColor(255, 0, 0)));
+        const QImage red = frame();
+        const QRgb centre = red.pixel(red.width() / 2, red.height() / 2);
+        QCOMPARE(qRed(centre), 255);
+        QCOMPARE(qGreen(centre), 0);
+        QCOMPARE(viewer().object(), 8);
+
+        drop(QString(IGSTUDIO_SHARED_MODELS) + "/meshes/rana.ply");
+        QCOMPARE(viewer().object(), 6);
+        QCOMPARE(QString::fromStdString(viewer().loadedModelName()).contains("rana"), true);
+    }
+
+    void droppingAnythingElseIsRefusedWithAMessage() {
+        QTest::keyClick(view(), Qt::Key_2);
+        const QString text = folder_.filePath("notes.txt");
+        QFile file(text);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("hello");
+        file.close();
+        QVERIFY(window_->openDroppedFile(text).contains("notes.txt"));
+        QCOMPARE(viewer().object(), 2);
+    }
+};
+
+int runLightingWindowTests(int argc, char** argv) {
+    LightingWindowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+}  // namespace igstudio
+
+#include "lighting_window_test.moc"

@@ -1,0 +1,162 @@
+#include "render/texture.hpp"
+
+#include <array>
+#include <set>
+
+#include "lit_pixels.hpp"
+#include "render_fixture.hpp"
+
+namespace igstudio {
+namespace {
+
+using Textures = RenderTest;
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+// The camera starts 35 degrees right and 25 up: these keys turn it to look down -Z, +Y up.
+constexpr const char* kFaceOn = "Left Left Left Left Left Left Left Down Down Down Down Down";
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+// An image whose quadrants have distinct colours, rows top-down as image files store them.
+RgbaImage quadrants(const Rgb& topLeft, const Rgb& topRight, const Rgb& bottomLeft,
+                    const Rgb& bottomRight) {
+    RgbaImage image;
+    image.width = 64;
+    image.height = 64;
+    image.pixels.resize(64U * 64U * 4U);
+    for (int y = 0; y < 64; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            const Rgb& colour =
+                y < 32 ? (x < 32 ? topLeft : topRight) : (x < 32 ? bottomLeft : bottomRight);
+            std::uint8_t* p = image.pixels.data() + (static_cast<std::size_t>(y) * 64U + x) * 4U;
+            p[0] = colour[0];
+            p[1] = colour[1];
+            p[2] = colour[2];
+            p[3] = 255;
+        }
+    }
+    return image;
+}
+
+RgbaImage uniform(const Rgb& colour) {
+    return quadrants(colour, colour, colour, colour);
+}
+
+Rgb pixel(const RgbaImage& image, int x, int y) {
+    const std::uint8_t* p = image.at(x, y);
+    return {p[0], p[1], p[2]};
+}
+
+// The box of the pixels that differ from the background (the top-left corner's colour).
+struct PixelBox {
+    int left = 1 << 30;
+    int top = 1 << 30;
+    int right = -1;
+    int bottom = -1;
+};
+
+PixelBox objectBox(const RgbaImage& image) {
+    PixelBox box;
+    const Rgb background = pixel(image, 0, 0);
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            if (pixel(image, x, y) != background) {
+                box.left = std::min(box.left, x);
+                box.right = std::max(box.right, x);
+                box.top = std::min(box.top, y);
+                box.bottom = std::max(box.bottom, y);
+            }
+        }
+    }
+    return box;
+}
+
+Viewer& prepared(Viewer& viewer) {
+    viewer.setViewportSize(kWidth, kHeight);
+    viewer.setAxesVisible(false);
+    return viewer;
+}
+
+const Rgb kRed{230, 20, 20};
+const Rgb kGreen{20, 200, 40};
+const Rgb kBlue{30, 40, 220};
+const Rgb kYellow{240, 220, 30};
+
+TEST_F(Textures, TheChessBoardShowsTheImageUprightSeenFromPlusZ) {
+    renderer_->setTexture(quadrants(kRed, kGreen, kBlue, kYellow));
+    Viewer viewer;
+    replay(prepared(viewer), std::string("8 F5 ") + kFaceOn);
+    EXPECT_EQ(viewer.camera().yawDegrees(), 0.0F);
+    EXPECT_EQ(viewer.camera().pitchDegrees(), 0.0F);
+    const RgbaImage image = draw(viewer);
+    const PixelBox box = objectBox(image);
+    ASSERT_GT(box.right - box.left, kWidth / 4);
+    // Face-on, the square looks square.
+    EXPECT_NEAR(box.right - box.left, box.bottom - box.top, 2);
+    const int inset = (box.right - box.left) / 8;
+    EXPECT_EQ(pixel(image, box.left + inset, box.top + inset), kRed);
+    EXPECT_EQ(pixel(image, box.right - inset, box.top + inset), kGreen);
+    EXPECT_EQ(pixel(image, box.left + inset, box.bottom - inset), kBlue);
+    EXPECT_EQ(pixel(image, box.right - inset, box.bottom - inset), kYellow);
+    renderer_->setTexture(checkerImage());
+}
+
+TEST_F(Textures, TexturedCylinderAndSphereStandUpright) {
+    // Top half red, bottom half blue: v = 1 (the image's top) must be at +Y.
+    renderer_->setTexture(quadrants(kRed, kRed, kBlue, kBlue));
+    for (const char* object : {"4", "5"}) {
+        Viewer viewer;
+        replay(prepared(viewer), std::string(object) + " F5 " + kFaceOn);
+        const RgbaImage image = draw(viewer);
+        const PixelBox box = objectBox(image);
+        ASSERT_GT(box.bottom - box.top, kHeight / 4) << object;
+        const int middle = (box.left + box.right) / 2;
+        const int inset = (box.bottom - box.top) / 6;
+        EXPECT_EQ(pixel(image, middle, box.top + inset), kRed) << object;
+        EXPECT_EQ(pixel(image, middle, box.bottom - inset), kBlue) << object;
+    }
+    renderer_->setTexture(checkerImage());
+}
+
+TEST_F(Textures, LitTexturedModesModulateTheLightingOfAWhiteMaterial) {
+    // A one-colour texture: each pixel is the model's colour for Kd = white times that colour.
+    const Rgb texel{128, 191, 255};
+    renderer_->setTexture(uniform(texel));
+    const glm::vec3 texelColour = glm::vec3(texel[0], texel[1], texel[2]) / 255.0F;
+    for (const char* view : {"", kFaceOn}) {
+        for (const char* style : {"F6", "F7"}) {
+            for (const char* object : {"8", "5"}) {
+                Viewer viewer;
+                const std::string keys = std::string(object) + " " + style + " " + view;
+                replay(prepared(viewer), keys);
+                const Frame frame = viewer.buildFrame();
+                const RgbaImage image = draw(viewer);
+                const Comparison result = compareWithModel(frame, image, texelColour);
+                EXPECT_GT(result.predicted * 5, coverage(image) * 3) << keys;
+                EXPECT_EQ(result.mismatched, 0) << keys << ": " << result.firstMismatch;
+            }
+        }
+    }
+    renderer_->setTexture(checkerImage());
+}
+
+TEST_F(Textures, AnObjectWithoutTextureCoordinatesIsDrawnLitInsteadOfBlank) {
+    for (const char* style : {"F5", "F6", "F7"}) {
+        Viewer lit;
+        replay(prepared(lit), std::string("2 ") + style);
+        const RgbaImage image = draw(lit);
+        // Lit faces differ from each other: never one flat or blank colour.
+        std::set<Rgb> colours;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = 0; x < image.width; ++x) {
+                colours.insert(pixel(image, x, y));
+            }
+        }
+        EXPECT_GE(colours.size(), 4U) << style;
+        EXPECT_GT(coverage(image), kWidth * kHeight / 10) << style;
+    }
+}
+
+}  // namespace
+}  // namespace igstudio
