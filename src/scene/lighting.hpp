@@ -27,9 +27,10 @@ struct Material {
 inline constexpr int kMaterialCount = 3;
 [[nodiscard]] const std::array<Material, kMaterialCount>& materials();
 
-// Light 0: white, at infinity, from the upper right front of the view.
+// Light 0: white, at infinity, from above, right and in front.
 [[nodiscard]] Light whiteDirectionalLight();
-// Light 1: magenta diffuse and specular at a finite position orbiting `centre` at `radius`;
+// Light 1: magenta diffuse and specular at a finite position orbiting `centre` at `radius`
+// (starting at the front left);
 // `angleRadians` is its place on the orbit.
 [[nodiscard]] Light magentaOrbitingLight(const glm::vec3& centre, float radius, float angleRadians);
 

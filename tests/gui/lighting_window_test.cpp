@@ -103,6 +103,7 @@ class LightingWindowTest : public QObject {
     }
 
     void openTextureShowsTheImageOnTheChessBoard() {
+        viewer().setAxesVisible(false);  // they cross the board's centre
         QTest::keyClick(view(), Qt::Key_8);
         QTest::keyClick(view(), Qt::Key_F5);
         QVERIFY(!window_->statusLine().contains("no texture coordinates"));
@@ -142,6 +143,7 @@ class LightingWindowTest : public QObject {
     }
 
     void droppingAnImageSetsTheTextureAndAPlyLoadsTheModel() {
+        viewer().setAxesVisible(false);
         QTest::keyClick(view(), Qt::Key_8);
         QTest::keyClick(view(), Qt::Key_F5);
         drop(imageFile("red.png", QColor(255, 0, 0)));
