@@ -29,9 +29,8 @@ inline constexpr int kMaterialCount = 3;
 
 // Light 0: white, at infinity, from above, right and in front.
 [[nodiscard]] Light whiteDirectionalLight();
-// Light 1: magenta diffuse and specular at a finite position orbiting `centre` at `radius`
-// (starting at the front left);
-// `angleRadians` is its place on the orbit.
+// Light 1: magenta diffuse and specular at a finite position orbiting `centre` at `radius`;
+// `angleRadians` is its place on the orbit, 0 at the front left.
 [[nodiscard]] Light magentaOrbitingLight(const glm::vec3& centre, float radius, float angleRadians);
 
 }  // namespace igstudio
