@@ -355,6 +355,7 @@ void Viewer::advanceTime(double seconds) {
     clock_ += seconds;
     if (animating_) {
         lightAngle_ = std::fmod(lightAngle_ + kLightOrbitSpeed * seconds, 2.0 * std::numbers::pi);
+        objects_->crane.advance(seconds);
     }
 }
 
@@ -365,6 +366,14 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
     }
     const DrawItem& item = pickedFrame.items[hit->item];
     selection_ = Selection{item.pickObject, item.firstTriangle + hit->triangle};
+}
+
+void Viewer::setDofValue(int index, double value) {
+    objects_->crane.dof(index).setValue(value);
+}
+
+void Viewer::setDofSpeed(int index, double speed) {
+    objects_->crane.dof(index).setSpeed(speed);
 }
 
 void Viewer::setViewportSize(int width, int height) {
@@ -383,6 +392,7 @@ Frame Viewer::buildFrame() const {
     frame.layers = layers_;
     frame.style = style_;
     frame.selection = selection_;
+    frame.helpOverlay = help_;
 
     const std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();

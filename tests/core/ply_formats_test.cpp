@@ -139,6 +139,12 @@ TEST(PlyFormats, NormalsColorsAndTexcoordsInEveryFormat) {
             }
             ply.value(PlyScalarType::Float32, 0.25).value(PlyScalarType::Float32, 0.75).endLine();
         }
+        PlyReadOptions pointsOnly;
+        pointsOnly.verticesOnly = true;
+        const Mesh points =
+            readPlyFromMemory({ply.str().data(), ply.str().size()}, "test.ply", pointsOnly).mesh;
+        EXPECT_EQ(points.positions.at(1), glm::vec3(1.5F, 2.5F, 3.5F));
+        EXPECT_FALSE(points.hasNormals() || points.hasColors() || points.hasTexcoords());
         const Mesh mesh = load(ply.str()).mesh;
         ASSERT_EQ(mesh.vertexCount(), 2U);
         EXPECT_EQ(mesh.positions[1], glm::vec3(1.5F, 2.5F, 3.5F));
@@ -279,6 +285,36 @@ TEST(PlyFormats, AsciiNumberSpellings) {
     EXPECT_EQ(mesh.positions[0], glm::vec3(1.5F, -2000.0F, 7.0F));
     EXPECT_EQ(mesh.positions[1], glm::vec3(0.25F, 0.01F, 0.0F));
     EXPECT_EQ(mesh.positions[2], glm::vec3(0.0F, 3.0F, 0.0F));
+}
+
+}  // namespace
+}  // namespace igstudio
+
+namespace igstudio {
+namespace {
+
+TEST(PlyFormats, HeaderOddsThatRealFilesHave) {
+    const std::string text =
+        "ply\ncomment before the format line\nformat ascii 1\n\nobj_info scanner 7\n"
+        "element empty 0\nproperty float unused\nelement vertex 1\nproperty float x\n"
+        "comment between properties\nproperty float y\nproperty float z\nend_header\n"
+        "1 2 3\n";
+    const PlyReadResult result = readPlyFromMemory({text.data(), text.size()}, "odd.ply");
+    EXPECT_EQ(result.header.version, "1");
+    EXPECT_EQ(result.header.comments.size(), 2U);
+    EXPECT_EQ(result.header.objInfo.at(0), "scanner 7");
+    EXPECT_EQ(result.header.elements.size(), 2U);
+    EXPECT_EQ(result.mesh.positions.at(0), glm::vec3(1, 2, 3));
+    EXPECT_EQ(result.header.dataOffset, text.size() - 6);
+}
+
+TEST(PlyFormats, IntegerColorsOfOtherWidths) {
+    const std::string text =
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+        "property float z\nproperty ushort red\nproperty ushort green\nproperty ushort blue\n"
+        "property ushort alpha\nend_header\n0 0 0 65535 0 13107 65535\n";
+    const Mesh mesh = readPlyFromMemory({text.data(), text.size()}, "c.ply").mesh;
+    EXPECT_EQ(mesh.colors.at(0), glm::vec4(1.0F, 0.0F, 0.2F, 1.0F));
 }
 
 }  // namespace

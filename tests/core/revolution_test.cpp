@@ -353,19 +353,59 @@ TEST(Revolve, InvariantsHoldForRandomProfiles) {
             }
         }
         const int sides = kSideCounts[pick(random)];
-        for (const auto& points : {profile, reversed(profile)}) {
-            try {
-                const Mesh mesh = revolve(points, {axis, sides});
-                ++built;
-                expectWatertightSolid(mesh, "random profile " + std::to_string(trial));
-            } catch (const LoadError& error) {
-                // Only profiles whose every point is on the axis may be refused here.
-                EXPECT_NE(std::string(error.what()).find("every point"), std::string::npos)
-                    << trial << ": " << error.what();
-            }
+        try {
+            const Mesh forward = revolve(profile, {axis, sides});
+            const Mesh backward = revolve(reversed(profile), {axis, sides});
+            ++built;
+            expectWatertightSolid(forward, "random profile " + std::to_string(trial));
+            expectWatertightSolid(backward, "reversed random profile " + std::to_string(trial));
+            EXPECT_EQ(geometry(forward), geometry(backward)) << trial;
+        } catch (const LoadError& error) {
+            // Only profiles whose every point is on the axis may be refused here.
+            EXPECT_NE(std::string(error.what()).find("every point"), std::string::npos)
+                << trial << ": " << error.what();
         }
     }
-    EXPECT_GT(built, 550);
+    EXPECT_GT(built, 275);
+}
+
+TEST(RevolutionBuilder, BuildsACapsuleFromCapsRingsAndStitches) {
+    RevolutionBuilder lathe(Axis::Z, 4);
+    EXPECT_EQ(lathe.sides(), 4);
+    const RevolutionBuilder::Ring south = lathe.addCapVertex(-2.0F);
+    const RevolutionBuilder::Ring low = lathe.addRing(1.0F, -1.0F);
+    const RevolutionBuilder::Ring high = lathe.addRing(1.0F, 1.0F);
+    const RevolutionBuilder::Ring north = lathe.addCapVertex(2.0F);
+    EXPECT_EQ(low.first, 1U);
+    EXPECT_EQ(low.count, 4U);
+    EXPECT_TRUE(north.onAxis);
+    lathe.stitch(south, north);  // nothing between two points of the axis
+    lathe.stitch(south, low);
+    lathe.stitch(low, high);
+    lathe.stitch(high, north);
+    const Mesh capsule = std::move(lathe).finish();
+    EXPECT_EQ(capsule.vertexCount(), 10U);
+    EXPECT_EQ(capsule.triangleCount(), 16U);
+    EXPECT_EQ(capsule.positions[1], glm::vec3(1, 0, -1));  // angle 0 on +x, turning towards +y
+    EXPECT_NEAR(glm::distance(capsule.positions[2], glm::vec3(0, 1, -1)), 0.0F, 1e-6F);
+    expectWatertightSolid(capsule, "capsule");
+    EXPECT_THROW(RevolutionBuilder(Axis::Y, 2), LoadError);
+}
+
+TEST(RevolutionBuilder, TexturedRingsHaveASeamAndCapsOneVertexPerWedge) {
+    RevolutionBuilder lathe(Axis::X, 5, RevolutionBuilder::Style::Textured);
+    const RevolutionBuilder::Ring pole = lathe.addCapVertex(-1.0F, {1.0F, {0.0F, -1.0F}});
+    const RevolutionBuilder::Ring ring = lathe.addRing(1.0F, 0.0F, {0.5F, {1.0F, 0.0F}});
+    EXPECT_EQ(pole.count, 5U);
+    EXPECT_EQ(ring.count, 6U);
+    lathe.stitch(pole, ring);
+    const Mesh mesh = std::move(lathe).finish();
+    EXPECT_EQ(mesh.triangleCount(), 5U);
+    EXPECT_EQ(mesh.normals[0], glm::vec3(-1, 0, 0));
+    EXPECT_EQ(mesh.texcoords[5], glm::vec2(0.0F, 0.5F));
+    EXPECT_EQ(mesh.texcoords[10], glm::vec2(1.0F, 0.5F));
+    EXPECT_EQ(mesh.positions[5], mesh.positions[10]);
+    EXPECT_EQ(mesh.normals[5], glm::vec3(0, 1, 0));  // angle 0 is +y for the X axis
 }
 
 TEST(RevolveTextured, SeamColumnIsDuplicatedWithUZeroAndOne) {
@@ -405,9 +445,34 @@ TEST(RevolveTextured, VRunsByArcLengthFromTheBottomAndPolesHaveAVertexPerWedge) 
             EXPECT_FLOAT_EQ(mesh.texcoords[i].y, expectedV) << i;
             EXPECT_NEAR(glm::length(mesh.normals[i]), 1.0F, 1e-5F) << i;
         }
-        // Pole vertices sit at the middle of their wedge in u.
+        // Poles face along the axis, each pole vertex at the middle of its wedge in u.
+        for (int j = 0; j < sides; ++j) {
+            EXPECT_EQ(mesh.normals[static_cast<std::size_t>(j)], glm::vec3(0, -1, 0));
+            EXPECT_EQ(mesh.normals[mesh.vertexCount() - 1 - static_cast<std::size_t>(j)],
+                      glm::vec3(0, 1, 0));
+        }
         EXPECT_FLOAT_EQ(mesh.texcoords[0].x, 0.5F / sides);
         EXPECT_FLOAT_EQ(mesh.texcoords[sides - 1].x, 1.0F - 0.5F / sides);
+    }
+}
+
+TEST(RevolveTextured, PartsMeetingOnTheAxisEachGetPolesAndVAcrossTheWholeProfile) {
+    const int sides = 5;
+    const std::vector<glm::vec3> hourglass = {{-1, 0, 0}, {0, 1, 0}, {-1, 2, 0}};
+    const Mesh mesh = revolveTextured(hourglass, {Axis::Y, sides});
+    EXPECT_EQ(describeInvalidMesh(mesh), "");
+    // Per part: a disc (centre + sides + 1), a side ring (sides + 1), a pole (sides).
+    EXPECT_EQ(mesh.vertexCount(), static_cast<std::size_t>(2 * (1 + 3 * sides + 2)));
+    EXPECT_GT(signedVolume(mesh), 0.0);
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+        const glm::vec3& p = mesh.positions[i];
+        const bool onAxis = p.x == 0.0F && p.z == 0.0F;
+        if (onAxis && p.y == 1.0F) {
+            EXPECT_FLOAT_EQ(mesh.texcoords[i].y, 0.5F);  // the waist: half-way along
+        }
+        if (!onAxis && mesh.normals[i].y == 0.0F) {
+            ADD_FAILURE() << "side normal without slope at " << i;
+        }
     }
 }
 

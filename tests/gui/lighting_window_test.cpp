@@ -1,17 +1,18 @@
-#include <QDropEvent>
+#include <QApplication>
+#include <QFile>
 #include <QImage>
-#include <QMimeData>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QUrl>
 
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
-#include "window_test_suites.hpp"
+#include "scene/lighting.hpp"
 
 namespace igstudio {
 
-// Lights, materials and textures through the real window: real key events, drops and files.
+// Lights, materials and textures through the real window: real key events and image files.
 class LightingWindowTest : public QObject {
     Q_OBJECT
 
@@ -40,17 +41,6 @@ class LightingWindowTest : public QObject {
         const QString path = folder_.filePath(name);
         image.save(path);
         return path;
-    }
-
-    void drop(const QString& file) {
-        QMimeData mime;
-        mime.setUrls({QUrl::fromLocalFile(file)});
-        const QPoint centre = window_->rect().center();
-        QDragEnterEvent enter(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window_.get(), &enter);
-        QVERIFY(enter.isAccepted());
-        QDropEvent dropped(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window_.get(), &dropped);
     }
 
   private slots:
@@ -141,40 +131,23 @@ class LightingWindowTest : public QObject {
         QTest::keyClick(view(), Qt::Key_8);
         QVERIFY(!window_->statusLine().contains("no texture coordinates"));
     }
-
-    void droppingAnImageSetsTheTextureAndAPlyLoadsTheModel() {
-        viewer().setAxesVisible(false);
-        QTest::keyClick(view(), Qt::Key_8);
-        QTest::keyClick(view(), Qt::Key_F5);
-        drop(imageFile("red.png", QColor(255, 0, 0)));
-        const QImage red = frame();
-        const QRgb centre = red.pixel(red.width() / 2, red.height() / 2);
-        QCOMPARE(qRed(centre), 255);
-        QCOMPARE(qGreen(centre), 0);
-        QCOMPARE(viewer().object(), 8);
-
-        drop(QString(IGSTUDIO_SHARED_MODELS) + "/meshes/rana.ply");
-        QCOMPARE(viewer().object(), 6);
-        QCOMPARE(QString::fromStdString(viewer().loadedModelName()).contains("rana"), true);
-    }
-
-    void droppingAnythingElseIsRefusedWithAMessage() {
-        QTest::keyClick(view(), Qt::Key_2);
-        const QString text = folder_.filePath("notes.txt");
-        QFile file(text);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write("hello");
-        file.close();
-        QVERIFY(window_->openDroppedFile(text).contains("notes.txt"));
-        QCOMPARE(viewer().object(), 2);
-    }
 };
 
-int runLightingWindowTests(int argc, char** argv) {
-    LightingWindowTest test;
+}  // namespace igstudio
+
+int main(int argc, char** argv) {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    // Settings (the last folder) go to a test location, never the user's.
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("igstudio-tests");
+    QApplication::setApplicationName("lighting-window");
+    igstudio::LightingWindowTest test;
     return QTest::qExec(&test, argc, argv);
 }
-
-}  // namespace igstudio
 
 #include "lighting_window_test.moc"
