@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <QFile>
 #include <QImage>
 #include <QTemporaryDir>
 #include <array>
@@ -91,6 +92,26 @@ TEST_F(Cli, RenderShowsTheHelpOverlayOnlyAfterH) {
     }
     EXPECT_GT(light, 200);
     EXPECT_GT(dark, 20000);
+}
+
+TEST_F(Cli, RenderWithAMissingTextureExitsOneNamingTheFile) {
+    const Result run = igstudio("render --texture /nonexistent/picture.png --keys \"8 F5\" -o " +
+                                file("missing.png"));
+    EXPECT_EQ(run.status, 1);
+    EXPECT_EQ(run.output.rfind("igstudio: ", 0), 0U) << run.output;
+    EXPECT_NE(run.output.find("/nonexistent/picture.png"), std::string::npos) << run.output;
+    EXPECT_FALSE(QFile::exists(QString::fromStdString(file("missing.png"))));
+}
+
+TEST_F(Cli, RenderWithATextureShowsItOnTheChessBoard) {
+    QImage red(16, 16, QImage::Format_RGB32);
+    red.fill(QColor(255, 0, 0));
+    ASSERT_TRUE(red.save(QString::fromStdString(file("red.png"))));
+    const Result run = igstudio("render --no-axes --size 200x150 --texture " + file("red.png") +
+                                " --keys \"8 F5\" -o " + file("board.png"));
+    ASSERT_EQ(run.status, 0) << run.output;
+    const QImage board(QString::fromStdString(file("board.png")));
+    EXPECT_EQ(board.pixel(100, 75), qRgb(255, 0, 0));
 }
 
 }  // namespace
