@@ -1,10 +1,9 @@
-#include "scene/status_text.hpp"
-
 #include <gtest/gtest.h>
 
 #include "scene/crane.hpp"
 #include "scene/key_table.hpp"
 #include "scene/lighting.hpp"
+#include "scene/status_text.hpp"
 
 namespace igstudio {
 namespace {
