@@ -10,9 +10,11 @@ function(igstudio_gui_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction()
 
-# window_features_test.cpp has its own main(); every other file is part of gui_tests.
+# window_features_test.cpp and lighting_window_test.cpp have their own main(); every other file
+# is part of gui_tests.
 file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp)
+list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/lighting_window_test.cpp)
 igstudio_gui_test(gui_tests ${IGSTUDIO_GUI_TEST_SOURCES})
 igstudio_gui_test(window_features_tests window_features_test.cpp)
 igstudio_gui_test(lighting_window_tests lighting_window_test.cpp)
