@@ -21,6 +21,8 @@ bool environmentSet(const char* name) {
     return value != nullptr && *value != '\0';
 }
 
+}  // namespace
+
 void requestCoreProfile() {
     QSurfaceFormat format;
     format.setVersion(3, 3);
@@ -29,8 +31,6 @@ void requestCoreProfile() {
     format.setSamples(0);
     QSurfaceFormat::setDefaultFormat(format);
 }
-
-}  // namespace
 
 bool displayAvailable() {
     if (const char* platform = std::getenv("QT_QPA_PLATFORM")) {
