@@ -181,13 +181,6 @@ struct Renderer::State {
             meshProgram.set("uHighlighted",
                             selectedObject && frame.items.size() > 1 &&
                                 frame.items.front().pickObject != frame.items.back().pickObject);
-            if (item.closed) {
-                glEnable(GL_CULL_FACE);
-                // A mirroring transform turns counter-clockwise front faces clockwise.
-                glFrontFace(glm::determinant(glm::mat3(item.model)) < 0.0F ? GL_CW : GL_CCW);
-            } else {
-                glDisable(GL_CULL_FACE);
-            }
             if (frame.style == FillStyle::Chess) {
                 gpu.bindChessClasses(*item.mesh, kChessUnit);
             }
@@ -199,8 +192,6 @@ struct Renderer::State {
         }
         stopCulling();
         glDisable(GL_POLYGON_OFFSET_FILL);
-        glDisable(GL_CULL_FACE);
-        glFrontFace(GL_CCW);
         checkErrors(0);
     }
 

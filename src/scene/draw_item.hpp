@@ -19,10 +19,6 @@ struct DrawItem {
     // Where this item's triangles start in its object's flattened triangle numbering (an object
     // made of several items, like the crane, numbers its triangles item after item).
     std::uint32_t firstTriangle = 0;
-    // A closed surface seen from outside never shows its back faces: the renderer culls them,
-    // which also keeps them from showing through at the silhouette. Open meshes (the chess
-    // board, a loaded model) are drawn two-sided.
-    bool closed = false;
 };
 
 }  // namespace igstudio

@@ -100,13 +100,9 @@ std::vector<DrawItem> Viewer::currentObjectItems() const {
     std::vector<DrawItem> items;
     if (object_ == 7) {
         objects_->crane.appendDrawItems(items);
-        for (DrawItem& part : items) {
-            part.closed = true;  // the crane is built of closed solids
-        }
         return items;
     }
     DrawItem item;
-    item.closed = object_ != 6 && object_ != 8;
     const auto index = static_cast<std::size_t>(object_);
     item.mesh = isTextured(style_) ? objects_->texturedMeshes[index] : objects_->meshes[index];
     item.colour = kObjectColour;
