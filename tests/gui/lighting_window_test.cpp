@@ -1,14 +1,12 @@
-#include <QApplication>
 #include <QFile>
 #include <QImage>
-#include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "scene/lighting.hpp"
+#include "window_test_main.hpp"
 
 namespace igstudio {
 
@@ -136,18 +134,7 @@ class LightingWindowTest : public QObject {
 }  // namespace igstudio
 
 int main(int argc, char** argv) {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
-    // Settings (the last folder) go to a test location, never the user's.
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication application(argc, argv);
-    QApplication::setOrganizationName("igstudio-tests");
-    QApplication::setApplicationName("lighting-window");
-    igstudio::LightingWindowTest test;
-    return QTest::qExec(&test, argc, argv);
+    return igstudio::runWindowTest<igstudio::LightingWindowTest>(argc, argv);
 }
 
 #include "lighting_window_test.moc"
