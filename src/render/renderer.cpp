@@ -169,6 +169,7 @@ struct Renderer::State {
             meshProgram.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
             meshProgram.set("uUseVertexColour", gpu.hasColours());
             meshProgram.set("uColour", item.colour);
+            meshProgram.set("uDiffuse", item.litInOwnColour ? item.colour : frame.material.diffuse);
             meshProgram.set("uHasTexcoords", gpu.hasTexcoords());
             const bool selectedObject =
                 frame.selection && frame.selection->object == item.pickObject;

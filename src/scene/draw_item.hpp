@@ -19,6 +19,10 @@ struct DrawItem {
     // Where this item's triangles start in its object's flattened triangle numbering (an object
     // made of several items, like the crane, numbers its triangles item after item).
     std::uint32_t firstTriangle = 0;
+    // Parts of a model coloured by design (the crane) keep their colour under lighting: it
+    // replaces the material's diffuse colour, while ambient, specular and shininess stay the
+    // material's.
+    bool litInOwnColour = false;
 };
 
 }  // namespace igstudio

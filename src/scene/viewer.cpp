@@ -126,6 +126,9 @@ std::vector<DrawItem> Viewer::currentObjectItems() const {
     std::vector<DrawItem> items;
     if (object_ == 7) {
         objects_->crane.appendDrawItems(items);
+        for (DrawItem& part : items) {
+            part.litInOwnColour = true;
+        }
         return items;
     }
     DrawItem item;

@@ -6,6 +6,8 @@ in vec3 vGouraud;
 flat in vec3 vFlatPosition;
 
 uniform int uStyle;
+// Kd of this item: the material's, or a part's own colour (see DrawItem::litInOwnColour).
+uniform vec3 uDiffuse;
 uniform mat3 uNormalMatrix;
 uniform usamplerBuffer uChessClasses;  // one 0/1 per triangle
 uniform samplerBuffer uFaceNormals;    // one object-space unit normal per triangle
@@ -42,7 +44,7 @@ void main() {
         (uStyle == kTextureUnlit || uStyle == kTextureFlatLit || uStyle == kTextureGouraudLit);
     // Lit textured modes: the texel modulates the lighting of a white material (GL_MODULATE).
     vec3 texel = textured ? texture(uTexture, vTexcoord).rgb : vec3(1.0);
-    vec3 diffuse = textured ? vec3(1.0) : uMaterial.diffuse;
+    vec3 diffuse = textured ? vec3(1.0) : uDiffuse;
     vec3 colour;
     if (uStyle == kSolid) {
         colour = vColour.rgb;
@@ -56,7 +58,7 @@ void main() {
     } else if (uStyle == kGouraudLit || uStyle == kTextureGouraudLit) {
         colour = vGouraud * texel;
     } else {
-        colour = shade(vPosition, smoothNormal(), uMaterial.diffuse);
+        colour = shade(vPosition, smoothNormal(), uDiffuse);
     }
     if (uHighlighted) {
         colour = mix(colour, vec3(1.0, 0.55, 0.1), 0.35);

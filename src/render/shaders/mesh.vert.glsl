@@ -9,6 +9,7 @@ uniform mat3 uNormalMatrix;
 uniform int uStyle;
 uniform bool uUseVertexColour;
 uniform vec3 uColour;
+uniform vec3 uDiffuse;
 uniform bool uHasTexcoords;
 
 out vec3 vPosition;
@@ -37,7 +38,7 @@ void main() {
     bool textured = uHasTexcoords && (uStyle == kTextureUnlit || uStyle == kTextureGouraudLit);
     if (uStyle == kGouraudLit || uStyle == kTextureGouraudLit ||
         (uStyle == kTextureUnlit && !textured)) {
-        vGouraud = shade(vPosition, vNormal, textured ? vec3(1.0) : uMaterial.diffuse);
+        vGouraud = shade(vPosition, vNormal, textured ? vec3(1.0) : uDiffuse);
     }
     gl_Position = uViewProjection * world;
 }
