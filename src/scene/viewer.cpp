@@ -126,6 +126,9 @@ std::vector<DrawItem> Viewer::currentObjectItems() const {
     std::vector<DrawItem> items;
     if (object_ == 7) {
         objects_->crane.appendDrawItems(items);
+        for (DrawItem& part : items) {
+            part.litInOwnColour = true;
+        }
         return items;
     }
     DrawItem item;
@@ -174,6 +177,13 @@ std::size_t Viewer::currentTriangleCount() const {
         count += item.mesh ? item.mesh->triangleCount() : 0;
     }
     return count;
+}
+
+bool Viewer::currentObjectHasTexcoords() const {
+    const std::vector<DrawItem> items = currentObjectItems();
+    return std::all_of(items.begin(), items.end(), [](const DrawItem& item) {
+        return !item.mesh || item.mesh->hasTexcoords();
+    });
 }
 
 std::string Viewer::objectName() const {
