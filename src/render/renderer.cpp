@@ -50,6 +50,23 @@ void stopCulling() {
     glFrontFace(GL_CCW);
 }
 
+// Maps the pixel (x, yFromBottom) of a width x height view onto a whole 1x1 viewport, as
+// gluPickMatrix does: the pick pass then draws only that pixel, and the clipper discards every
+// triangle outside it before rasterisation, where a scissor would let each reach triangle setup.
+// The pixel's centre stays the sample point, so the triangle found is the one drawn there.
+glm::mat4 pixelWindow(int width, int height, int x, int yFromBottom) {
+    const auto w = static_cast<float>(width);
+    const auto h = static_cast<float>(height);
+    const float centreX = 2.0F * (static_cast<float>(x) + 0.5F) / w - 1.0F;
+    const float centreY = 2.0F * (static_cast<float>(yFromBottom) + 0.5F) / h - 1.0F;
+    glm::mat4 window(1.0F);
+    window[0][0] = w;
+    window[1][1] = h;
+    window[3][0] = -w * centreX;
+    window[3][1] = -h * centreY;
+    return window;
+}
+
 const char* passName(int pass) {
     static const char* kNames[] = {"fill", "lines", "points", "axes", "pick", "overlay"};
     return kNames[pass];
@@ -272,14 +289,12 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
     if (x < 0 || y < 0 || x >= width || y >= height) {
         return std::nullopt;
     }
-    if (!s.pickTarget || s.pickTarget->width() != width || s.pickTarget->height() != height) {
-        s.pickTarget = std::make_unique<Framebuffer>(Framebuffer::Kind::PickIds, width, height);
+    if (!s.pickTarget) {
+        s.pickTarget = std::make_unique<Framebuffer>(Framebuffer::Kind::PickIds, 1, 1);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, s.pickTarget->id());
-    glViewport(0, 0, width, height);
-    // Only the pixel under the cursor matters: the scissor keeps the pass to it.
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x, height - 1 - y, 1, 1);
+    glViewport(0, 0, 1, 1);
+    glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
@@ -288,7 +303,8 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
     glClearBufferuiv(GL_COLOR, 0, nothing);
     glClear(GL_DEPTH_BUFFER_BIT);
     s.pickProgram.use();
-    s.pickProgram.set("uViewProjection", frame.projection * frame.view);
+    s.pickProgram.set("uViewProjection", pixelWindow(width, height, x, height - 1 - y) *
+                                             frame.projection * frame.view);
     for (std::size_t i = 0; i < frame.items.size(); ++i) {
         GpuMesh& gpu = s.gpuMesh(frame.items[i].mesh);
         s.pickProgram.set("uModel", frame.items[i].model);
@@ -298,8 +314,7 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
     }
     stopCulling();
     unsigned ids[2] = {0, 0};
-    s.pickTarget->readIds(x, y, ids);
-    glDisable(GL_SCISSOR_TEST);
+    s.pickTarget->readIds(0, 0, ids);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, restoreFramebuffer);
     s.checkErrors(4);
