@@ -176,6 +176,13 @@ std::size_t Viewer::currentTriangleCount() const {
     return count;
 }
 
+bool Viewer::currentObjectHasTexcoords() const {
+    const std::vector<DrawItem> items = currentObjectItems();
+    return std::all_of(items.begin(), items.end(), [](const DrawItem& item) {
+        return !item.mesh || item.mesh->hasTexcoords();
+    });
+}
+
 std::string Viewer::objectName() const {
     static constexpr std::array<const char*, kObjectCount + 1> kNames = {
         "", "tetrahedron", "cube", "cone", "cylinder", "sphere", "", "crane", "chess board"};
