@@ -38,6 +38,11 @@ ViewerWidget::ViewerWidget(Viewer& viewer, QWidget* parent)
 
 ViewerWidget::~ViewerWidget() {
     releaseGl();
+    // ~QOpenGLWidget destroys the context after this object is gone: its aboutToBeDestroyed
+    // must not call releaseGl on what is by then only a QOpenGLWidget (UBSan: bad downcast).
+    if (context() != nullptr) {
+        disconnect(context(), nullptr, this, nullptr);
+    }
 }
 
 void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handler) {
