@@ -7,6 +7,15 @@ JOBS ?= $(shell nproc)
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24"
 CONFIGURE := cmake -G Ninja -DCMAKE_BUILD_TYPE=Release
 
+# The sanitizer run: every report fails the test. Mesa's llvmpipe driver is preloaded so that it
+# is never unloaded: after a dlclose LeakSanitizer can no longer see what the driver still
+# holds, and reports it as leaked. Leaks inside other libraries (not ours) are suppressed in
+# tests/sanitizers/lsan.supp, one line and one reason each.
+SANITIZER_ENV := LD_PRELOAD=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so \
+	ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
 .PHONY: all deps build sanitize-build run test fuzz bench gallery format clean
 
 all: build
@@ -29,9 +38,11 @@ run: build
 	./$(BUILD)/src/app/igstudio
 
 # Every test: core, scene, render (off-screen EGL), the command line and the window (under a
-# virtual X server); then each fuzz target for FUZZ_SECONDS.
-test: build
+# virtual X server); then all of them again under ASan + UBSan; then each fuzz target for
+# FUZZ_SECONDS.
+test: build sanitize-build
 	$(XVFB) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	$(XVFB) env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 	./scripts/fuzz.sh $(FUZZ_SECONDS) $(FUZZ_BUILD)
 
 # The libFuzzer targets alone (clang, ASan + UBSan), FUZZ_SECONDS each.
