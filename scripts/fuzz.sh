@@ -2,6 +2,7 @@
 # Builds every libFuzzer target in fuzz/ with clang (ASan + UBSan) and fuzzes each for SECONDS,
 # all of them at once (one core each).
 # usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR]        (defaults: 60, build-fuzz)
+# FUZZ_TARGETS="ply_fuzz ..." limits the run to those targets (default: every fuzz/*_fuzz.cpp).
 # NAME_fuzz is seeded from tests/corpus/NAME/ and keeps what it learns in BUILD_DIR/corpus/NAME.
 # A crash fails the script and leaves BUILD_DIR/NAME_fuzz-crash-*: copy that file into
 # tests/corpus/NAME/ (the corpus replay tests then run it in every build) and fix the bug.
@@ -13,9 +14,13 @@ out="${2:-$root/build-fuzz}"
 CC=clang CXX=clang++ cmake -S "$root" -B "$out" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DIGSTUDIO_CORE_ONLY=ON -DIGSTUDIO_FUZZ=ON >/dev/null
 targets=()
-for source in "$root"/fuzz/*_fuzz.cpp; do
-    targets+=("$(basename "$source" .cpp)")
-done
+if [ -n "${FUZZ_TARGETS:-}" ]; then
+    read -r -a targets <<<"$FUZZ_TARGETS"
+else
+    for source in "$root"/fuzz/*_fuzz.cpp; do
+        targets+=("$(basename "$source" .cpp)")
+    done
+fi
 cmake --build "$out" --target "${targets[@]}"
 
 pids=()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -78,6 +79,10 @@ std::vector<ProfilePoint> toHalfPlane(std::span<const glm::vec3> profile, Axis a
         }
         const double radius = std::sqrt(squared);
         const double height = p[along];
+        // Two coordinates near the float limit give a distance to the axis beyond it.
+        if (radius > std::numeric_limits<float>::max()) {
+            fail(pointName(profile, i) + " is too far from the axis");
+        }
         maxRadius = std::max(maxRadius, radius);
         minHeight = std::min(minHeight, height);
         maxHeight = std::max(maxHeight, height);
