@@ -37,13 +37,13 @@ sanitize-build: deps
 run: build
 	./$(BUILD)/src/app/igstudio
 
-# Every test: core, scene, render (off-screen EGL), the command line and the window (under a
-# virtual X server); then all of them again under ASan + UBSan; then each fuzz target for
-# FUZZ_SECONDS.
+# Every test: each fuzz target for FUZZ_SECONDS; the whole suite under ASan + UBSan; then the
+# whole suite of the Release build: core, scene, render (off-screen EGL), the command line and
+# the window (under a virtual X server), whose CTest summary line ends the output.
 test: build sanitize-build
-	$(XVFB) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
-	$(XVFB) env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 	./scripts/fuzz.sh $(FUZZ_SECONDS) $(FUZZ_BUILD)
+	$(XVFB) env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+	$(XVFB) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The libFuzzer targets alone (clang, ASan + UBSan), FUZZ_SECONDS each.
 fuzz: deps
