@@ -57,18 +57,9 @@ class LazyPicker {
 
 int runExportCommand(const std::vector<std::string>& args) {
     StateOptions options;
-    try {
-        options = parseStateOptions(args, false, true);
-        if (options.help) {
-            std::cout << kUsage << stateOptionsHelp();
-            return 0;
-        }
-        if (!options.output) {
-            throw UsageError("export needs -o OUT.ply");
-        }
-    } catch (const UsageError& error) {
-        std::cerr << "igstudio: " << error.what() << "\n" << kUsage;
-        return 2;
+    if (const auto done =
+            parseCommandOptions(args, false, true, kUsage, "export needs -o OUT.ply", options)) {
+        return *done;
     }
     try {
         Viewer viewer;

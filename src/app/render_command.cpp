@@ -35,18 +35,9 @@ void printFrameTimes(std::vector<double> milliseconds) {
 
 int runRenderCommand(const std::vector<std::string>& args) {
     StateOptions options;
-    try {
-        options = parseStateOptions(args, true, false);
-        if (options.help) {
-            std::cout << kUsage << stateOptionsHelp();
-            return 0;
-        }
-        if (!options.output) {
-            throw UsageError("render needs -o OUT.png");
-        }
-    } catch (const UsageError& error) {
-        std::cerr << "igstudio: " << error.what() << "\n" << kUsage;
-        return 2;
+    if (const auto done =
+            parseCommandOptions(args, true, false, kUsage, "render needs -o OUT.png", options)) {
+        return *done;
     }
     try {
         Viewer viewer;

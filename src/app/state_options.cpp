@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <iostream>
 #include <stdexcept>
 
 #include "app/model_loading.hpp"
@@ -103,6 +104,25 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
         throw UsageError("--ply and --profile both set object 6: give one of them");
     }
     return options;
+}
+
+std::optional<int> parseCommandOptions(const std::vector<std::string>& args, bool allowFrames,
+                                       bool allowAscii, const char* usage,
+                                       const char* missingOutput, StateOptions& options) {
+    try {
+        options = parseStateOptions(args, allowFrames, allowAscii);
+        if (options.help) {
+            std::cout << usage << stateOptionsHelp();
+            return 0;
+        }
+        if (!options.output) {
+            throw UsageError(missingOutput);
+        }
+    } catch (const UsageError& error) {
+        std::cerr << "igstudio: " << error.what() << "\n" << usage;
+        return 2;
+    }
+    return std::nullopt;
 }
 
 std::string stateOptionsHelp() {

@@ -31,6 +31,14 @@ struct StateOptions {
 [[nodiscard]] StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowFrames,
                                              bool allowAscii);
 
+// Parses a command's words into `options`. Returns the exit status when the command is already
+// done: 0 after printing --help (`usage` then the STATE options), 2 after a usage error (the
+// message, then `usage`, on stderr); a missing -o is the usage error `missingOutput`.
+[[nodiscard]] std::optional<int> parseCommandOptions(const std::vector<std::string>& args,
+                                                     bool allowFrames, bool allowAscii,
+                                                     const char* usage, const char* missingOutput,
+                                                     StateOptions& options);
+
 // The usage text of the STATE options, for --help.
 [[nodiscard]] std::string stateOptionsHelp();
 
