@@ -41,9 +41,7 @@ run: build
 # whole suite of the Release build: core, scene, render (off-screen EGL), the command line and
 # the window (under a virtual X server), whose CTest summary line ends the output.
 test: build sanitize-build
-	@# Findings are printed but do not fail make test while fuzz/open-findings/ is not empty
-	@# (docs/robustness.md); make fuzz fails on them.
-	-./scripts/fuzz.sh $(FUZZ_SECONDS) $(FUZZ_BUILD)
+	./scripts/fuzz.sh $(FUZZ_SECONDS) $(FUZZ_BUILD)
 	$(XVFB) env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 	$(XVFB) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 

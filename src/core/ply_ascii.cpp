@@ -75,13 +75,19 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
         chooseThreads(static_cast<std::size_t>(bodyEnd - body), threading.threads,
                       threading.minBytesPerThread, context.verticesOnly);
 
-    // Chunk k is [bounds[k], bounds[k + 1]), each starting right after a line break.
+    // Chunk k is [bounds[k], bounds[k + 1]), each starting right after a line break. No chunk
+    // is empty: an empty chunk after a last line without a line break would start counting
+    // at that line again.
     std::vector<const char*> bounds{body};
     for (unsigned k = 1; k < threads; ++k) {
         const char* guess = body + (bodyEnd - body) * static_cast<std::ptrdiff_t>(k) / threads;
         guess = std::max(guess, bounds.back());
         const void* lineBreak = std::memchr(guess, '\n', static_cast<std::size_t>(bodyEnd - guess));
-        bounds.push_back(lineBreak == nullptr ? bodyEnd : static_cast<const char*>(lineBreak) + 1);
+        const char* start =
+            lineBreak == nullptr ? bodyEnd : static_cast<const char*>(lineBreak) + 1;
+        if (start != bounds.back() && start != bodyEnd) {
+            bounds.push_back(start);
+        }
     }
     bounds.push_back(bodyEnd);
     const std::size_t chunks = bounds.size() - 1;

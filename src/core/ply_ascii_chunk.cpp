@@ -72,10 +72,10 @@ void AsciiChunk::parse() {
                     ++element_;
                 }
                 instance_ = line_ - elementFirstLines_[element_];
-                fail("unexpected end of file: " +
-                     std::to_string(context_.header.elements[element_].count - instance_) +
-                     " more lines of element " + context_.header.elements[element_].name +
-                     " expected");
+                const std::uint64_t missing = context_.header.elements[element_].count - instance_;
+                fail("unexpected end of file: " + std::to_string(missing) +
+                     (missing == 1 ? " more line" : " more lines") + " of element " +
+                     context_.header.elements[element_].name + " expected");
             }
             return;
         }

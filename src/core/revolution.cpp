@@ -55,8 +55,8 @@ class AxisVertices {
 
 // The outward unit normal, as (radial, axial), of a segment run with the solid on its left.
 glm::vec2 outwardNormal(const ProfilePoint& from, const ProfilePoint& to) {
-    const glm::vec2 d = to.at - from.at;
-    return glm::normalize(glm::vec2(d.y, -d.x));
+    const glm::dvec2 d = glm::dvec2(to.at) - glm::dvec2(from.at);
+    return glm::vec2(glm::normalize(glm::dvec2(d.y, -d.x)));
 }
 
 // Smooth normals at the off-axis points of a shell: the mean of the adjacent segments'

@@ -104,7 +104,7 @@ std::vector<ProfilePoint> withoutConsecutiveDuplicates(const std::vector<Profile
                                                        double tolerance) {
     std::vector<ProfilePoint> kept;
     for (const ProfilePoint& point : points) {
-        if (kept.empty() || glm::distance(kept.back().at, point.at) > tolerance) {
+        if (kept.empty() || profileDistance(kept.back().at, point.at) > tolerance) {
             kept.push_back(point);
         }
     }
@@ -151,7 +151,7 @@ void rejectRevisits(std::span<const glm::vec3> profile, const std::vector<Profil
             if (b.at.y - a.at.y > tolerance) {
                 break;
             }
-            if (!a.onAxis && glm::distance(a.at, b.at) <= tolerance) {
+            if (!a.onAxis && profileDistance(a.at, b.at) <= tolerance) {
                 const auto [first, second] = std::minmax(a.source, b.source);
                 fail("the profile passes through the same place twice (" +
                      pointName(profile, first) + " and " + pointName(profile, second) +
@@ -166,7 +166,7 @@ void rejectRevisits(std::span<const glm::vec3> profile, const std::vector<Profil
 void assignTextureV(std::vector<ProfilePoint>& points) {
     std::vector<double> length(points.size(), 0.0);
     for (std::size_t i = 1; i < points.size(); ++i) {
-        length[i] = length[i - 1] + glm::distance(points[i - 1].at, points[i].at);
+        length[i] = length[i - 1] + profileDistance(points[i - 1].at, points[i].at);
     }
     const double total = length.back();
     const bool risesAlong = points.back().at.y >= points.front().at.y;
@@ -217,7 +217,7 @@ void orientOutward(std::span<const glm::vec3> profile, ProfileShell& shell, doub
     double maxRadius = 0.0;
     for (std::size_t i = 1; i < points.size(); ++i) {
         volume += sweptVolume(points[i - 1], points[i]);
-        perimeter += glm::distance(points[i - 1].at, points[i].at);
+        perimeter += profileDistance(points[i - 1].at, points[i].at);
         maxRadius = std::max(maxRadius, static_cast<double>(points[i].at.x));
     }
     auto part = [&] {
@@ -239,6 +239,10 @@ void orientOutward(std::span<const glm::vec3> profile, ProfileShell& shell, doub
 }
 
 }  // namespace
+
+double profileDistance(const glm::vec2& a, const glm::vec2& b) {
+    return glm::distance(glm::dvec2(a), glm::dvec2(b));
+}
 
 RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis) {
     double tolerance = 0.0;

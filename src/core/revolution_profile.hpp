@@ -34,6 +34,9 @@ struct RevolutionProfile {
     float tolerance = 0.0F;  // distances below it are zero: 1e-5 of the profile's size
 };
 
+// In double: two profile points up to the float limit apart overflow a float distance.
+[[nodiscard]] double profileDistance(const glm::vec2& a, const glm::vec2& b);
+
 // Throws LoadError with a message naming the offending points (see revolve()).
 [[nodiscard]] RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis);
 

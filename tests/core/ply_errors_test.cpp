@@ -181,10 +181,10 @@ TEST(PlyErrors, NonFiniteCoordinatesNeverReachTheMesh) {
 
 TEST(PlyErrors, AsciiTruncatedAndTrailingData) {
     EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 1 1\n"),
-              "bad.ply: line 12: face 0: unexpected end of file: 1 more lines of element face "
+              "bad.ply: line 12: face 0: unexpected end of file: 1 more line of element face "
               "expected (line 7 declares 1 face, more than the file can hold)");
     EXPECT_EQ(errorOf(kXyz + "0 0 0\n"),
-              "bad.ply: line 11: vertex 1: unexpected end of file: 1 more lines of element "
+              "bad.ply: line 11: vertex 1: unexpected end of file: 1 more line of element "
               "vertex expected (line 3 declares 2 vertex, more than the file can hold)");
     EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 1 1\n3 0 1 0\n\n  \n3 0 1 0\n"),
               "bad.ply: line 15: trailing data after the last element: '3'");

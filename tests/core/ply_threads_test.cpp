@@ -92,6 +92,23 @@ TEST(PlyThreads, SplitAsciiBodiesReportTheFirstErrorInTheFile) {
     }
 }
 
+// Found by ply_fuzz (tests/corpus/ply/split_after_last_line_without_break.ply): a split that
+// falls inside a last line with no line break made an empty chunk that counted that line twice.
+TEST(PlyThreads, ALastLineWithoutLineBreakIsCountedOnce) {
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+        "property float z\nelement note 2\nproperty list uchar int ids\nend_header\n";
+    const std::string truncated = header + "0 0 0\n0000000000";
+    const std::string expected =
+        "big.ply: line 12: note 1: unexpected end of file: 1 more line of element note expected";
+    const std::string complete = header + "0 0 0\n0\n2 7 8";
+    for (unsigned threads : {1U, 2U, 3U, 5U, 64U}) {
+        SCOPED_TRACE(threads);
+        EXPECT_EQ(errorWith(truncated, threads), expected);
+        EXPECT_EQ(errorWith(complete, threads), "loaded");
+    }
+}
+
 // Binary with the faces read by their own thread: every face 13 bytes, so the byte count alone
 // cannot tell triangles from a quad next to a two-index face.
 std::string binaryFile(const std::vector<std::vector<std::int32_t>>& faces, float lastZ) {
