@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <glm/matrix.hpp>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "render/gl.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/headless_context.hpp"
+#include "render/mesh_programs.hpp"
 #include "render/render_sync.hpp"
 #include "render/renderer.hpp"
 #include "render/shader_program.hpp"
@@ -81,41 +83,28 @@ void label(benchmark::State& state, int mesh, int mode, const char* suffix = "")
     state.SetLabel(std::string(kMeshNames[mesh]) + ", " + kModes[mode].name + suffix);
 }
 
-// The floor: the same shaders, uniforms set once, one draw call per layer, no other state.
+// The floor: the same shader programs, uniforms set once, one draw call per layer, no other
+// state.
 class FloorLoop {
   public:
-    FloorLoop(const Mesh& mesh, const Frame& frame) : mesh_(mesh), gpu_(mesh) {
-        const glm::mat4 viewProjection = frame.projection * frame.view;
-        const glm::mat4& model = frame.items.front().model;
-        meshProgram_.use();
-        meshProgram_.set("uViewProjection", viewProjection);
-        meshProgram_.set("uModel", model);
-        meshProgram_.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(model))));
-        meshProgram_.set("uStyle", static_cast<int>(frame.style));
-        meshProgram_.set("uColour", frame.items.front().colour);
+    FloorLoop(const Mesh& mesh, const Frame& frame)
+        : mesh_(mesh),
+          gpu_(mesh),
+          meshProgram_(meshPrograms_.forStyle(frame.style, gpu_.hasTexcoords())) {
+        const DrawItem& item = frame.items.front();
+        setFrameUniforms(meshProgram_, frame);
+        meshProgram_.set("uModel", item.model);
+        meshProgram_.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
+        meshProgram_.set("uUseVertexColour", gpu_.hasColours());
+        meshProgram_.set("uColour", item.colour);
+        meshProgram_.set("uDiffuse", frame.material.diffuse);
         meshProgram_.set("uSelectedTriangle", -1);
-        meshProgram_.set("uChessClasses", 1);
-        meshProgram_.set("uFaceNormals", 2);
-        meshProgram_.set("uChessColours[1]", glm::vec3(1.0F));
-        for (int i = 0; i < 2; ++i) {
-            const Light& light = frame.lights[static_cast<std::size_t>(i)];
-            const std::string prefix = "uLights[" + std::to_string(i) + "].";
-            meshProgram_.set(prefix + "enabled", light.enabled);
-            meshProgram_.set(prefix + "position", light.position);
-            meshProgram_.set(prefix + "ambient", light.ambient);
-            meshProgram_.set(prefix + "diffuse", light.diffuse);
-            meshProgram_.set(prefix + "specular", light.specular);
-        }
-        meshProgram_.set("uMaterial.ambient", frame.material.ambient);
-        meshProgram_.set("uMaterial.diffuse", frame.material.diffuse);
-        meshProgram_.set("uMaterial.specular", frame.material.specular);
-        meshProgram_.set("uMaterial.shininess", frame.material.shininess);
-        meshProgram_.set("uEye", frame.eye);
-        gpu_.bindChessClasses(mesh, 1);
-        gpu_.bindFaceNormals(mesh, 2);
+        meshProgram_.set("uHighlighted", false);
+        gpu_.bindChessClasses(mesh, kChessUnit);
+        gpu_.bindFaceNormals(mesh, kFaceNormalUnit);
         lineProgram_.use();
-        lineProgram_.set("uViewProjection", viewProjection);
-        lineProgram_.set("uModel", model);
+        lineProgram_.set("uViewProjection", frame.projection * frame.view);
+        lineProgram_.set("uModel", item.model);
         lineProgram_.set("uPointSize", 6.0F);
         fill_ = frame.layers.fill;
         lines_ = frame.layers.lines;
@@ -153,7 +142,8 @@ class FloorLoop {
   private:
     const Mesh& mesh_;
     GpuMesh gpu_;
-    ShaderProgram meshProgram_{"mesh.vert", "mesh.frag", {"lighting"}};
+    MeshPrograms meshPrograms_;
+    ShaderProgram& meshProgram_;
     ShaderProgram lineProgram_{"line.vert", "line.frag", {}};
     bool fill_ = true;
     bool lines_ = false;
@@ -166,6 +156,18 @@ double timeMs(const std::function<void()>& draw) {
     waitForGpu();
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
         .count();
+}
+
+// CPU time of the whole process so far: this thread's and llvmpipe's rasteriser threads'.
+double processCpuMs() {
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) / 1e6;
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
 }
 
 // One iteration draws igstudio's frame, then the floor loop with the same culling, then the
@@ -204,6 +206,53 @@ void frameAgainstFloor(benchmark::State& state) {
     // Culling changes nothing for lines and points: only fills say it.
     const bool fills = std::string(kModes[mode].name).starts_with("fill");
     label(state, mesh, mode, culls && fills ? ", culled" : "");
+}
+
+// A fill style's frame against igstudio's solid fill frame of the same mesh, in turn (which one
+// goes first alternates), so the ratio the targets are stated in ("within 1.3x of fill") sees
+// one machine load. Besides the fastest frames: the median of the per-iteration ratios, and the
+// same for process CPU time (llvmpipe's threads included), which is what the frame costs a
+// machine with no idle core.
+void styleAgainstSolid(benchmark::State& state) {
+    Bench& b = bench();
+    const int mesh = static_cast<int>(state.range(0));
+    const int mode = static_cast<int>(state.range(1));
+    const Frame frames[2] = {frameFor(b.meshes[mesh], kModes[mode]),
+                             frameFor(b.meshes[mesh], kModes[0])};
+    struct Timed {
+        double ms = 0.0;
+        double cpuMs = 0.0;
+    };
+    const auto draw = [&](int which) {
+        const double cpuStart = processCpuMs();
+        const double ms =
+            timeMs([&] { b.renderer.render(frames[which], kWidth, kHeight, b.target.id()); });
+        return Timed{ms, processCpuMs() - cpuStart};
+    };
+    draw(0);  // the data built on first use (face normals, chess colouring), not timed
+    draw(1);
+    double best[2] = {1e300, 1e300};
+    std::vector<double> ratios;
+    std::vector<double> cpuRatios;
+    int iteration = 0;
+    for (auto _ : state) {
+        Timed timed[2];
+        const int first = iteration++ % 2;
+        timed[first] = draw(first);
+        timed[1 - first] = draw(1 - first);
+        for (int i = 0; i < 2; ++i) {
+            best[i] = std::min(best[i], timed[i].ms);
+        }
+        ratios.push_back(timed[0].ms / timed[1].ms);
+        cpuRatios.push_back(timed[0].cpuMs / timed[1].cpuMs);
+        state.SetIterationTime(timed[0].ms / 1e3);
+    }
+    state.counters["style_ms"] = best[0];
+    state.counters["solid_ms"] = best[1];
+    state.counters["ratio"] = best[0] / best[1];
+    state.counters["median_ratio"] = median(ratios);
+    state.counters["cpu_ratio"] = median(cpuRatios);
+    label(state, mesh, mode);
 }
 
 // The pick pass at the centre pixel, interleaved with the solid fill frame it is compared with.
@@ -262,9 +311,15 @@ void frameArguments(benchmark::internal::Benchmark* benchmark) {
 }
 
 constexpr int kIterations = 5;
+constexpr int kRatioIterations = 11;  // odd: the medians are iterations' own ratios
 BENCHMARK(frameAgainstFloor)
     ->Apply(frameArguments)
     ->Iterations(kIterations)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(styleAgainstSolid)
+    ->ArgsProduct({{0, 1}, {1, 2, 3}})  // chess, flat and Gouraud on both meshes
+    ->Iterations(kRatioIterations)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(pickAgainstFill)

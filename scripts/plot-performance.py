@@ -135,6 +135,16 @@ def frame_rows(render_runs):
     return rows
 
 
+def style_rows(render_runs):
+    """(mesh, mode, style ms, solid ms, fastest-frame ratio, median ratio, CPU ratio) per run."""
+    return [
+        (*run["label"].split(", ", 1), run["style_ms"], run["solid_ms"], run["ratio"],
+         run["median_ratio"], run["cpu_ratio"])
+        for key, run in render_runs.items()
+        if key.startswith("styleAgainstSolid/")
+    ]
+
+
 def pick_rows(render_runs):
     """(mesh, pick ms, fill ms) per mesh."""
     return [
@@ -196,6 +206,17 @@ def summary(results, render_runs, ply_runs, geometry_runs):
             f"| {mesh} | {mode} | {ours:.1f} | {floor:.1f} | {ratio(ours, floor)} | {unculled:.1f} | "
             f"{ratio(ours, fills[mesh])} |"
         )
+    styles = style_rows(render_runs)
+    if styles:
+        lines += ["", "### Fill styles against igstudio's solid fill, frame for frame in turn", ""]
+        lines += [
+            "| mesh | mode | style ms | solid ms | ratio | median ratio | CPU ratio |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for mesh, mode, style_ms, solid_ms, fastest, median, cpu in styles:
+            lines.append(
+                f"| {mesh} | {mode} | {style_ms:.1f} | {solid_ms:.1f} | {fastest:.2f} | {median:.2f} | {cpu:.2f} |"
+            )
     lines += ["", "| mesh | pick (ms) | solid fill frame (ms) | ratio |", "|---|---|---|---|"]
     for mesh, pick, fill in pick_rows(render_runs):
         lines.append(f"| {mesh} | {pick:.1f} | {fill:.1f} | {ratio(pick, fill)} |")

@@ -6,10 +6,12 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 #include <unordered_map>
+#include <vector>
 
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/mesh_programs.hpp"
 #include "render/overlay_pass.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
@@ -18,13 +20,9 @@ namespace igstudio {
 
 namespace {
 
-constexpr int kChessUnit = 1;
-constexpr int kFaceNormalUnit = 2;
-constexpr int kTextureUnit = 3;
 constexpr float kPointSize = 6.0F;
 const glm::vec3 kLineColour(0.08F, 0.08F, 0.10F);
 const glm::vec3 kPointColour(0.85F, 0.15F, 0.10F);
-const glm::vec3 kChessColours[2] = {{0.12F, 0.12F, 0.14F}, {0.94F, 0.80F, 0.38F}};
 
 // The axes as one small line mesh: X red, Y green, Z blue, from the origin.
 struct AxesVertex {
@@ -80,7 +78,7 @@ struct Renderer::State {
         std::unique_ptr<GpuMesh> gpu;
     };
 
-    ShaderProgram meshProgram{"mesh.vert", "mesh.frag", {"lighting"}};
+    MeshPrograms meshPrograms;
     ShaderProgram lineProgram{"line.vert", "line.frag", {}};
     ShaderProgram pickProgram{"pick.vert", "pick.frag", {}};
     std::unordered_map<const Mesh*, CachedMesh> meshes;
@@ -146,33 +144,7 @@ struct Renderer::State {
         std::erase_if(meshes, [](const auto& entry) { return entry.second.owner.expired(); });
     }
 
-    void setLights(const Frame& frame) {
-        for (int i = 0; i < 2; ++i) {
-            const Light& light = frame.lights[static_cast<std::size_t>(i)];
-            const std::string prefix = "uLights[" + std::to_string(i) + "].";
-            meshProgram.set(prefix + "enabled", light.enabled);
-            meshProgram.set(prefix + "position", light.position);
-            meshProgram.set(prefix + "ambient", light.ambient);
-            meshProgram.set(prefix + "diffuse", light.diffuse);
-            meshProgram.set(prefix + "specular", light.specular);
-        }
-        meshProgram.set("uMaterial.ambient", frame.material.ambient);
-        meshProgram.set("uMaterial.diffuse", frame.material.diffuse);
-        meshProgram.set("uMaterial.specular", frame.material.specular);
-        meshProgram.set("uMaterial.shininess", frame.material.shininess);
-        meshProgram.set("uEye", frame.eye);
-    }
-
-    void drawFill(const Frame& frame, const glm::mat4& viewProjection) {
-        meshProgram.use();
-        meshProgram.set("uViewProjection", viewProjection);
-        meshProgram.set("uStyle", static_cast<int>(frame.style));
-        meshProgram.set("uChessClasses", kChessUnit);
-        meshProgram.set("uFaceNormals", kFaceNormalUnit);
-        meshProgram.set("uTexture", kTextureUnit);
-        meshProgram.set("uChessColours[0]", kChessColours[0]);
-        meshProgram.set("uChessColours[1]", kChessColours[1]);
-        setLights(frame);
+    void drawFill(const Frame& frame) {
         texture.bind(kTextureUnit);
         // Lines and points drawn over the fill must win the depth test. Only then: the offset
         // costs llvmpipe work on every triangle.
@@ -180,14 +152,22 @@ struct Renderer::State {
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(1.0F, 1.0F);
         }
+        // Items of one frame can need different programs (a textured style on meshes with and
+        // without texture coordinates): each gets the frame's uniforms once.
+        std::vector<const ShaderProgram*> prepared;
         for (const DrawItem& item : frame.items) {
             GpuMesh& gpu = gpuMesh(item.mesh);
-            meshProgram.set("uModel", item.model);
-            meshProgram.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
-            meshProgram.set("uUseVertexColour", gpu.hasColours());
-            meshProgram.set("uColour", item.colour);
-            meshProgram.set("uDiffuse", item.litInOwnColour ? item.colour : frame.material.diffuse);
-            meshProgram.set("uHasTexcoords", gpu.hasTexcoords());
+            ShaderProgram& program = meshPrograms.forStyle(frame.style, gpu.hasTexcoords());
+            if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
+                setFrameUniforms(program, frame);
+                prepared.push_back(&program);
+            }
+            program.use();
+            program.set("uModel", item.model);
+            program.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
+            program.set("uUseVertexColour", gpu.hasColours());
+            program.set("uColour", item.colour);
+            program.set("uDiffuse", item.litInOwnColour ? item.colour : frame.material.diffuse);
             const bool selectedObject =
                 frame.selection && frame.selection->object == item.pickObject;
             int selectedTriangle = -1;
@@ -195,10 +175,10 @@ struct Renderer::State {
                 frame.selection->triangle - item.firstTriangle < gpu.triangleCount()) {
                 selectedTriangle = static_cast<int>(frame.selection->triangle - item.firstTriangle);
             }
-            meshProgram.set("uSelectedTriangle", selectedTriangle);
-            meshProgram.set("uHighlighted",
-                            selectedObject && frame.items.size() > 1 &&
-                                frame.items.front().pickObject != frame.items.back().pickObject);
+            program.set("uSelectedTriangle", selectedTriangle);
+            program.set("uHighlighted",
+                        selectedObject && frame.items.size() > 1 &&
+                            frame.items.front().pickObject != frame.items.back().pickObject);
             if (frame.style == FillStyle::Chess) {
                 gpu.bindChessClasses(*item.mesh, kChessUnit);
             }
@@ -266,7 +246,7 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
 
     const glm::mat4 viewProjection = frame.projection * frame.view;
     if (frame.layers.fill) {
-        s.drawFill(frame, viewProjection);
+        s.drawFill(frame);
     }
     if (frame.layers.lines) {
         s.drawWire(frame, viewProjection, false);

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
+#include <string>
 
 #include "render/gl.hpp"
 #include "render/shader_sources.hpp"
@@ -20,9 +21,11 @@ std::string_view requireSource(std::string_view name) {
     return text;
 }
 
-GLuint compile(GLenum stage, std::string_view name, const std::vector<std::string_view>& includes) {
-    std::vector<const GLchar*> texts{kVersionLine.data()};
-    std::vector<GLint> lengths{static_cast<GLint>(kVersionLine.size())};
+GLuint compile(GLenum stage, std::string_view name, const std::string& defineLines,
+               const std::vector<std::string_view>& includes) {
+    std::vector<const GLchar*> texts{kVersionLine.data(), defineLines.data()};
+    std::vector<GLint> lengths{static_cast<GLint>(kVersionLine.size()),
+                               static_cast<GLint>(defineLines.size())};
     for (std::string_view include : includes) {
         const std::string_view text = requireSource(include);
         texts.push_back(text.data());
@@ -52,9 +55,14 @@ GLuint compile(GLenum stage, std::string_view name, const std::vector<std::strin
 }  // namespace
 
 ShaderProgram::ShaderProgram(std::string_view vertexName, std::string_view fragmentName,
-                             const std::vector<std::string_view>& includes) {
-    const GLuint vertex = compile(GL_VERTEX_SHADER, vertexName, includes);
-    const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentName, includes);
+                             const std::vector<std::string_view>& includes,
+                             const std::vector<std::string_view>& defines) {
+    std::string defineLines;
+    for (std::string_view define : defines) {
+        defineLines.append("#define ").append(define).append("\n");
+    }
+    const GLuint vertex = compile(GL_VERTEX_SHADER, vertexName, defineLines, includes);
+    const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentName, defineLines, includes);
     program_ = glCreateProgram();
     glAttachShader(program_, vertex);
     glAttachShader(program_, fragment);

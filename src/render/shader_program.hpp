@@ -11,12 +11,14 @@
 namespace igstudio {
 
 // A linked GLSL 330 core program made from embedded shader files. Each stage is the version
-// line, then the shared parts (`includes`), then the stage's own file. Uniform locations are
-// looked up once and cached.
+// line, then `defines` (one `#define NAME` line each, so one file can make several programs),
+// then the shared parts (`includes`), then the stage's own file. Uniform locations are looked
+// up once and cached.
 class ShaderProgram {
   public:
     ShaderProgram(std::string_view vertexName, std::string_view fragmentName,
-                  const std::vector<std::string_view>& includes);
+                  const std::vector<std::string_view>& includes,
+                  const std::vector<std::string_view>& defines = {});
     ~ShaderProgram();
     ShaderProgram(const ShaderProgram&) = delete;
     ShaderProgram& operator=(const ShaderProgram&) = delete;

@@ -1,7 +1,9 @@
 #include "render/texture.hpp"
 
 #include <array>
+#include <glm/ext/matrix_transform.hpp>
 #include <set>
+#include <vector>
 
 #include "lit_pixels.hpp"
 #include "render_fixture.hpp"
@@ -155,6 +157,57 @@ TEST_F(Textures, AnObjectWithoutTextureCoordinatesIsDrawnLitInsteadOfBlank) {
         }
         EXPECT_GE(colours.size(), 4U) << style;
         EXPECT_GT(coverage(image), kWidth * kHeight / 10) << style;
+    }
+}
+
+// A frame whose items need two fill programs (a textured style on a mesh with texture
+// coordinates and one without) draws each item exactly as a frame of that item alone.
+TEST_F(Textures, AFrameMixingMeshesWithAndWithoutTextureCoordinatesDrawsEachAsAlone) {
+    for (const char* style : {"F5", "F6", "F7"}) {
+        Viewer sphereViewer;
+        replay(prepared(sphereViewer), std::string("5 ") + style);
+        Viewer cubeViewer;
+        replay(prepared(cubeViewer), std::string("2 ") + style);
+        const Frame sphereFrame = sphereViewer.buildFrame();
+        DrawItem sphere = sphereFrame.items.front();
+        DrawItem cube = cubeViewer.buildFrame().items.front();
+        ASSERT_TRUE(sphere.mesh->hasTexcoords());
+        ASSERT_FALSE(cube.mesh->hasTexcoords());
+        // Side by side, apart: each at 0.6 of its size, 2.4 units apart along X.
+        const glm::mat4 smaller = glm::scale(glm::mat4(1.0F), glm::vec3(0.6F));
+        sphere.model =
+            glm::translate(glm::mat4(1.0F), glm::vec3(-1.2F, 0.0F, 0.0F)) * smaller * sphere.model;
+        cube.model =
+            glm::translate(glm::mat4(1.0F), glm::vec3(1.2F, 0.0F, 0.0F)) * smaller * cube.model;
+        const auto drawItems = [&](const std::vector<DrawItem>& items) {
+            Frame frame = sphereFrame;
+            frame.axes = false;
+            frame.items = items;
+            Framebuffer target(Framebuffer::Kind::Colour, kWidth, kHeight);
+            renderer_->render(frame, kWidth, kHeight, target.id());
+            return target.readColour();
+        };
+        // The cube second, so the frame changes program between the items.
+        const RgbaImage both = drawItems({sphere, cube});
+        const RgbaImage sphereAlone = drawItems({sphere});
+        const RgbaImage cubeAlone = drawItems({cube});
+        const Rgb background = pixel(both, 0, 0);
+        int spherePixels = 0;
+        int cubePixels = 0;
+        for (int y = 0; y < kHeight; ++y) {
+            for (int x = 0; x < kWidth; ++x) {
+                const bool onSphere = pixel(sphereAlone, x, y) != background;
+                const bool onCube = pixel(cubeAlone, x, y) != background;
+                ASSERT_FALSE(onSphere && onCube)
+                    << style << ": the two overlap at " << x << ", " << y;
+                const Rgb expected = onSphere ? pixel(sphereAlone, x, y) : pixel(cubeAlone, x, y);
+                ASSERT_EQ(pixel(both, x, y), expected) << style << " at " << x << ", " << y;
+                spherePixels += onSphere ? 1 : 0;
+                cubePixels += onCube ? 1 : 0;
+            }
+        }
+        EXPECT_GT(spherePixels, kWidth * kHeight / 100) << style;
+        EXPECT_GT(cubePixels, kWidth * kHeight / 100) << style;
     }
 }
 

@@ -1,65 +1,67 @@
+// One fill style per program, chosen by one of SOLID, CHESS, FLAT_LIT, GOURAUD_LIT, PHONG_LIT,
+// and TEXTURED where a texture modulates the colour (alone: the texture unlit). One program with
+// a uniform branch per style made every style's frame about 1.6x as long on llvmpipe: code
+// behind a branch not taken still costs much of its time there, and the linker keeps every
+// output that any branch reads (docs/performance.md).
+#ifdef SOLID
+in vec4 vColour;
+#endif
+#ifdef CHESS
+uniform usamplerBuffer uChessClasses;  // one 0/1 per triangle
+uniform vec3 uChessColours[2];
+#endif
+#ifdef FLAT_LIT
+flat in vec3 vFlatPosition;
+uniform samplerBuffer uFaceNormals;  // one object-space unit normal per triangle
+uniform mat3 uNormalMatrix;
+#endif
+#ifdef GOURAUD_LIT
+in vec3 vGouraud;
+#endif
+#ifdef PHONG_LIT
 in vec3 vPosition;
 in vec3 vNormal;
-in vec4 vColour;
+#endif
+#ifdef TEXTURED
 in vec2 vTexcoord;
-in vec3 vGouraud;
-flat in vec3 vFlatPosition;
-
-uniform int uStyle;
-// Kd of this item: the material's, or a part's own colour (see DrawItem::litInOwnColour).
-uniform vec3 uDiffuse;
-uniform mat3 uNormalMatrix;
-uniform usamplerBuffer uChessClasses;  // one 0/1 per triangle
-uniform samplerBuffer uFaceNormals;    // one object-space unit normal per triangle
 uniform sampler2D uTexture;
-uniform bool uHasTexcoords;
-uniform vec3 uChessColours[2];
+#endif
+
 uniform int uSelectedTriangle;  // -1: none in this item
 uniform bool uHighlighted;      // the selected object of an array
 
 out vec4 fragColour;
 
-const int kSolid = 0;
-const int kChess = 1;
-const int kFlatLit = 2;
-const int kGouraudLit = 3;
-const int kTextureUnlit = 4;
-const int kTextureFlatLit = 5;
-const int kTextureGouraudLit = 6;
-const int kPhongLit = 7;
+// Both sides of an open mesh are lit: the normal turned towards the viewer.
+vec3 towardsViewer(vec3 normal) { return gl_FrontFacing ? normal : -normal; }
 
-vec3 faceNormal() {
-    vec3 n = uNormalMatrix * texelFetch(uFaceNormals, gl_PrimitiveID).xyz;
-    return gl_FrontFacing ? n : -n;
+vec3 styleColour() {
+#if defined(SOLID)
+    return vColour.rgb;
+#elif defined(CHESS)
+    return uChessColours[texelFetch(uChessClasses, gl_PrimitiveID).r & 1u];
+#elif defined(FLAT_LIT)
+    // Every input is constant over the triangle, so is the colour.
+    vec3 normal = uNormalMatrix * texelFetch(uFaceNormals, gl_PrimitiveID).xyz;
+    return shade(vFlatPosition, towardsViewer(normal), materialDiffuse());
+#elif defined(GOURAUD_LIT)
+    return vGouraud;
+#elif defined(PHONG_LIT)
+    return shade(vPosition, towardsViewer(vNormal), materialDiffuse());
+#else
+    return vec3(1.0);
+#endif
 }
-
-vec3 smoothNormal() { return gl_FrontFacing ? vNormal : -vNormal; }
 
 void main() {
     if (gl_PrimitiveID == uSelectedTriangle) {
         fragColour = vec4(1.0, 1.0, 0.0, 1.0);
         return;
     }
-    bool textured = uHasTexcoords &&
-        (uStyle == kTextureUnlit || uStyle == kTextureFlatLit || uStyle == kTextureGouraudLit);
-    // Lit textured modes: the texel modulates the lighting of a white material (GL_MODULATE).
-    vec3 texel = textured ? texture(uTexture, vTexcoord).rgb : vec3(1.0);
-    vec3 diffuse = textured ? vec3(1.0) : uDiffuse;
-    vec3 colour;
-    if (uStyle == kSolid) {
-        colour = vColour.rgb;
-    } else if (uStyle == kChess) {
-        colour = uChessColours[texelFetch(uChessClasses, gl_PrimitiveID).r & 1u];
-    } else if (uStyle == kTextureUnlit) {
-        colour = textured ? texel : vGouraud;
-    } else if (uStyle == kFlatLit || uStyle == kTextureFlatLit) {
-        // Every input is constant over the triangle, so is the colour.
-        colour = shade(vFlatPosition, faceNormal(), diffuse) * texel;
-    } else if (uStyle == kGouraudLit || uStyle == kTextureGouraudLit) {
-        colour = vGouraud * texel;
-    } else {
-        colour = shade(vPosition, smoothNormal(), uDiffuse);
-    }
+    vec3 colour = styleColour();
+#ifdef TEXTURED
+    colour *= texture(uTexture, vTexcoord).rgb;
+#endif
     if (uHighlighted) {
         colour = mix(colour, vec3(1.0, 0.55, 0.1), 0.35);
     }

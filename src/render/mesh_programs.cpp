@@ -1,0 +1,89 @@
+#include "render/mesh_programs.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/light_terms.hpp"
+
+namespace igstudio {
+
+namespace {
+
+const glm::vec3 kChessColours[2] = {{0.12F, 0.12F, 0.14F}, {0.94F, 0.80F, 0.38F}};
+
+FillStyle drawnStyle(FillStyle style, bool hasTexcoords) {
+    if (hasTexcoords) {
+        return style;
+    }
+    switch (style) {
+        case FillStyle::TextureUnlit:
+        case FillStyle::TextureGouraudLit:
+            return FillStyle::GouraudLit;
+        case FillStyle::TextureFlatLit:
+            return FillStyle::FlatLit;
+        default:
+            return style;
+    }
+}
+
+// The defines of mesh.vert and mesh.frag that make `style`'s program.
+std::vector<std::string_view> definesOf(FillStyle style) {
+    switch (style) {
+        case FillStyle::Solid:
+            return {"SOLID"};
+        case FillStyle::Chess:
+            return {"CHESS"};
+        case FillStyle::FlatLit:
+            return {"FLAT_LIT"};
+        case FillStyle::GouraudLit:
+            return {"GOURAUD_LIT"};
+        case FillStyle::TextureUnlit:
+            return {"TEXTURED"};
+        case FillStyle::TextureFlatLit:
+            return {"FLAT_LIT", "TEXTURED"};
+        case FillStyle::TextureGouraudLit:
+            return {"GOURAUD_LIT", "TEXTURED"};
+        case FillStyle::PhongLit:
+            return {"PHONG_LIT"};
+    }
+    return {"SOLID"};
+}
+
+}  // namespace
+
+MeshPrograms::MeshPrograms() {
+    for (std::size_t style = 0; style < kStyleCount; ++style) {
+        programs_[style] = std::make_unique<ShaderProgram>(
+            "mesh.vert", "mesh.frag", std::vector<std::string_view>{"lighting"},
+            definesOf(static_cast<FillStyle>(style)));
+    }
+}
+
+ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords) {
+    return *programs_[static_cast<std::size_t>(drawnStyle(style, hasTexcoords))];
+}
+
+void setFrameUniforms(ShaderProgram& program, const Frame& frame) {
+    program.use();
+    program.set("uViewProjection", frame.projection * frame.view);
+    program.set("uChessClasses", kChessUnit);
+    program.set("uFaceNormals", kFaceNormalUnit);
+    program.set("uTexture", kTextureUnit);
+    program.set("uChessColours[0]", kChessColours[0]);
+    program.set("uChessColours[1]", kChessColours[1]);
+    const LightTerms terms = lightTerms(frame.lights, frame.material);
+    program.set("uLightCount", terms.count);
+    for (std::size_t i = 0; i < terms.lights.size(); ++i) {
+        std::string prefix = "uLights[";
+        prefix.append(std::to_string(i)).append("].");
+        program.set(prefix + "position", terms.lights[i].position);
+        program.set(prefix + "diffuse", terms.lights[i].diffuse);
+        program.set(prefix + "specular", terms.lights[i].specular);
+    }
+    program.set("uAmbient", terms.ambient);
+    program.set("uShininess", terms.shininess);
+    program.set("uEye", frame.eye);
+}
+
+}  // namespace igstudio

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "render/shader_program.hpp"
+#include "scene/frame.hpp"
+
+namespace igstudio {
+
+// Texture units the fill programs read: the per-triangle buffer textures and the image.
+inline constexpr int kChessUnit = 1;
+inline constexpr int kFaceNormalUnit = 2;
+inline constexpr int kTextureUnit = 3;
+
+// The fill programs, one per fill style, each made from mesh.vert and mesh.frag with that
+// style's defines. All are built at construction (about 10 ms for the eight on llvmpipe), so a
+// shader that does not compile fails there, not in the first frame of its style. Needs a current
+// context for its whole life.
+class MeshPrograms {
+  public:
+    MeshPrograms();
+
+    // The program that fills a mesh in `style`. Without texture coordinates a textured style is
+    // drawn as its untextured lighting: the unlit texture as Gouraud.
+    ShaderProgram& forStyle(FillStyle style, bool hasTexcoords);
+
+  private:
+    static constexpr std::size_t kStyleCount = static_cast<std::size_t>(FillStyle::PhongLit) + 1;
+    std::array<std::unique_ptr<ShaderProgram>, kStyleCount> programs_;
+};
+
+// What every item of `frame` shares: the view-projection, the light terms, the eye, the chess
+// colours and the texture units. Leaves `program` in use.
+void setFrameUniforms(ShaderProgram& program, const Frame& frame);
+
+}  // namespace igstudio
