@@ -1,6 +1,6 @@
 // One fill style per program, chosen by one of SOLID, CHESS, FLAT_LIT, GOURAUD_LIT, PHONG_LIT,
 // and TEXTURED where a texture modulates the colour (alone: the texture unlit). One program with
-// a uniform branch per style made every style's frame about 1.6x as long on llvmpipe: code
+// a uniform branch per style made every style's frame 1.4-1.65x as long on llvmpipe: code
 // behind a branch not taken still costs much of its time there, and the linker keeps every
 // output that any branch reads (docs/performance.md).
 #ifdef SOLID
