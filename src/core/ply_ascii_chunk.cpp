@@ -47,7 +47,8 @@ AsciiChunk::AsciiChunk(const PlyBodyContext& context,
       end_(end),
       line_(firstLine),
       endsFile_(endsFile),
-      sink_(sink) {
+      sink_(sink),
+      pages_(begin, context.releaseReadPages) {
     const PlyElement& vertex = context.header.elements[context.layout.vertexElement];
     const std::vector<VertexRole>& roles = context.layout.vertexRoles;
     xyzOnly_ = vertex.properties.size() == 3 && roles[0] == VertexRole::X &&
@@ -84,6 +85,7 @@ void AsciiChunk::parse() {
         }
         instance_ = line_ - elementFirstLines_[element_];
         values_ = 0;
+        pages_.consumedUpTo(p_);
         parseLine();
         ++line_;
     }

@@ -7,6 +7,7 @@
 
 #include "core/ply_body.hpp"
 #include "core/ply_faces.hpp"
+#include "core/ply_memory.hpp"
 
 namespace igstudio {
 
@@ -62,6 +63,7 @@ class AsciiChunk {
     std::uint64_t line_;  // body line being parsed
     bool endsFile_;
     TriangleSink& sink_;
+    ConsumedPages pages_;
     bool xyzOnly_;
     std::size_t element_ = 0;
     std::uint64_t instance_ = 0;

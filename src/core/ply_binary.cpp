@@ -1,5 +1,6 @@
 #include "core/ply_binary.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -11,6 +12,7 @@
 
 #include "core/load_error.hpp"
 #include "core/ply_binary_values.hpp"
+#include "core/ply_memory.hpp"
 #include "core/ply_parallel.hpp"
 
 namespace igstudio {
@@ -43,7 +45,8 @@ class BinaryReader {
           data_(context.bytes.data()),
           size_(context.bytes.size()),
           position_(context.header.dataOffset),
-          sink_(sink) {}
+          sink_(sink),
+          pages_(data_ + position_, context.releaseReadPages) {}
 
     // Reads the whole body; or, given the byte range of the face element, all but the faces.
     void read(std::optional<std::pair<std::size_t, std::size_t>> facesToJump = std::nullopt) {
@@ -76,9 +79,11 @@ class BinaryReader {
     bool readPackedTriangles(std::size_t begin) {
         element_ = context_.layout.faceElement;
         position_ = begin;
+        pages_ = ConsumedPages(data_ + begin, context_.releaseReadPages);
         const std::uint64_t count = element().count;
         for (instance_ = 0; instance_ < count; ++instance_) {
             const char* p = data_ + position_;
+            pages_.consumedUpTo(p);
             if (*p != 3) {
                 return false;
             }
@@ -205,6 +210,7 @@ class BinaryReader {
         }
         for (instance_ = 0; instance_ < count; ++instance_) {
             const std::size_t base = position_ + static_cast<std::size_t>(instance_) * *stride;
+            pages_.consumedUpTo(data_ + base);
             for (const VertexField& field : fields) {
                 store(field, base + field.offset);
             }
@@ -212,29 +218,33 @@ class BinaryReader {
         position_ += static_cast<std::size_t>(count) * *stride;
     }
 
-    // The layout of nearly every binary PLY: the file's bytes are the array's bytes.
+    // The layout of nearly every binary PLY: the file's bytes are the array's bytes. Copied
+    // and checked block by block, so that each block's file pages can go once it is done.
     void readPackedXyz(std::uint64_t count) {
-        glm::vec3* positions = context_.target.positions;
-        const auto bytes = static_cast<std::size_t>(count) * 12;
-        if (bytes > 0) {
-            std::memcpy(static_cast<void*>(positions), data_ + position_, bytes);
-        }
-        // Exponent all ones is NaN or infinity; one branch-free pass until something is.
-        const char* first = data_ + position_;
-        bool bad = false;
-        for (std::size_t i = 0; i < count * 3; ++i) {
-            bad |= (load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) == 0x7f800000U;
-        }
-        if (bad) {
-            for (std::size_t i = 0; i < count * 3; ++i) {
-                if ((load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) == 0x7f800000U) {
-                    instance_ = i / 3;
-                    fail(position_ + i * 4,
-                         std::string("property ") + "xyz"[i % 3] + " is not a finite number");
-                }
+        constexpr std::size_t kBlockVertices = std::size_t{1} << 16;
+        auto* positions = reinterpret_cast<char*>(context_.target.positions);
+        const auto vertices = static_cast<std::size_t>(count);
+        for (std::size_t block = 0; block < vertices; block += kBlockVertices) {
+            const std::size_t inBlock = std::min(kBlockVertices, vertices - block);
+            const char* first = data_ + position_ + block * 12;
+            std::memcpy(positions + block * 12, first, inBlock * 12);
+            // Exponent all ones is NaN or infinity; one branch-free pass until something is.
+            bool bad = false;
+            for (std::size_t i = 0; i < inBlock * 3; ++i) {
+                bad |= (load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) == 0x7f800000U;
             }
+            if (bad) {
+                std::size_t i = 0;
+                while ((load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) != 0x7f800000U) {
+                    ++i;
+                }
+                instance_ = block + i / 3;
+                fail(static_cast<std::size_t>(first - data_) + i * 4,
+                     std::string("property ") + "xyz"[i % 3] + " is not a finite number");
+            }
+            pages_.consumedUpTo(first + inBlock * 12);
         }
-        position_ += bytes;
+        position_ += vertices * 12;
     }
 
     void readVerticesWithLists() {
@@ -264,6 +274,7 @@ class BinaryReader {
                                    scalarSize(indices.type) == 4;
         const std::uint64_t count = element().count;
         for (instance_ = 0; instance_ < count; ++instance_) {
+            pages_.consumedUpTo(data_ + position_);
             if (fastTriangles && size_ - position_ >= 13 && data_[position_] == 3) {
                 const char* p = data_ + position_ + 1;
                 sink_.addTriangle(instance_, load<std::uint32_t, Swap>(p),
@@ -300,6 +311,7 @@ class BinaryReader {
     std::size_t size_;
     std::size_t position_;
     TriangleSink& sink_;
+    ConsumedPages pages_;
     std::size_t element_ = 0;
     std::uint64_t instance_ = 0;
     std::vector<std::int64_t> polygon_;

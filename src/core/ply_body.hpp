@@ -34,6 +34,9 @@ struct PlyBodyContext {
     std::size_t vertexSlots = 0;
     std::size_t triangleSlots = 0;
     bool verticesOnly = false;
+    // `bytes` is a private read-only mapping of the file: readers may discard pages they have
+    // read (ConsumedPages).
+    bool releaseReadPages = false;
 };
 
 // First touch of the vertex arrays, within the capacity already reserved.

@@ -53,12 +53,15 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
         if (size_ == 0) {
             return;
         }
-        // MAP_POPULATE maps the whole page-cached file up front instead of faulting page by
-        // page while parsing.
-        void* address = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd.get(), 0);
+        // Not MAP_POPULATE: mapping the whole file up front would hold all of it in the
+        // process's memory while the arrays parsed from it grow; pages are mapped as the
+        // reader reaches them (the kernel maps 16 cached pages per fault) and discarded
+        // behind it (ConsumedPages). WILLNEED starts reading a file that is not cached yet.
+        void* address = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd.get(), 0);
         if (address == MAP_FAILED) {
             failSystem(file, "cannot map");
         }
+        madvise(address, size_, MADV_WILLNEED);
         data_ = static_cast<const char*>(address);
         mapped_ = true;
         return;

@@ -17,6 +17,8 @@ class MappedFile {
     MappedFile& operator=(const MappedFile&) = delete;
 
     [[nodiscard]] std::span<const char> bytes() const { return {data_, size_}; }
+    // A private read-only mapping, whose pages can be discarded and read again from the file.
+    [[nodiscard]] bool isMapping() const { return mapped_; }
 
   private:
     const char* data_ = nullptr;

@@ -22,4 +22,18 @@ void adviseHugePages(void* data, std::size_t bytes) {
     }
 }
 
+void ConsumedPages::release(const char* position) {
+    const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+    // Whole pages only, none shared with bytes before released_, which another thread may
+    // still be reading (a discarded page would only be read again from the page cache).
+    const std::uintptr_t first =
+        (reinterpret_cast<std::uintptr_t>(released_) + page - 1) / page * page;
+    const std::uintptr_t last = reinterpret_cast<std::uintptr_t>(position) / page * page;
+    if (last > first) {
+        // Only a saving: when the kernel refuses, the pages stay mapped and nothing is lost.
+        madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+    }
+    released_ = position;
+}
+
 }  // namespace igstudio

@@ -29,4 +29,27 @@ void resizeWithHugePages(std::vector<T>& values, std::size_t count, const T& fil
     values.resize(count, fill);
 }
 
+// Gives back the pages of a read-only file mapping once a reader is past them. They stay in
+// the page cache (a second read still finds them there) but stop counting in the process's
+// memory, so a big load does not hold the whole file and the arrays parsed from it at once.
+// Disabled, it does nothing: bytes that are not such a mapping must not be discarded.
+class ConsumedPages {
+  public:
+    ConsumedPages(const char* begin, bool enabled) : released_(begin), enabled_(enabled) {}
+
+    // Cheap enough to call per value read: it only acts every kStep bytes.
+    void consumedUpTo(const char* position) {
+        if (enabled_ && position - released_ >= kStep) {
+            release(position);
+        }
+    }
+
+  private:
+    static constexpr std::ptrdiff_t kStep = std::ptrdiff_t{4} << 20;
+    void release(const char* position);
+
+    const char* released_;
+    bool enabled_;
+};
+
 }  // namespace igstudio

@@ -55,10 +55,8 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyReadOptions& opti
                     shortageNote(context.header, capacity.firstShortElement));
 }
 
-}  // namespace
-
-PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& sourceName,
-                                const PlyReadOptions& options) {
+PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceName,
+                        const PlyReadOptions& options, bool releaseReadPages) {
     PlyReadResult result;
     result.header = parsePlyHeader(bytes, sourceName);
     const PlyHeader& header = result.header;
@@ -74,9 +72,10 @@ PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& 
     reserveMesh(layout, vertexSlots, triangleSlots, options.verticesOnly, result.mesh);
 
     const PlyBodyContext context{
-        bytes,       header,        layout,
-        sourceName,  result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
-        vertexSlots, triangleSlots, options.verticesOnly};
+        bytes,           header,        layout,
+        sourceName,      result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
+        vertexSlots,     triangleSlots, options.verticesOnly,
+        releaseReadPages};
     const FaceDropStats dropped = readBody(context, options, capacity);
 
     if (layout.faceElement != kNoIndex) {
@@ -91,9 +90,16 @@ PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& 
     return result;
 }
 
+}  // namespace
+
+PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& sourceName,
+                                const PlyReadOptions& options) {
+    return readBytes(bytes, sourceName, options, false);
+}
+
 PlyReadResult readPly(const std::filesystem::path& file, const PlyReadOptions& options) {
     const MappedFile mapped(file);
-    return readPlyFromMemory(mapped.bytes(), file.string(), options);
+    return readBytes(mapped.bytes(), file.string(), options, mapped.isMapping());
 }
 
 std::vector<glm::vec3> readPlyPoints(const std::filesystem::path& file) {
