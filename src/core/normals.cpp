@@ -11,12 +11,16 @@
 namespace igstudio {
 namespace {
 
+bool isFinite(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
 // Unit length, or zero when there is no direction. Scaling by the largest component first
 // keeps tiny and huge vectors from underflowing or overflowing in the length.
 glm::vec3 unitOrZero(const glm::vec3& v) {
     const glm::vec3 magnitude = glm::abs(v);
     const float largest = std::max({magnitude.x, magnitude.y, magnitude.z});
-    if (!(largest > 0.0F) || !std::isfinite(largest)) {
+    if (!isFinite(v) || !(largest > 0.0F)) {
         return glm::vec3(0.0F);
     }
     const glm::vec3 scaled = v / largest;
@@ -24,13 +28,27 @@ glm::vec3 unitOrZero(const glm::vec3& v) {
 }
 
 bool isUsable(const glm::vec3& normal) {
-    return std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z) &&
-           glm::dot(normal, normal) > 0.0F;
+    return isFinite(normal) && glm::dot(normal, normal) > 0.0F;
 }
 
 glm::vec3 unitFaceNormal(const Mesh& mesh, const glm::uvec3& t) {
     const glm::vec3& p0 = mesh.positions[t.x];
-    return unitOrZero(glm::cross(mesh.positions[t.y] - p0, mesh.positions[t.z] - p0));
+    const glm::vec3& p1 = mesh.positions[t.y];
+    const glm::vec3& p2 = mesh.positions[t.z];
+    const glm::vec3 normal = glm::cross(p1 - p0, p2 - p0);
+    if (isFinite(normal) && normal != glm::vec3(0.0F)) {
+        return unitOrZero(normal);
+    }
+    // Edges beyond 1e19 or below 1e-19 overflow or underflow their product in float (or
+    // the triangle is degenerate): the same in double, which holds any product of floats.
+    const glm::dvec3 q0(p0);
+    const glm::dvec3 wide = glm::cross(glm::dvec3(p1) - q0, glm::dvec3(p2) - q0);
+    const glm::dvec3 magnitude = glm::abs(wide);
+    const double largest = std::max({magnitude.x, magnitude.y, magnitude.z});
+    if (!(largest > 0.0) || !std::isfinite(largest)) {
+        return glm::vec3(0.0F);
+    }
+    return glm::vec3(glm::normalize(wide / largest));
 }
 
 // The mean of the first `count` triangles' normals at each vertex, normalised; normalOf(i) gives

@@ -54,6 +54,24 @@ TEST(FaceNormals, DegenerateTrianglesGiveZeroNeverNaN) {
     }
 }
 
+// Found by revolve_fuzz (tests/corpus/revolve/cross_product_beyond_float_range): edges of
+// 6e29 made the float cross product inf - inf, and the normal NaN.
+TEST(FaceNormals, HugeAndTinyTrianglesKeepTheirExactDirection) {
+    const float huge = std::numeric_limits<float>::max();
+    Mesh mesh;
+    mesh.positions = {{-6e29F, -6e29F, 0},   {6e29F, -6e29F, 0},   {-6e29F, 6e29F, 0},
+                      {-huge, -huge, -huge}, {huge, -huge, -huge}, {-huge, -huge, huge},
+                      {1e-25F, 0, 0},        {0, 1e-25F, 0},       {0, 0, 1e-25F}};
+    mesh.triangles = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+    const std::vector<glm::vec3> normals = faceNormals(mesh);
+    EXPECT_EQ(normals[0], glm::vec3(0.0F, 0.0F, 1.0F));
+    EXPECT_EQ(normals[1], glm::vec3(0.0F, -1.0F, 0.0F));
+    const float third = 1.0F / std::sqrt(3.0F);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(normals[2][c], third, 1e-6F);
+    }
+}
+
 TEST(VertexNormals, ACubeCornerIsTheNormalisedMeanOfItsFaces) {
     const Mesh cube = makeCube();
     const std::vector<glm::vec3> faces = faceNormals(cube);
