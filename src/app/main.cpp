@@ -2,11 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "app/export_command.hpp"
-#include "app/graph_command.hpp"
+#include "app/app_module.hpp"
 #include "app/info_command.hpp"
-#include "app/render_command.hpp"
-#include "app/viewer_app.hpp"
 
 namespace {
 
@@ -26,12 +23,10 @@ constexpr const char* kUsage =
 
 }  // namespace
 
+// The launcher (app_module.hpp): what needs neither Qt nor OpenGL runs here.
 int main(int argc, char** argv) {
-    std::vector<std::string> args(argv + 1, argv + argc);
+    const std::vector<std::string> args(argv + 1, argv + argc);
     const std::string command = args.empty() ? std::string() : args.front();
-    const std::vector<std::string> rest =
-        args.empty() ? std::vector<std::string>()
-                     : std::vector<std::string>(args.begin() + 1, args.end());
     if (command == "--help" || command == "-h" || command == "help") {
         std::cout << kUsage;
         return 0;
@@ -40,17 +35,8 @@ int main(int argc, char** argv) {
         std::cout << "igstudio " << IGSTUDIO_VERSION << "\n";
         return 0;
     }
-    if (command == "render") {
-        return igstudio::runRenderCommand(rest);
-    }
-    if (command == "export") {
-        return igstudio::runExportCommand(rest);
-    }
     if (command == "info") {
-        return igstudio::runInfoCommand(rest);
+        return igstudio::runInfoCommand(std::vector<std::string>(args.begin() + 1, args.end()));
     }
-    if (command == "graph") {
-        return igstudio::runGraphCommand(rest);
-    }
-    return igstudio::runViewerApp(argc, argv, args);
+    return igstudio::runAppModule(argc, argv);
 }
