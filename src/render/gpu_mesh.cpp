@@ -60,7 +60,8 @@ GpuMesh::GpuMesh(const Mesh& mesh)
       triangleCount_(mesh.triangles.size()),
       hasColours_(mesh.hasColors()),
       hasTexcoords_(mesh.hasTexcoords()),
-      cullsBackFaces_(isClosedAndConsistentlyOriented(mesh) && signedVolume(mesh) > 0.0) {
+      cullsBackFaces_(isClosedAndConsistentlyOriented(mesh) && signedVolume(mesh) > 0.0),
+      chunks_(triangleChunks(mesh, kTrianglesPerChunk)) {
     glGenVertexArrays(1, &trianglesVao_);
     glBindVertexArray(trianglesVao_);
     positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);
@@ -104,6 +105,12 @@ void GpuMesh::drawTriangles() const {
     glBindVertexArray(trianglesVao_);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(triangleCount_ * 3), GL_UNSIGNED_INT,
                    nullptr);
+}
+
+void GpuMesh::drawTriangleRange(const TriangleRange& range) const {
+    const std::size_t firstIndex = std::size_t{range.first} * 3;
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(std::size_t{range.count} * 3),
+                   GL_UNSIGNED_INT, reinterpret_cast<const void*>(firstIndex * sizeof(GLuint)));
 }
 
 void GpuMesh::drawPoints() const {

@@ -1,8 +1,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "core/mesh.hpp"
+#include "core/triangle_chunks.hpp"
 
 namespace igstudio {
 
@@ -12,14 +15,23 @@ namespace igstudio {
 // Edges and per-triangle data are built the first time a frame needs them. Whether back faces
 // may be culled is decided once, at upload: only for closed, consistently oriented meshes
 // whose triangles face outward (an open mesh like the chess board shows both sides).
+// The boxes of runs of triangles are kept too, so that the pick pass draws only the runs that
+// can reach its pixel.
 class GpuMesh {
   public:
+    // Small enough that a run of a 1M-triangle grid or sphere is a thin band of it, large enough
+    // that testing every run's box on the CPU costs nothing next to the draw.
+    static constexpr std::uint32_t kTrianglesPerChunk = 4096;
+
     explicit GpuMesh(const Mesh& mesh);
     ~GpuMesh();
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
 
     void drawTriangles() const;
+    // Triangles [first, first + count) of the index buffer; the triangle vertex array must be
+    // bound (bindTriangles). gl_PrimitiveID counts from 0 at `first`.
+    void drawTriangleRange(const TriangleRange& range) const;
     void drawPoints() const;
     void drawEdges(const Mesh& mesh);
     // Binds the per-triangle buffer textures to texture units.
@@ -32,6 +44,7 @@ class GpuMesh {
     [[nodiscard]] bool hasTexcoords() const { return hasTexcoords_; }
     [[nodiscard]] std::size_t triangleCount() const { return triangleCount_; }
     [[nodiscard]] bool cullsBackFaces() const { return cullsBackFaces_; }
+    [[nodiscard]] const std::vector<TriangleChunk>& chunks() const { return chunks_; }
 
   private:
     struct BufferTexture {
@@ -56,6 +69,7 @@ class GpuMesh {
     bool hasColours_ = false;
     bool hasTexcoords_ = false;
     bool cullsBackFaces_ = false;
+    std::vector<TriangleChunk> chunks_;
 };
 
 }  // namespace igstudio

@@ -284,14 +284,27 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
     glClearBufferuiv(GL_COLOR, 0, nothing);
     glClear(GL_DEPTH_BUFFER_BIT);
     s.pickProgram.use();
-    s.pickProgram.set("uViewProjection", pixelWindow(width, height, x, height - 1 - y) *
-                                             frame.projection * frame.view);
+    const glm::mat4 pickViewProjection =
+        pixelWindow(width, height, x, height - 1 - y) * frame.projection * frame.view;
+    s.pickProgram.set("uViewProjection", pickViewProjection);
     for (std::size_t i = 0; i < frame.items.size(); ++i) {
-        GpuMesh& gpu = s.gpuMesh(frame.items[i].mesh);
-        s.pickProgram.set("uModel", frame.items[i].model);
+        const DrawItem& item = frame.items[i];
+        GpuMesh& gpu = s.gpuMesh(item.mesh);
+        // The narrowed projection leaves nearly every triangle outside the clip volume, but
+        // llvmpipe would still shade all their vertices: runs whose box misses it are not drawn.
+        const std::vector<TriangleRange> ranges =
+            rangesInClipVolume(gpu.chunks(), pickViewProjection * item.model);
+        if (ranges.empty()) {
+            continue;
+        }
+        s.pickProgram.set("uModel", item.model);
         s.pickProgram.set("uItem", static_cast<unsigned>(i));
-        cullBackFacesIfClosed(gpu, frame.items[i].model);
-        gpu.drawTriangles();
+        cullBackFacesIfClosed(gpu, item.model);
+        gpu.bindTriangles();
+        for (const TriangleRange& range : ranges) {
+            s.pickProgram.set("uFirstTriangle", range.first);
+            gpu.drawTriangleRange(range);
+        }
     }
     stopCulling();
     unsigned ids[2] = {0, 0};
