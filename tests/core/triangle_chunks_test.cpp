@@ -49,6 +49,17 @@ TEST(TriangleChunks, CutTheIndexOrderIntoRunsWithExactBoxes) {
     EXPECT_EQ(chunks[2].box.max, glm::vec3(5, 1, 4));
 }
 
+TEST(TriangleChunks, BoxesCoverEveryTriangleOfTheirRunUpToTheLast) {
+    // Runs of three triangles: each ends half way through a square, so the run's last triangle
+    // alone reaches its far side.
+    const std::vector<TriangleChunk> chunks = triangleChunks(squareRow(3), 3);
+    ASSERT_EQ(chunks.size(), 2U);
+    EXPECT_EQ(chunks[0].box.min, glm::vec3(0, 0, 0));
+    EXPECT_EQ(chunks[0].box.max, glm::vec3(2, 1, 1));
+    EXPECT_EQ(chunks[1].box.min, glm::vec3(1, 0, 1));
+    EXPECT_EQ(chunks[1].box.max, glm::vec3(3, 1, 2));
+}
+
 TEST(TriangleChunks, AnEmptyMeshHasNoChunks) {
     EXPECT_TRUE(triangleChunks(Mesh{}, 4).empty());
 }
