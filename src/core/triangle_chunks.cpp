@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_access.hpp>
 #include <glm/vec4.hpp>
 
 namespace igstudio {
 
 namespace {
 
-// The GPU transforms in float; corners are transformed in double and must be this far beyond a
-// plane, relative to their size, for the plane to count, so that rounding never drops a
+// The GPU transforms in float; the box is tested in double and must be this far beyond a plane,
+// relative to the size of the terms, for the plane to count, so that rounding never drops a
 // triangle the GPU would draw.
 constexpr double kRelativeTolerance = 1e-5;
 
@@ -37,21 +39,27 @@ bool boxOutsideClipVolume(const glm::mat4& clipFromBox, const Bounds& box) {
     if (box.empty) {
         return true;
     }
+    const glm::dvec3 centre = (glm::dvec3(box.min) + glm::dvec3(box.max)) * 0.5;
+    const glm::dvec3 halfSize = (glm::dvec3(box.max) - glm::dvec3(box.min)) * 0.5;
     const glm::dmat4 transform(clipFromBox);
-    // Per plane (x, y, z against -w and +w), whether every corner seen so far is beyond it.
-    bool allBeyond[6] = {true, true, true, true, true, true};
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec4 point((corner & 1) != 0 ? box.max.x : box.min.x,
-                               (corner & 2) != 0 ? box.max.y : box.min.y,
-                               (corner & 4) != 0 ? box.max.z : box.min.z, 1.0);
-        const glm::dvec4 clip = transform * point;
-        for (int axis = 0; axis < 3; ++axis) {
-            const double tolerance = kRelativeTolerance * (std::abs(clip[axis]) + std::abs(clip.w));
-            allBeyond[2 * axis] = allBeyond[2 * axis] && clip[axis] + clip.w < -tolerance;
-            allBeyond[2 * axis + 1] = allBeyond[2 * axis + 1] && clip.w - clip[axis] < -tolerance;
+    const glm::dvec4 w = glm::row(transform, 3);
+    for (int axis = 0; axis < 3; ++axis) {
+        const glm::dvec4 coordinate = glm::row(transform, axis);
+        for (const double side : {1.0, -1.0}) {
+            // The plane w + side * coordinate = 0 in the box's space: a corner's value is
+            // plane.xyz . corner + plane.w, largest at the corner the plane's normal points to.
+            const glm::dvec4 plane = w + side * coordinate;
+            const glm::dvec3 normal(plane);
+            const double largest =
+                glm::dot(normal, centre) + plane.w + glm::dot(glm::abs(normal), halfSize);
+            const double size =
+                glm::dot(glm::abs(normal), glm::abs(centre) + halfSize) + std::abs(plane.w);
+            if (largest < -kRelativeTolerance * size) {
+                return true;
+            }
         }
     }
-    return std::any_of(std::begin(allBeyond), std::end(allBeyond), [](bool b) { return b; });
+    return false;
 }
 
 std::vector<TriangleRange> rangesInClipVolume(const std::vector<TriangleChunk>& chunks,

@@ -31,7 +31,8 @@ struct TriangleRange {
                                                         std::uint32_t trianglesPerChunk);
 
 // True when `box`, taken to clip space by `clipFromBox`, cannot reach the clip volume
-// -w <= x, y, z <= w: all eight corners lie beyond one of its six planes. The planes are linear
+// -w <= x, y, z <= w: all eight corners lie beyond one of its six planes (tested as the corner
+// farthest along the plane's normal, which is the same thing). The planes are linear
 // in clip space, so this holds for corners behind the eye of a perspective projection too.
 // Conservative: a box that only misses by rounding is kept.
 [[nodiscard]] bool boxOutsideClipVolume(const glm::mat4& clipFromBox, const Bounds& box);

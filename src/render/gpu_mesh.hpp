@@ -19,9 +19,11 @@ namespace igstudio {
 // can reach its pixel.
 class GpuMesh {
   public:
-    // Small enough that a run of a 1M-triangle grid or sphere is a thin band of it, large enough
-    // that testing every run's box on the CPU costs nothing next to the draw.
-    static constexpr std::uint32_t kTrianglesPerChunk = 4096;
+    // A run of a sphere's or a grid's index order is a strip of the surface: the shorter the
+    // strip, the fewer triangles a pick draws besides the one under its pixel. At 64 a pick
+    // on 1M triangles tests 15,625 boxes (about 0.4 ms on llvmpipe's machine) and draws a few
+    // thousand triangles; at 4096 it drew a third of the mesh (docs/performance.md).
+    static constexpr std::uint32_t kTrianglesPerChunk = 64;
 
     explicit GpuMesh(const Mesh& mesh);
     ~GpuMesh();

@@ -99,7 +99,7 @@ class ChunkedPick : public RenderTest {
             const Mesh& mesh = *item.mesh;
             for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
                 const std::size_t inChunk = t % GpuMesh::kTrianglesPerChunk;
-                if (inChunk > 1 && inChunk + 2 < GpuMesh::kTrianglesPerChunk &&
+                if (inChunk != 0 && inChunk + 1 != GpuMesh::kTrianglesPerChunk &&
                     t + 1 != mesh.triangles.size()) {
                     continue;
                 }
