@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/vec4.hpp>
@@ -25,11 +26,19 @@ std::vector<TriangleChunk> triangleChunks(const Mesh& mesh, std::uint32_t triang
         TriangleChunk chunk;
         chunk.first = first;
         chunk.count = std::min(trianglesPerChunk, total - first);
+        // Plain min/max rather than Bounds::extend per vertex: this runs over every vertex of
+        // every triangle at upload.
+        glm::vec3 low = mesh.positions[mesh.triangles[first][0]];
+        glm::vec3 high = low;
         for (std::uint32_t t = first; t < first + chunk.count; ++t) {
             for (int corner = 0; corner < 3; ++corner) {
-                chunk.box.extend(mesh.positions[mesh.triangles[t][corner]]);
+                const glm::vec3& point = mesh.positions[mesh.triangles[t][corner]];
+                low = glm::min(low, point);
+                high = glm::max(high, point);
             }
         }
+        chunk.box.extend(low);
+        chunk.box.extend(high);
         chunks.push_back(chunk);
     }
     return chunks;
