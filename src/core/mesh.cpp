@@ -29,11 +29,17 @@ void Bounds::extend(const Bounds& other) {
 }
 
 Bounds computeBounds(const std::vector<glm::vec3>& points) {
-    Bounds bounds;
-    for (const glm::vec3& point : points) {
-        bounds.extend(point);
+    if (points.empty()) {
+        return {};
     }
-    return bounds;
+    // One branch-free loop: a big model's box is taken on every load.
+    glm::vec3 low = points.front();
+    glm::vec3 high = points.front();
+    for (const glm::vec3& point : points) {
+        low = glm::min(low, point);
+        high = glm::max(high, point);
+    }
+    return {low, high, false};
 }
 
 std::string describeInvalidMesh(const Mesh& mesh) {
