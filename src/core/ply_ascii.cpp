@@ -44,15 +44,26 @@ std::uint64_t countLineBreaks(const char* begin, const char* end) {
     return total;
 }
 
-unsigned chooseThreads(std::size_t bodyBytes, unsigned requested, std::size_t minBytesPerThread,
+// Vertex lines (floats) parse several times slower per byte than face lines (integers), and
+// vertices come first: with one chunk per thread the first thread would get most of the work.
+// Smaller chunks taken in turn keep both busy.
+constexpr std::size_t kChunksPerThread = 8;
+
+struct AsciiSplit {
+    unsigned threads = 1;
+    std::size_t chunks = 1;
+};
+
+AsciiSplit chooseSplit(std::size_t bodyBytes, unsigned requested, std::size_t minBytesPerThread,
                        bool verticesOnly) {
     if (verticesOnly) {
-        return 1;
+        return {};
     }
     const unsigned available = requested > 0 ? requested : std::thread::hardware_concurrency();
     const std::size_t bySize = bodyBytes / std::max<std::size_t>(minBytesPerThread, 1);
-    return static_cast<unsigned>(
+    const auto threads = static_cast<unsigned>(
         std::clamp<std::size_t>(bySize, 1, std::max<std::size_t>(available, 1)));
+    return {threads, threads == 1 ? 1 : std::min(bySize, threads * kChunksPerThread)};
 }
 
 }  // namespace
@@ -67,20 +78,28 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
         context.verticesOnly ? context.layout.vertexElement : header.elements.size() - 1;
     const std::uint64_t linesToRead = firstLines[lastElement + 1];
 
-    sizeVertexArrays(context);
-    sizeTriangles(context);
     const char* body = context.bytes.data() + header.dataOffset;
     const char* bodyEnd = context.bytes.data() + context.bytes.size();
-    const unsigned threads =
-        chooseThreads(static_cast<std::size_t>(bodyEnd - body), threading.threads,
-                      threading.minBytesPerThread, context.verticesOnly);
+    const AsciiSplit split =
+        chooseSplit(static_cast<std::size_t>(bodyEnd - body), threading.threads,
+                    threading.minBytesPerThread, context.verticesOnly);
+    // The first touch of the arrays (tens of MB for a big model) on two threads at once.
+    runInParallel(split.threads > 1 ? 2 : 1, [&](std::size_t job) {
+        if (job == 0) {
+            sizeVertexArrays(context);
+        }
+        if (job == 1 || split.threads == 1) {
+            sizeTriangles(context);
+        }
+    });
 
     // Chunk k is [bounds[k], bounds[k + 1]), each starting right after a line break. No chunk
     // is empty: an empty chunk after a last line without a line break would start counting
     // at that line again.
     std::vector<const char*> bounds{body};
-    for (unsigned k = 1; k < threads; ++k) {
-        const char* guess = body + (bodyEnd - body) * static_cast<std::ptrdiff_t>(k) / threads;
+    for (std::size_t k = 1; k < split.chunks; ++k) {
+        const char* guess = body + (bodyEnd - body) * static_cast<std::ptrdiff_t>(k) /
+                                       static_cast<std::ptrdiff_t>(split.chunks);
         guess = std::max(guess, bounds.back());
         const void* lineBreak = std::memchr(guess, '\n', static_cast<std::size_t>(bodyEnd - guess));
         const char* start =
@@ -94,7 +113,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
 
     // Job k counts the line breaks of chunk k - 1 and then parses chunk k, which starts at the
     // line all earlier chunks' breaks add up to; job 0 starts parsing at once. Job k only
-    // waits for jobs before it, so running jobs in order on one thread cannot deadlock.
+    // waits for jobs before it, so threads taking the jobs in order cannot deadlock.
     constexpr std::uint64_t kNotCounted = ~std::uint64_t{0};
     std::vector<std::atomic<std::uint64_t>> breaks(chunks);
     for (std::atomic<std::uint64_t>& count : breaks) {
@@ -126,7 +145,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
             errors[k] = std::current_exception();
         }
     };
-    runInParallel(chunks, job);
+    runInOrderOnWorkers(chunks, split.threads, job);
     // The first error in file order is the one a sequential reader would have met.
     for (const std::exception_ptr& error : errors) {
         if (error) {
