@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "bench_meshes.hpp"
 #include "core/mesh.hpp"
 #include "core/ply_mapped_file.hpp"
 #include "core/ply_memory.hpp"
@@ -21,25 +22,6 @@
 
 namespace igstudio {
 namespace {
-
-// side x side vertices, two triangles per cell.
-Mesh grid(unsigned side) {
-    Mesh mesh;
-    for (unsigned y = 0; y < side; ++y) {
-        for (unsigned x = 0; x < side; ++x) {
-            mesh.positions.emplace_back(static_cast<float>(x), static_cast<float>(y),
-                                        static_cast<float>((x * 7 + y * 3) % 11) * 0.25F);
-        }
-    }
-    for (unsigned y = 0; y + 1 < side; ++y) {
-        for (unsigned x = 0; x + 1 < side; ++x) {
-            const unsigned a = y * side + x;
-            mesh.triangles.emplace_back(a, a + 1, a + side + 1);
-            mesh.triangles.emplace_back(a, a + side + 1, a + side);
-        }
-    }
-    return mesh;
-}
 
 class TemporaryFile {
   public:
@@ -70,7 +52,7 @@ void expectFileReadsAsMemory(const std::string& bytes, unsigned threads) {
 }
 
 TEST(PlyMappedRead, BigFilesReadAsTheirBytesInMemoryInEveryFormat) {
-    const Mesh mesh = grid(600);  // 360,000 vertices, 717,602 triangles
+    const Mesh mesh = makeWavyGrid(600);  // 360,000 vertices, 717,602 triangles
     for (PlyFormat format : test::kAllFormats) {
         SCOPED_TRACE(formatName(format));
         const std::string bytes = writePlyToString(mesh, format);
@@ -89,7 +71,7 @@ TEST(PlyMappedRead, BigFilesReadAsTheirBytesInMemoryInEveryFormat) {
 // whole body is read again sequentially over pages the first attempt discarded.
 TEST(PlyMappedRead, TheSequentialRereadAfterAFailedSplitSeesEveryByte) {
     const unsigned side = 500;
-    const Mesh mesh = grid(side);
+    const Mesh mesh = makeWavyGrid(side);
     test::TestPly ply(PlyFormat::BinaryLittleEndian);
     ply.line("element vertex " + std::to_string(mesh.vertexCount()))
         .line("property float x")
