@@ -359,8 +359,9 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
     const unsigned threads =
         threading.threads > 0 ? threading.threads : std::thread::hardware_concurrency();
     if (faces && threads > 1 && faces->second - faces->first >= threading.minBytesPerThread) {
-        // Each job also sizes the arrays it fills: first touch of fresh memory is a large
-        // part of the whole load, and this way the two threads share it.
+        // Each job first touches the arrays it fills (a large part of the whole load is the
+        // first touch of fresh memory, and this way the two threads share it); the face job
+        // appends, so its 12 bytes per face are written once, not zeroed first.
         std::optional<TriangleSink> faceSink;
         bool trianglesOnly = false;
         std::exception_ptr error;
@@ -371,8 +372,7 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
                     TriangleSink unused({}, 0, vertexCount, true);
                     BinaryReader<Swap>(context, unused).read(faces);
                 } else {
-                    sizeTriangles(context);
-                    faceSink.emplace(context.mesh.triangles, 0, vertexCount, true);
+                    faceSink.emplace(context.mesh.triangles, vertexCount);
                     trianglesOnly =
                         BinaryReader<Swap>(context, *faceSink).readPackedTriangles(faces->first);
                 }
@@ -384,9 +384,9 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
             }
         });
         if (!error && trianglesOnly) {
-            assembleTriangles(context.mesh.triangles, std::span<const TriangleSink>(&*faceSink, 1));
             return faceSink->stats();
         }
+        context.mesh.triangles.clear();
         // Polygons or a malformed file: the sequential read finds where, as it always does.
     }
     sizeVertexArrays(context);

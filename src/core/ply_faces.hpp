@@ -40,6 +40,12 @@ class TriangleSink {
           vertexCount_(vertexCount),
           onlyRun_(onlyRun) {}
 
+    // The only run of the faces, appending to `triangles` (empty, with room reserved for one
+    // triangle per face): nothing is written twice, as the slots of a sized array would be
+    // (zeroed by the resize first).
+    TriangleSink(std::vector<glm::uvec3>& triangles, std::uint32_t vertexCount)
+        : firstFace_(0), vertexCount_(vertexCount), onlyRun_(true), appendTo_(&triangles) {}
+
     // Indices as read from a 32-bit field: a negative int32 reinterpreted is >= any count we
     // accept, so one unsigned comparison checks both ends.
     void addTriangle(std::uint64_t face, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -62,6 +68,11 @@ class TriangleSink {
 
   private:
     void push(std::uint64_t face, const glm::uvec3& triangle) {
+        if (appendTo_ != nullptr) {
+            appendTo_->push_back(triangle);
+            ++written_;
+            return;
+        }
         const std::size_t slot = firstFace_ + written_;
         if ((slot <= face || onlyRun_) && slot < triangles_.size() && overflow_.empty()) {
             triangles_[slot] = triangle;
@@ -78,6 +89,7 @@ class TriangleSink {
     std::uint32_t vertexCount_;
     bool onlyRun_;
     std::vector<glm::uvec3> overflow_;
+    std::vector<glm::uvec3>* appendTo_ = nullptr;
     FaceDropStats stats_;
 };
 
