@@ -8,6 +8,8 @@
 #include <memory>
 #include <string>
 
+#include "../common/differing_pixels.hpp"
+
 namespace {
 
 struct Result {
@@ -31,16 +33,6 @@ Result igstudio(const std::string& arguments) {
     const int status = pclose(pipe);
     run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return run;
-}
-
-int differingPixels(const QImage& a, const QImage& b) {
-    int count = 0;
-    for (int y = 0; y < a.height(); ++y) {
-        for (int x = 0; x < a.width(); ++x) {
-            count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-        }
-    }
-    return count;
 }
 
 class Cli : public ::testing::Test {
@@ -78,8 +70,8 @@ TEST_F(Cli, RenderShowsTheHelpOverlayOnlyAfterH) {
     ASSERT_EQ(plain.size(), QSize(640, 480));
     ASSERT_EQ(help.size(), plain.size());
     // The overlay's panel and text cover much of the frame; a second H takes all of it away.
-    EXPECT_GT(differingPixels(plain, help), 640 * 480 / 10);
-    EXPECT_EQ(differingPixels(plain, hidden), 0);
+    EXPECT_GT(igstudio::test::differingPixels(plain, help), 640 * 480 / 10);
+    EXPECT_EQ(igstudio::test::differingPixels(plain, hidden), 0);
     // Text is drawn: the panel holds both dark and light pixels.
     int light = 0;
     int dark = 0;

@@ -3,6 +3,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "../common/differing_pixels.hpp"
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "scene/lighting.hpp"
@@ -21,16 +22,6 @@ class LightingWindowTest : public QObject {
     ViewerWidget* view() { return window_->view(); }
     Viewer& viewer() { return window_->viewer(); }
     QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
-
-    static int differingPixels(const QImage& a, const QImage& b) {
-        int count = 0;
-        for (int y = 0; y < a.height(); ++y) {
-            for (int x = 0; x < a.width(); ++x) {
-                count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-            }
-        }
-        return count;
-    }
 
     // A solid-colour PNG in the test's folder.
     QString imageFile(const QString& name, QColor colour) {
@@ -67,14 +58,14 @@ class LightingWindowTest : public QObject {
         QVERIFY(!viewer().lightEnabled(0));
         QVERIFY(window_->statusLine().contains("lights -1"));
         QImage after = frame();
-        QVERIFY(differingPixels(before, after) > 1000);
+        QVERIFY(test::differingPixels(before, after) > 1000);
 
         before = after;
         QTest::keyClick(view(), Qt::Key_K);
         QVERIFY(!viewer().lightEnabled(1));
         QVERIFY(window_->statusLine().contains("lights --"));
         after = frame();
-        QVERIFY(differingPixels(before, after) > 1000);
+        QVERIFY(test::differingPixels(before, after) > 1000);
 
         QTest::keyClick(view(), Qt::Key_J);
         QTest::keyClick(view(), Qt::Key_K);
@@ -86,7 +77,7 @@ class LightingWindowTest : public QObject {
             QVERIFY(window_->statusLine().contains("material " + name));
             QTest::keyClick(view(), Qt::Key_M);
             QCOMPARE(viewer().materialIndex(), material % 3);
-            QVERIFY(differingPixels(before, frame()) > 1000);
+            QVERIFY(test::differingPixels(before, frame()) > 1000);
         }
     }
 
@@ -98,7 +89,7 @@ class LightingWindowTest : public QObject {
         const QImage checker = frame();
         QCOMPARE(window_->openTexture(imageFile("green.png", QColor(0, 255, 0))), QString());
         const QImage green = frame();
-        QVERIFY(differingPixels(checker, green) > 1000);
+        QVERIFY(test::differingPixels(checker, green) > 1000);
         const QRgb centre = green.pixel(green.width() / 2, green.height() / 2);
         QCOMPARE(qRed(centre), 0);
         QCOMPARE(qGreen(centre), 255);
@@ -111,7 +102,7 @@ class LightingWindowTest : public QObject {
         const QImage before = frame();
         const QString message = window_->openTexture("/nonexistent/picture.png");
         QVERIFY(message.contains("/nonexistent/picture.png"));
-        QCOMPARE(differingPixels(before, frame()), 0);
+        QCOMPARE(test::differingPixels(before, frame()), 0);
         // Not an image at all: the same.
         const QString junk = folder_.filePath("junk.png");
         QFile file(junk);
@@ -119,7 +110,7 @@ class LightingWindowTest : public QObject {
         file.write("this is no PNG");
         file.close();
         QVERIFY(window_->openTexture(junk).contains(junk));
-        QCOMPARE(differingPixels(before, frame()), 0);
+        QCOMPARE(test::differingPixels(before, frame()), 0);
     }
 
     void anObjectWithoutTextureCoordinatesSaysSoInTheTexturedModes() {

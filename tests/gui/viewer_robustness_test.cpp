@@ -2,7 +2,6 @@
 // closing mid-animation, and thousands of random keys and mouse events.
 #include <QApplication>
 #include <QImage>
-#include <QSurfaceFormat>
 #include <QTest>
 #include <QWheelEvent>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "scene/key_table.hpp"
+#include "window_test_main.hpp"
 
 namespace igstudio {
 
@@ -277,14 +277,7 @@ class ViewerRobustnessTest : public QObject {
 }  // namespace igstudio
 
 int main(int argc, char** argv) {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
-    QApplication application(argc, argv);
-    igstudio::ViewerRobustnessTest test;
-    return QTest::qExec(&test, argc, argv);
+    return igstudio::runWindowTest<igstudio::ViewerRobustnessTest>(argc, argv);
 }
 
 #include "viewer_robustness_test.moc"

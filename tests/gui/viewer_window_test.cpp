@@ -5,6 +5,7 @@
 #include <QWheelEvent>
 #include <thread>
 
+#include "../common/differing_pixels.hpp"
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "render/framebuffer.hpp"
@@ -26,16 +27,6 @@ class ViewerWindowTest : public QObject {
     Viewer& viewer() { return window_->viewer(); }
 
     QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
-
-    static int differingPixels(const QImage& a, const QImage& b) {
-        int count = 0;
-        for (int y = 0; y < a.height(); ++y) {
-            for (int x = 0; x < a.width(); ++x) {
-                count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-            }
-        }
-        return count;
-    }
 
   private slots:
     void init() {
@@ -97,14 +88,14 @@ class ViewerWindowTest : public QObject {
         QTest::keyClick(view(), Qt::Key_2);
         QTest::keyClick(view(), Qt::Key_F2);
         const QImage after = frame();
-        QVERIFY(differingPixels(before, after) > 100);
+        QVERIFY(test::differingPixels(before, after) > 100);
     }
 
     void unknownKeysAreIgnored() {
         const QImage before = frame();
         QTest::keyClick(view(), Qt::Key_G);
         QTest::keyClick(view(), Qt::Key_Home);
-        QCOMPARE(differingPixels(before, frame()), 0);
+        QCOMPARE(test::differingPixels(before, frame()), 0);
     }
 
     void windowShowsTheSamePixelsAsTheHeadlessRenderer() {
@@ -128,7 +119,7 @@ class ViewerWindowTest : public QObject {
         }).join();
         const QImage drawn(image.pixels.data(), image.width, image.height, image.width * 4,
                            QImage::Format_RGBA8888);
-        QCOMPARE(differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
+        QCOMPARE(test::differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
     }
 
     void leftDragTurnsTheCameraAndWheelMovesIt() {

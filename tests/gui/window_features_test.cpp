@@ -14,13 +14,12 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
-#include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
 #include <thread>
 
+#include "../common/differing_pixels.hpp"
 #include "app/control_panel.hpp"
 #include "app/help_overlay.hpp"
 #include "app/main_window.hpp"
@@ -32,22 +31,13 @@
 #include "render/renderer.hpp"
 #include "scene/crane.hpp"
 #include "scene/status_text.hpp"
+#include "window_test_main.hpp"
 
 namespace igstudio {
 
 namespace {
 
 const QString kModels = IGSTUDIO_SHARED_MODELS;
-
-int differingPixels(const QImage& a, const QImage& b) {
-    int count = 0;
-    for (int y = 0; y < a.height(); ++y) {
-        for (int x = 0; x < a.width(); ++x) {
-            count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-        }
-    }
-    return count;
-}
 
 // Drags `files` onto `target` and drops them, as the window system delivers a drop.
 bool dropFiles(QWidget* target, const QStringList& files) {
@@ -112,10 +102,10 @@ class WindowFeaturesTest : public QObject {
         QVERIFY(viewer().helpVisible());
         const QImage shown = frame();
         // Text over a dark panel: a large part of the view changes.
-        QVERIFY(differingPixels(before, shown) > before.width() * before.height() / 10);
+        QVERIFY(test::differingPixels(before, shown) > before.width() * before.height() / 10);
         QVERIFY(child<QAction>("helpOverlay")->isChecked());
         QTest::keyClick(view(), Qt::Key_H);
-        QCOMPARE(differingPixels(before, frame()), 0);
+        QCOMPARE(test::differingPixels(before, frame()), 0);
         QVERIFY(!child<QAction>("helpOverlay")->isChecked());
     }
 
@@ -139,7 +129,7 @@ class WindowFeaturesTest : public QObject {
         }).join();
         const QImage drawn(image.pixels.data(), image.width, image.height, image.width * 4,
                            QImage::Format_RGBA8888);
-        QCOMPARE(differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
+        QCOMPARE(test::differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
     }
 
     void panelControlsChangeTheViewer() {
@@ -220,7 +210,7 @@ class WindowFeaturesTest : public QObject {
         const QImage before = frame();
         child<QAction>("axes")->trigger();
         QVERIFY(!viewer().axesVisible());
-        QVERIFY(differingPixels(before, frame()) > 0);
+        QVERIFY(test::differingPixels(before, frame()) > 0);
         QVERIFY(window_->panel()->isVisible());
         child<QAction>("panel")->trigger();
         QVERIFY(!window_->panel()->isVisible());
@@ -291,7 +281,7 @@ class WindowFeaturesTest : public QObject {
         const QImage before = frame();
         QVERIFY(dropFiles(window_.get(), {kModels + "/textures/UV.jpg"}));
         QVERIFY(window_->message().contains("UV.jpg"));
-        QVERIFY(differingPixels(before, frame()) > 1000);
+        QVERIFY(test::differingPixels(before, frame()) > 1000);
     }
 
     void droppingOtherFilesIsRefused() {
@@ -342,18 +332,7 @@ class WindowFeaturesTest : public QObject {
 }  // namespace igstudio
 
 int main(int argc, char** argv) {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
-    // Settings go to a test location, never the user's.
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication application(argc, argv);
-    QApplication::setOrganizationName("igstudio-tests");
-    QApplication::setApplicationName("window-features");
-    igstudio::WindowFeaturesTest test;
-    return QTest::qExec(&test, argc, argv);
+    return igstudio::runWindowTest<igstudio::WindowFeaturesTest>(argc, argv, "window-features");
 }
 
 #include "window_features_test.moc"

@@ -8,8 +8,10 @@
 namespace igstudio {
 
 // main() of a window test: the core-profile format must be the default before QApplication.
+// `applicationName`, when given, names the application (and "igstudio-tests" its
+// organisation) for a test that reads back what the window stores in its settings.
 template <typename Test>
-int runWindowTest(int argc, char** argv) {
+int runWindowTest(int argc, char** argv, const char* applicationName = nullptr) {
     QSurfaceFormat format;
     format.setVersion(3, 3);
     format.setProfile(QSurfaceFormat::CoreProfile);
@@ -18,6 +20,10 @@ int runWindowTest(int argc, char** argv) {
     // Settings go to a test location, never the user's.
     QStandardPaths::setTestModeEnabled(true);
     QApplication application(argc, argv);
+    if (applicationName != nullptr) {
+        QApplication::setOrganizationName("igstudio-tests");
+        QApplication::setApplicationName(applicationName);
+    }
     Test test;
     return QTest::qExec(&test, argc, argv);
 }
