@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 
+#include "../common/finite_matrix.hpp"
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "scene/key_table.hpp"
@@ -41,16 +42,7 @@ std::optional<Qt::Key> qtKeyOf(std::string_view name) {
     return std::nullopt;
 }
 
-bool finite(const glm::mat4& m) {
-    for (int c = 0; c < 4; ++c) {
-        for (int r = 0; r < 4; ++r) {
-            if (!std::isfinite(m[c][r])) {
-                return false;
-            }
-        }
-    }
-    return true;
-}
+using test::finite;
 
 bool frameIsFinite(const Frame& frame) {
     bool ok = finite(frame.view) && finite(frame.projection) && std::isfinite(frame.eye.x) &&

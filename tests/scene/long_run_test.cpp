@@ -6,22 +6,14 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include "../common/finite_matrix.hpp"
 #include "scene/crane.hpp"
 #include "scene/viewer.hpp"
 
 namespace igstudio {
 namespace {
 
-bool finite(const glm::mat4& m) {
-    for (int c = 0; c < 4; ++c) {
-        for (int r = 0; r < 4; ++r) {
-            if (!std::isfinite(m[c][r])) {
-                return false;
-            }
-        }
-    }
-    return true;
-}
+using test::finite;
 
 void expectSane(const Viewer& viewer, double at) {
     for (const Dof& dof : viewer.crane().dofs()) {
