@@ -1,6 +1,7 @@
 #include "core/ply_binary.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -12,6 +13,7 @@
 
 #include "core/load_error.hpp"
 #include "core/ply_binary_values.hpp"
+#include "core/ply_block_fetcher.hpp"
 #include "core/ply_memory.hpp"
 #include "core/ply_parallel.hpp"
 
@@ -46,7 +48,8 @@ class BinaryReader {
           size_(context.bytes.size()),
           position_(context.header.dataOffset),
           sink_(sink),
-          pages_(data_ + position_, context.releaseReadPages) {}
+          pages_(data_ + position_, context.releaseReadPages),
+          fetcher_(context.bytes, context.fileDescriptor, context.source) {}
 
     // Reads the whole body; or, given the byte range of the face element, all but the faces.
     void read(std::optional<std::pair<std::size_t, std::size_t>> facesToJump = std::nullopt) {
@@ -75,26 +78,37 @@ class BinaryReader {
     }
 
     // Faces known to fill [begin, begin + 13 * count) exactly; false as soon as one of them is
-    // not a triangle, and then only a sequential read can tell where each face starts.
-    bool readPackedTriangles(std::size_t begin) {
+    // not a triangle, and then only a sequential read can tell where each face starts. Tells
+    // `filledBytes` how far into the triangle array it has written.
+    bool readPackedTriangles(std::size_t begin, std::atomic<std::size_t>& filledBytes) {
         element_ = context_.layout.faceElement;
         position_ = begin;
-        pages_ = ConsumedPages(data_ + begin, context_.releaseReadPages);
         const std::uint64_t count = element().count;
-        for (instance_ = 0; instance_ < count; ++instance_) {
-            const char* p = data_ + position_;
-            pages_.consumedUpTo(p);
-            if (*p != 3) {
-                return false;
+        for (instance_ = 0; instance_ < count;) {
+            const auto inBlock =
+                static_cast<std::size_t>(std::min<std::uint64_t>(kBlockFaces, count - instance_));
+            const char* block = fetcher_.fetch(position_, inBlock * 13);
+            for (std::size_t i = 0; i < inBlock; ++i, ++instance_) {
+                const char* p = block + i * 13;
+                if (*p != 3) {
+                    return false;
+                }
+                sink_.addTriangle(instance_, load<std::uint32_t, Swap>(p + 1),
+                                  load<std::uint32_t, Swap>(p + 5),
+                                  load<std::uint32_t, Swap>(p + 9));
             }
-            sink_.addTriangle(instance_, load<std::uint32_t, Swap>(p + 1),
-                              load<std::uint32_t, Swap>(p + 5), load<std::uint32_t, Swap>(p + 9));
-            position_ += 13;
+            position_ += inBlock * 13;
+            filledBytes.store(sink_.written() * sizeof(glm::uvec3), std::memory_order_relaxed);
         }
         return true;
     }
 
   private:
+    // About 64 KB per fetch: big enough that a read's fixed cost vanishes, small enough to
+    // stay in the core's cache while it is parsed.
+    static constexpr std::size_t kBlockBytes = std::size_t{1} << 16;
+    static constexpr std::size_t kBlockFaces = kBlockBytes / 16;
+
     [[nodiscard]] const PlyElement& element() const { return context_.header.elements[element_]; }
 
     [[noreturn]] void fail(std::size_t at, const std::string& what) const {
@@ -180,8 +194,9 @@ class BinaryReader {
         return fields;
     }
 
-    void store(const VertexField& field, std::size_t at) {
-        const float value = loadAsFloat<Swap>(data_ + at, field.type) / field.divisor;
+    // The field's bytes at `p`, which are the file's bytes at offset `at`.
+    void store(const VertexField& field, const char* p, std::size_t at) {
+        const float value = loadAsFloat<Swap>(p, field.type) / field.divisor;
         if (!std::isfinite(value)) {
             fail(at, "property " + element().properties[field.property].name +
                          " is not a finite number");
@@ -192,6 +207,7 @@ class BinaryReader {
     void readVertices() {
         const std::optional<std::size_t> stride = fixedStride(element());
         if (!stride) {
+            sizeVertexArrays(context_);
             readVerticesWithLists();
             return;
         }
@@ -208,41 +224,54 @@ class BinaryReader {
             readPackedXyz(count);
             return;
         }
-        for (instance_ = 0; instance_ < count; ++instance_) {
-            const std::size_t base = position_ + static_cast<std::size_t>(instance_) * *stride;
-            pages_.consumedUpTo(data_ + base);
-            for (const VertexField& field : fields) {
-                store(field, base + field.offset);
+        sizeVertexArrays(context_);
+        // At least one vertex per block, however wide a vertex is (x, y and z make the stride
+        // at least 3 bytes; the inner max() only spares the division a zero).
+        const std::size_t perBlock =
+            std::max<std::size_t>(1, kBlockBytes / std::max<std::size_t>(*stride, 1));
+        for (std::uint64_t first = 0; first < count; first += perBlock) {
+            const auto inBlock =
+                static_cast<std::size_t>(std::min<std::uint64_t>(perBlock, count - first));
+            const std::size_t blockOffset = position_ + static_cast<std::size_t>(first) * *stride;
+            const char* block = fetcher_.fetch(blockOffset, inBlock * *stride);
+            for (std::size_t i = 0; i < inBlock; ++i) {
+                instance_ = first + i;
+                for (const VertexField& field : fields) {
+                    const std::size_t at = i * *stride + field.offset;
+                    store(field, block + at, blockOffset + at);
+                }
             }
         }
         position_ += static_cast<std::size_t>(count) * *stride;
     }
 
-    // The layout of nearly every binary PLY: the file's bytes are the array's bytes. Copied
-    // and checked block by block, so that each block's file pages can go once it is done.
+    // The layout of nearly every binary PLY: the file's bytes are the array's bytes, checked
+    // and appended block by block, so that each output byte is written once while in cache.
     void readPackedXyz(std::uint64_t count) {
-        constexpr std::size_t kBlockVertices = std::size_t{1} << 16;
-        auto* positions = reinterpret_cast<char*>(context_.target.positions);
+        std::vector<glm::vec3>& positions = context_.mesh.positions;
+        positions.clear();
         const auto vertices = static_cast<std::size_t>(count);
-        for (std::size_t block = 0; block < vertices; block += kBlockVertices) {
-            const std::size_t inBlock = std::min(kBlockVertices, vertices - block);
-            const char* first = data_ + position_ + block * 12;
-            std::memcpy(positions + block * 12, first, inBlock * 12);
+        constexpr std::size_t kBlockVertices = kBlockBytes / 12;
+        for (std::size_t first = 0; first < vertices; first += kBlockVertices) {
+            const std::size_t inBlock = std::min(kBlockVertices, vertices - first);
+            const std::size_t blockOffset = position_ + first * 12;
+            const char* block = fetcher_.fetch(blockOffset, inBlock * 12);
             // Exponent all ones is NaN or infinity; one branch-free pass until something is.
             bool bad = false;
             for (std::size_t i = 0; i < inBlock * 3; ++i) {
-                bad |= (load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) == 0x7f800000U;
+                bad |= (load<std::uint32_t, false>(block + i * 4) & 0x7f800000U) == 0x7f800000U;
             }
             if (bad) {
                 std::size_t i = 0;
-                while ((load<std::uint32_t, false>(first + i * 4) & 0x7f800000U) != 0x7f800000U) {
+                while ((load<std::uint32_t, false>(block + i * 4) & 0x7f800000U) != 0x7f800000U) {
                     ++i;
                 }
-                instance_ = block + i / 3;
-                fail(static_cast<std::size_t>(first - data_) + i * 4,
+                instance_ = first + i / 3;
+                fail(blockOffset + i * 4,
                      std::string("property ") + "xyz"[i % 3] + " is not a finite number");
             }
-            pages_.consumedUpTo(first + inBlock * 12);
+            positions.resize(first + inBlock);
+            std::memcpy(positions.data() + first, block, inBlock * 12);
         }
         position_ += vertices * 12;
     }
@@ -261,7 +290,7 @@ class BinaryReader {
                 }
                 need(scalarSize(property.type), "property " + property.name);
                 store({0, property.type, roles[i], context_.layout.vertexDivisors[i], i},
-                      position_);
+                      data_ + position_, position_);
                 position_ += scalarSize(property.type);
             }
         }
@@ -312,6 +341,7 @@ class BinaryReader {
     std::size_t position_;
     TriangleSink& sink_;
     ConsumedPages pages_;
+    BlockFetcher fetcher_;
     std::size_t element_ = 0;
     std::uint64_t instance_ = 0;
     std::vector<std::int64_t> polygon_;
@@ -359,22 +389,25 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
     const unsigned threads =
         threading.threads > 0 ? threading.threads : std::thread::hardware_concurrency();
     if (faces && threads > 1 && faces->second - faces->first >= threading.minBytesPerThread) {
-        // Each job first touches the arrays it fills (a large part of the whole load is the
-        // first touch of fresh memory, and this way the two threads share it); the face job
-        // appends, so its 12 bytes per face are written once, not zeroed first.
+        // The face job appends, so its 12 bytes per face are written once, not zeroed first.
+        // The first touch of fresh memory is a large part of the whole load: each job pays
+        // for the arrays it fills, and the vertex job, which has less to do, then faults in
+        // the far end of the triangle array before the face job gets there.
         std::optional<TriangleSink> faceSink;
         bool trianglesOnly = false;
         std::exception_ptr error;
+        std::atomic<std::size_t> filledBytes{0};
+        const glm::uvec3* triangles = context.mesh.triangles.data();
         runInParallel(2, [&](std::size_t job) {
             try {
                 if (job == 0) {
-                    sizeVertexArrays(context);
                     TriangleSink unused({}, 0, vertexCount, true);
                     BinaryReader<Swap>(context, unused).read(faces);
+                    prefaultFromTheEnd(triangles, triangles + context.triangleSlots, filledBytes);
                 } else {
                     faceSink.emplace(context.mesh.triangles, vertexCount);
-                    trianglesOnly =
-                        BinaryReader<Swap>(context, *faceSink).readPackedTriangles(faces->first);
+                    trianglesOnly = BinaryReader<Swap>(context, *faceSink)
+                                        .readPackedTriangles(faces->first, filledBytes);
                 }
             } catch (...) {
                 // A failure of the face job only means the sequential read has to decide.
@@ -389,7 +422,6 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
         context.mesh.triangles.clear();
         // Polygons or a malformed file: the sequential read finds where, as it always does.
     }
-    sizeVertexArrays(context);
     sizeTriangles(context);
     TriangleSink sink(context.mesh.triangles, 0, vertexCount, true);
     BinaryReader<Swap>(context, sink).read();

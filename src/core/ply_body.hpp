@@ -37,6 +37,8 @@ struct PlyBodyContext {
     // `bytes` is a private read-only mapping of the file: readers may discard pages they have
     // read (ConsumedPages).
     bool releaseReadPages = false;
+    // The open file behind `bytes`, for BlockFetcher, or -1 when the bytes are all there is.
+    int fileDescriptor = -1;
 };
 
 // First touch of the vertex arrays, within the capacity already reserved.

@@ -25,6 +25,11 @@ class FileDescriptor {
     FileDescriptor(const FileDescriptor&) = delete;
     FileDescriptor& operator=(const FileDescriptor&) = delete;
     [[nodiscard]] int get() const { return fd_; }
+    int release() {
+        const int fd = fd_;
+        fd_ = -1;
+        return fd;
+    }
 
   private:
     int fd_;
@@ -37,7 +42,7 @@ class FileDescriptor {
 }  // namespace
 
 MappedFile::MappedFile(const std::filesystem::path& file) {
-    const FileDescriptor fd(open(file.c_str(), O_RDONLY | O_CLOEXEC));
+    FileDescriptor fd(open(file.c_str(), O_RDONLY | O_CLOEXEC));
     if (fd.get() < 0) {
         failSystem(file, "cannot open");
     }
@@ -64,6 +69,7 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
         madvise(address, size_, MADV_WILLNEED);
         data_ = static_cast<const char*>(address);
         mapped_ = true;
+        descriptor_ = fd.release();
         return;
     }
     constexpr std::size_t kBlock = std::size_t{1} << 20;
@@ -90,6 +96,9 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
 MappedFile::~MappedFile() {
     if (mapped_) {
         munmap(const_cast<char*>(data_), size_);
+    }
+    if (descriptor_ >= 0) {
+        close(descriptor_);
     }
 }
 

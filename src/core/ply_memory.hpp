@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -28,6 +29,13 @@ void resizeWithHugePages(std::vector<T>& values, std::size_t count, const T& fil
     adviseHugePages(values.data(), count * sizeof(T));
     values.resize(count, fill);
 }
+
+// Faults in the fresh pages of [begin, end) from the end backwards, for an array that another
+// thread fills from the front, its progress in `filledBytes`: the kernel's zeroing of fresh
+// memory is a large part of a big load, and this way a thread that has finished its own part
+// takes some of it. Stops a huge page short of the filler, or when the kernel cannot do it.
+void prefaultFromTheEnd(const void* begin, const void* end,
+                        const std::atomic<std::size_t>& filledBytes);
 
 // Gives back the pages of a read-only file mapping once a reader is past them. They stay in
 // the page cache (a second read still finds them there) but stop counting in the process's

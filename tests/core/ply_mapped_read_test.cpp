@@ -1,19 +1,30 @@
-// Reading a file discards the mapped pages the reader has gone past (ConsumedPages). Files of
-// tens of MB, several discard steps each, must read exactly as the same bytes in memory do,
-// including when a failed parallel attempt makes the reader go over discarded pages again.
+// Reading a file goes two ways the same bytes in memory do not: the binary hot loops copy
+// blocks out of the file (BlockFetcher, pread), and the other readers discard the mapped
+// pages they have gone past (ConsumedPages). Files of tens of MB, many blocks and several
+// discard steps each, must read exactly as the same bytes in memory do, errors included, and
+// also when a failed parallel attempt makes the reader go over discarded pages again.
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bench_meshes.hpp"
+#include "core/load_error.hpp"
 #include "core/mesh.hpp"
+#include "core/ply_block_fetcher.hpp"
 #include "core/ply_mapped_file.hpp"
 #include "core/ply_memory.hpp"
 #include "core/ply_reader.hpp"
@@ -49,6 +60,29 @@ void expectFileReadsAsMemory(const std::string& bytes, unsigned threads) {
     EXPECT_EQ(fromFile.mesh.positions, fromMemory.mesh.positions);
     EXPECT_EQ(fromFile.mesh.triangles, fromMemory.mesh.triangles);
     EXPECT_EQ(fromFile.warnings, fromMemory.warnings);
+}
+
+std::string errorOf(const std::function<void()>& read) {
+    try {
+        read();
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+    return "loaded";
+}
+
+// The error for the file and for its bytes in memory, which must be the same.
+std::string errorReadingFileAndMemory(const std::string& bytes, unsigned threads) {
+    const TemporaryFile file(bytes);
+    PlyReadOptions options;
+    options.threads = threads;
+    const std::string fromFile = errorOf([&] { static_cast<void>(readPly(file.path(), options)); });
+    const std::string fromMemory = errorOf([&] {
+        static_cast<void>(
+            readPlyFromMemory({bytes.data(), bytes.size()}, file.path().string(), options));
+    });
+    EXPECT_EQ(fromFile, fromMemory);
+    return fromFile.substr(fromFile.find(": byte ") + 2);
 }
 
 TEST(PlyMappedRead, BigFilesReadAsTheirBytesInMemoryInEveryFormat) {
@@ -110,6 +144,154 @@ TEST(PlyMappedRead, TheSequentialRereadAfterAFailedSplitSeesEveryByte) {
     for (std::size_t i = 0; i < mesh.triangleCount(); ++i) {
         ASSERT_EQ(read.mesh.triangles[i], mesh.triangles[i]) << i;
     }
+}
+
+// A value that is not finite, far past the first block of its element: the error names the
+// byte of the file, through the packed fast path and through the general one.
+TEST(PlyMappedRead, ABadValueDeepInABigBinaryFileIsFoundAtItsByte) {
+    const Mesh mesh = makeWavyGrid(400);  // 160,000 vertices, 318,402 triangles
+    constexpr std::size_t kBad = 123457;
+    for (PlyFormat format : {PlyFormat::BinaryLittleEndian, PlyFormat::BinaryBigEndian}) {
+        for (const bool withNormals : {false, true}) {
+            SCOPED_TRACE(formatName(format) + (withNormals ? " with normals" : ""));
+            test::TestPly ply(format);
+            ply.line("element vertex " + std::to_string(mesh.vertexCount()))
+                .line("property float x")
+                .line("property float y")
+                .line("property float z");
+            if (withNormals) {
+                ply.line("property float nx").line("property float ny").line("property float nz");
+            }
+            ply.line("element face " + std::to_string(mesh.triangleCount()))
+                .line("property list uchar int vertex_indices")
+                .endHeader();
+            const std::size_t body = ply.str().size();
+            for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+                const glm::vec3 p = mesh.positions[v];
+                const float y = v == kBad ? std::numeric_limits<float>::quiet_NaN() : p.y;
+                for (const float value : {p.x, y, p.z}) {
+                    ply.value(PlyScalarType::Float32, value);
+                }
+                for (int k = 0; withNormals && k < 3; ++k) {
+                    ply.value(PlyScalarType::Float32, k == 2 ? 1.0 : 0.0);
+                }
+            }
+            for (const glm::uvec3& t : mesh.triangles) {
+                ply.value(PlyScalarType::UInt8, 3);
+                for (int k = 0; k < 3; ++k) {
+                    ply.value(PlyScalarType::Int32, t[k]);
+                }
+            }
+            const std::size_t stride = withNormals ? 24 : 12;
+            const std::string expected = "byte " + std::to_string(body + kBad * stride + 4) +
+                                         ": vertex " + std::to_string(kBad) +
+                                         ": property y is not a finite number";
+            for (unsigned threads : {1U, 2U}) {
+                EXPECT_EQ(errorReadingFileAndMemory(ply.str(), threads), expected);
+            }
+        }
+    }
+}
+
+// Vertices of 80 KB each (x, y, z and 20,000 other floats): blocks hold at least one vertex.
+TEST(PlyMappedRead, VerticesWiderThanABlockRead) {
+    constexpr int kExtra = 20000;
+    for (PlyFormat format : {PlyFormat::BinaryLittleEndian, PlyFormat::BinaryBigEndian}) {
+        SCOPED_TRACE(formatName(format));
+        test::TestPly ply(format);
+        ply.line("element vertex 3");
+        for (int k = 0; k < kExtra; ++k) {
+            ply.line("property float extra" + std::to_string(k));
+        }
+        ply.line("property float x")
+            .line("property float y")
+            .line("property float z")
+            .line("element face 1")
+            .line("property list uchar int vertex_indices")
+            .endHeader();
+        for (int v = 0; v < 3; ++v) {
+            for (int k = 0; k < kExtra; ++k) {
+                ply.value(PlyScalarType::Float32, k);
+            }
+            ply.value(PlyScalarType::Float32, v)
+                .value(PlyScalarType::Float32, 2 * v)
+                .value(PlyScalarType::Float32, -v);
+        }
+        ply.value(PlyScalarType::UInt8, 3);
+        for (int v = 0; v < 3; ++v) {
+            ply.value(PlyScalarType::Int32, v);
+        }
+        const TemporaryFile file(ply.str());
+        const PlyReadResult read = readPly(file.path());
+        const std::vector<glm::vec3> expected = {{0, 0, 0}, {1, 2, -1}, {2, 4, -2}};
+        EXPECT_EQ(read.mesh.positions, expected);
+        EXPECT_EQ(read.mesh.triangles, std::vector<glm::uvec3>{glm::uvec3(0, 1, 2)});
+    }
+}
+
+TEST(BlockFetcher, ReadsRangesOfTheFileAndNamesTheByteWhereAShrunkFileEnds) {
+    std::string bytes(std::size_t{1} << 20, '\0');
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+        bytes[i] = static_cast<char>(i * 7 + (i >> 9));
+    }
+    const TemporaryFile file(bytes);
+    const MappedFile mapped(file.path());
+    ASSERT_GE(mapped.descriptor(), 0);
+    const std::string name = "model.ply";
+    BlockFetcher fromFile(mapped.bytes(), mapped.descriptor(), name);
+    BlockFetcher fromMemory(mapped.bytes(), -1, name);
+    for (const auto& [offset, length] : {std::pair<std::size_t, std::size_t>{0, 1},
+                                         {12345, 65536},
+                                         {bytes.size() - 70000, 70000},
+                                         {bytes.size() - 3, 3}}) {
+        EXPECT_EQ(std::string(fromFile.fetch(offset, length), length),
+                  bytes.substr(offset, length));
+        EXPECT_EQ(fromMemory.fetch(offset, length), mapped.bytes().data() + offset);
+    }
+    std::filesystem::resize_file(file.path(), 1000);
+    EXPECT_EQ(errorOf([&] { fromFile.fetch(900, 200); }),
+              "model.ply: byte 1000: cannot read: the file ended early (did the file change "
+              "while loading?)");
+}
+
+// Whether each page of [data, data + bytes) is in memory.
+std::vector<bool> residentPages(const char* data, std::size_t bytes) {
+    const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    std::vector<unsigned char> flags((bytes + page - 1) / page);
+    EXPECT_EQ(mincore(const_cast<char*>(data), bytes, flags.data()), 0);
+    std::vector<bool> resident(flags.size());
+    for (std::size_t i = 0; i < flags.size(); ++i) {
+        resident[i] = (flags[i] & 1U) != 0;
+    }
+    return resident;
+}
+
+TEST(PrefaultFromTheEnd, FaultsInTheFarEndAndLeavesWhatTheFillerHasNotReached) {
+    constexpr std::size_t kBytes = std::size_t{16} << 20;
+    const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    void* mapping =
+        mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    ASSERT_NE(mapping, MAP_FAILED);
+    char* data = static_cast<char*>(mapping);
+    data[kBytes - 1] = 'z';
+    std::atomic<std::size_t> filled{kBytes - (std::size_t{1} << 20)};
+    prefaultFromTheEnd(data, data + kBytes, filled);  // the filler is nearly done: nothing to do
+    std::vector<bool> resident = residentPages(data, kBytes);
+    EXPECT_EQ(std::count(resident.begin(), resident.end(), true), 1);
+
+    filled = std::size_t{4} << 20;
+    prefaultFromTheEnd(data + 100, data + kBytes, filled);
+    resident = residentPages(data, kBytes);
+    const std::size_t untouched = ((std::size_t{4} << 20) + 100) / page;
+    EXPECT_EQ(std::count(resident.begin(), resident.begin() + untouched, true), 0);
+    // Everything from a huge page past the filler's end onwards, at most 4 MB after it.
+    const std::size_t faulted = std::count(resident.begin() + untouched, resident.end(), true);
+    EXPECT_GE(faulted * page, std::size_t{8} << 20);
+    EXPECT_TRUE(std::all_of(resident.end() - static_cast<std::ptrdiff_t>(faulted), resident.end(),
+                            [](bool r) { return r; }));
+    EXPECT_EQ(data[kBytes - 1], 'z');
+    EXPECT_EQ(data[kBytes - 2], '\0');
+    munmap(mapping, kBytes);
 }
 
 // The resident kB of the mapping that starts at `start`, from /proc/self/smaps.
