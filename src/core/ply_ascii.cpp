@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/ply_ascii_chunk.hpp"
+#include "core/ply_block_fetcher.hpp"
 #include "core/ply_parallel.hpp"
 
 #if defined(__SSE2__)
@@ -48,6 +49,9 @@ std::uint64_t countLineBreaks(const char* begin, const char* end) {
 // vertices come first: with one chunk per thread the first thread would get most of the work.
 // Smaller chunks taken in turn keep both busy.
 constexpr std::size_t kChunksPerThread = 8;
+// Each thread copies its chunk into a buffer of its own (BlockFetcher); small chunks keep
+// those buffers small next to the arrays, however big the file.
+constexpr std::size_t kMaxChunkBytes = std::size_t{8} << 20;
 
 struct AsciiSplit {
     unsigned threads = 1;
@@ -63,7 +67,9 @@ AsciiSplit chooseSplit(std::size_t bodyBytes, unsigned requested, std::size_t mi
     const std::size_t bySize = bodyBytes / std::max<std::size_t>(minBytesPerThread, 1);
     const auto threads = static_cast<unsigned>(
         std::clamp<std::size_t>(bySize, 1, std::max<std::size_t>(available, 1)));
-    return {threads, threads == 1 ? 1 : std::min(bySize, threads * kChunksPerThread)};
+    const std::size_t chunks =
+        std::max<std::size_t>(threads * kChunksPerThread, bodyBytes / kMaxChunkBytes + 1);
+    return {threads, threads == 1 ? 1 : std::min(bySize, chunks)};
 }
 
 }  // namespace
@@ -111,35 +117,54 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
     bounds.push_back(bodyEnd);
     const std::size_t chunks = bounds.size() - 1;
 
-    // Job k counts the line breaks of chunk k - 1 and then parses chunk k, which starts at the
-    // line all earlier chunks' breaks add up to; job 0 starts parsing at once. Job k only
-    // waits for jobs before it, so threads taking the jobs in order cannot deadlock.
+    // Job k reads chunk k (with several threads, out of the file into its thread's buffer:
+    // one copy out of the page cache is cheaper here than touching the mapping, see
+    // BlockFetcher), counts its line breaks for the jobs after it, then parses it from the
+    // line all earlier chunks' breaks add up to. Job k only waits for jobs before it, which
+    // count before they parse, so threads taking the jobs in order cannot deadlock.
     constexpr std::uint64_t kNotCounted = ~std::uint64_t{0};
     std::vector<std::atomic<std::uint64_t>> breaks(chunks);
     for (std::atomic<std::uint64_t>& count : breaks) {
         count.store(kNotCounted);
+    }
+    const bool copyChunks = chunks > 1 && context.fileDescriptor >= 0;
+    std::vector<BlockFetcher> fetchers;
+    fetchers.reserve(split.threads);
+    for (unsigned t = 0; t < split.threads; ++t) {
+        fetchers.emplace_back(context.bytes, copyChunks ? context.fileDescriptor : -1,
+                              context.source);
     }
     const std::size_t face = context.layout.faceElement;
     const std::uint64_t faceBegin = face == kNoIndex ? 0 : firstLines[face];
     const std::uint64_t faceEnd = face == kNoIndex ? 0 : firstLines[face + 1];
     std::vector<std::optional<TriangleSink>> sinks(chunks);
     std::vector<std::exception_ptr> errors(chunks);
-    auto job = [&](std::size_t k) {
+    auto job = [&](std::size_t k, std::size_t worker) {
+        const auto size = static_cast<std::size_t>(bounds[k + 1] - bounds[k]);
+        const char* begin = nullptr;
+        try {
+            begin = fetchers[worker].fetch(
+                static_cast<std::size_t>(bounds[k] - context.bytes.data()), size);
+            breaks[k].store(countLineBreaks(begin, begin + size));
+        } catch (...) {
+            errors[k] = std::current_exception();
+            breaks[k].store(0);  // later jobs must not wait forever; this error comes first
+        }
+        breaks[k].notify_all();
         std::uint64_t firstLine = 0;
-        if (k > 0) {
-            breaks[k - 1].store(countLineBreaks(bounds[k - 1], bounds[k]));
-            breaks[k - 1].notify_all();
-            for (std::size_t j = 0; j < k; ++j) {
-                breaks[j].wait(kNotCounted);
-                firstLine += breaks[j].load();
-            }
+        for (std::size_t j = 0; j < k; ++j) {
+            breaks[j].wait(kNotCounted);
+            firstLine += breaks[j].load();
         }
         const std::uint64_t firstFace = std::clamp(firstLine, faceBegin, faceEnd) - faceBegin;
         sinks[k].emplace(context.mesh.triangles, static_cast<std::size_t>(firstFace),
                          context.layout.vertexCount, chunks == 1);
+        if (errors[k]) {
+            return;
+        }
         try {
-            AsciiChunk chunk(context, firstLines, linesToRead, bounds[k], bounds[k + 1], firstLine,
-                             k + 1 == chunks, *sinks[k]);
+            AsciiChunk chunk(context, firstLines, linesToRead, begin, begin + size, firstLine,
+                             k + 1 == chunks, !copyChunks, *sinks[k]);
             chunk.parse();
         } catch (...) {
             errors[k] = std::current_exception();

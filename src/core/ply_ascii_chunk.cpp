@@ -39,7 +39,7 @@ bool isLineBlank(char c) {
 AsciiChunk::AsciiChunk(const PlyBodyContext& context,
                        std::span<const std::uint64_t> elementFirstLines, std::uint64_t linesToRead,
                        const char* begin, const char* end, std::uint64_t firstLine, bool endsFile,
-                       TriangleSink& sink)
+                       bool inMapping, TriangleSink& sink)
     : context_(context),
       elementFirstLines_(elementFirstLines),
       linesToRead_(linesToRead),
@@ -48,7 +48,7 @@ AsciiChunk::AsciiChunk(const PlyBodyContext& context,
       line_(firstLine),
       endsFile_(endsFile),
       sink_(sink),
-      pages_(begin, context.releaseReadPages) {
+      pages_(begin, inMapping && context.releaseReadPages) {
     const PlyElement& vertex = context.header.elements[context.layout.vertexElement];
     const std::vector<VertexRole>& roles = context.layout.vertexRoles;
     xyzOnly_ = vertex.properties.size() == 3 && roles[0] == VertexRole::X &&

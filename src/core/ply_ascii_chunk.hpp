@@ -14,12 +14,13 @@ namespace igstudio {
 // Parses a run of whole lines of an ascii body. `firstLine` is the body line (0-based) the run
 // starts at, which with the header's counts tells which element each line belongs to.
 // `elementFirstLines` has one entry per element plus the total; lines from `linesToRead` on
-// must be blank. The run that ends the file also reports missing lines.
+// must be blank. The run that ends the file also reports missing lines. `inMapping`: the run's
+// bytes are those of the context's mapping, whose pages may be given back as it goes.
 class AsciiChunk {
   public:
     AsciiChunk(const PlyBodyContext& context, std::span<const std::uint64_t> elementFirstLines,
                std::uint64_t linesToRead, const char* begin, const char* end,
-               std::uint64_t firstLine, bool endsFile, TriangleSink& sink);
+               std::uint64_t firstLine, bool endsFile, bool inMapping, TriangleSink& sink);
 
     void parse();
 

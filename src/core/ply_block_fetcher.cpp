@@ -4,8 +4,10 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
 
 #include "core/load_error.hpp"
+#include "core/ply_memory.hpp"
 
 namespace igstudio {
 
@@ -13,12 +15,15 @@ const char* BlockFetcher::fetch(std::size_t offset, std::size_t length) {
     if (descriptor_ < 0) {
         return bytes_.data() + offset;
     }
-    if (buffer_.size() < length) {
-        buffer_.resize(length);
+    if (capacity_ < length) {
+        buffer_.reset();  // the old buffer goes before the new one is taken
+        buffer_ = std::make_unique_for_overwrite<char[]>(length);
+        capacity_ = length;
+        adviseHugePages(buffer_.get(), length);
     }
     std::size_t done = 0;
     while (done < length) {
-        const ssize_t got = pread(descriptor_, buffer_.data() + done, length - done,
+        const ssize_t got = pread(descriptor_, buffer_.get() + done, length - done,
                                   static_cast<off_t>(offset + done));
         if (got < 0 && errno == EINTR) {
             continue;
@@ -30,7 +35,7 @@ const char* BlockFetcher::fetch(std::size_t offset, std::size_t length) {
         }
         done += static_cast<std::size_t>(got);
     }
-    return buffer_.data();
+    return buffer_.get();
 }
 
 }  // namespace igstudio

@@ -1,9 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <string>
-#include <vector>
 
 namespace igstudio {
 
@@ -26,7 +26,8 @@ class BlockFetcher {
     std::span<const char> bytes_;
     int descriptor_;
     const std::string& source_;
-    std::vector<char> buffer_;
+    std::unique_ptr<char[]> buffer_;  // not zeroed: every fetch overwrites what it returns
+    std::size_t capacity_ = 0;
 };
 
 }  // namespace igstudio

@@ -31,15 +31,16 @@ void runInParallel(std::size_t count, const Job& job) {
     }
 }
 
-// Runs job(0) .. job(count - 1) on `workers` threads (this one included), each taking the
-// next job in order as it finishes one: jobs of unequal cost still keep every thread busy.
-// A job may wait for what earlier jobs do first, since every earlier job has started.
+// Runs job(0, w) .. job(count - 1, w) on `workers` threads (this one included), each taking
+// the next job in order as it finishes one: jobs of unequal cost still keep every thread
+// busy. w < workers names the thread, for what a thread reuses from job to job. A job may
+// wait for what earlier jobs do first, since every earlier job has started.
 template <class Job>
 void runInOrderOnWorkers(std::size_t count, std::size_t workers, const Job& job) {
     std::atomic<std::size_t> next{0};
-    const auto work = [&](std::size_t) {
+    const auto work = [&](std::size_t worker) {
         for (std::size_t k = next.fetch_add(1); k < count; k = next.fetch_add(1)) {
-            job(k);
+            job(k, worker);
         }
     };
     runInParallel(std::min(std::max<std::size_t>(workers, 1), count), work);

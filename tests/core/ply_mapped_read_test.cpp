@@ -193,6 +193,55 @@ TEST(PlyMappedRead, ABadValueDeepInABigBinaryFileIsFoundAtItsByte) {
     }
 }
 
+// Ascii files read with several threads copy each chunk into a buffer; an error deep in a
+// later chunk still names the line a sequential read gives.
+TEST(PlyMappedRead, AnErrorDeepInABigAsciiFileIsFoundAtItsLine) {
+    const Mesh mesh = makeWavyGrid(600);
+    const std::string good = writePlyToString(mesh, PlyFormat::Ascii);
+    const std::size_t body = good.find("end_header\n") + 11;
+    const std::size_t headerLines =
+        static_cast<std::size_t>(std::count(good.begin(), good.begin() + body, '\n'));
+    auto lineStart = [&](std::size_t bodyLine) {
+        std::size_t at = body;
+        for (std::size_t i = 0; i < bodyLine; ++i) {
+            at = good.find('\n', at) + 1;
+        }
+        return at;
+    };
+    const std::size_t badVertex = 300001;
+    const std::size_t badFace = 654321;
+    struct Case {
+        std::size_t bodyLine;
+        std::string replacement;
+        std::string expected;
+    };
+    const Case cases[] = {
+        {badVertex, "x",
+         "line " + std::to_string(headerLines + badVertex + 1) + ": vertex " +
+             std::to_string(badVertex) + ": 'x"},
+        {mesh.vertexCount() + badFace, "3 1 2 3 4",
+         "line " + std::to_string(headerLines + mesh.vertexCount() + badFace + 1) + ": face " +
+             std::to_string(badFace) + ": too many values on the line"},
+    };
+    for (const Case& c : cases) {
+        std::string bytes = good;
+        const std::size_t at = lineStart(c.bodyLine);
+        bytes.replace(at, bytes.find('\n', at) - at,
+                      c.replacement + " " + bytes.substr(at, bytes.find('\n', at) - at));
+        const TemporaryFile file(bytes);
+        PlyReadOptions options;
+        options.threads = 2;
+        const std::string fromFile =
+            errorOf([&] { static_cast<void>(readPly(file.path(), options)); });
+        const std::string fromMemory = errorOf([&] {
+            static_cast<void>(
+                readPlyFromMemory({bytes.data(), bytes.size()}, file.path().string(), options));
+        });
+        EXPECT_EQ(fromFile, fromMemory);
+        EXPECT_NE(fromFile.find(c.expected), std::string::npos) << fromFile;
+    }
+}
+
 // Vertices of 80 KB each (x, y, z and 20,000 other floats): blocks hold at least one vertex.
 TEST(PlyMappedRead, VerticesWiderThanABlockRead) {
     constexpr int kExtra = 20000;
