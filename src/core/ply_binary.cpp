@@ -396,6 +396,7 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
         std::optional<TriangleSink> faceSink;
         bool trianglesOnly = false;
         std::exception_ptr error;
+        std::exception_ptr unreadable;
         std::atomic<std::size_t> filledBytes{0};
         const glm::uvec3* triangles = context.mesh.triangles.data();
         runInParallel(2, [&](std::size_t job) {
@@ -410,12 +411,16 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
                                         .readPackedTriangles(faces->first, filledBytes);
                 }
             } catch (...) {
-                // A failure of the face job only means the sequential read has to decide.
-                if (job == 0) {
-                    error = std::current_exception();
-                }
+                // The face job only throws when the file can no longer be read (it changed
+                // since it was opened), and then the sequential read must not try: it would
+                // fault on the mapping. The vertex job's errors are for the sequential read to
+                // place, as it always does.
+                (job == 0 ? error : unreadable) = std::current_exception();
             }
         });
+        if (unreadable) {
+            std::rethrow_exception(unreadable);
+        }
         if (!error && trianglesOnly) {
             return faceSink->stats();
         }
