@@ -168,7 +168,8 @@ void AsciiChunk::parseFaceLine() {
             constexpr std::int64_t kLimit = std::int64_t{1} << 32;
             if (a >= 0 && b >= 0 && c >= 0 && a < kLimit && b < kLimit && c < kLimit) {
                 sink_.addTriangle(instance_, static_cast<std::uint32_t>(a),
-                                  static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c));
+                                  static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c),
+                                  false);
             } else {
                 const std::int64_t corners[3] = {a, b, c};
                 sink_.addPolygon(instance_, corners);

@@ -47,11 +47,13 @@ class TriangleSink {
         : firstFace_(0), vertexCount_(vertexCount), onlyRun_(true), appendTo_(&triangles) {}
 
     // Indices as read from a 32-bit field: a negative int32 reinterpreted is >= any count we
-    // accept, so one unsigned comparison checks both ends.
-    void addTriangle(std::uint64_t face, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    // accept, so one unsigned comparison checks both ends. `signedIndices` says how the
+    // warning shows a bad index: as the int32 or the uint32 the file holds.
+    void addTriangle(std::uint64_t face, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                     bool signedIndices) {
         if (a >= vertexCount_ || b >= vertexCount_ || c >= vertexCount_) {
             const std::uint32_t bad = a >= vertexCount_ ? a : (b >= vertexCount_ ? b : c);
-            dropOutOfRange(face, static_cast<std::int32_t>(bad) < 0
+            dropOutOfRange(face, signedIndices
                                      ? static_cast<std::int64_t>(static_cast<std::int32_t>(bad))
                                      : static_cast<std::int64_t>(bad));
             return;

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/ply_reader.hpp"
 #include "ply_test_file.hpp"
@@ -15,15 +17,16 @@ PlyReadResult load(const std::string& text) {
     return readPlyFromMemory({text.data(), text.size()}, "faces.ply");
 }
 
-// Four vertices and the given faces, each face a list of int indices.
-std::string withFaces(PlyFormat format, const std::vector<std::vector<double>>& faces) {
+// Four vertices and the given faces, each face a list of `indexType` indices.
+std::string withFaces(PlyFormat format, const std::vector<std::vector<double>>& faces,
+                      PlyScalarType indexType = PlyScalarType::Int32) {
     TestPly ply(format);
     ply.line("element vertex 4")
         .line("property float x")
         .line("property float y")
         .line("property float z")
         .line("element face " + std::to_string(faces.size()))
-        .line("property list uchar int vertex_indices")
+        .line("property list uchar " + scalarTypeName(indexType) + " vertex_indices")
         .endHeader();
     for (int i = 0; i < 4; ++i) {
         ply.value(PlyScalarType::Float32, i).value(PlyScalarType::Float32, 0);
@@ -32,7 +35,7 @@ std::string withFaces(PlyFormat format, const std::vector<std::vector<double>>& 
     for (const std::vector<double>& face : faces) {
         ply.value(PlyScalarType::UInt8, static_cast<double>(face.size()));
         for (double index : face) {
-            ply.value(PlyScalarType::Int32, index);
+            ply.value(indexType, index);
         }
         ply.endLine();
     }
@@ -55,10 +58,27 @@ TEST(PlyFaces, OutOfRangeFacesAreDroppedWithOneWarning) {
     }
 }
 
-TEST(PlyFaces, NegativeIndexIsReportedAsWritten) {
-    const PlyReadResult result = load(withFaces(PlyFormat::BinaryLittleEndian, {{-7, 0, 1}}));
-    ASSERT_EQ(result.warnings.size(), 1U);
-    EXPECT_NE(result.warnings[0].find("face 0 with vertex index -7"), std::string::npos);
+// Triangles, quads and pentagons take different paths; an index of an unsigned type is never
+// shown as negative.
+TEST(PlyFaces, OutOfRangeIndicesAreReportedAsWritten) {
+    for (PlyFormat format : kAllFormats) {
+        for (const auto& face : {std::vector<double>{-7, 0, 1}, std::vector<double>{0, -7, 1, 2},
+                                 std::vector<double>{0, 1, 2, 3, -7}}) {
+            SCOPED_TRACE(formatName(format) + " " + std::to_string(face.size()));
+            const PlyReadResult result = load(withFaces(format, {{0, 1, 2}, face}));
+            ASSERT_EQ(result.warnings.size(), 1U);
+            EXPECT_NE(result.warnings[0].find("face 1 with vertex index -7"), std::string::npos)
+                << result.warnings[0];
+            std::vector<double> unsignedFace = face;
+            std::replace(unsignedFace.begin(), unsignedFace.end(), -7.0, 4294967289.0);
+            const PlyReadResult asUnsigned =
+                load(withFaces(format, {unsignedFace}, PlyScalarType::UInt32));
+            ASSERT_EQ(asUnsigned.warnings.size(), 1U);
+            EXPECT_NE(asUnsigned.warnings[0].find("face 0 with vertex index 4294967289"),
+                      std::string::npos)
+                << asUnsigned.warnings[0];
+        }
+    }
 }
 
 TEST(PlyFaces, FacesWithFewerThanThreeIndicesAreDroppedWithAWarning) {

@@ -100,6 +100,47 @@ TEST(PlyMappedRead, BigFilesReadAsTheirBytesInMemoryInEveryFormat) {
     }
 }
 
+// Quads: faces of 17 bytes, read on their own thread from where they start, in blocks.
+TEST(PlyMappedRead, BigQuadFilesReadAsTheirBytesInMemory) {
+    const unsigned side = 700;
+    for (PlyFormat format : {PlyFormat::BinaryLittleEndian, PlyFormat::BinaryBigEndian}) {
+        SCOPED_TRACE(formatName(format));
+        test::TestPly ply(format);
+        ply.line("element vertex " + std::to_string(side * side))
+            .line("property float x")
+            .line("property float y")
+            .line("property float z")
+            .line("element face " + std::to_string((side - 1) * (side - 1)))
+            .line("property list uchar int vertex_indices")
+            .endHeader();
+        for (unsigned j = 0; j < side; ++j) {
+            for (unsigned i = 0; i < side; ++i) {
+                ply.value(PlyScalarType::Float32, i)
+                    .value(PlyScalarType::Float32, j)
+                    .value(PlyScalarType::Float32, (i * j) % 5);
+            }
+        }
+        for (unsigned j = 0; j + 1 < side; ++j) {
+            for (unsigned i = 0; i + 1 < side; ++i) {
+                ply.value(PlyScalarType::UInt8, 4);
+                for (const unsigned corner :
+                     {j * side + i, j * side + i + 1, (j + 1) * side + i + 1, (j + 1) * side + i}) {
+                    ply.value(PlyScalarType::Int32, corner);
+                }
+            }
+        }
+        ASSERT_GT(ply.str().size(), std::size_t{12} << 20);
+        for (unsigned threads : {1U, 2U}) {
+            expectFileReadsAsMemory(ply.str(), threads);
+        }
+        const TemporaryFile file(ply.str());
+        const PlyReadResult read = readPly(file.path());
+        ASSERT_EQ(read.mesh.triangleCount(), std::size_t{2} * (side - 1) * (side - 1));
+        const unsigned last = (side - 2) * side + side - 2;
+        EXPECT_EQ(read.mesh.triangles.back(), glm::uvec3(last, last + side + 1, last + side));
+    }
+}
+
 // A quad (17 bytes) and a two-index face (9 bytes) make the face bytes exactly 13 per face, so
 // the faces are first read on their own thread as triangles; that fails at the end, and the
 // whole body is read again sequentially over pages the first attempt discarded.

@@ -7,6 +7,7 @@
 
 #include "core/load_error.hpp"
 #include "core/ply_reader.hpp"
+#include "ply_test_file.hpp"
 
 namespace igstudio {
 namespace {
@@ -147,6 +148,184 @@ TEST(PlyThreads, BinaryFacesOnTheirOwnThreadGiveTheSameResult) {
     EXPECT_NE(errorWith(bad, 1).find("vertex 3: property z is not a finite number"),
               std::string::npos);
     EXPECT_EQ(errorWith(bad, 2), errorWith(bad, 1));
+}
+
+}  // namespace
+}  // namespace igstudio
+
+namespace igstudio {
+namespace {
+
+// A binary body of `vertices` vertices and the given faces, with elements around them as
+// `layout` says: a list-free element first ("before"), the vertices after the faces
+// ("vertices last"), a short-counted list of extra indices on each face ("face extras"), an
+// element with lists at the end ("tail"). Faces of any size: read on their own thread from
+// where they start whenever the elements before them have fixed sizes.
+struct BinaryLayout {
+    bool before = false;
+    bool verticesLast = false;
+    bool faceExtras = false;
+    bool tail = false;
+};
+
+std::string binaryPolygons(PlyFormat format, std::size_t vertices,
+                           const std::vector<std::vector<std::int64_t>>& faces,
+                           const BinaryLayout& layout, std::size_t badVertex = ~std::size_t{0}) {
+    test::TestPly ply(format);
+    const std::string vertexHeader = "element vertex " + std::to_string(vertices) +
+                                     "\nproperty float x\nproperty float y\nproperty float z";
+    std::string faceHeader =
+        "element face " + std::to_string(faces.size()) + "\nproperty list uchar int vertex_indices";
+    if (layout.faceExtras) {
+        faceHeader += "\nproperty list ushort uint extras";
+    }
+    if (layout.before) {
+        ply.line("element before 3").line("property double d");
+    }
+    ply.line(layout.verticesLast ? faceHeader : vertexHeader)
+        .line(layout.verticesLast ? vertexHeader : faceHeader);
+    if (layout.tail) {
+        ply.line("element tail 2").line("property list uchar float w");
+    }
+    ply.endHeader();
+    auto writeVertices = [&] {
+        for (std::size_t v = 0; v < vertices; ++v) {
+            const double y = v == badVertex ? std::numeric_limits<double>::infinity() : v % 7;
+            ply.value(PlyScalarType::Float32, static_cast<double>(v))
+                .value(PlyScalarType::Float32, y)
+                .value(PlyScalarType::Float32, -0.5);
+        }
+    };
+    auto writeFaces = [&] {
+        for (std::size_t f = 0; f < faces.size(); ++f) {
+            ply.value(PlyScalarType::UInt8, static_cast<double>(faces[f].size()));
+            for (const std::int64_t index : faces[f]) {
+                ply.value(PlyScalarType::Int32, static_cast<double>(index));
+            }
+            if (layout.faceExtras) {
+                ply.value(PlyScalarType::UInt16, static_cast<double>(f % 3));
+                for (std::size_t k = 0; k < f % 3; ++k) {
+                    ply.value(PlyScalarType::UInt32, 7);
+                }
+            }
+        }
+    };
+    if (layout.before) {
+        for (int k = 0; k < 3; ++k) {
+            ply.value(PlyScalarType::Float64, k);
+        }
+    }
+    if (layout.verticesLast) {
+        writeFaces();
+        writeVertices();
+    } else {
+        writeVertices();
+        writeFaces();
+    }
+    if (layout.tail) {
+        ply.value(PlyScalarType::UInt8, 1).value(PlyScalarType::Float32, 2);
+        ply.value(PlyScalarType::UInt8, 0);
+    }
+    return ply.str();
+}
+
+// Quads, pentagons, triangles, and faces that are dropped: too few corners, a corner out of
+// range or negative.
+std::vector<std::vector<std::int64_t>> mixedFaces(std::size_t vertices, std::size_t count) {
+    std::vector<std::vector<std::int64_t>> faces;
+    for (std::size_t f = 0; f < count; ++f) {
+        const auto a = static_cast<std::int64_t>(f % (vertices - 5));
+        switch (f % 9) {
+            case 0:
+                faces.push_back({a, a + 1, a + 2});
+                break;
+            case 1:
+                faces.push_back({a, a + 1, a + 2, a + 3, a + 4});
+                break;
+            case 2:
+                faces.push_back(f % 2 == 0 ? std::vector<std::int64_t>{a, a + 1}
+                                           : std::vector<std::int64_t>{});
+                break;
+            case 3:
+                faces.push_back({a, static_cast<std::int64_t>(vertices) + 3, a + 1});
+                break;
+            case 4:
+                faces.push_back({a, -2, a + 1, a + 2});
+                break;
+            default:
+                faces.push_back({a, a + 1, a + 2, a + 3});
+        }
+    }
+    return faces;
+}
+
+TEST(PlyThreads, BinaryPolygonsOnTheirOwnThreadGiveTheSameResult) {
+    const std::size_t vertices = 3000;
+    const auto faces = mixedFaces(vertices, 5000);
+    for (PlyFormat format : {PlyFormat::BinaryLittleEndian, PlyFormat::BinaryBigEndian}) {
+        for (const BinaryLayout layout :
+             {BinaryLayout{}, BinaryLayout{true, false, false, true},
+              BinaryLayout{false, true, false, false}, BinaryLayout{true, false, true, false}}) {
+            SCOPED_TRACE(formatName(format) + " before " + std::to_string(layout.before) +
+                         " vertices last " + std::to_string(layout.verticesLast) + " extras " +
+                         std::to_string(layout.faceExtras) + " tail " +
+                         std::to_string(layout.tail));
+            const std::string text = binaryPolygons(format, vertices, faces, layout);
+            const PlyReadResult single = loadWith(text, 1);
+            ASSERT_EQ(single.mesh.vertexCount(), vertices);
+            // Per 9 faces: 1 + 3 + 0 + 0 + 0 + 4 x 2 triangles; the 5 left over make 1 + 3.
+            EXPECT_EQ(single.mesh.triangleCount(), 5000 / 9 * 12 + 1 + 3);
+            ASSERT_EQ(single.warnings.size(), 2U);
+            const PlyReadResult split = loadWith(text, 2);
+            EXPECT_EQ(split.mesh.positions, single.mesh.positions);
+            EXPECT_EQ(split.mesh.triangles, single.mesh.triangles);
+            EXPECT_EQ(split.warnings, single.warnings);
+        }
+    }
+}
+
+// Quads and, every 100th face, an empty one: the faces' size predicts 1,960 triangles (as if
+// every face had three corners or more) where they make 1,980, so the array has to grow while
+// the faces are read.
+TEST(PlyThreads, BinaryFacesThatOutgrowTheirReservationStillReadWhole) {
+    const std::size_t vertices = 300;
+    std::vector<std::vector<std::int64_t>> faces(1000);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+        const auto a = static_cast<std::int64_t>(f % 290);
+        if (f % 100 != 99) {
+            faces[f] = {a, a + 1, a + 2, a + 3};
+        }
+    }
+    const std::string text =
+        binaryPolygons(PlyFormat::BinaryLittleEndian, vertices, faces, BinaryLayout{});
+    for (unsigned threads : {1U, 2U}) {
+        const PlyReadResult read = loadWith(text, threads);
+        ASSERT_EQ(read.mesh.triangleCount(), 1980U);
+        EXPECT_EQ(read.mesh.triangles[1979], glm::uvec3(998 % 290, 998 % 290 + 2, 998 % 290 + 3));
+        EXPECT_EQ(read.warnings.size(), 1U);  // the empty faces, dropped
+    }
+}
+
+TEST(PlyThreads, BinaryPolygonsOnTheirOwnThreadReportTheFirstErrorInTheFile) {
+    const std::size_t vertices = 3000;
+    auto faces = mixedFaces(vertices, 5000);
+    const std::string good =
+        binaryPolygons(PlyFormat::BinaryLittleEndian, vertices, faces, BinaryLayout{});
+    // A vertex that is not finite, before a face list that runs past the end of the file.
+    const std::string both =
+        binaryPolygons(PlyFormat::BinaryLittleEndian, vertices, faces, BinaryLayout{}, 2500)
+            .substr(0, good.size() - 3);
+    const std::string single = errorWith(both, 1);
+    EXPECT_NE(single.find("vertex 2500: property y is not a finite number"), std::string::npos)
+        << single;
+    EXPECT_EQ(errorWith(both, 2), single);
+    const std::string truncated = good.substr(0, good.size() - 3);
+    const std::string facesOnly = errorWith(truncated, 1);
+    EXPECT_NE(facesOnly.find("face 4999"), std::string::npos) << facesOnly;
+    EXPECT_EQ(errorWith(truncated, 2), facesOnly);
+    const std::string trailing = good + "x";
+    EXPECT_EQ(errorWith(trailing, 2), errorWith(trailing, 1));
+    EXPECT_NE(errorWith(trailing, 2).find("1 bytes of trailing data"), std::string::npos);
 }
 
 }  // namespace
