@@ -227,15 +227,16 @@ def summary(results, render_runs, ply_runs, geometry_runs):
         lines += [f"| {run['label']} | {milliseconds(run):.0f} |" for run in first]
     lines += ["", "### PLY load", "", "| format | triangles | MB | load ms | MB/s | read-only ms | load / read |", "|---|---|---|---|---|---|---|"]
     for key, run in ply_runs.items():
-        if not key.startswith("loadPly/"):
+        if not key.startswith(("loadPly/", "loadPlyQuads/")):
             continue
         read = ply_runs.get(key.replace("loadPly", "readFileBytes"))
         load_ms = milliseconds(run)
         read_ms = milliseconds(read) if read else None
         size = run["file_bytes"] / 1e6
+        read_text = f"{read_ms:.0f}" if read_ms is not None else "-"
         lines.append(
             f"| {run['label']} | {run['triangles']:.0f} | {size:.1f} | {load_ms:.0f} | {size / load_ms * 1e3:.0f} | "
-            f"{read_ms:.0f} | {ratio(load_ms, read_ms)} |"
+            f"{read_text} | {ratio(load_ms, read_ms)} |"
         )
     lines += ["", "### Geometry, 1M triangles", "", "| benchmark | ms | rate |", "|---|---|---|"]
     for key, run in geometry_runs.items():
