@@ -469,9 +469,11 @@ std::optional<std::pair<std::size_t, std::size_t>> packedTriangleRange(
 // is left to grow rather than reserved from a count the file could inflate): nullopt.
 std::optional<std::size_t> triangleCount(const PlyBodyContext& context,
                                          const std::optional<FacePlacement>& placement) {
+    if (!placement || !placement->bytes) {
+        return std::nullopt;
+    }
     const PlyElement& faces = context.header.elements[context.layout.faceElement];
-    if (!placement || !placement->bytes || faces.properties.size() != 1 ||
-        !faces.properties[0].isList) {
+    if (faces.properties.size() != 1 || !faces.properties[0].isList) {
         return std::nullopt;
     }
     const std::size_t countBytes = scalarSize(faces.properties[0].countType);

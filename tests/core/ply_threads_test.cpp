@@ -306,6 +306,24 @@ TEST(PlyThreads, BinaryFacesThatOutgrowTheirReservationStillReadWhole) {
     }
 }
 
+// Found by ply_fuzz (tests/corpus/ply/binary_points_with_trailing_bytes.ply): with no face
+// element, planning the faces' thread looked up the face element anyway.
+TEST(PlyThreads, BinaryPointSetsReadTheSameOnAnyThreads) {
+    const std::string points =
+        binaryPolygons(PlyFormat::BinaryLittleEndian, 3000, {}, BinaryLayout{});
+    std::string noFaces = points;
+    noFaces.replace(noFaces.find("element face 0\n"), 15, "");
+    noFaces.replace(noFaces.find("property list uchar int vertex_indices\n"), 39, "");
+    for (unsigned threads : {1U, 2U}) {
+        SCOPED_TRACE(threads);
+        const PlyReadResult read = loadWith(noFaces, threads);
+        EXPECT_EQ(read.mesh.vertexCount(), 3000U);
+        EXPECT_EQ(read.mesh.triangleCount(), 0U);
+        EXPECT_NE(errorWith(noFaces + "abc", threads).find("3 bytes of trailing data"),
+                  std::string::npos);
+    }
+}
+
 TEST(PlyThreads, BinaryPolygonsOnTheirOwnThreadReportTheFirstErrorInTheFile) {
     const std::size_t vertices = 3000;
     auto faces = mixedFaces(vertices, 5000);
