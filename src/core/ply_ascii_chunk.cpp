@@ -56,6 +56,14 @@ AsciiChunk::AsciiChunk(const PlyBodyContext& context,
     for (const PlyProperty& property : vertex.properties) {
         xyzOnly_ = xyzOnly_ && !property.isList && property.type == PlyScalarType::Float32;
     }
+    if (context.layout.faceElement != kNoIndex) {
+        const std::vector<PlyProperty>& face =
+            context.header.elements[context.layout.faceElement].properties;
+        const PlyScalarType type = face[0].type;
+        plainTriangles_ = face.size() == 1 && face[0].isList &&
+                          (type == PlyScalarType::Int32 || type == PlyScalarType::UInt32);
+        indexLimit_ = static_cast<std::uint32_t>(maximumOf(type));
+    }
 }
 
 void AsciiChunk::parse() {
@@ -103,6 +111,9 @@ void AsciiChunk::parseLine() {
             parseVertexLine();
         }
     } else if (element_ == context_.layout.faceElement) {
+        if (plainTriangles_ && readPlainTriangleLine()) {
+            return;
+        }
         parseFaceLine();
     } else {
         parseOtherLine();
@@ -183,6 +194,68 @@ void AsciiChunk::parseFaceLine() {
         }
         sink_.addPolygon(instance_, polygon_);
     }
+}
+
+// Nearly every face line of nearly every file is "3 a b c": read here in one go, without the
+// general path's per-value bookkeeping. Any other line (more spaces, a sign, another count, a
+// value out of range, anything after the last index) is left untouched for the general path,
+// which reads and judges it.
+bool AsciiChunk::readPlainTriangleLine() {
+    const char* q = p_;
+    if (end_ - q < 7 || q[0] != '3' || q[1] != ' ') {
+        return false;
+    }
+    q += 2;
+    std::uint32_t corners[3] = {};
+    for (int k = 0; k < 3; ++k) {
+        q = plainIndex(q, corners[k]);
+        if (q == nullptr) {
+            return false;
+        }
+        if (k < 2) {
+            if (q == end_ || *q != ' ') {
+                return false;
+            }
+            ++q;
+        }
+    }
+    if (q < end_ && *q == '\r') {
+        ++q;
+    }
+    if (q < end_) {
+        if (*q != '\n') {
+            return false;
+        }
+        ++q;
+    }
+    sink_.addTriangle(instance_, corners[0], corners[1], corners[2], false);
+    p_ = q;
+    return true;
+}
+
+// The plain decimal index at q (1 to 10 digits, at most indexLimit_): the byte after it, or
+// nullptr.
+const char* AsciiChunk::plainIndex(const char* q, std::uint32_t& index) const {
+    const char* digits = q;
+    std::uint64_t value = 0;
+    if (end_ - q >= 8) {
+        std::uint64_t word = 0;
+        std::memcpy(&word, q, 8);
+        const std::size_t run = leadingDigits(word);
+        if (run < 8) {
+            value = run == 0 ? 0 : digitValue(word, run);
+            q += run;
+        }
+    }
+    while (q < end_ && static_cast<unsigned char>(*q - '0') < 10 && q - digits < 11) {
+        value = value * 10 + static_cast<unsigned char>(*q - '0');
+        ++q;
+    }
+    if (q == digits || q - digits > 10 || value > indexLimit_) {
+        return nullptr;
+    }
+    index = static_cast<std::uint32_t>(value);
+    return q;
 }
 
 void AsciiChunk::parseOtherLine() {

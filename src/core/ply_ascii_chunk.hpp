@@ -29,6 +29,8 @@ class AsciiChunk {
     void parseXyzLine();
     void parseVertexLine();
     void parseFaceLine();
+    bool readPlainTriangleLine();
+    [[nodiscard]] const char* plainIndex(const char* q, std::uint32_t& index) const;
     void parseOtherLine();
     void skipList(std::size_t property);
     void finishLine();
@@ -66,6 +68,8 @@ class AsciiChunk {
     TriangleSink& sink_;
     ConsumedPages pages_;
     bool xyzOnly_;
+    bool plainTriangles_ = false;  // faces are only a list of int or uint indices
+    std::uint32_t indexLimit_ = 0;
     std::size_t element_ = 0;
     std::uint64_t instance_ = 0;
     std::size_t values_ = 0;  // values read so far on this line

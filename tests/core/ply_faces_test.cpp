@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/load_error.hpp"
 #include "core/ply_reader.hpp"
 #include "ply_test_file.hpp"
 
@@ -110,6 +111,90 @@ TEST(PlyFaces, VertexIndexIsAnAcceptedName) {
         "property float z\nelement face 1\nproperty list uint8 uint32 vertex_index\n"
         "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     EXPECT_EQ(load(text).mesh.triangles.at(0), glm::uvec3(0, 1, 2));
+}
+
+}  // namespace
+}  // namespace igstudio
+
+namespace igstudio {
+namespace {
+
+// Four vertices and the given face lines, written as they stand, indices of `indexType`.
+std::string asciiFaceLines(const std::vector<std::string>& lines, const std::string& indexType) {
+    std::string text =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float "
+        "y\nproperty float z\nelement face " +
+        std::to_string(lines.size()) + "\nproperty list uchar " + indexType +
+        " vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+    for (const std::string& line : lines) {
+        text += line;
+    }
+    return text;
+}
+
+std::string outcome(const std::string& text) {
+    try {
+        const PlyReadResult result = load(text);
+        std::string said = std::to_string(result.mesh.triangleCount()) + " triangles";
+        for (const glm::uvec3& t : result.mesh.triangles) {
+            said += " (" + std::to_string(t.x) + " " + std::to_string(t.y) + " " +
+                    std::to_string(t.z) + ")";
+        }
+        for (const std::string& warning : result.warnings) {
+            said += "; " + warning.substr(warning.find(": ") + 2);
+        }
+        return said;
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+}
+
+// "3 a b c" lines take a shortcut; every line it does not take must read as it always did.
+TEST(PlyFaces, AsciiTriangleLinesOfEveryShapeReadAlike) {
+    struct Case {
+        std::string line;
+        std::string indexType;
+        std::string expected;
+    };
+    const std::string dropped =
+        "1 triangles (0 1 2); dropped 1 face referencing a vertex out of range; the first is "
+        "face 1 with vertex index ";
+    const Case cases[] = {
+        {"3 1 2 3\n", "int", "2 triangles (0 1 2) (1 2 3)"},
+        {"3 1 2 3\r\n", "int", "2 triangles (0 1 2) (1 2 3)"},
+        {"3 1 2 3", "int", "2 triangles (0 1 2) (1 2 3)"},
+        {"3 1 2 3\r", "int", "2 triangles (0 1 2) (1 2 3)"},
+        {"3 1 2 3 \n", "int", "2 triangles (0 1 2) (1 2 3)"},
+        {"3  1\t2 3\n", "uint", "2 triangles (0 1 2) (1 2 3)"},
+        {"  3 1 2 3\n", "int", "2 triangles (0 1 2) (1 2 3)"},
+        {"3 +1 2 003\n", "int", "2 triangles (0 1 2) (1 2 3)"},
+        {"3 1 2 3 0\n", "int",
+         "faces.ply: line 15: face 1: too many values on the line: expected 4, found 5 (first "
+         "extra value '0')"},
+        {"3 1 2\n", "int",
+         "faces.ply: line 15: face 1: too few values on the line: expected 4, found 3"},
+        {"3 1 2 x\n", "int",
+         "faces.ply: line 15: face 1: 'x' is not an integer (property vertex_indices)"},
+        {"3 1 2 3x\n", "int",
+         "faces.ply: line 15: face 1: '3x' is not an integer (property vertex_indices)"},
+        {"3 1 2 2147483648\n", "int",
+         "faces.ply: line 15: face 1: value '2147483648' is out of range for int32 (property "
+         "vertex_indices)"},
+        {"3 1 2 4294967295\n", "uint", dropped + "4294967295 (the file has 4 vertices)"},
+        {"3 1 2 4294967296\n", "uint",
+         "faces.ply: line 15: face 1: value '4294967296' is out of range for uint32 (property "
+         "vertex_indices)"},
+        {"3 1 2 12345678901\n", "uint",
+         "faces.ply: line 15: face 1: value '12345678901' is out of range for uint32 (property "
+         "vertex_indices)"},
+        {"3 1 -2 3\n", "int", dropped + "-2 (the file has 4 vertices)"},
+        {"3 1 2 7\n", "int", dropped + "7 (the file has 4 vertices)"},
+        {"4 0 1 2 3\n", "int", "3 triangles (0 1 2) (0 1 2) (0 2 3)"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.line);
+        EXPECT_EQ(outcome(asciiFaceLines({"3 0 1 2\n", c.line}, c.indexType)), c.expected);
+    }
 }
 
 }  // namespace
