@@ -48,7 +48,7 @@ AsciiChunk::AsciiChunk(const PlyBodyContext& context,
       line_(firstLine),
       endsFile_(endsFile),
       sink_(sink),
-      pages_(begin, inMapping && context.releaseReadPages) {
+      pages_(begin, inMapping && context.fileDescriptor >= 0) {
     const PlyElement& vertex = context.header.elements[context.layout.vertexElement];
     const std::vector<VertexRole>& roles = context.layout.vertexRoles;
     xyzOnly_ = vertex.properties.size() == 3 && roles[0] == VertexRole::X &&

@@ -22,8 +22,8 @@ struct PlyThreading {
 
 // What a body reader needs: the whole file, what the header said, where values go. The mesh
 // arrays have their capacity from the header (after checkDeclaredCounts) but no elements
-// yet: the reader sizes them, from the threads that fill them. `mesh.triangles` gets one
-// slot per declared face and is trimmed to the triangles actually made.
+// yet: the reader sizes them, from the threads that fill them. The triangles are appended
+// (binary) or written at one slot per declared face and trimmed (ascii).
 struct PlyBodyContext {
     std::span<const char> bytes;
     const PlyHeader& header;
@@ -34,10 +34,9 @@ struct PlyBodyContext {
     std::size_t vertexSlots = 0;
     std::size_t triangleSlots = 0;
     bool verticesOnly = false;
-    // `bytes` is a private read-only mapping of the file: readers may discard pages they have
-    // read (ConsumedPages).
-    bool releaseReadPages = false;
-    // The open file behind `bytes`, for BlockFetcher, or -1 when the bytes are all there is.
+    // The open file of which `bytes` is a private read-only mapping, or -1 when the bytes are
+    // all there is. With a file, readers copy blocks out of it (BlockFetcher) and may discard
+    // the mapping's pages they have read (ConsumedPages).
     int fileDescriptor = -1;
 };
 

@@ -68,7 +68,6 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
         }
         madvise(address, size_, MADV_WILLNEED);
         data_ = static_cast<const char*>(address);
-        mapped_ = true;
         descriptor_ = fd.release();
         return;
     }
@@ -94,10 +93,8 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
 }
 
 MappedFile::~MappedFile() {
-    if (mapped_) {
-        munmap(const_cast<char*>(data_), size_);
-    }
     if (descriptor_ >= 0) {
+        munmap(const_cast<char*>(data_), size_);
         close(descriptor_);
     }
 }

@@ -18,14 +18,13 @@ class MappedFile {
 
     [[nodiscard]] std::span<const char> bytes() const { return {data_, size_}; }
     // A private read-only mapping, whose pages can be discarded and read again from the file.
-    [[nodiscard]] bool isMapping() const { return mapped_; }
+    [[nodiscard]] bool isMapping() const { return descriptor_ >= 0; }
     // The open file behind a mapping (for pread), or -1.
     [[nodiscard]] int descriptor() const { return descriptor_; }
 
   private:
     const char* data_ = nullptr;
     std::size_t size_ = 0;
-    bool mapped_ = false;
     int descriptor_ = -1;
     std::vector<char> copy_;
 };

@@ -56,7 +56,7 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyReadOptions& opti
 }
 
 PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceName,
-                        const PlyReadOptions& options, bool releaseReadPages, int fileDescriptor) {
+                        const PlyReadOptions& options, int fileDescriptor) {
     PlyReadResult result;
     result.header = parsePlyHeader(bytes, sourceName);
     const PlyHeader& header = result.header;
@@ -71,17 +71,11 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
             : static_cast<std::size_t>(capacity.instances[layout.faceElement]);
     reserveMesh(layout, vertexSlots, triangleSlots, options.verticesOnly, result.mesh);
 
-    const PlyBodyContext context{bytes,
-                                 header,
-                                 layout,
-                                 sourceName,
-                                 result.mesh,
-                                 PlyMeshTarget(result.mesh, layout, vertexSlots),
-                                 vertexSlots,
-                                 triangleSlots,
-                                 options.verticesOnly,
-                                 releaseReadPages,
-                                 fileDescriptor};
+    const PlyBodyContext context{
+        bytes,         header,        layout,
+        sourceName,    result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
+        vertexSlots,   triangleSlots, options.verticesOnly,
+        fileDescriptor};
     const FaceDropStats dropped = readBody(context, options, capacity);
 
     if (layout.faceElement != kNoIndex) {
@@ -100,13 +94,12 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
 
 PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& sourceName,
                                 const PlyReadOptions& options) {
-    return readBytes(bytes, sourceName, options, false, -1);
+    return readBytes(bytes, sourceName, options, -1);
 }
 
 PlyReadResult readPly(const std::filesystem::path& file, const PlyReadOptions& options) {
     const MappedFile mapped(file);
-    return readBytes(mapped.bytes(), file.string(), options, mapped.isMapping(),
-                     mapped.descriptor());
+    return readBytes(mapped.bytes(), file.string(), options, mapped.descriptor());
 }
 
 std::vector<glm::vec3> readPlyPoints(const std::filesystem::path& file) {
