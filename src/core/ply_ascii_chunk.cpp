@@ -234,7 +234,8 @@ bool AsciiChunk::readPlainTriangleLine() {
 }
 
 // The plain decimal index at q (1 to 10 digits, at most indexLimit_): the byte after it, or
-// nullptr.
+// nullptr. One eight-byte step then single bytes: parseInteger's loop of eight-byte steps,
+// shared here, made the whole ascii load 3-5 % slower.
 const char* AsciiChunk::plainIndex(const char* q, std::uint32_t& index) const {
     const char* digits = q;
     std::uint64_t value = 0;
