@@ -50,6 +50,16 @@ class TemporaryFile {
     std::filesystem::path path_;
 };
 
+// `size` bytes that differ from page to page and within each page, so that a byte read from
+// the wrong place shows.
+std::string patternedBytes(std::size_t size) {
+    std::string bytes(size, '\0');
+    for (std::size_t i = 0; i < size; ++i) {
+        bytes[i] = static_cast<char>(i * 31 + (i >> 12));
+    }
+    return bytes;
+}
+
 void expectFileReadsAsMemory(const std::string& bytes, unsigned threads) {
     const TemporaryFile file(bytes);
     PlyReadOptions options;
@@ -320,10 +330,7 @@ TEST(PlyMappedRead, VerticesWiderThanABlockRead) {
 }
 
 TEST(BlockFetcher, ReadsRangesOfTheFileAndNamesTheByteWhereAShrunkFileEnds) {
-    std::string bytes(std::size_t{1} << 20, '\0');
-    for (std::size_t i = 0; i < bytes.size(); ++i) {
-        bytes[i] = static_cast<char>(i * 7 + (i >> 9));
-    }
+    const std::string bytes = patternedBytes(std::size_t{1} << 20);
     const TemporaryFile file(bytes);
     const MappedFile mapped(file.path());
     ASSERT_GE(mapped.descriptor(), 0);
@@ -401,10 +408,7 @@ long residentKb(const void* start) {
 }
 
 TEST(ConsumedPages, DiscardsTheWholePagesBehindTheReaderAndTheBytesStayReadable) {
-    std::string bytes(std::size_t{16} << 20, '\0');
-    for (std::size_t i = 0; i < bytes.size(); ++i) {
-        bytes[i] = static_cast<char>(i * 31 + (i >> 12));
-    }
+    const std::string bytes = patternedBytes(std::size_t{16} << 20);
     const TemporaryFile file(bytes);
     const MappedFile mapped(file.path());
     ASSERT_TRUE(mapped.isMapping());

@@ -3,6 +3,7 @@
 // each answer with the CPU's rasterisation of every triangle at that pixel: a run left undrawn
 // that should have been drawn, or a triangle numbered from the wrong start, shows as a mismatch.
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <set>
 #include <string>
@@ -118,32 +119,33 @@ class ChunkedPick : public RenderTest {
         }
         return tally;
     }
+
+    // `mesh` as object 6, seen after each of `views`: every pick agrees with the reference,
+    // over more than 300 pixels and at least `chunks` different runs of triangles.
+    static void expectPicksOfLoadedModel(const std::shared_ptr<const Mesh>& mesh,
+                                         std::initializer_list<const char*> views,
+                                         std::size_t chunks) {
+        ASSERT_GT(mesh->triangles.size(), 9U * GpuMesh::kTrianglesPerChunk);
+        for (const char* keys : views) {
+            Viewer viewer;
+            viewer.setLoadedModel(mesh, "model");
+            const Tally tally = checkView(viewer, keys);
+            EXPECT_GT(tally.checked, 300U) << keys;
+            EXPECT_GE(tally.chunksHit.size(), chunks) << keys;
+        }
+    }
 };
 
 TEST_F(ChunkedPick, BigClosedSphereFromSeveralSidesAndProjections) {
-    const auto sphere = bigSphere();
-    ASSERT_GT(sphere->triangles.size(), 9U * GpuMesh::kTrianglesPerChunk);
-    for (const char* keys :
-         {"6", "6 drag:-60,40", "6 drag:30,-200", "6 V drag:100,80", "6 wheel:3 drag:-20,10"}) {
-        Viewer viewer;
-        viewer.setLoadedModel(sphere, "sphere");
-        const Tally tally = checkView(viewer, keys);
-        EXPECT_GT(tally.checked, 300U) << keys;
-        EXPECT_GE(tally.chunksHit.size(), 5U) << keys;
-    }
+    expectPicksOfLoadedModel(
+        bigSphere(),
+        {"6", "6 drag:-60,40", "6 drag:30,-200", "6 V drag:100,80", "6 wheel:3 drag:-20,10"}, 5);
 }
 
 TEST_F(ChunkedPick, BigOpenSheetSeenAtAnAngleFromBothSides) {
-    const auto sheet = wavySheet();
-    ASSERT_GT(sheet->triangles.size(), 9U * GpuMesh::kTrianglesPerChunk);
-    for (const char* keys :
-         {"6", "6 drag:-90,-120", "6 drag:0,250", "6 V drag:200,-60", "6 wheel:4 drag:40,-90"}) {
-        Viewer viewer;
-        viewer.setLoadedModel(sheet, "sheet");
-        const Tally tally = checkView(viewer, keys);
-        EXPECT_GT(tally.checked, 300U) << keys;
-        EXPECT_GE(tally.chunksHit.size(), 3U) << keys;
-    }
+    expectPicksOfLoadedModel(
+        wavySheet(),
+        {"6", "6 drag:-90,-120", "6 drag:0,250", "6 V drag:200,-60", "6 wheel:4 drag:40,-90"}, 3);
 }
 
 TEST_F(ChunkedPick, CraneAndArraysOfObjects) {
