@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates docs/gallery: one picture per practical feature, each drawn by `igstudio render`
 # from a --keys line, so every picture can be reproduced by hand with the line shown below.
-# Usage: scripts/make-gallery.sh BINARY OUTDIR   (MODELS=folder of the shared models, optional)
+# Usage: scripts/make-gallery.sh BINARY OUTDIR   (the models come from data/models)
 set -euo pipefail
 
 if [[ $# -ne 2 ]]; then
@@ -11,7 +11,7 @@ fi
 binary=$1
 out=$2
 here=$(cd "$(dirname "$0")/.." && pwd)
-models=${MODELS:-$here/../shared/models}
+models=$here/data/models
 size=640x480
 mkdir -p "$out"
 
@@ -23,31 +23,21 @@ picture() {
   echo "$out/$name.png"
 }
 
-# Pictures of the user's models need the shared model folder; without it they are left out.
-have() { [[ -f "$models/$1" ]]; }
 
 picture p1-cube-chess "2 F2 Left Left Up"
 picture p1-layers "2 p l Left Left Up"
 picture p1-tetrahedron-lines "1 f l p"
 picture p2-sphere-wireframe "5 l F4"
 picture p2-cone-cylinder-lit "4 F3 Up Up"
-if have meshes/beethoven.ply; then
-  picture p2-ply-beethoven "6 F4" --ply "$models/meshes/beethoven.ply"
-fi
-if have profiles/peon.ply; then
-  picture p2-revolved-pawn "6 l F4" --profile "$models/profiles/peon.ply" --sides 24
-fi
+picture p2-ply-beethoven "6 F4" --ply "$models/meshes/beethoven.ply"
+picture p2-revolved-pawn "6 l F4" --profile "$models/profiles/peon.ply" --sides 24
 picture p3-crane "7 F4 q q q q q q s s s s z z z z PgUp PgUp PgUp PgUp PgUp Up"
 picture p4-flat-shading "5 F3"
 picture p4-gouraud-shading "5 F4"
 picture p4-material "3 F4 m Up"
 picture p4-phong "5 F8 m m"
-if have textures/chess.jpg; then
-  picture p4-textured-board "8 F5 Up Up" --texture "$models/textures/chess.jpg"
-fi
-if have textures/UV.jpg; then
-  picture p4-textured-sphere "5 F7" --texture "$models/textures/UV.jpg"
-fi
+picture p4-textured-board "8 F5 Up Up" --texture "$models/textures/chess.jpg"
+picture p4-textured-sphere "5 F7" --texture "$models/textures/UV.jpg"
 picture p5-parallel-projection "2 v Left Up"
 picture p5-array-pick "2 9 pick:320,240 Left"
 picture viewer-help-overlay "7 F4 PgUp PgUp PgUp h"

@@ -53,7 +53,7 @@ std::vector<HostileFile> hostileFiles() {
         {"NotPly", "solid cube\n  facet normal 0 0 1\n", {"line 1", "not a PLY file"}},
         {"PngRenamed", "\x89PNG\r\n\x1a\n" + std::string(64, '\x01'), {"line 1", "not a PLY file"}},
         {"JpegRenamed",
-         fileContents(IGSTUDIO_SHARED_MODELS "/textures/UV.jpg"),
+         fileContents(IGSTUDIO_DATA_MODELS "/textures/UV.jpg"),
          {"line 1", "not a PLY file"}},
         {"NulInHeader", nulHeader, {"line 3", "NUL byte"}},
         {"HugeHeaderLine",

@@ -135,7 +135,7 @@ TEST(EnsureVertexNormals, KeepsGoodNormalsAndRepairsOnlyBadOnes) {
 }
 
 TEST(VertexNormals, WithoutTheFaceNormalArrayTheyAreTheSame) {
-    Mesh beethoven = readPly(IGSTUDIO_SHARED_MODELS "/meshes/beethoven.ply").mesh;
+    Mesh beethoven = readPly(IGSTUDIO_DATA_MODELS "/meshes/beethoven.ply").mesh;
     beethoven.triangles.emplace_back(0, 0, 1);  // a degenerate triangle adds nothing
     for (const Mesh& mesh : {beethoven, makeCube(), makeCone(7), Mesh{}}) {
         EXPECT_EQ(vertexNormals(mesh), vertexNormals(mesh, faceNormals(mesh)));

@@ -9,7 +9,7 @@
 namespace igstudio {
 namespace {
 
-const std::string kModels = IGSTUDIO_SHARED_MODELS;
+const std::string kModels = IGSTUDIO_DATA_MODELS;
 
 struct CommandRun {
     int status;

@@ -8,7 +8,7 @@
 namespace igstudio {
 namespace {
 
-const std::filesystem::path kModels = IGSTUDIO_SHARED_MODELS;
+const std::filesystem::path kModels = IGSTUDIO_DATA_MODELS;
 
 struct ModelCounts {
     const char* file;

@@ -20,7 +20,7 @@ namespace {
 using testing::expectWatertightSolid;
 using testing::signedVolume;
 
-const std::filesystem::path kProfiles = std::filesystem::path(IGSTUDIO_SHARED_MODELS) / "profiles";
+const std::filesystem::path kProfiles = std::filesystem::path(IGSTUDIO_DATA_MODELS) / "profiles";
 
 std::vector<glm::vec3> profile(const std::string& name) {
     return readPlyPoints(kProfiles / name);

@@ -5,7 +5,7 @@ function(igstudio_gui_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE igstudio_app Qt6::Test)
   target_compile_definitions(${name} PRIVATE
-    IGSTUDIO_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
+    IGSTUDIO_DATA_MODELS="${PROJECT_SOURCE_DIR}/data/models")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction()

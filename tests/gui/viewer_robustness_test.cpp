@@ -103,7 +103,7 @@ class ViewerRobustnessTest : public QObject {
 
     // Whatever is wrong with the file, the model on screen stays, pixel for pixel.
     void failedLoadsKeepTheCurrentScene() {
-        QCOMPARE(window_->openModel(IGSTUDIO_SHARED_MODELS "/meshes/beethoven.ply"), QString());
+        QCOMPARE(window_->openModel(IGSTUDIO_DATA_MODELS "/meshes/beethoven.ply"), QString());
         QTest::keyClick(view(), Qt::Key_6);
         QTest::keyClick(view(), Qt::Key_F4);
         const QImage before = frame();
@@ -202,7 +202,7 @@ class ViewerRobustnessTest : public QObject {
             QVERIFY2(key.has_value(), binding.key.data());
             keys.push_back(*key);
         }
-        QCOMPARE(window_->openModel(IGSTUDIO_SHARED_MODELS "/meshes/ant.ply"), QString());
+        QCOMPARE(window_->openModel(IGSTUDIO_DATA_MODELS "/meshes/ant.ply"), QString());
         std::mt19937 random(20261213);
         const auto below = [&](int n) {
             return std::uniform_int_distribution<int>(0, n - 1)(random);

@@ -37,7 +37,7 @@ namespace igstudio {
 
 namespace {
 
-const QString kModels = IGSTUDIO_SHARED_MODELS;
+const QString kModels = IGSTUDIO_DATA_MODELS;
 
 // Drags `files` onto `target` and drops them, as the window system delivers a drop.
 bool dropFiles(QWidget* target, const QStringList& files) {
