@@ -15,8 +15,9 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "graphics")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # OpenGL comes from Mesa's drivers, loaded at run time by glvnd (not a link dependency); the
-# help overlay draws with DejaVu Sans Mono.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, libegl-mesa0, libglx-mesa0, fonts-dejavu-core")
+# help overlay draws with DejaVu Sans Mono; textures in WEBP and other formats beyond PNG and JPEG
+# are read by the Qt image plugins.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, libegl-mesa0, libglx-mesa0, fonts-dejavu-core, qt6-image-formats-plugins")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "graphviz")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -18,6 +18,8 @@ void saveImage(const RgbaImage& image, const std::string& file) {
 
 RgbaImage loadImage(const std::string& file) {
     QImageReader reader(QString::fromStdString(file));
+    // Course textures circulate as WEBP or PNG files named .jpeg: the bytes decide.
+    reader.setDecideFormatFromContent(true);
     QImage image = reader.read();
     if (image.isNull()) {
         throw LoadError(file + ": cannot read the image: " + reader.errorString().toStdString());

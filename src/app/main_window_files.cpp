@@ -32,9 +32,9 @@ bool isPly(const QString& file) {
     return QFileInfo(file).suffix().compare("ply", Qt::CaseInsensitive) == 0;
 }
 
+// By content, as the texture reader decides: a WEBP named .jpeg is an image.
 bool isImage(const QString& file) {
-    return QImageReader::supportedImageFormats().contains(
-        QFileInfo(file).suffix().toLower().toUtf8());
+    return !QImageReader::imageFormat(file).isEmpty();
 }
 
 // The local files among a drag's URLs that the window can open.

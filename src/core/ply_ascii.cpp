@@ -158,7 +158,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
         }
         const std::uint64_t firstFace = std::clamp(firstLine, faceBegin, faceEnd) - faceBegin;
         sinks[k].emplace(context.mesh.triangles, static_cast<std::size_t>(firstFace),
-                         context.layout.vertexCount, chunks == 1);
+                         context.layout.vertexCount, chunks == 1, context.indexBase);
         if (errors[k]) {
             return;
         }

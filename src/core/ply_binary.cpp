@@ -539,7 +539,7 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
                 prefaultFromTheEnd(triangles, triangles + context.triangleSlots, filledBytes);
             },
             [&] {
-                faceSink.emplace(context.mesh.triangles, vertexCount);
+                faceSink.emplace(context.mesh.triangles, vertexCount, context.indexBase);
                 trianglesOnly = BinaryReader<Swap>(context, *faceSink)
                                     .readPackedTriangles(packed->first, filledBytes);
             });
@@ -561,7 +561,7 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
     if (triangles && *triangles > context.mesh.triangles.capacity()) {
         reserveWithHugePages(context.mesh.triangles, *triangles);
     }
-    TriangleSink faceSink(context.mesh.triangles, vertexCount);
+    TriangleSink faceSink(context.mesh.triangles, vertexCount, context.indexBase);
     if (split) {
         // Faces of any kind from where they start, on their own thread, while this one reads
         // the elements before them.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <span>
@@ -38,6 +39,9 @@ struct PlyBodyContext {
     // all there is. With a file, readers copy blocks out of it (BlockFetcher) and may discard
     // the mapping's pages they have read (ConsumedPages).
     int fileDescriptor = -1;
+    // The number the faces give the first vertex: 0, or 1 when a first read found the file
+    // counting from 1 (numbersVerticesFromOne).
+    std::uint32_t indexBase = 0;
 };
 
 // First touch of the vertex arrays, within the capacity already reserved.

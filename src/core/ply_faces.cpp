@@ -18,6 +18,7 @@ void FaceDropStats::merge(const FaceDropStats& later) {
     }
     outOfRange += later.outOfRange;
     degenerate += later.degenerate;
+    outOfRangeFromOne += later.outOfRangeFromOne;
 }
 
 std::string FaceDropStats::outOfRangeWarning(const std::string& source,
@@ -42,12 +43,37 @@ std::string FaceDropStats::degenerateWarning(const std::string& source) const {
            " with fewer than 3 vertices; the first is face " + std::to_string(firstDegenerateFace);
 }
 
-void TriangleSink::dropOutOfRange(std::uint64_t face, std::int64_t index) {
+void TriangleSink::dropOutOfRangeTriangle(std::uint64_t face, std::uint32_t a, std::uint32_t b,
+                                          std::uint32_t c, bool signedIndices) {
+    const std::uint32_t bad = a >= vertexCount_ ? a : (b >= vertexCount_ ? b : c);
+    const std::uint32_t written = bad + indexBase_;
+    // Unsigned: a written 0 wraps past the count.
+    const bool inRangeFromOne =
+        a - 1 < vertexCount_ && b - 1 < vertexCount_ && c - 1 < vertexCount_;
+    dropOutOfRange(face,
+                   signedIndices ? static_cast<std::int64_t>(static_cast<std::int32_t>(written))
+                                 : static_cast<std::int64_t>(written),
+                   inRangeFromOne);
+}
+
+void TriangleSink::dropOutOfRange(std::uint64_t face, std::int64_t index, bool inRangeFromOne) {
     if (stats_.outOfRange == 0) {
         stats_.firstOutOfRangeFace = face;
         stats_.firstOutOfRangeIndex = index;
     }
     ++stats_.outOfRange;
+    if (!inRangeFromOne) {
+        ++stats_.outOfRangeFromOne;
+    }
+}
+
+bool numbersVerticesFromOne(const FaceDropStats& dropped,
+                            std::span<const glm::uvec3> keptTriangles) {
+    if (dropped.outOfRange == 0 || dropped.outOfRangeFromOne > 0) {
+        return false;
+    }
+    return std::none_of(keptTriangles.begin(), keptTriangles.end(),
+                        [](const glm::uvec3& t) { return t.x == 0 || t.y == 0 || t.z == 0; });
 }
 
 void TriangleSink::addPolygon(std::uint64_t face, std::span<const std::int64_t> indices) {
@@ -58,17 +84,22 @@ void TriangleSink::addPolygon(std::uint64_t face, std::span<const std::int64_t> 
         ++stats_.degenerate;
         return;
     }
+    const auto count = static_cast<std::int64_t>(vertexCount_);
+    const auto base = static_cast<std::int64_t>(indexBase_);
     for (const std::int64_t index : indices) {
-        if (index < 0 || index >= static_cast<std::int64_t>(vertexCount_)) {
-            dropOutOfRange(face, index);
+        if (index - base < 0 || index - base >= count) {
+            const bool inRangeFromOne =
+                std::all_of(indices.begin(), indices.end(),
+                            [count](std::int64_t i) { return i >= 1 && i <= count; });
+            dropOutOfRange(face, index, inRangeFromOne);
             return;
         }
     }
     // A fan around the first corner: exact for the convex polygons files contain.
-    const auto first = static_cast<std::uint32_t>(indices[0]);
+    const auto first = static_cast<std::uint32_t>(indices[0] - base);
     for (std::size_t i = 1; i + 1 < indices.size(); ++i) {
-        push(face, glm::uvec3(first, static_cast<std::uint32_t>(indices[i]),
-                              static_cast<std::uint32_t>(indices[i + 1])));
+        push(face, glm::uvec3(first, static_cast<std::uint32_t>(indices[i] - base),
+                              static_cast<std::uint32_t>(indices[i + 1] - base)));
     }
 }
 

@@ -16,6 +16,8 @@ struct FaceDropStats {
     std::int64_t firstOutOfRangeIndex = 0;
     std::uint64_t degenerate = 0;  // fewer than 3 indices
     std::uint64_t firstDegenerateFace = 0;
+    // Dropped faces that would not be in range either if the file numbered its vertices from 1.
+    std::uint64_t outOfRangeFromOne = 0;
 
     // `later` holds the stats of faces that come after all of ours in the file.
     void merge(const FaceDropStats& later);
@@ -31,31 +33,40 @@ struct FaceDropStats {
 // next run (another thread), so from then on the run's triangles go to its own vector; a run
 // that is the only one may use every slot.
 // Faces that reference a missing vertex or have fewer than 3 indices are dropped and counted.
+// `indexBase` is the number the file gives its first vertex: 0, or 1 for the files that count
+// from 1 (see numbersVerticesFromOne).
 class TriangleSink {
   public:
     TriangleSink(std::span<glm::uvec3> triangles, std::size_t firstFace, std::uint32_t vertexCount,
-                 bool onlyRun)
+                 bool onlyRun, std::uint32_t indexBase = 0)
         : triangles_(triangles),
           firstFace_(firstFace),
           vertexCount_(vertexCount),
+          indexBase_(indexBase),
           onlyRun_(onlyRun) {}
 
     // The only run of the faces, appending to `triangles` (empty, with room reserved for one
     // triangle per face): nothing is written twice, as the slots of a sized array would be
     // (zeroed by the resize first).
-    TriangleSink(std::vector<glm::uvec3>& triangles, std::uint32_t vertexCount)
-        : firstFace_(0), vertexCount_(vertexCount), onlyRun_(true), appendTo_(&triangles) {}
+    TriangleSink(std::vector<glm::uvec3>& triangles, std::uint32_t vertexCount,
+                 std::uint32_t indexBase = 0)
+        : firstFace_(0),
+          vertexCount_(vertexCount),
+          indexBase_(indexBase),
+          onlyRun_(true),
+          appendTo_(&triangles) {}
 
     // Indices as read from a 32-bit field: a negative int32 reinterpreted is >= any count we
     // accept, so one unsigned comparison checks both ends. `signedIndices` says how the
     // warning shows a bad index: as the int32 or the uint32 the file holds.
+    // With base 1, a written 0 wraps to a value past every count, so it is dropped too.
     void addTriangle(std::uint64_t face, std::uint32_t a, std::uint32_t b, std::uint32_t c,
                      bool signedIndices) {
+        a -= indexBase_;
+        b -= indexBase_;
+        c -= indexBase_;
         if (a >= vertexCount_ || b >= vertexCount_ || c >= vertexCount_) {
-            const std::uint32_t bad = a >= vertexCount_ ? a : (b >= vertexCount_ ? b : c);
-            dropOutOfRange(face, signedIndices
-                                     ? static_cast<std::int64_t>(static_cast<std::int32_t>(bad))
-                                     : static_cast<std::int64_t>(bad));
+            dropOutOfRangeTriangle(face, a, b, c, signedIndices);
             return;
         }
         push(face, glm::uvec3(a, b, c));
@@ -83,17 +94,26 @@ class TriangleSink {
             overflow_.push_back(triangle);
         }
     }
-    void dropOutOfRange(std::uint64_t face, std::int64_t index);
+    void dropOutOfRangeTriangle(std::uint64_t face, std::uint32_t a, std::uint32_t b,
+                                std::uint32_t c, bool signedIndices);
+    void dropOutOfRange(std::uint64_t face, std::int64_t index, bool inRangeFromOne);
 
     std::span<glm::uvec3> triangles_;
     std::size_t firstFace_;
     std::size_t written_ = 0;
     std::uint32_t vertexCount_;
+    std::uint32_t indexBase_;
     bool onlyRun_;
     std::vector<glm::uvec3> overflow_;
     std::vector<glm::uvec3>* appendTo_ = nullptr;
     FaceDropStats stats_;
 };
+
+// Whether a file's faces number its vertices from 1: some faces were dropped, every one of them
+// would be in range counting from 1, and no face kept uses vertex 0. (Then the largest index
+// is exactly the vertex count.) A face list that uses index 0 somewhere is never read from 1.
+[[nodiscard]] bool numbersVerticesFromOne(const FaceDropStats& dropped,
+                                          std::span<const glm::uvec3> keptTriangles);
 
 // Joins the sinks' output (in file order) into `triangles`, whose storage holds their regions.
 void assembleTriangles(std::vector<glm::uvec3>& triangles, std::span<const TriangleSink> sinks);

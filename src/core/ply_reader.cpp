@@ -56,7 +56,8 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyReadOptions& opti
 }
 
 PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceName,
-                        const PlyReadOptions& options, int fileDescriptor) {
+                        const PlyReadOptions& options, int fileDescriptor,
+                        std::uint32_t indexBase = 0) {
     PlyReadResult result;
     result.header = parsePlyHeader(bytes, sourceName);
     const PlyHeader& header = result.header;
@@ -72,11 +73,25 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
     reserveMesh(layout, vertexSlots, triangleSlots, options.verticesOnly, result.mesh);
 
     const PlyBodyContext context{
-        bytes,         header,        layout,
-        sourceName,    result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
-        vertexSlots,   triangleSlots, options.verticesOnly,
-        fileDescriptor};
+        bytes,          header,        layout,
+        sourceName,     result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
+        vertexSlots,    triangleSlots, options.verticesOnly,
+        fileDescriptor, indexBase};
     const FaceDropStats dropped = readBody(context, options, capacity);
+    if (indexBase == 0 && numbersVerticesFromOne(dropped, result.mesh.triangles)) {
+        // Rare enough (a few course files) that reading the body again costs nothing that
+        // matters, and the fast paths stay free of any bookkeeping for it.
+        const std::uint32_t vertexCount = layout.vertexCount;
+        result.mesh = Mesh{};  // the second read's arrays take its place, not add to it
+        PlyReadResult fromOne = readBytes(bytes, sourceName, options, fileDescriptor, 1);
+        fromOne.warnings.insert(
+            fromOne.warnings.begin(),
+            sourceName +
+                ": the faces number the vertices from 1 (no index is 0 and the largest is " +
+                std::to_string(vertexCount) +
+                ", the vertex count): read them as 1-based, every index minus one");
+        return fromOne;
+    }
 
     if (layout.faceElement != kNoIndex) {
         result.faceCount = header.elements[layout.faceElement].count;

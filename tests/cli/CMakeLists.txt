@@ -5,7 +5,7 @@ add_executable(cli_tests ${IGSTUDIO_CLI_TEST_SOURCES})
 target_link_libraries(cli_tests PRIVATE Qt6::Gui GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE IGSTUDIO_BINARY="$<TARGET_FILE:igstudio>"
                                              IGSTUDIO_VERSION="${PROJECT_VERSION}"
-  IGSTUDIO_DATA_MODELS="${PROJECT_SOURCE_DIR}/data/models")
+  IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
 add_dependencies(cli_tests igstudio)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 

@@ -106,4 +106,23 @@ TEST_F(Cli, RenderWithATextureShowsItOnTheChessBoard) {
     EXPECT_EQ(board.pixel(100, 75), qRgb(255, 0, 0));
 }
 
+// Course textures circulate as WEBP or PNG files named .jpeg: images are read by content.
+TEST_F(Cli, ATextureIsReadByItsContentWhateverItsSuffix) {
+    QImage red(16, 16, QImage::Format_RGB32);
+    red.fill(QColor(255, 0, 0));
+    for (const char* format : {"WEBP", "PNG"}) {
+        SCOPED_TRACE(format);
+        const std::string texture = file((std::string("texture-") + format + ".jpeg").c_str());
+        ASSERT_TRUE(red.save(QString::fromStdString(texture), format, 100));
+        const Result run = igstudio("render --no-axes --size 200x150 --texture " + texture +
+                                    " --keys \"8 F5\" -o " + file("board.png"));
+        ASSERT_EQ(run.status, 0) << run.output;
+        const QImage board(QString::fromStdString(file("board.png")));
+        const QRgb centre = board.pixel(100, 75);
+        EXPECT_GE(qRed(centre), 250);
+        EXPECT_LE(qGreen(centre), 5);
+        EXPECT_LE(qBlue(centre), 5);
+    }
+}
+
 }  // namespace

@@ -16,7 +16,7 @@ struct ModelCounts {
     std::size_t faces;
 };
 
-// The counts every file's header declares (see ../shared/models/README.md).
+// The counts every file's header declares (see data/models/README.md).
 constexpr ModelCounts kMeshes[] = {
     {"meshes/beethoven.ply", 2521, 5030},
     {"meshes/icosahedron_ascii.ply", 12, 20},

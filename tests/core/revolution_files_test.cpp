@@ -1,4 +1,4 @@
-// Solids of revolution from the profile files users actually have (../shared/models/profiles).
+// Solids of revolution from the profile files users actually have (data/models/profiles).
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ std::vector<glm::vec3> profile(const std::string& name) {
     return readPlyPoints(kProfiles / name);
 }
 
-// The axis each file is drawn for (see ../shared/models/README.md).
+// The axis each file is drawn for (see data/models/README.md).
 Axis intendedAxis(const std::string& name) {
     if (name == "peonX.ply") {
         return Axis::X;

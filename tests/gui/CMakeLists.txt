@@ -5,7 +5,7 @@ function(igstudio_gui_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE igstudio_app Qt6::Test)
   target_compile_definitions(${name} PRIVATE
-    IGSTUDIO_DATA_MODELS="${PROJECT_SOURCE_DIR}/data/models")
+    IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction()
