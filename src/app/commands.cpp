@@ -5,6 +5,7 @@
 
 #include "app/export_command.hpp"
 #include "app/graph_command.hpp"
+#include "app/record_command.hpp"
 #include "app/render_command.hpp"
 #include "app/viewer_app.hpp"
 
@@ -18,6 +19,9 @@ int runQtCommands(int argc, char** argv) {
                      : std::vector<std::string>(args.begin() + 1, args.end());
     if (command == "render") {
         return runRenderCommand(rest);
+    }
+    if (command == "record") {
+        return runRecordCommand(rest);
     }
     if (command == "export") {
         return runExportCommand(rest);

@@ -24,15 +24,19 @@ RgbaImage loadImage(const std::string& file) {
     if (image.isNull()) {
         throw LoadError(file + ": cannot read the image: " + reader.errorString().toStdString());
     }
-    image = image.convertToFormat(QImage::Format_RGBA8888);
+    return toRgbaImage(image);
+}
+
+RgbaImage toRgbaImage(const QImage& image) {
+    const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
     RgbaImage result;
-    result.width = image.width();
-    result.height = image.height();
+    result.width = rgba.width();
+    result.height = rgba.height();
     const std::size_t row = static_cast<std::size_t>(result.width) * 4U;
     result.pixels.resize(row * static_cast<std::size_t>(result.height));
     for (int y = 0; y < result.height; ++y) {
-        std::memcpy(result.pixels.data() + static_cast<std::size_t>(y) * row,
-                    image.constScanLine(y), row);
+        std::memcpy(result.pixels.data() + static_cast<std::size_t>(y) * row, rgba.constScanLine(y),
+                    row);
     }
     return result;
 }

@@ -4,10 +4,15 @@
 
 #include "render/image.hpp"
 
+class QImage;
+
 namespace igstudio {
 
 // Writes a PNG (or any format Qt knows by the file's suffix). Throws LoadError on failure.
 void saveImage(const RgbaImage& image, const std::string& file);
+
+// Any QImage as RGBA pixels, rows top-down.
+[[nodiscard]] RgbaImage toRgbaImage(const QImage& image);
 
 // Reads an image file into RGBA pixels. Throws LoadError naming the file and why.
 [[nodiscard]] RgbaImage loadImage(const std::string& file);

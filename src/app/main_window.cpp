@@ -16,6 +16,7 @@
 #include "app/control_panel.hpp"
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
+#include "app/window_recorder.hpp"
 #include "scene/status_text.hpp"
 
 namespace igstudio {
@@ -27,6 +28,7 @@ MainWindow::MainWindow() {
     setCentralWidget(view_);
     panel_ = new ControlPanel(viewer_, this);
     addDockWidget(Qt::RightDockWidgetArea, panel_);
+    recorder_ = new WindowRecorder(view_, this);
     status_ = new QLabel(this);
     // The whole state is one long line: on a narrow window it wraps rather than being cut.
     status_->setWordWrap(true);
@@ -42,6 +44,15 @@ MainWindow::MainWindow() {
     connect(view_, &QOpenGLWidget::frameSwapped, this, &MainWindow::refreshStatus);
     connect(view_, &ViewerWidget::pickReported, this, &MainWindow::showMessage);
     connect(panel_, &ControlPanel::changed, view_, &ViewerWidget::sceneChanged);
+    connect(recorder_, &WindowRecorder::frameRecorded, this, [this] {
+        showMessage(QString("recording %1 s to %2")
+                        .arg(recorder_->seconds(), 0, 'f', 1)
+                        .arg(recorder_->file()));
+    });
+    connect(recorder_, &WindowRecorder::failed, this, [this](const QString& message) {
+        recordAction_->setText("Record &video...");
+        fail(message);
+    });
     view_->setApplicationActionHandler([this](Action action) {
         if (action == Action::OpenModel) {
             chooseModel();
@@ -60,6 +71,7 @@ MainWindow::MainWindow() {
 MainWindow::~MainWindow() = default;
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    stopRecording();  // a recording in progress is kept, finished, not lost
     QSettings settings;
     settings.setValue(settings_keys::kGeometry, saveGeometry());
     settings.setValue(settings_keys::kWindowState, saveState());
@@ -89,6 +101,7 @@ void MainWindow::buildFileMenu() {
     add("saveScreenshot", "Save &screenshot", [this] {
         saveScreenshot();
     })->setShortcut(QKeySequence(Qt::Key_F12));
+    recordAction_ = add("recordVideo", "Record &video...", &MainWindow::chooseRecording);
     file->addSeparator();
     add("quit", "&Quit", &QWidget::close)->setShortcut(QKeySequence::Quit);
 }
@@ -104,6 +117,9 @@ void MainWindow::buildViewMenu() {
         viewer_.setAxesVisible(on);
         view_->sceneChanged();
     });
+    QAction* background = viewMenu->addAction("&Background colour...");
+    background->setObjectName("backgroundColour");
+    connect(background, &QAction::triggered, this, &MainWindow::chooseBackground);
     QAction* panel = panel_->toggleViewAction();
     panel->setText("&Panel");
     panel->setObjectName("panel");

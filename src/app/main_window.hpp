@@ -12,6 +12,7 @@ namespace igstudio {
 
 class ControlPanel;
 class ViewerWidget;
+class WindowRecorder;
 
 // The main window: menus, the 3D view, the side panel and a status line. Owns the Viewer.
 // Every file operation has a method without a dialog (used by the menus after their dialog,
@@ -38,6 +39,11 @@ class MainWindow : public QMainWindow {
     // Saves the 3D view as a PNG with a timestamped name in `directory` (default: the current
     // directory if writable, else the Pictures folder). Returns the file written, or empty.
     QString saveScreenshot(const QString& directory = QString());
+    // Records what the 3D view shows into `file` (.mp4, .webm, .gif or a PNG sequence pattern)
+    // until stopRecording(); the message line shows the time recorded.
+    QString startRecording(const QString& file);
+    QString stopRecording();
+    [[nodiscard]] WindowRecorder* recorder() { return recorder_; }
 
     [[nodiscard]] Viewer& viewer() { return viewer_; }
     [[nodiscard]] ViewerWidget* view() { return view_; }
@@ -61,6 +67,8 @@ class MainWindow : public QMainWindow {
     void chooseProfile();
     void chooseTexture();
     void chooseExport();
+    void chooseRecording();
+    void chooseBackground();
     void showKeys();
     void showAbout();
     void showMessage(const QString& message);
@@ -72,6 +80,8 @@ class MainWindow : public QMainWindow {
     ViewerWidget* view_ = nullptr;
     ControlPanel* panel_ = nullptr;
     QAction* helpAction_ = nullptr;
+    QAction* recordAction_ = nullptr;
+    WindowRecorder* recorder_ = nullptr;
     QDialog* keysDialog_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* message_ = nullptr;

@@ -1,4 +1,5 @@
 // MainWindow's file operations: open, export, screenshot, drag and drop, remembered folders.
+#include <QColorDialog>
 #include <QDateTime>
 #include <QDir>
 #include <QDragEnterEvent>
@@ -18,6 +19,7 @@
 #include "app/profile_dialog.hpp"
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
+#include "app/window_recorder.hpp"
 #include "core/load_error.hpp"
 #include "core/ply_writer.hpp"
 #include "scene/flatten.hpp"
@@ -163,6 +165,51 @@ QString MainWindow::saveScreenshot(const QString& directory) {
     }
     showMessage("screenshot saved to " + file);
     return file;
+}
+
+QString MainWindow::startRecording(const QString& file) {
+    if (const QString problem = recorder_->start(file); !problem.isEmpty()) {
+        return fail(problem);
+    }
+    recordAction_->setText("Stop &video recording");
+    return {};
+}
+
+QString MainWindow::stopRecording() {
+    if (!recorder_->recording()) {
+        return {};
+    }
+    recordAction_->setText("Record &video...");
+    if (const QString problem = recorder_->stop(); !problem.isEmpty()) {
+        return fail(problem);
+    }
+    showMessage(
+        QString("recorded %1 s to %2").arg(recorder_->seconds(), 0, 'f', 1).arg(recorder_->file()));
+    return {};
+}
+
+void MainWindow::chooseRecording() {
+    if (recorder_->recording()) {
+        stopRecording();
+        return;
+    }
+    const QString file = QFileDialog::getSaveFileName(
+        this, "Record the view as a video", QDir(lastDirectory()).filePath("igstudio.mp4"),
+        "Videos (*.mp4 *.webm *.gif)");
+    if (!file.isEmpty()) {
+        rememberDirectory(file);
+        startRecording(file);
+    }
+}
+
+void MainWindow::chooseBackground() {
+    const glm::vec3 now = viewer_.background();
+    const QColor colour =
+        QColorDialog::getColor(QColor::fromRgbF(now.x, now.y, now.z), this, "Background colour");
+    if (colour.isValid()) {
+        viewer_.setBackground(glm::vec3(colour.redF(), colour.greenF(), colour.blueF()));
+        view_->sceneChanged();
+    }
 }
 
 void MainWindow::chooseModel() {

@@ -4,16 +4,11 @@
 #include <chrono>
 #include <iostream>
 
-#include "app/help_overlay.hpp"
+#include "app/headless_view.hpp"
 #include "app/image_io.hpp"
 #include "app/state_options.hpp"
-#include "app/usage_error.hpp"
 #include "core/load_error.hpp"
-#include "render/framebuffer.hpp"
-#include "render/headless_context.hpp"
 #include "render/render_sync.hpp"
-#include "render/renderer.hpp"
-#include "scene/replay.hpp"
 
 namespace igstudio {
 
@@ -40,36 +35,22 @@ int runRenderCommand(const std::vector<std::string>& args) {
         return *done;
     }
     try {
-        Viewer viewer;
-        applyStateOptions(viewer, options);
-        HeadlessContext context;
-        Renderer renderer;
-        if (options.textureFile) {
-            renderer.setTexture(loadImage(*options.textureFile));
-        }
-        Framebuffer target(Framebuffer::Kind::Colour, options.width, options.height);
-        const PickFunction pick = [&](const Frame& frame, int x, int y) {
-            return renderer.pick(frame, options.width, options.height, x, y, target.id());
-        };
-        replayEvents(viewer, options.events, pick, std::cout);
-        if (viewer.helpVisible()) {
-            renderer.setOverlay(drawHelpOverlayHeadless(options.width, options.height));
-        }
-        const Frame frame = viewer.buildFrame();
+        HeadlessView view(options);
+        const Frame frame = view.viewer().buildFrame();
         const int count = options.frames.value_or(1);
         std::vector<double> times;
         for (int i = 0; i < count; ++i) {
             const auto start = std::chrono::steady_clock::now();
-            renderer.render(frame, options.width, options.height, target.id());
+            view.draw(frame);
             waitForGpu();
             times.push_back(
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count());
         }
-        for (const std::string& error : renderer.takeErrors()) {
+        for (const std::string& error : view.takeErrors()) {
             std::cerr << "igstudio: " << error << "\n";
         }
-        saveImage(target.readColour(), *options.output);
+        saveImage(view.read(), *options.output);
         if (options.frames) {
             printFrameTimes(times);
         }

@@ -44,7 +44,59 @@ void parseSize(const std::string& text, StateOptions& options) {
     }
 }
 
+// f3d's spelling of the size: W,H.
+void parseResolution(const std::string& text, StateOptions& options) {
+    const std::size_t comma = text.find(',');
+    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
+        throw UsageError("--resolution needs WIDTH,HEIGHT in whole pixels, e.g. 800,600, not '" +
+                         text + "'");
+    }
+    std::string asSize = text;
+    asSize[comma] = 'x';
+    try {
+        parseSize(asSize, options);
+    } catch (const UsageError&) {
+        throw UsageError("--resolution needs WIDTH,HEIGHT in whole pixels from 1 to " +
+                         std::to_string(kMaxSide) + ", e.g. 800,600, not '" + text + "'");
+    }
+}
+
 }  // namespace
+
+glm::vec3 parseColour(const std::string& text, const std::string& option) {
+    const std::string expected =
+        option + " takes #RRGGBB or R,G,B with each part from 0 to 1, not '" + text + "'";
+    glm::vec3 colour(0.0F);
+    if (text.size() == 7 && text[0] == '#') {
+        for (int c = 0; c < 3; ++c) {
+            unsigned value = 0;
+            const char* begin = text.data() + 1 + 2 * c;
+            const auto [end, error] = std::from_chars(begin, begin + 2, value, 16);
+            if (error != std::errc() || end != begin + 2) {
+                throw UsageError(expected);
+            }
+            colour[c] = static_cast<float>(value) / 255.0F;
+        }
+        return colour;
+    }
+    std::size_t from = 0;
+    for (int c = 0; c < 3; ++c) {
+        const std::size_t comma = c < 2 ? text.find(',', from) : text.size();
+        if (comma == std::string::npos) {
+            throw UsageError(expected);
+        }
+        float value = -1.0F;
+        const char* begin = text.data() + from;
+        const char* stop = text.data() + comma;
+        const auto [end, error] = std::from_chars(begin, stop, value);
+        if (error != std::errc() || end != stop || !(value >= 0.0F && value <= 1.0F)) {
+            throw UsageError(expected);
+        }
+        colour[c] = value;
+        from = comma + 1;
+    }
+    return colour;
+}
 
 StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowFrames,
                                bool allowAscii) {
@@ -61,6 +113,12 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             options.help = true;
         } else if (arg == "--size") {
             parseSize(value(), options);
+        } else if (arg == "--resolution") {
+            parseResolution(value(), options);
+        } else if (arg == "--background-color") {
+            options.background = parseColour(value(), arg);
+        } else if (arg == "--no-background") {
+            options.transparentBackground = true;
         } else if (arg == "--no-axes") {
             options.axes = false;
         } else if (arg == "--ply") {
@@ -127,7 +185,10 @@ std::optional<int> parseCommandOptions(const std::vector<std::string>& args, boo
 
 std::string stateOptionsHelp() {
     return "STATE options:\n"
-           "  --size WxH          frame size (default 800x600)\n"
+           "  --size WxH          frame size (default 800x600); also --resolution W,H\n"
+           "  -o FILE             the output; also --output FILE\n"
+           "  --background-color C  #RRGGBB or R,G,B in 0..1 (default #EDEDE8)\n"
+           "  --no-background     a transparent background (PNG output)\n"
            "  --no-axes           draw without the axes\n"
            "  --ply FILE          mesh for object 6\n"
            "  --profile FILE      a profile PLY revolved into object 6\n"
@@ -141,6 +202,10 @@ std::string stateOptionsHelp() {
 void applyStateOptions(Viewer& viewer, const StateOptions& options) {
     viewer.setAxesVisible(options.axes);
     viewer.setViewportSize(options.width, options.height);
+    if (options.background) {
+        viewer.setBackground(*options.background);
+    }
+    viewer.setTransparentBackground(options.transparentBackground);
     if (options.plyFile) {
         LoadedModel model = loadModel(*options.plyFile);
         for (const std::string& warning : model.warnings) {

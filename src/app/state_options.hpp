@@ -1,5 +1,6 @@
 #pragma once
 
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct StateOptions {
     std::string axis = "y";
     int sides = 32;
     std::optional<std::string> textureFile;
+    std::optional<glm::vec3> background;
+    bool transparentBackground = false;
     std::optional<int> frames;
     std::vector<InputEvent> events;
     std::optional<std::string> output;
@@ -38,6 +41,9 @@ struct StateOptions {
                                                      bool allowFrames, bool allowAscii,
                                                      const char* usage, const char* missingOutput,
                                                      StateOptions& options);
+
+// A colour as f3d writes it, `R,G,B` in 0..1, or as `#RRGGBB`. Throws UsageError.
+[[nodiscard]] glm::vec3 parseColour(const std::string& text, const std::string& option);
 
 // The usage text of the STATE options, for --help.
 [[nodiscard]] std::string stateOptionsHelp();

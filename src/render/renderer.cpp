@@ -240,7 +240,13 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
     glEnable(GL_PROGRAM_POINT_SIZE);
-    glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0F);
+    // A transparent background is cleared to black with alpha 0, so that anti-aliased edges
+    // come out premultiplied and can be divided back (image readers expect straight alpha).
+    if (frame.transparentBackground) {
+        glClearColor(0.0F, 0.0F, 0.0F, 0.0F);
+    } else {
+        glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0F);
+    }
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 

@@ -48,6 +48,8 @@ struct Frame {
     glm::mat4 projection{1.0F};
     glm::vec3 eye{0.0F};
     glm::vec3 background{0.93F, 0.93F, 0.91F};
+    // Cleared to alpha 0 instead of `background`, for images with a transparent background.
+    bool transparentBackground = false;
     bool axes = true;
     float axesLength = 1.0F;
     Layers layers;

@@ -410,6 +410,12 @@ void Viewer::setDofSpeed(int index, double speed) {
     objects_->crane.dof(index).setSpeed(speed);
 }
 
+void Viewer::turnCamera(double yawDegrees) {
+    if (std::isfinite(yawDegrees)) {
+        camera_.orbit(static_cast<float>(std::fmod(yawDegrees, 360.0)), 0.0F);
+    }
+}
+
 void Viewer::setViewportSize(int width, int height) {
     viewportWidth_ = std::max(width, 1);
     viewportHeight_ = std::max(height, 1);
@@ -423,6 +429,8 @@ Frame Viewer::buildFrame() const {
     frame.projection = camera_.projectionMatrix(aspect);
     frame.eye = camera_.eye();
     frame.axes = axes_;
+    frame.background = background_;
+    frame.transparentBackground = transparentBackground_;
     frame.layers = layers_;
     frame.style = style_;
     frame.selection = selection_;

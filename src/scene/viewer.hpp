@@ -59,6 +59,12 @@ class Viewer {
     [[nodiscard]] FillStyle fillStyle() const { return style_; }
     [[nodiscard]] bool axesVisible() const { return axes_; }
     void setAxesVisible(bool visible) { axes_ = visible; }
+    [[nodiscard]] glm::vec3 background() const { return background_; }
+    void setBackground(const glm::vec3& colour) { background_ = colour; }
+    [[nodiscard]] bool transparentBackground() const { return transparentBackground_; }
+    void setTransparentBackground(bool transparent) { transparentBackground_ = transparent; }
+    // Turns the camera about the up axis (a turntable's step), keeping its target and distance.
+    void turnCamera(double yawDegrees);
     [[nodiscard]] bool animating() const { return animating_; }
     // Whether time changes what is shown (animation on, or the camera gliding to a new target):
     // the window keeps its clock and redraws running while this holds.
@@ -105,6 +111,8 @@ class Viewer {
     Layers layers_;
     FillStyle style_ = FillStyle::Solid;
     bool axes_ = true;
+    glm::vec3 background_{0.93F, 0.93F, 0.91F};
+    bool transparentBackground_ = false;
     bool animating_ = false;
     bool help_ = false;
     bool arrayMode_ = false;

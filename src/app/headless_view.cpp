@@ -1,0 +1,53 @@
+#include "app/headless_view.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include "app/help_overlay.hpp"
+#include "app/image_io.hpp"
+#include "scene/replay.hpp"
+
+namespace igstudio {
+
+HeadlessView::HeadlessView(const StateOptions& options)
+    : target_(Framebuffer::Kind::Colour, options.width, options.height) {
+    applyStateOptions(viewer_, options);
+    if (options.textureFile) {
+        renderer_.setTexture(loadImage(*options.textureFile));
+    }
+    const PickFunction pick = [&](const Frame& frame, int x, int y) {
+        return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
+    };
+    replayEvents(viewer_, options.events, pick, std::cout);
+}
+
+void HeadlessView::draw(const Frame& frame) {
+    if (frame.helpOverlay && !overlayShown_) {
+        renderer_.setOverlay(drawHelpOverlayHeadless(target_.width(), target_.height()));
+        overlayShown_ = true;
+    }
+    renderer_.render(frame, target_.width(), target_.height(), target_.id());
+}
+
+RgbaImage HeadlessView::read() const {
+    RgbaImage image = target_.readColour();
+    if (viewer_.transparentBackground()) {
+        unpremultiplyAlpha(image);
+    }
+    return image;
+}
+
+void unpremultiplyAlpha(RgbaImage& image) {
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) {
+        const unsigned alpha = image.pixels[i + 3];
+        if (alpha == 0 || alpha == 255) {
+            continue;
+        }
+        for (std::size_t c = 0; c < 3; ++c) {
+            const unsigned straight = (image.pixels[i + c] * 255U + alpha / 2) / alpha;
+            image.pixels[i + c] = static_cast<std::uint8_t>(std::min(straight, 255U));
+        }
+    }
+}
+
+}  // namespace igstudio

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/state_options.hpp"
+#include "render/framebuffer.hpp"
+#include "render/headless_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+
+// The viewer drawn off-screen as `render` and `record` draw it: the state the options
+// describe, their --keys replayed (picks printed on stdout), frames drawn into an off-screen
+// target of the options' size and read back. Throws LoadError for unusable files.
+class HeadlessView {
+  public:
+    explicit HeadlessView(const StateOptions& options);
+
+    [[nodiscard]] Viewer& viewer() { return viewer_; }
+    // Draws `frame` (built from the viewer) with the help overlay when it is on.
+    void draw(const Frame& frame);
+    // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
+    // background is transparent.
+    [[nodiscard]] RgbaImage read() const;
+    // GL errors the renderer met, as messages.
+    [[nodiscard]] std::vector<std::string> takeErrors() { return renderer_.takeErrors(); }
+
+  private:
+    Viewer viewer_;
+    HeadlessContext context_;  // before the renderer and the target, which need it current
+    Renderer renderer_;
+    Framebuffer target_;
+    bool overlayShown_ = false;
+};
+
+// Divides colour by alpha where alpha is partial: the renderer's transparent clear leaves
+// anti-aliased edges premultiplied, which image files would show darkened.
+void unpremultiplyAlpha(RgbaImage& image);
+
+}  // namespace igstudio
