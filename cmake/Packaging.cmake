@@ -18,6 +18,8 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # help overlay draws with DejaVu Sans Mono; textures in WEBP and other formats beyond PNG and JPEG
 # are read by the Qt image plugins.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, libegl-mesa0, libglx-mesa0, fonts-dejavu-core, qt6-image-formats-plugins")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "graphviz")
+# `igstudio graph` draws SVG and PDF with Graphviz; `igstudio record` and File > Record video encode
+# videos with the ffmpeg program. Everything else works without them.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "graphviz, ffmpeg")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

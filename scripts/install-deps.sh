@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-image-formats-plugins
   libglm-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libgtest-dev libbenchmark-dev libfast-float-dev libstb-dev
-  graphviz xvfb xauth xdotool imagemagick python3
+  graphviz xvfb xauth xdotool imagemagick python3 ffmpeg
   clang libclang-rt-14-dev
 )
 

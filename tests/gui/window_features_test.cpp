@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -25,6 +26,7 @@
 #include "app/main_window.hpp"
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
+#include "app/window_recorder.hpp"
 #include "core/ply_reader.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
@@ -246,6 +248,41 @@ class WindowFeaturesTest : public QObject {
         QVERIFY(window_->message().contains(folder_->path()));
         const QImage shot(QDir(folder_->path()).filePath(shots.front()));
         QCOMPARE(shot.size(), frame().size());
+    }
+
+    // File > Record video: what the view shows, at the view's size, until stopped; the
+    // message line counts the time. ffprobe reads the file back.
+    void recordVideoRecordsTheViewUntilStopped() {
+        QTest::keyClick(view(), Qt::Key_7);
+        QTest::keyClick(view(), Qt::Key_A);
+        const QString file = folder_->filePath("window.mp4");
+        const QImage shown = frame();  // the size the recording keeps
+        QCOMPARE(window_->startRecording(file), QString());
+        QVERIFY(window_->recorder()->recording());
+        QCOMPARE(child<QAction>("recordVideo")->text(), QString("Stop &video recording"));
+        QTRY_VERIFY_WITH_TIMEOUT(window_->recorder()->frames() >= 8, 60000);
+        QVERIFY(window_->message().startsWith("recording "));
+        QCOMPARE(window_->stopRecording(), QString());
+        QVERIFY(!window_->recorder()->recording());
+        QVERIFY(window_->message().startsWith("recorded "));
+        const int recorded = window_->recorder()->frames();
+        QProcess probe;
+        probe.start("ffprobe",
+                    {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                     "stream=nb_read_frames,width,height", "-of", "csv=p=0", file});
+        QVERIFY(probe.waitForFinished(60000));
+        const QStringList facts = QString(probe.readAllStandardOutput()).trimmed().split(',');
+        QCOMPARE(facts.size(), 3);
+        QCOMPARE(facts[0].toInt(), shown.width() + shown.width() % 2);
+        QCOMPARE(facts[1].toInt(), shown.height() + shown.height() % 2);
+        QCOMPARE(facts[2].toInt(), recorded);
+    }
+
+    void recordingToAnUnknownFormatSaysSoAndRecordsNothing() {
+        const QString file = folder_->filePath("window.avi");
+        QVERIFY(window_->startRecording(file).contains(".mp4"));
+        QVERIFY(!window_->recorder()->recording());
+        QVERIFY(!QFileInfo::exists(file));
     }
 
     void exportWritesTheCurrentObject() {

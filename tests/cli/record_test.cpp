@@ -1,0 +1,250 @@
+// `igstudio record`, backgrounds and f3d's spellings, checked on the files they write: frame
+// counts and sizes from ffprobe, pixels from the frames.
+#include <QImage>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../common/differing_pixels.hpp"
+#include "cli_fixture.hpp"
+
+namespace igstudio::cli {
+namespace {
+
+// What a shell command prints on stdout (ffprobe and ffmpeg here).
+std::string commandOutput(const std::string& command) {
+    std::string output;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) {
+        return output;
+    }
+    std::array<char, 4096> buffer{};
+    while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+        output += buffer.data();
+    }
+    pclose(pipe);
+    return output;
+}
+
+struct VideoFacts {
+    int frames = 0;
+    int width = 0;
+    int height = 0;
+    std::string codec;
+    std::string pixelFormat;
+};
+
+VideoFacts probe(const std::string& file) {
+    std::istringstream line(
+        commandOutput("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                      "stream=codec_name,width,height,pix_fmt,nb_read_frames -of "
+                      "default=noprint_wrappers=1 '" +
+                      file + "'"));
+    VideoFacts facts;
+    std::string entry;
+    while (std::getline(line, entry)) {
+        const std::size_t equals = entry.find('=');
+        const std::string key = entry.substr(0, equals);
+        const std::string value = entry.substr(equals + 1);
+        if (key == "codec_name") {
+            facts.codec = value;
+        } else if (key == "width") {
+            facts.width = std::stoi(value);
+        } else if (key == "height") {
+            facts.height = std::stoi(value);
+        } else if (key == "pix_fmt") {
+            facts.pixelFormat = value;
+        } else if (key == "nb_read_frames") {
+            facts.frames = std::stoi(value);
+        }
+    }
+    return facts;
+}
+
+// Frame `index` of a video, decoded to a PNG.
+QImage videoFrame(const std::string& video, int index, const std::string& png) {
+    commandOutput("ffmpeg -v error -y -i '" + video + "' -vf 'select=eq(n\\," +
+                  std::to_string(index) + ")' -frames:v 1 '" + png + "'");
+    return QImage(QString::fromStdString(png));
+}
+
+class Record : public CliTest {
+  protected:
+    [[nodiscard]] ProcessResult record(const std::vector<std::string>& args) const {
+        std::vector<std::string> all = {"record", "--size", "160x120"};
+        all.insert(all.end(), args.begin(), args.end());
+        return igstudio(all);
+    }
+    [[nodiscard]] bool leftoverPartials() const {
+        for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+            if (entry.path().filename().string().find(".partial-") != std::string::npos) {
+                return true;
+            }
+        }
+        return false;
+    }
+};
+
+TEST_F(Record, EachVideoFormatHasItsFramesSizeAndChangingContent) {
+    struct Case {
+        const char* name;
+        const char* codec;
+    };
+    for (const Case& c :
+         {Case{"crane.mp4", "h264"}, Case{"crane.webm", "vp9"}, Case{"crane.gif", "gif"}}) {
+        SCOPED_TRACE(c.name);
+        const std::string out = path(c.name);
+        const ProcessResult run =
+            record({"--keys", "7 a F4", "--seconds", "1", "--fps", "6", "--turntable", "-o", out});
+        ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+        const VideoFacts facts = probe(out);
+        EXPECT_EQ(facts.codec, c.codec);
+        EXPECT_EQ(facts.frames, 6);
+        EXPECT_EQ(facts.width, 160);
+        EXPECT_EQ(facts.height, 120);
+        if (std::string(c.codec) != "gif") {
+            EXPECT_EQ(facts.pixelFormat, "yuv420p");  // what every player plays
+        }
+        const QImage first = videoFrame(out, 0, path("first.png"));
+        const QImage last = videoFrame(out, 5, path("last.png"));
+        ASSERT_FALSE(first.isNull());
+        ASSERT_FALSE(last.isNull());
+        EXPECT_GT(test::differingPixels(first, last, 24), 100);
+        EXPECT_FALSE(leftoverPartials());
+    }
+}
+
+TEST_F(Record, OddSizesStillMakeAPlayableMp4) {
+    const std::string out = path("odd.mp4");
+    const ProcessResult run =
+        igstudio({"record", "--size", "161x121", "--seconds", "0.2", "--fps", "10", "-o", out});
+    ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+    const VideoFacts facts = probe(out);
+    EXPECT_EQ(facts.frames, 2);
+    EXPECT_EQ(facts.width % 2, 0);
+    EXPECT_EQ(facts.height % 2, 0);
+}
+
+// Frame k of a recording is the state `render --keys "... wait:k/F"` draws.
+TEST_F(Record, PngSequenceFrameKIsTheRenderAfterWaitingKOverF) {
+    const std::string pattern = path("frame-%03d.png");
+    const ProcessResult run =
+        record({"--keys", "7 a F4", "--seconds", "1", "--fps", "4", "-o", pattern});
+    ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+    for (int k = 0; k < 4; ++k) {
+        SCOPED_TRACE(k);
+        char name[32];
+        std::snprintf(name, sizeof(name), "frame-%03d.png", k);
+        const QImage frame(QString::fromStdString(path(name)));
+        ASSERT_FALSE(frame.isNull());
+        const std::string keys = k == 0 ? "7 a F4" : "7 a F4 wait:" + std::to_string(k * 0.25);
+        const ProcessResult still =
+            igstudio({"render", "--size", "160x120", "--keys", keys, "-o", path("still.png")});
+        ASSERT_TRUE(still.exited && still.exitCode == 0) << still.err;
+        const QImage expected(QString::fromStdString(path("still.png")));
+        EXPECT_EQ(test::differingPixels(frame, expected, 2), 0);
+    }
+    EXPECT_FALSE(std::filesystem::exists(path("frame-004.png")));
+    const QImage first(QString::fromStdString(path("frame-000.png")));
+    const QImage last(QString::fromStdString(path("frame-003.png")));
+    EXPECT_GT(test::differingPixels(first, last, 24), 20);  // the crane moved
+}
+
+TEST_F(Record, TurntableTurnsAStillScene) {
+    const std::string pattern = path("turn-%d.png");
+    const ProcessResult run =
+        record({"--keys", "2 F4", "--seconds", "1", "--fps", "4", "--turntable", "-o", pattern});
+    ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+    const QImage start(QString::fromStdString(path("turn-0.png")));
+    const QImage half(QString::fromStdString(path("turn-2.png")));
+    ASSERT_FALSE(start.isNull());
+    ASSERT_FALSE(half.isNull());
+    EXPECT_GT(test::differingPixels(start, half, 24), 50);
+    // Without --turntable the same still scene gives the same frames: the turn made them differ.
+    const ProcessResult still =
+        record({"--keys", "2 F4", "--seconds", "1", "--fps", "4", "-o", path("still-%d.png")});
+    ASSERT_TRUE(still.exited && still.exitCode == 0) << still.err;
+    const QImage stillStart(QString::fromStdString(path("still-0.png")));
+    const QImage stillHalf(QString::fromStdString(path("still-2.png")));
+    EXPECT_EQ(test::differingPixels(stillStart, stillHalf), 0);
+    EXPECT_EQ(test::differingPixels(stillStart, start), 0);
+}
+
+TEST_F(Record, AMissingFfmpegIsAClearErrorAndLeavesTheOldFile) {
+    const std::string out = write("old.mp4", "an older recording");
+    const ProcessResult run =
+        runProcess("/usr/bin/env", {"PATH=/nonexistent-igstudio-path", IGSTUDIO_BINARY, "record",
+                                    "--size", "64x48", "--seconds", "0.2", "-o", out});
+    EXPECT_TRUE(failedWith(run, 1, {out, "ffmpeg", "Debian package ffmpeg"}));
+    std::ifstream in(out);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, "an older recording");
+    EXPECT_FALSE(leftoverPartials());
+}
+
+TEST_F(Record, UnusableOutputsAreUsageErrors) {
+    EXPECT_TRUE(failedWith(record({"-o", path("clip.avi")}), 2, {"clip.avi", ".mp4"}));
+    EXPECT_TRUE(
+        failedWith(record({"--no-background", "-o", path("clip.mp4")}), 2, {"--no-background"}));
+    EXPECT_TRUE(failedWith(record({"--fps", "0", "-o", path("clip.gif")}), 2, {"--fps"}));
+    EXPECT_TRUE(failedWith(record({"--seconds", "x", "-o", path("clip.gif")}), 2, {"--seconds"}));
+    EXPECT_TRUE(failedWith(record({"--seconds"}), 2, {"--seconds"}));
+    EXPECT_TRUE(failedWith(record({"-o", path("a-%d-%d.png")}), 2, {"a-%d-%d.png"}));
+}
+
+TEST_F(Record, ATransparentBackgroundHasAlphaZeroAndUndarkenedColours) {
+    const ProcessResult clear =
+        igstudio({"render", "--size", "160x120", "--no-axes", "--no-background", "--keys", "5 F4",
+                  "-o", path("clear.png")});
+    ASSERT_TRUE(clear.exited && clear.exitCode == 0) << clear.err;
+    const ProcessResult opaque = igstudio(
+        {"render", "--size", "160x120", "--no-axes", "--keys", "5 F4", "-o", path("opaque.png")});
+    ASSERT_TRUE(opaque.exited && opaque.exitCode == 0) << opaque.err;
+    const QImage image(QString::fromStdString(path("clear.png")));
+    const QImage reference(QString::fromStdString(path("opaque.png")));
+    ASSERT_TRUE(image.hasAlphaChannel());
+    EXPECT_EQ(qAlpha(image.pixel(0, 0)), 0);
+    EXPECT_EQ(qAlpha(image.pixel(80, 60)), 255);
+    int background = 0;
+    int darkened = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb pixel = image.pixel(x, y);
+            const QRgb seen = reference.pixel(x, y);
+            const int alpha = qAlpha(pixel);
+            background += alpha == 0 ? 1 : 0;
+            // Where the sphere covers the pixel wholly, the colour is the opaque render's.
+            if (alpha == 255 && std::abs(qGray(pixel) - qGray(seen)) > 2) {
+                ++darkened;
+            }
+        }
+    }
+    EXPECT_GT(background, 160 * 120 / 4);
+    EXPECT_EQ(darkened, 0);
+}
+
+TEST_F(Record, BackgroundColourInBothSpellings) {
+    for (const char* colour : {"#336699", "0.2,0.4,0.6"}) {
+        SCOPED_TRACE(colour);
+        const ProcessResult run = igstudio({"render", "--resolution", "90,70", "--background-color",
+                                            colour, "--output", path("bg.png")});
+        ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+        const QImage image(QString::fromStdString(path("bg.png")));
+        EXPECT_EQ(image.width(), 90);
+        EXPECT_EQ(image.height(), 70);
+        EXPECT_EQ(image.pixel(0, 0), qRgb(0x33, 0x66, 0x99));
+    }
+    EXPECT_TRUE(
+        failedWith(igstudio({"render", "--background-color", "#12345", "-o", path("bad.png")}), 2,
+                   {"--background-color", "#12345"}));
+    EXPECT_TRUE(failedWith(igstudio({"render", "--resolution", "800x600", "-o", path("bad.png")}),
+                           2, {"--resolution", "800x600"}));
+}
+
+}  // namespace
+}  // namespace igstudio::cli
