@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-image-formats-plugins
   libglm-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
-  libgtest-dev libbenchmark-dev libfast-float-dev libstb-dev
+  libgtest-dev libbenchmark-dev libfast-float-dev libstb-dev libmeshoptimizer-dev
   graphviz xvfb xauth xdotool imagemagick python3 ffmpeg
   clang libclang-rt-14-dev
 )

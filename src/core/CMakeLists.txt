@@ -3,4 +3,6 @@ file(GLOB IGSTUDIO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(igstudio_core STATIC ${IGSTUDIO_CORE_SOURCES})
 target_include_directories(igstudio_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(igstudio_core PUBLIC GLM_FORCE_XYZW_ONLY)
-target_link_libraries(igstudio_core PUBLIC glm::glm)
+# meshoptimizer makes the stand-ins of big meshes (stand_in.cpp).
+find_package(meshoptimizer REQUIRED)
+target_link_libraries(igstudio_core PUBLIC glm::glm PRIVATE meshoptimizer::meshoptimizer)

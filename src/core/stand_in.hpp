@@ -1,0 +1,27 @@
+#pragma once
+
+#include <cstddef>
+
+#include "core/mesh.hpp"
+
+namespace igstudio {
+
+// Meshes above this many triangles get a simplified stand-in, drawn while the view moves.
+inline constexpr std::size_t kStandInThreshold = 200'000;
+// About this many triangles: what llvmpipe fills in well under a frame budget.
+inline constexpr std::size_t kStandInTriangles = 100'000;
+
+// Whether drawing `mesh` is slow enough to want a stand-in while the view moves.
+[[nodiscard]] bool wantsStandIn(const Mesh& mesh);
+
+// A simplified copy of `mesh` with about `targetTriangles` triangles, made by meshoptimizer:
+// its vertices are a subset of the original's, each keeping its normal, colour and texture
+// coordinates, so every style shades it as it shades the original (a mesh without normals
+// gets the original's vertex normals, computed on the full mesh). Texture seams stay where
+// they are: a mesh with texture coordinates is simplified on its own vertices; without them,
+// vertices that share a position are simplified as one. meshopt_simplify keeps the topology
+// and may stop short; then meshopt_simplifySloppy, which does not, reaches the target. The
+// result is vertex-cache and fetch ordered. A mesh at or under the target is copied as it is.
+[[nodiscard]] Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles = kStandInTriangles);
+
+}  // namespace igstudio

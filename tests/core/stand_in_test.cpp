@@ -1,0 +1,159 @@
+#include "core/stand_in.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <limits>
+
+#include "bench_meshes.hpp"
+#include "core/normals.hpp"
+#include "core/ply_reader.hpp"
+#include "core/topology.hpp"
+
+namespace igstudio {
+namespace {
+
+// Distance from a point to a triangle (Ericson, Real-Time Collision Detection 5.1.5).
+float pointTriangleDistance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b,
+                            const glm::vec3& c) {
+    const glm::vec3 ab = b - a;
+    const glm::vec3 ac = c - a;
+    const glm::vec3 ap = p - a;
+    const float d1 = glm::dot(ab, ap);
+    const float d2 = glm::dot(ac, ap);
+    if (d1 <= 0.0F && d2 <= 0.0F) {
+        return glm::length(ap);
+    }
+    const glm::vec3 bp = p - b;
+    const float d3 = glm::dot(ab, bp);
+    const float d4 = glm::dot(ac, bp);
+    if (d3 >= 0.0F && d4 <= d3) {
+        return glm::length(bp);
+    }
+    const float vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0F && d1 >= 0.0F && d3 <= 0.0F) {
+        return glm::length(p - (a + ab * (d1 / (d1 - d3))));
+    }
+    const glm::vec3 cp = p - c;
+    const float d5 = glm::dot(ab, cp);
+    const float d6 = glm::dot(ac, cp);
+    if (d6 >= 0.0F && d5 <= d6) {
+        return glm::length(cp);
+    }
+    const float vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0F && d2 >= 0.0F && d6 <= 0.0F) {
+        return glm::length(p - (a + ac * (d2 / (d2 - d6))));
+    }
+    const float va = d3 * d6 - d5 * d4;
+    if (va <= 0.0F && d4 - d3 >= 0.0F && d5 - d6 >= 0.0F) {
+        const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return glm::length(p - (b + (c - b) * w));
+    }
+    const float denominator = 1.0F / (va + vb + vc);
+    return glm::length(p - (a + ab * (vb * denominator) + ac * (vc * denominator)));
+}
+
+float distanceToSurface(const glm::vec3& p, const Mesh& mesh) {
+    float best = std::numeric_limits<float>::max();
+    for (const glm::uvec3& t : mesh.triangles) {
+        best = std::min(best, pointTriangleDistance(p, mesh.positions[t.x], mesh.positions[t.y],
+                                                    mesh.positions[t.z]));
+    }
+    return best;
+}
+
+// The Hausdorff distance between two surfaces, estimated both ways on `samples` points
+// spread over each: vertices of one against the other's triangles, and the centroids and
+// edge midpoints of one's triangles against the other's.
+float hausdorff(const Mesh& a, const Mesh& b, std::size_t samples) {
+    float worst = 0.0F;
+    for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+        const std::size_t step = std::max<std::size_t>(1, from->triangleCount() / samples);
+        for (std::size_t i = 0; i < from->triangleCount(); i += step) {
+            const glm::uvec3 t = from->triangles[i];
+            const glm::vec3 p0 = from->positions[t.x];
+            const glm::vec3 p1 = from->positions[t.y];
+            const glm::vec3 p2 = from->positions[t.z];
+            for (const glm::vec3& p : {p0, (p0 + p1 + p2) / 3.0F, (p0 + p1) * 0.5F}) {
+                worst = std::max(worst, distanceToSurface(p, *to));
+            }
+        }
+    }
+    return worst;
+}
+
+float diagonal(const Mesh& mesh) {
+    const Bounds bounds = computeBounds(mesh);
+    return glm::length(bounds.max - bounds.min);
+}
+
+TEST(StandIn, OnlyMeshesOverTheThresholdWantOne) {
+    EXPECT_FALSE(wantsStandIn(makeWavyGrid(300)));  // 178,802 triangles
+    EXPECT_TRUE(wantsStandIn(makeWavyGrid(400)));   // 318,402
+}
+
+// 4000 takes the sloppy pass first (the grid is over 4 times the target), 30000 does not.
+TEST(StandIn, AGridIsSimplifiedToAboutTheTargetAndStaysCloseToIt) {
+    const Mesh grid = makeWavyGrid(200);  // 79,202 triangles
+    for (const std::size_t target : {std::size_t{4000}, std::size_t{30000}}) {
+        SCOPED_TRACE(target);
+        const Mesh standIn = buildStandIn(grid, target);
+        EXPECT_EQ(describeInvalidMesh(standIn), "");
+        EXPECT_GT(standIn.triangleCount(), target / 2);
+        EXPECT_LE(standIn.triangleCount(), target * 3 / 2);
+        EXPECT_LT(standIn.vertexCount(), grid.vertexCount());
+        EXPECT_EQ(standIn.normals.size(), standIn.vertexCount());
+        EXPECT_LT(hausdorff(grid, standIn, 300), 0.01F * diagonal(grid));
+    }
+}
+
+// Simplified on the real course model with texture coordinates: every kept vertex is an
+// original vertex with its own attributes.
+TEST(StandIn, KeepsEachVertexWithItsOwnAttributes) {
+    const Mesh frog = readPly(IGSTUDIO_DATA_MODELS "/meshes/rana.ply").mesh;  // 64,698 triangles
+    ASSERT_TRUE(frog.hasTexcoords());
+    const Mesh standIn = buildStandIn(frog, 8000);
+    EXPECT_EQ(describeInvalidMesh(standIn), "");
+    EXPECT_LE(standIn.triangleCount(), 12000U);
+    ASSERT_EQ(standIn.texcoords.size(), standIn.vertexCount());
+    const std::vector<glm::vec3> normals = vertexNormals(frog);
+    std::size_t matched = 0;
+    for (std::size_t v = 0; v < standIn.vertexCount(); ++v) {
+        const auto found =
+            std::find(frog.positions.begin(), frog.positions.end(), standIn.positions[v]);
+        ASSERT_NE(found, frog.positions.end());
+        const auto original = static_cast<std::size_t>(found - frog.positions.begin());
+        // The first original with this position; another with the same one may be the source.
+        for (std::size_t o = original; o < frog.vertexCount(); ++o) {
+            if (frog.positions[o] == standIn.positions[v] &&
+                frog.texcoords[o] == standIn.texcoords[v] && normals[o] == standIn.normals[v]) {
+                ++matched;
+                break;
+            }
+        }
+    }
+    EXPECT_EQ(matched, standIn.vertexCount());
+    EXPECT_LT(hausdorff(frog, standIn, 150), 0.01F * diagonal(frog));
+}
+
+// meshoptimizer 0.18 may leave a few edges unpaired where it collapses near the poles, so the
+// stand-in is not promised to be closed: it keeps the volume and the surface.
+TEST(StandIn, AClosedSurfaceKeepsItsVolume) {
+    const Mesh sphere = makeClosedSphere(60000);
+    const Mesh standIn = buildStandIn(sphere, 3000);
+    EXPECT_EQ(describeInvalidMesh(standIn), "");
+    EXPECT_LE(standIn.triangleCount(), 4500U);
+    EXPECT_NEAR(signedVolume(standIn), signedVolume(sphere), 0.02 * signedVolume(sphere));
+    EXPECT_LT(hausdorff(sphere, standIn, 200), 0.01F * diagonal(sphere));
+}
+
+TEST(StandIn, AMeshUnderTheTargetIsCopiedAsItIs) {
+    const Mesh grid = makeWavyGrid(20);
+    const Mesh standIn = buildStandIn(grid, 1000);
+    EXPECT_EQ(standIn.positions, grid.positions);
+    EXPECT_EQ(standIn.triangles, grid.triangles);
+}
+
+}  // namespace
+}  // namespace igstudio
