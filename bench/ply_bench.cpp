@@ -15,8 +15,8 @@
 
 #include "bench_meshes.hpp"
 #include "core/mesh.hpp"
-#include "core/ply_reader.hpp"
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_reader.hpp"
+#include "core/ply/ply_writer.hpp"
 
 namespace igstudio {
 namespace {

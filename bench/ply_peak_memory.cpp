@@ -13,7 +13,7 @@
 #include "app/model_loading.hpp"
 #include "bench_meshes.hpp"
 #include "core/load_error.hpp"
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_writer.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "core/load_error.hpp"
-#include "core/ply_reader.hpp"
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_reader.hpp"
+#include "core/ply/ply_writer.hpp"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <string>
 
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/key_table.hpp"
 #include "scene/lighting.hpp"
 #include "scene/status_text.hpp"

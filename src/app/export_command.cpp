@@ -7,7 +7,7 @@
 #include "app/state_options.hpp"
 #include "app/usage_error.hpp"
 #include "core/load_error.hpp"
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_writer.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"

@@ -20,7 +20,7 @@
 #include <system_error>
 
 #include "core/primitives.hpp"
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/primitive_meshes.hpp"
 
 extern char** environ;

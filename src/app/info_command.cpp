@@ -9,7 +9,7 @@
 
 #include "core/load_error.hpp"
 #include "core/mesh.hpp"
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 
 namespace igstudio {
 namespace {

@@ -21,7 +21,7 @@
 #include "app/viewer_widget.hpp"
 #include "app/window_recorder.hpp"
 #include "core/load_error.hpp"
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_writer.hpp"
 #include "scene/flatten.hpp"
 
 namespace igstudio {

@@ -4,7 +4,7 @@
 
 #include "core/load_error.hpp"
 #include "core/normals.hpp"
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "core/revolution.hpp"
 
 namespace igstudio {

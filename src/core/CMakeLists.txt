@@ -1,5 +1,6 @@
 # core: meshes, primitives, revolution, normals, PLY I/O. Plain C++: no Qt, no GL.
-file(GLOB IGSTUDIO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB IGSTUDIO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ply/*.cpp)
 add_library(igstudio_core STATIC ${IGSTUDIO_CORE_SOURCES})
 target_include_directories(igstudio_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(igstudio_core PUBLIC GLM_FORCE_XYZW_ONLY)

@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <utility>
 
-#include "core/ply_memory.hpp"
+#include "core/ply/ply_memory.hpp"
 
 namespace igstudio {
 namespace {

@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/key_table.hpp"
 
 namespace igstudio {

@@ -9,7 +9,7 @@
 #include "core/normals.hpp"
 #include "core/primitives.hpp"
 #include "core/solids.hpp"
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/default_model.hpp"
 #include "scene/key_table.hpp"
 #include "scene/primitive_meshes.hpp"

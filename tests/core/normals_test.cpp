@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "core/primitives.hpp"
 #include "core/solids.hpp"
 

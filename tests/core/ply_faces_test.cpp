@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/load_error.hpp"
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "ply_test_file.hpp"
 
 namespace igstudio {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "ply_test_file.hpp"
 
 namespace igstudio {

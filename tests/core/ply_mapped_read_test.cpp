@@ -24,11 +24,11 @@
 #include "bench_meshes.hpp"
 #include "core/load_error.hpp"
 #include "core/mesh.hpp"
-#include "core/ply_block_fetcher.hpp"
-#include "core/ply_mapped_file.hpp"
-#include "core/ply_memory.hpp"
-#include "core/ply_reader.hpp"
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_block_fetcher.hpp"
+#include "core/ply/ply_mapped_file.hpp"
+#include "core/ply/ply_memory.hpp"
+#include "core/ply/ply_reader.hpp"
+#include "core/ply/ply_writer.hpp"
 #include "ply_test_file.hpp"
 
 namespace igstudio {

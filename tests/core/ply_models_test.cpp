@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 
 namespace igstudio {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "core/ply_header.hpp"
+#include "core/ply/ply_header.hpp"
 
 namespace igstudio::test {
 

@@ -1,4 +1,4 @@
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_writer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "core/load_error.hpp"
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "core/primitives.hpp"
 
 namespace igstudio {

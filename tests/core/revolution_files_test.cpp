@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/load_error.hpp"
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "core/revolution.hpp"
 #include "solid_checks.hpp"
 

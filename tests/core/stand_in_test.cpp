@@ -8,7 +8,7 @@
 
 #include "bench_meshes.hpp"
 #include "core/normals.hpp"
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "core/topology.hpp"
 
 namespace igstudio {

@@ -27,11 +27,11 @@
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
 #include "app/window_recorder.hpp"
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/status_text.hpp"
 #include "window_test_main.hpp"
 

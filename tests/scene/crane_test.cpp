@@ -1,4 +1,4 @@
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 
 #include <gtest/gtest.h>
 
@@ -387,7 +387,7 @@ TEST(Crane, DotDescribesEveryNodeAndEveryDof) {
 // text is committed too so that a change to the model that is not regenerated fails here.
 TEST(Crane, TheCommittedGraphIsTheModelsGraph) {
     const std::filesystem::path committed =
-        std::filesystem::path(__FILE__).parent_path() / "../../docs/crane-graph.dot";
+        std::filesystem::path(IGSTUDIO_SOURCE_DIR) / "docs/crane-graph.dot";
     std::ifstream file(committed, std::ios::binary);
     ASSERT_TRUE(file) << committed;
     std::ostringstream text;

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/primitive_meshes.hpp"
 
 extern char** environ;

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "../common/finite_matrix.hpp"
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/viewer.hpp"
 
 namespace igstudio {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/key_table.hpp"
 #include "scene/lighting.hpp"
 #include "scene/status_text.hpp"

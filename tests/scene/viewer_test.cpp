@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 #include "scene/input_event.hpp"
 #include "scene/key_table.hpp"
 #include "scene/replay.hpp"

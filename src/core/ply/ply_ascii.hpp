@@ -2,8 +2,8 @@
 
 #include <cstddef>
 
-#include "core/ply_body.hpp"
-#include "core/ply_faces.hpp"
+#include "core/ply/ply_body.hpp"
+#include "core/ply/ply_faces.hpp"
 
 namespace igstudio {
 

@@ -1,4 +1,4 @@
-#include "core/ply_layout.hpp"
+#include "core/ply/ply_layout.hpp"
 
 #include <array>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "core/ply_binary.hpp"
+#include "core/ply/ply_binary.hpp"
 
 #include <algorithm>
 #include <array>
@@ -14,10 +14,10 @@
 #include <utility>
 
 #include "core/load_error.hpp"
-#include "core/ply_binary_values.hpp"
-#include "core/ply_block_fetcher.hpp"
-#include "core/ply_memory.hpp"
-#include "core/ply_parallel.hpp"
+#include "core/ply/ply_binary_values.hpp"
+#include "core/ply/ply_block_fetcher.hpp"
+#include "core/ply/ply_memory.hpp"
+#include "core/ply/ply_parallel.hpp"
 
 namespace igstudio {
 namespace {

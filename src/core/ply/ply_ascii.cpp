@@ -1,4 +1,4 @@
-#include "core/ply_ascii.hpp"
+#include "core/ply/ply_ascii.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,9 +9,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/ply_ascii_chunk.hpp"
-#include "core/ply_block_fetcher.hpp"
-#include "core/ply_parallel.hpp"
+#include "core/ply/ply_ascii_chunk.hpp"
+#include "core/ply/ply_block_fetcher.hpp"
+#include "core/ply/ply_parallel.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>

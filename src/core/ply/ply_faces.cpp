@@ -1,10 +1,10 @@
-#include "core/ply_faces.hpp"
+#include "core/ply/ply_faces.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <utility>
 
-#include "core/ply_memory.hpp"
+#include "core/ply/ply_memory.hpp"
 
 namespace igstudio {
 

@@ -1,4 +1,4 @@
-#include "core/ply_size_check.hpp"
+#include "core/ply/ply_size_check.hpp"
 
 #include <algorithm>
 

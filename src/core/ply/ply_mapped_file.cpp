@@ -1,4 +1,4 @@
-#include "core/ply_mapped_file.hpp"
+#include "core/ply/ply_mapped_file.hpp"
 
 #include <fcntl.h>
 #include <sys/mman.h>

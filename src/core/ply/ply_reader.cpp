@@ -1,13 +1,13 @@
-#include "core/ply_reader.hpp"
+#include "core/ply/ply_reader.hpp"
 
 #include "core/load_error.hpp"
-#include "core/ply_ascii.hpp"
-#include "core/ply_binary.hpp"
-#include "core/ply_body.hpp"
-#include "core/ply_layout.hpp"
-#include "core/ply_mapped_file.hpp"
-#include "core/ply_memory.hpp"
-#include "core/ply_size_check.hpp"
+#include "core/ply/ply_ascii.hpp"
+#include "core/ply/ply_binary.hpp"
+#include "core/ply/ply_body.hpp"
+#include "core/ply/ply_layout.hpp"
+#include "core/ply/ply_mapped_file.hpp"
+#include "core/ply/ply_memory.hpp"
+#include "core/ply/ply_size_check.hpp"
 
 namespace igstudio {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/ply_memory.hpp"
+#include "core/ply/ply_memory.hpp"
 
 #include <sys/mman.h>
 #include <unistd.h>

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
-#include "scene/crane_dimensions.hpp"
+#include "scene/crane/crane_dimensions.hpp"
 #include "scene/dof.hpp"
 #include "scene/draw_item.hpp"
 #include "scene/primitive_meshes.hpp"

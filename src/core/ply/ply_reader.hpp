@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
-#include "core/ply_header.hpp"
+#include "core/ply/ply_header.hpp"
 
 namespace igstudio {
 

@@ -1,4 +1,4 @@
-#include "core/ply_writer.hpp"
+#include "core/ply/ply_writer.hpp"
 
 #include <bit>
 #include <cerrno>

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "core/mesh.hpp"
-#include "core/ply_faces.hpp"
-#include "core/ply_header.hpp"
-#include "core/ply_layout.hpp"
-#include "core/ply_mesh_target.hpp"
+#include "core/ply/ply_faces.hpp"
+#include "core/ply/ply_header.hpp"
+#include "core/ply/ply_layout.hpp"
+#include "core/ply/ply_mesh_target.hpp"
 
 namespace igstudio {
 

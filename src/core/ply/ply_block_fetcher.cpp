@@ -1,4 +1,4 @@
-#include "core/ply_block_fetcher.hpp"
+#include "core/ply/ply_block_fetcher.hpp"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "core/load_error.hpp"
-#include "core/ply_memory.hpp"
+#include "core/ply/ply_memory.hpp"
 
 namespace igstudio {
 

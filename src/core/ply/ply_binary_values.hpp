@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "core/ply_header.hpp"
+#include "core/ply/ply_header.hpp"
 
 namespace igstudio {
 

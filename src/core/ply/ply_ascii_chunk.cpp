@@ -1,11 +1,11 @@
-#include "core/ply_ascii_chunk.hpp"
+#include "core/ply/ply_ascii_chunk.hpp"
 
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include "core/load_error.hpp"
-#include "core/ply_ascii_numbers.hpp"
+#include "core/ply/ply_ascii_numbers.hpp"
 
 namespace igstudio {
 namespace {

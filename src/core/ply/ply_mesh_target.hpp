@@ -6,7 +6,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/mesh.hpp"
-#include "core/ply_layout.hpp"
+#include "core/ply/ply_layout.hpp"
 
 namespace igstudio {
 

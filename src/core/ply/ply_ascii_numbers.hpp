@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "core/ply_header.hpp"
+#include "core/ply/ply_header.hpp"
 
 namespace igstudio {
 

@@ -5,9 +5,9 @@
 #include <span>
 #include <vector>
 
-#include "core/ply_body.hpp"
-#include "core/ply_faces.hpp"
-#include "core/ply_memory.hpp"
+#include "core/ply/ply_body.hpp"
+#include "core/ply/ply_faces.hpp"
+#include "core/ply/ply_memory.hpp"
 
 namespace igstudio {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/mesh.hpp"
-#include "core/ply_header.hpp"
+#include "core/ply/ply_header.hpp"
 
 namespace igstudio {
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/ply_body.hpp"
-#include "core/ply_faces.hpp"
+#include "core/ply/ply_body.hpp"
+#include "core/ply/ply_faces.hpp"
 
 namespace igstudio {
 

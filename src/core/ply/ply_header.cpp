@@ -1,4 +1,4 @@
-#include "core/ply_header.hpp"
+#include "core/ply/ply_header.hpp"
 
 #include <array>
 #include <charconv>

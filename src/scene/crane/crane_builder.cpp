@@ -1,4 +1,4 @@
-#include "scene/crane_builder.hpp"
+#include "scene/crane/crane_builder.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "scene/crane_dimensions.hpp"
+#include "scene/crane/crane_dimensions.hpp"
 
 namespace igstudio {
 namespace {

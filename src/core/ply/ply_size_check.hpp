@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/ply_header.hpp"
+#include "core/ply/ply_header.hpp"
 
 namespace igstudio {
 

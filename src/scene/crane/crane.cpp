@@ -1,12 +1,12 @@
-#include "scene/crane.hpp"
+#include "scene/crane/crane.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "scene/crane_builder.hpp"
-#include "scene/crane_dimensions.hpp"
+#include "scene/crane/crane_builder.hpp"
+#include "scene/crane/crane_dimensions.hpp"
 #include "scene/graph_export.hpp"
 
 namespace igstudio {
