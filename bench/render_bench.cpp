@@ -179,6 +179,9 @@ void frameAgainstFloor(benchmark::State& state) {
     const int mode = static_cast<int>(state.range(1));
     const Frame frame = frameFor(b.meshes[mesh], kModes[mode]);
     FloorLoop loop(*b.meshes[mesh], frame);
+    // The floor draws single-sampled: so does igstudio here (antialiasedAgainstAliased says
+    // what the samples cost).
+    b.renderer.setAntialiasing(false);
     const auto ours = [&] { b.renderer.render(frame, kWidth, kHeight, b.target.id()); };
     const auto floor = [&](bool cull) {
         return [&, cull] {
@@ -199,6 +202,7 @@ void frameAgainstFloor(benchmark::State& state) {
         }
         state.SetIterationTime(times[0] / 1e3);
     }
+    b.renderer.setAntialiasing(true);
     state.counters["igstudio_ms"] = best[0];
     state.counters["floor_ms"] = best[1];
     state.counters["floor_unculled_ms"] = best[2];
@@ -252,6 +256,41 @@ void styleAgainstSolid(benchmark::State& state) {
     state.counters["ratio"] = best[0] / best[1];
     state.counters["median_ratio"] = median(ratios);
     state.counters["cpu_ratio"] = median(cpuRatios);
+    label(state, mesh, mode);
+}
+
+// A frame anti-aliased (4 samples per pixel, resolved into the target) against the same frame
+// single-sampled, in turn (which one goes first alternates): the cost of anti-aliasing by
+// default, as fastest frames and the median of the per-iteration ratios.
+void antialiasedAgainstAliased(benchmark::State& state) {
+    Bench& b = bench();
+    const int mesh = static_cast<int>(state.range(0));
+    const int mode = static_cast<int>(state.range(1));
+    const Frame frame = frameFor(b.meshes[mesh], kModes[mode]);
+    const auto draw = [&](bool antialiased) {
+        b.renderer.setAntialiasing(antialiased);
+        return timeMs([&] { b.renderer.render(frame, kWidth, kHeight, b.target.id()); });
+    };
+    draw(true);  // the multisampled target and first-use data, not timed
+    draw(false);
+    double best[2] = {1e300, 1e300};
+    std::vector<double> ratios;
+    int iteration = 0;
+    for (auto _ : state) {
+        double times[2];
+        const int first = iteration++ % 2;
+        times[first] = draw(first == 0);
+        times[1 - first] = draw(first != 0);
+        best[0] = std::min(best[0], times[0]);
+        best[1] = std::min(best[1], times[1]);
+        ratios.push_back(times[0] / times[1]);
+        state.SetIterationTime(times[0] / 1e3);
+    }
+    b.renderer.setAntialiasing(true);
+    state.counters["msaa_ms"] = best[0];
+    state.counters["single_ms"] = best[1];
+    state.counters["ratio"] = best[0] / best[1];
+    state.counters["median_ratio"] = median(ratios);
     label(state, mesh, mode);
 }
 
@@ -319,6 +358,11 @@ BENCHMARK(frameAgainstFloor)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(styleAgainstSolid)
     ->ArgsProduct({{0, 1}, {1, 2, 3}})  // chess, flat and Gouraud on both meshes
+    ->Iterations(kRatioIterations)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(antialiasedAgainstAliased)
+    ->ArgsProduct({{0, 1}, {0, 3, 4, 5}})  // solid, Gouraud, lines, points on both meshes
     ->Iterations(kRatioIterations)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

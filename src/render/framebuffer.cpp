@@ -8,7 +8,8 @@
 
 namespace igstudio {
 
-Framebuffer::Framebuffer(Kind kind, int width, int height) : width_(width), height_(height) {
+Framebuffer::Framebuffer(Kind kind, int width, int height, int samples)
+    : width_(width), height_(height), samples_(samples) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
@@ -20,12 +21,12 @@ Framebuffer::Framebuffer(Kind kind, int width, int height) : width_(width), heig
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glGenRenderbuffers(1, &colour_);
     glBindRenderbuffer(GL_RENDERBUFFER, colour_);
-    glRenderbufferStorage(GL_RENDERBUFFER, kind == Kind::Colour ? GL_RGBA8 : GL_RG32UI, width,
-                          height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples,
+                                     kind == Kind::Colour ? GL_RGBA8 : GL_RG32UI, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
     glGenRenderbuffers(1, &depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -38,6 +39,13 @@ Framebuffer::~Framebuffer() {
     glDeleteFramebuffers(1, &framebuffer_);
     glDeleteRenderbuffers(1, &colour_);
     glDeleteRenderbuffers(1, &depth_);
+}
+
+void Framebuffer::resolveInto(unsigned target) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
 }
 
 RgbaImage Framebuffer::readColour() const {

@@ -4,12 +4,14 @@
 
 namespace igstudio {
 
-// An off-screen framebuffer: RGBA8 colour (or RG32UI ids for picking) and a 24-bit depth buffer.
+// An off-screen framebuffer: RGBA8 colour (or RG32UI ids for picking) and a 24-bit depth buffer,
+// single-sampled, or with `samples` samples per pixel (a multisampled one is drawn into and then
+// resolved into a single-sampled one; it cannot be read).
 class Framebuffer {
   public:
     enum class Kind { Colour, PickIds };
 
-    Framebuffer(Kind kind, int width, int height);
+    Framebuffer(Kind kind, int width, int height, int samples = 0);
     ~Framebuffer();
     Framebuffer(const Framebuffer&) = delete;
     Framebuffer& operator=(const Framebuffer&) = delete;
@@ -17,6 +19,11 @@ class Framebuffer {
     [[nodiscard]] unsigned id() const { return framebuffer_; }
     [[nodiscard]] int width() const { return width_; }
     [[nodiscard]] int height() const { return height_; }
+    [[nodiscard]] int samples() const { return samples_; }
+
+    // Multisampled: averages the samples of each pixel into `target` (same size), which is left
+    // bound as the draw framebuffer.
+    void resolveInto(unsigned target) const;
 
     // Colour kind: the whole image, rows top-down.
     [[nodiscard]] RgbaImage readColour() const;
@@ -29,6 +36,7 @@ class Framebuffer {
     unsigned depth_ = 0;
     int width_ = 0;
     int height_ = 0;
+    int samples_ = 0;
 };
 
 }  // namespace igstudio

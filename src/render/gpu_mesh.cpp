@@ -61,7 +61,8 @@ GpuMesh::GpuMesh(const Mesh& mesh)
       hasColours_(mesh.hasColors()),
       hasTexcoords_(mesh.hasTexcoords()),
       cullsBackFaces_(isClosedAndConsistentlyOriented(mesh) && signedVolume(mesh) > 0.0),
-      chunks_(triangleChunks(mesh, kTrianglesPerChunk)) {
+      chunks_(triangleChunks(mesh, kTrianglesPerChunk)),
+      bounds_(computeBounds(mesh)) {
     glGenVertexArrays(1, &trianglesVao_);
     glBindVertexArray(trianglesVao_);
     positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);

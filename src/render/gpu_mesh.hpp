@@ -47,6 +47,9 @@ class GpuMesh {
     [[nodiscard]] std::size_t triangleCount() const { return triangleCount_; }
     [[nodiscard]] bool cullsBackFaces() const { return cullsBackFaces_; }
     [[nodiscard]] const std::vector<TriangleChunk>& chunks() const { return chunks_; }
+    [[nodiscard]] std::size_t vertexCount() const { return vertexCount_; }
+    // The box of the vertices, object space (a point cloud's point size is drawn from it).
+    [[nodiscard]] const Bounds& bounds() const { return bounds_; }
 
   private:
     struct BufferTexture {
@@ -72,6 +75,7 @@ class GpuMesh {
     bool hasTexcoords_ = false;
     bool cullsBackFaces_ = false;
     std::vector<TriangleChunk> chunks_;
+    Bounds bounds_;
 };
 
 }  // namespace igstudio

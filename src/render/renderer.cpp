@@ -15,12 +15,16 @@
 #include "render/overlay_pass.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
+#include "scene/cloud_point_size.hpp"
 
 namespace igstudio {
 
 namespace {
 
 constexpr float kPointSize = 6.0F;
+// Samples per pixel of the anti-aliased frame (fewer where the driver offers fewer). llvmpipe
+// offers 4 at most besides 8 and 16, and 4 is what a QOpenGLWidget asks for by convention.
+constexpr int kSamples = 4;
 const glm::vec3 kLineColour(0.08F, 0.08F, 0.10F);
 const glm::vec3 kPointColour(0.85F, 0.15F, 0.10F);
 
@@ -66,7 +70,7 @@ glm::mat4 pixelWindow(int width, int height, int x, int yFromBottom) {
 }
 
 const char* passName(int pass) {
-    static const char* kNames[] = {"fill", "lines", "points", "axes", "pick", "overlay"};
+    static const char* kNames[] = {"fill", "lines", "points", "axes", "pick", "overlay", "resolve"};
     return kNames[pass];
 }
 
@@ -81,11 +85,16 @@ struct Renderer::State {
     MeshPrograms meshPrograms;
     ShaderProgram lineProgram{"line.vert", "line.frag", {}};
     ShaderProgram pickProgram{"pick.vert", "pick.frag", {}};
+    ShaderProgram cloudProgram{"cloud.vert", "line.frag", {"lighting"}};
     std::unordered_map<const Mesh*, CachedMesh> meshes;
     Texture texture{checkerImage()};
     unsigned axesVao = 0;
     unsigned axesBuffer = 0;
     std::unique_ptr<Framebuffer> pickTarget;
+    // Frames are drawn here and resolved into the caller's framebuffer, so the window and the
+    // headless commands anti-alias alike whatever their own framebuffer is.
+    std::unique_ptr<Framebuffer> multisampled;
+    bool antialiasing = true;
     OverlayPass overlay;
     std::vector<std::string> errors;
 
@@ -138,6 +147,22 @@ struct Renderer::State {
             entry.owner = mesh;
         }
         return *entry.gpu;
+    }
+
+    // The multisampled target for a width x height frame; 0 where the driver has no MSAA.
+    unsigned multisampledTarget(int width, int height) {
+        if (!multisampled || multisampled->width() != width || multisampled->height() != height) {
+            GLint maxSamples = 0;
+            glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+            const int samples = std::min(kSamples, static_cast<int>(maxSamples));
+            multisampled.reset();
+            if (samples < 2) {
+                return 0;
+            }
+            multisampled =
+                std::make_unique<Framebuffer>(Framebuffer::Kind::Colour, width, height, samples);
+        }
+        return multisampled->id();
     }
 
     void dropDeadMeshes() {
@@ -193,6 +218,34 @@ struct Renderer::State {
         checkErrors(0);
     }
 
+    // The points of meshes without triangles, in their own colours, lit where the style is
+    // (see cloud.vert), as big as the cloud's spacing on screen makes readable.
+    void drawClouds(const Frame& frame, const glm::mat4& viewProjection, int width, int height) {
+        bool prepared = false;
+        const bool lit = isLit(frame.style);
+        for (const DrawItem& item : frame.items) {
+            GpuMesh& gpu = gpuMesh(item.mesh);
+            if (gpu.triangleCount() != 0) {
+                continue;
+            }
+            if (!prepared) {
+                setFrameUniforms(cloudProgram, frame);
+                cloudProgram.set("uLit", lit);
+                cloudProgram.set("uRoundPoints", true);
+                prepared = true;
+            }
+            cloudProgram.set("uModel", item.model);
+            cloudProgram.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
+            cloudProgram.set("uUseVertexColour", gpu.hasColours());
+            cloudProgram.set("uDiffuse",
+                             !lit || item.litInOwnColour ? item.colour : frame.material.diffuse);
+            cloudProgram.set("uPointSize", cloudPointSize(gpu.bounds(), viewProjection * item.model,
+                                                          width, height, gpu.vertexCount()));
+            gpu.drawPoints();
+        }
+        checkErrors(2);
+    }
+
     void drawWire(const Frame& frame, const glm::mat4& viewProjection, bool points) {
         lineProgram.use();
         lineProgram.set("uViewProjection", viewProjection);
@@ -202,6 +255,9 @@ struct Renderer::State {
         lineProgram.set("uRoundPoints", points);
         for (const DrawItem& item : frame.items) {
             GpuMesh& gpu = gpuMesh(item.mesh);
+            if (points && gpu.triangleCount() == 0) {
+                continue;  // a point cloud: drawClouds
+            }
             lineProgram.set("uModel", item.model);
             if (points) {
                 gpu.drawPoints();
@@ -231,7 +287,8 @@ Renderer::~Renderer() = default;
 void Renderer::render(const Frame& frame, int width, int height, unsigned framebuffer) {
     State& s = *state_;
     s.dropDeadMeshes();
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    const unsigned multisampled = s.antialiasing ? s.multisampledTarget(width, height) : 0;
+    glBindFramebuffer(GL_FRAMEBUFFER, multisampled != 0 ? multisampled : framebuffer);
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
@@ -253,10 +310,17 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     }
     if (frame.layers.points) {
         s.drawWire(frame, viewProjection, true);
+        s.drawClouds(frame, viewProjection, width, height);
     }
     if (frame.axes) {
         s.drawAxes(frame, viewProjection);
     }
+    if (multisampled != 0) {
+        s.multisampled->resolveInto(framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        s.checkErrors(6);
+    }
+    // Over the resolved frame: the text stays one texel per pixel.
     if (frame.helpOverlay) {
         s.overlay.draw(width, height);
         s.checkErrors(5);
@@ -316,6 +380,14 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         return std::nullopt;
     }
     return PickHit{ids[0] - 1, ids[1]};
+}
+
+void Renderer::setAntialiasing(bool on) {
+    state_->antialiasing = on;
+}
+
+bool Renderer::antialiasing() const {
+    return state_->antialiasing;
 }
 
 void Renderer::setOverlay(const RgbaImage& image) {

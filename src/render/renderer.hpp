@@ -22,7 +22,11 @@ class Renderer {
     Renderer& operator=(const Renderer&) = delete;
 
     // Draws into `framebuffer` (0 or a widget's default framebuffer object), width x height.
+    // Anti-aliased (on by default): drawn with 4 samples per pixel into the renderer's own
+    // multisampled target and resolved into `framebuffer`, which can be single-sampled.
     void render(const Frame& frame, int width, int height, unsigned framebuffer);
+    void setAntialiasing(bool on);
+    [[nodiscard]] bool antialiasing() const;
 
     // The pick pass: the draw item and triangle visible at pixel (x, y), origin top-left, of a
     // width x height view of `frame`; none over the background. Leaves `restoreFramebuffer` bound.

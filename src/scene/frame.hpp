@@ -28,6 +28,13 @@ enum class FillStyle {
            style == FillStyle::TextureGouraudLit;
 }
 
+// Whether `style` lights the surface (with the seed's model).
+[[nodiscard]] constexpr bool isLit(FillStyle style) {
+    return style == FillStyle::FlatLit || style == FillStyle::GouraudLit ||
+           style == FillStyle::TextureFlatLit || style == FillStyle::TextureGouraudLit ||
+           style == FillStyle::PhongLit;
+}
+
 struct Layers {
     bool points = false;
     bool lines = false;

@@ -51,6 +51,10 @@ std::string statusText(const Viewer& viewer) {
     if (isTextured(viewer.fillStyle()) && !viewer.currentObjectHasTexcoords()) {
         text << " (no texture coordinates: lit with the material)";
     }
+    // Every style but chess shows them: unlit as they are, lit as the diffuse colour.
+    if (viewer.currentObjectHasColours() && viewer.fillStyle() != FillStyle::Chess) {
+        text << ", vertex colours";
+    }
     text << " | lights " << (viewer.lightEnabled(0) ? "0" : "-")
          << (viewer.lightEnabled(1) ? "1" : "-") << " | material "
          << materials()[static_cast<std::size_t>(viewer.materialIndex())].name;

@@ -79,6 +79,7 @@ void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
     loadedName_ = std::move(name);
     if (object_ == 6) {
         selection_.reset();
+        showPointsOfACloud();
         reframe();
     }
 }
@@ -88,7 +89,15 @@ void Viewer::showObject(int object) {
         selection_.reset();
     }
     object_ = object;
+    showPointsOfACloud();
     reframe();
+}
+
+void Viewer::showPointsOfACloud() {
+    // A point cloud has nothing to fill: without its points the view would be empty.
+    if (currentVertexCount() > 0 && currentTriangleCount() == 0) {
+        layers_.points = true;
+    }
 }
 
 Bounds Viewer::framingBounds() const {
@@ -184,6 +193,12 @@ bool Viewer::currentObjectHasTexcoords() const {
     return std::all_of(items.begin(), items.end(), [](const DrawItem& item) {
         return !item.mesh || item.mesh->hasTexcoords();
     });
+}
+
+bool Viewer::currentObjectHasColours() const {
+    const std::vector<DrawItem> items = currentObjectItems();
+    return std::any_of(items.begin(), items.end(),
+                       [](const DrawItem& item) { return item.mesh && item.mesh->hasColors(); });
 }
 
 std::string Viewer::objectName() const {

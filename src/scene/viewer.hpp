@@ -80,6 +80,8 @@ class Viewer {
     // Whether every part of the current object, as drawn in the current style, has texture
     // coordinates; the textured modes light the parts without them with the material instead.
     [[nodiscard]] bool currentObjectHasTexcoords() const;
+    // Whether some part of the current object has vertex colours (they are its Kd when lit).
+    [[nodiscard]] bool currentObjectHasColours() const;
     [[nodiscard]] std::string objectName() const;
     // The hierarchical model (object 7) with its degrees of freedom.
     [[nodiscard]] const Crane& crane() const;
@@ -91,6 +93,8 @@ class Viewer {
     struct Objects;
 
     void showObject(int object);
+    // Turns the points layer on if the current object is a point cloud (vertices, no triangles).
+    void showPointsOfACloud();
     void reframe();
     [[nodiscard]] Bounds currentObjectBounds() const;
     // What the camera frames for one copy of the current object.

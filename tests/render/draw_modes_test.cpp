@@ -99,8 +99,11 @@ TEST_F(DrawModes, ChessShowsTwoColoursWhereSolidShowsOne) {
         }
         return found;
     };
+    // Counted on single-sampled frames: anti-aliasing blends the squares along their edges.
+    renderer_->setAntialiasing(false);
     EXPECT_EQ(colours(draw(solid)).size(), 1U);
     EXPECT_EQ(colours(draw(chess)).size(), 2U);
+    renderer_->setAntialiasing(true);
 }
 
 TEST_F(DrawModes, AxesAreRedGreenBlue) {
@@ -114,9 +117,11 @@ TEST_F(DrawModes, AxesAreRedGreenBlue) {
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             const std::uint8_t* p = image.at(x, y);
-            red = red || (p[0] > 150 && p[1] < 80 && p[2] < 80);
-            green = green || (p[1] > 100 && p[0] < 80 && p[2] < 80);
-            blue = blue || (p[2] > 150 && p[0] < 80 && p[1] < 100);
+            // Anti-aliased, a 1-pixel line between two pixel rows is half its colour in each:
+            // the axis's channel stands out, the others do not reach the background's.
+            red = red || (p[0] > p[1] + 60 && p[0] > p[2] + 60);
+            green = green || (p[1] > p[0] + 50 && p[1] > p[2] + 50);
+            blue = blue || (p[2] > p[0] + 60 && p[2] > p[1] + 50);
         }
     }
     EXPECT_TRUE(red);

@@ -1,8 +1,14 @@
 #include <glm/geometric.hpp>
 #include <map>
+#include <memory>
 #include <set>
 #include <tuple>
+#include <utility>
 
+#include "core/normals.hpp"
+#include "core/primitives.hpp"
+#include "core/solids.hpp"
+#include "inside_out.hpp"
 #include "lit_pixels.hpp"
 #include "render_fixture.hpp"
 
@@ -21,12 +27,18 @@ Viewer& prepared(Viewer& viewer) {
 class Lighting : public RenderTest {
   protected:
     // Every predictable pixel of object `objectKey` in `styleKey`, for each light alone and both,
-    // and each material, equals the C++ evaluation of the model within 2/255.
-    static void expectFramesMatchTheModel(const char* objectKey, const char* styleKey) {
+    // and each material, equals the C++ evaluation of the model within 2/255. With a `model`,
+    // it is the loaded model (object 6); `faces` says which side of its triangles is seen.
+    static void expectFramesMatchTheModel(const char* objectKey, const char* styleKey,
+                                          const std::shared_ptr<const Mesh>& model = nullptr,
+                                          Faces faces = Faces::Front) {
         const char* lightKeys[] = {"K", "J", ""};  // light 0 alone, light 1 alone, both
         for (const char* lights : lightKeys) {
             for (int material = 0; material < kMaterialCount; ++material) {
                 Viewer viewer;
+                if (model) {
+                    viewer.setLoadedModel(model, "inside out");
+                }
                 std::string keys = std::string(objectKey) + " " + styleKey + " " + lights;
                 for (int m = 0; m < material; ++m) {
                     keys += " M";
@@ -34,10 +46,11 @@ class Lighting : public RenderTest {
                 replay(prepared(viewer), keys);
                 const Frame frame = viewer.buildFrame();
                 const RgbaImage image = draw(viewer);
-                const Comparison result = compareWithModel(frame, image);
+                const Comparison result = compareWithModel(frame, image, glm::vec3(1.0F), faces);
                 SCOPED_TRACE("keys \"" + keys + "\"");
-                // Most of the object is predicted: all but the pixels on or right next to edges.
-                EXPECT_GT(result.predicted * 5, coverage(image) * 3);
+                // A good part of the object is predicted: all but the pixels within half a pixel of
+                // an edge, which anti-aliasing blends (about half of the small sphere's pixels).
+                EXPECT_GT(result.predicted * 3, coverage(image));
                 EXPECT_GT(coverage(image), kWidth * kHeight / 30);
                 EXPECT_EQ(result.mismatched, 0) << result.firstMismatch;
             }
@@ -72,6 +85,22 @@ TEST_F(Lighting, PhongSphereMatchesTheReflectionModel) {
 TEST_F(Lighting, GouraudAndPhongCylinderMatchTheReflectionModel) {
     expectFramesMatchTheModel("4", "F4");
     expectFramesMatchTheModel("4", "F8");
+}
+
+// Seen from outside, an inside-out sphere shows its near half, whose triangles
+// now turn their back to the viewer. Every lit style lights that side with the negated normal,
+// so the frame is the outward sphere's, pixel for pixel as the C++ model predicts.
+TEST_F(Lighting, BackFacesOfAnInsideOutSphereMatchTheReflectionModel) {
+    const auto sphere = insideOut(makeSphere(32, 16));
+    expectFramesMatchTheModel("6", "F3", sphere, Faces::Back);
+    expectFramesMatchTheModel("6", "F4", sphere, Faces::Back);
+    expectFramesMatchTheModel("6", "F8", sphere, Faces::Back);
+}
+
+TEST_F(Lighting, BackFacesOfAnInsideOutCubeMatchTheReflectionModel) {
+    const auto cube = insideOut(makeCube());
+    expectFramesMatchTheModel("6", "F4", cube, Faces::Back);
+    expectFramesMatchTheModel("6", "F8", cube, Faces::Back);
 }
 
 TEST_F(Lighting, FlatShadingGivesEachTriangleOneColour) {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/normals.hpp"
@@ -21,9 +22,10 @@
 
 namespace igstudio {
 
-// The rasterizer draws a pixel whose centre lies inside the triangle; centres closer than this to
-// an edge are not predicted, as rounding could give them to the neighbour.
-constexpr float kEdgeMarginPixels = 0.25F;
+// Frames are anti-aliased (4 samples per pixel, each at most 0.4 pixel from the centre), so a
+// pixel has one triangle's colour only where all its samples lie inside that triangle: centres
+// closer than this to an edge are not predicted (the margin also covers rounding).
+constexpr float kEdgeMarginPixels = 0.5F;
 constexpr int kTolerance = 2;  // out of 255
 
 // One triangle of a frame, projected: what the rasterizer interpolates between.
@@ -31,19 +33,25 @@ struct ProjectedTriangle {
     glm::vec3 world[3];
     glm::vec3 normal[3];  // world-space vertex normals
     glm::vec3 faceNormal;
-    glm::vec2 window[3];  // window coordinates, origin bottom-left
-    float w[3];           // clip w, for perspective-correct interpolation
+    glm::vec3 diffuse[3];  // Kd at each vertex: its colour, or the material's
+    glm::vec2 window[3];   // window coordinates, origin bottom-left
+    float w[3];            // clip w, for perspective-correct interpolation
 };
+
+// Which side of the triangles a predictor predicts: those facing the viewer (counter-clockwise
+// on screen), or those turned away, lit with the negated normal.
+enum class Faces { Front, Back };
 
 // The colour the seed's model (scene/reflection_model.hpp) gives at a pixel of a frame drawn in a
 // lit style (F3, F4, F8, and F6, F7 with a uniform texture), or nothing where the pixel is not
-// well inside a front-facing triangle. It redoes what the rasterizer does: projects the
+// well inside a triangle showing `faces`. It redoes what the rasterizer does: projects the
 // vertices, and interpolates with perspective-correct barycentric weights at pixel centres.
+// Kd is the vertex colour where the mesh has colours, else the material's.
 class LitPixelPredictor {
   public:
     // `texel`: the colour of a uniform texture in the textured modes (the texture's one colour).
     LitPixelPredictor(const Frame& frame, int width, int height,
-                      const glm::vec3& texel = glm::vec3(1.0F))
+                      const glm::vec3& texel = glm::vec3(1.0F), Faces faces = Faces::Front)
         : frame_(frame),
           texel_(isTextured(frame.style) ? texel : glm::vec3(1.0F)),
           width_(width),
@@ -53,7 +61,7 @@ class LitPixelPredictor {
         for (const DrawItem& item : frame.items) {
             const Mesh& mesh = *item.mesh;
             const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(item.model)));
-            const std::vector<glm::vec3> faces = faceNormals(mesh);
+            const std::vector<glm::vec3> faceNormals = igstudio::faceNormals(mesh);
             for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
                 ProjectedTriangle triangle;
                 for (int c = 0; c < 3; ++c) {
@@ -62,13 +70,19 @@ class LitPixelPredictor {
                     const glm::vec4 clip = viewProjection * world;
                     triangle.world[c] = glm::vec3(world);
                     triangle.normal[c] = normalMatrix * mesh.normals[index];
+                    triangle.diffuse[c] = mesh.hasColors()          ? glm::vec3(mesh.colors[index])
+                                          : isTextured(frame.style) ? glm::vec3(1.0F)
+                                                                    : frame.material.diffuse;
                     triangle.window[c] = glm::vec2((clip.x / clip.w + 1.0F) * 0.5F * width,
                                                    (clip.y / clip.w + 1.0F) * 0.5F * height);
                     triangle.w[c] = clip.w;
                 }
-                triangle.faceNormal = normalMatrix * faces[t];
-                if (signedArea(triangle) > 0.0F) {  // counter-clockwise: front-facing
+                triangle.faceNormal = normalMatrix * faceNormals[t];
+                const float area = signedArea(triangle);  // > 0: counter-clockwise, front-facing
+                if (faces == Faces::Front && area > 0.0F) {
                     rasterize(triangle);
+                } else if (faces == Faces::Back && area < 0.0F) {
+                    rasterize(turnedToFront(triangle));
                 }
             }
         }
@@ -90,8 +104,23 @@ class LitPixelPredictor {
         return edge(t.window[0], t.window[1], t.window[2]);
     }
 
-    // Predicts the pixels whose centres lie well inside the triangle. Only front faces of a
-    // convex object are given, so no two triangles claim a pixel.
+    // A back-facing triangle as the front-facing one the viewer sees: vertices 0 and 1 swapped
+    // (vertex 2 stays the provoking vertex), normals negated, as the shaders light back faces.
+    static ProjectedTriangle turnedToFront(ProjectedTriangle t) {
+        std::swap(t.world[0], t.world[1]);
+        std::swap(t.normal[0], t.normal[1]);
+        std::swap(t.diffuse[0], t.diffuse[1]);
+        std::swap(t.window[0], t.window[1]);
+        std::swap(t.w[0], t.w[1]);
+        for (glm::vec3& normal : t.normal) {
+            normal = -normal;
+        }
+        t.faceNormal = -t.faceNormal;
+        return t;
+    }
+
+    // Predicts the pixels whose centres lie well inside the triangle. Only the front (or only
+    // the back) faces of a convex object are given, so no two triangles claim a pixel.
     void rasterize(const ProjectedTriangle& triangle) {
         const glm::vec2 low =
             glm::min(glm::min(triangle.window[0], triangle.window[1]), triangle.window[2]);
@@ -129,9 +158,8 @@ class LitPixelPredictor {
 
     [[nodiscard]] glm::vec3 colourAt(const ProjectedTriangle& t, const float lambda[3]) const {
         const Material& material = frame_.material;
-        // A texture modulates the lighting of a white material.
-        const glm::vec3 diffuse = isTextured(frame_.style) ? glm::vec3(1.0F) : material.diffuse;
-        auto shadeAt = [&](const glm::vec3& position, const glm::vec3& normal) {
+        auto shadeAt = [&](const glm::vec3& position, const glm::vec3& normal,
+                           const glm::vec3& diffuse) {
             return shade(position, normal, diffuse, material, frame_.lights, frame_.eye);
         };
         const bool flat =
@@ -140,7 +168,7 @@ class LitPixelPredictor {
             frame_.style == FillStyle::GouraudLit || frame_.style == FillStyle::TextureGouraudLit;
         if (flat) {
             // The light and eye directions are taken at the provoking (last) vertex.
-            return shadeAt(t.world[2], t.faceNormal) * texel_;
+            return shadeAt(t.world[2], t.faceNormal, t.diffuse[2]) * texel_;
         }
         // Perspective-correct weights, as the rasterizer interpolates outputs.
         float mu[3];
@@ -151,16 +179,18 @@ class LitPixelPredictor {
         }
         glm::vec3 position(0.0F);
         glm::vec3 normal(0.0F);
+        glm::vec3 diffuse(0.0F);
         glm::vec3 interpolated(0.0F);
         for (int c = 0; c < 3; ++c) {
             mu[c] /= sum;
             position += mu[c] * t.world[c];
             normal += mu[c] * t.normal[c];
+            diffuse += mu[c] * t.diffuse[c];
             if (gouraud) {
-                interpolated += mu[c] * shadeAt(t.world[c], t.normal[c]);
+                interpolated += mu[c] * shadeAt(t.world[c], t.normal[c], t.diffuse[c]);
             }
         }
-        return (gouraud ? interpolated : shadeAt(position, normal)) * texel_;
+        return (gouraud ? interpolated : shadeAt(position, normal, diffuse)) * texel_;
     }
 
     const Frame& frame_;
@@ -177,8 +207,9 @@ struct Comparison {
 };
 
 inline Comparison compareWithModel(const Frame& frame, const RgbaImage& image,
-                                   const glm::vec3& texel = glm::vec3(1.0F)) {
-    const LitPixelPredictor predictor(frame, image.width, image.height, texel);
+                                   const glm::vec3& texel = glm::vec3(1.0F),
+                                   Faces faces = Faces::Front) {
+    const LitPixelPredictor predictor(frame, image.width, image.height, texel, faces);
     Comparison result;
     for (int row = 0; row < image.height; ++row) {
         for (int x = 0; x < image.width; ++x) {

@@ -35,16 +35,6 @@ RgbaImage drawWith(Renderer& renderer, const Viewer& viewer) {
     return target.readColour();
 }
 
-int differing(const RgbaImage& a, const RgbaImage& b) {
-    int count = 0;
-    for (int y = 0; y < a.height; ++y) {
-        for (int x = 0; x < a.width; ++x) {
-            count += samePixel(a.at(x, y), b.at(x, y)) ? 0 : 1;
-        }
-    }
-    return count;
-}
-
 TEST_F(Overlay, HDrawsTheOverlayImageOverTheFrameAndASecondHRemovesIt) {
     Renderer renderer;
     renderer.setOverlay(testOverlay(kWidth, kHeight));
@@ -55,7 +45,7 @@ TEST_F(Overlay, HDrawsTheOverlayImageOverTheFrameAndASecondHRemovesIt) {
     viewer.pressKey("h");
     const RgbaImage shown = drawWith(renderer, viewer);
     // Exactly the two blocks changed: the overlay is placed pixel for pixel from the top-left.
-    EXPECT_EQ(differing(plain, shown), 10 * 6 + 10 * 10);
+    EXPECT_EQ(differingPixels(plain, shown), 10 * 6 + 10 * 10);
     for (const auto& [x, y] : {std::pair{0, 0}, std::pair{9, 5}}) {
         EXPECT_EQ(shown.at(x, y)[0], 255);
         EXPECT_EQ(shown.at(x, y)[1], 0);
@@ -72,7 +62,7 @@ TEST_F(Overlay, HDrawsTheOverlayImageOverTheFrameAndASecondHRemovesIt) {
     EXPECT_TRUE(samePixel(shown.at(10, 0), plain.at(10, 0)));
     EXPECT_TRUE(samePixel(shown.at(0, 6), plain.at(0, 6)));
     viewer.pressKey("h");
-    EXPECT_EQ(differing(plain, drawWith(renderer, viewer)), 0);
+    EXPECT_EQ(differingPixels(plain, drawWith(renderer, viewer)), 0);
 }
 
 TEST_F(Overlay, ASmallerImageHangsFromTheTopEdge) {
@@ -94,7 +84,7 @@ TEST_F(Overlay, WithoutAnImageHDrawsNothingExtra) {
     viewer.setViewportSize(kWidth, kHeight);
     const RgbaImage plain = drawWith(renderer, viewer);
     viewer.pressKey("h");
-    EXPECT_EQ(differing(plain, drawWith(renderer, viewer)), 0);
+    EXPECT_EQ(differingPixels(plain, drawWith(renderer, viewer)), 0);
 }
 
 }  // namespace

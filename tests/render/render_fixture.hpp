@@ -62,6 +62,17 @@ inline bool samePixel(const std::uint8_t* a, const std::uint8_t* b) {
     return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
 }
 
+// How many pixels of two images of the same size differ at all.
+inline int differingPixels(const RgbaImage& a, const RgbaImage& b) {
+    int count = 0;
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            count += samePixel(a.at(x, y), b.at(x, y)) ? 0 : 1;
+        }
+    }
+    return count;
+}
+
 // Pixels that differ from the background colour (taken from the top-left corner).
 inline int coverage(const RgbaImage& image) {
     const std::uint8_t* background = image.at(0, 0);

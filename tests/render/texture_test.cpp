@@ -135,7 +135,7 @@ TEST_F(Textures, LitTexturedModesModulateTheLightingOfAWhiteMaterial) {
                 const Frame frame = viewer.buildFrame();
                 const RgbaImage image = draw(viewer);
                 const Comparison result = compareWithModel(frame, image, texelColour);
-                EXPECT_GT(result.predicted * 5, coverage(image) * 3) << keys;
+                EXPECT_GT(result.predicted * 3, coverage(image)) << keys;
                 EXPECT_EQ(result.mismatched, 0) << keys << ": " << result.firstMismatch;
             }
         }

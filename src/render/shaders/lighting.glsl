@@ -20,13 +20,20 @@ uniform vec3 uEye;
 // Kd of this item: the material's, or a part's own colour (see DrawItem::litInOwnColour).
 uniform vec3 uDiffuse;
 
-// Kd: white where a texture modulates the result, as OpenGL's GL_MODULATE did.
+// Kd without vertex colours: white where a texture modulates the result, as OpenGL's
+// GL_MODULATE did.
 vec3 materialDiffuse() {
 #ifdef TEXTURED
     return vec3(1.0);
 #else
     return uDiffuse;
 #endif
+}
+
+// Kd at a vertex: its colour where the mesh has colours (as glColorMaterial made of glColor),
+// else the material's. Ka, Ks and n stay the material's.
+vec3 vertexDiffuse(bool useVertexColour, vec3 vertexColour) {
+    return useVertexColour ? vertexColour : materialDiffuse();
 }
 
 vec3 shade(vec3 position, vec3 normal, vec3 diffuseColour) {

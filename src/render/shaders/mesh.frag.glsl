@@ -12,15 +12,18 @@ uniform vec3 uChessColours[2];
 #endif
 #ifdef FLAT_LIT
 flat in vec3 vFlatPosition;
+flat in vec3 vFlatDiffuse;
 uniform samplerBuffer uFaceNormals;  // one object-space unit normal per triangle
 uniform mat3 uNormalMatrix;
 #endif
 #ifdef GOURAUD_LIT
-in vec3 vGouraud;
+in vec3 vGouraudFront;
+in vec3 vGouraudBack;
 #endif
 #ifdef PHONG_LIT
 in vec3 vPosition;
 in vec3 vNormal;
+in vec3 vDiffuse;
 #endif
 #ifdef TEXTURED
 in vec2 vTexcoord;
@@ -43,11 +46,11 @@ vec3 styleColour() {
 #elif defined(FLAT_LIT)
     // Every input is constant over the triangle, so is the colour.
     vec3 normal = uNormalMatrix * texelFetch(uFaceNormals, gl_PrimitiveID).xyz;
-    return shade(vFlatPosition, towardsViewer(normal), materialDiffuse());
+    return shade(vFlatPosition, towardsViewer(normal), vFlatDiffuse);
 #elif defined(GOURAUD_LIT)
-    return vGouraud;
+    return gl_FrontFacing ? vGouraudFront : vGouraudBack;
 #elif defined(PHONG_LIT)
-    return shade(vPosition, towardsViewer(vNormal), materialDiffuse());
+    return shade(vPosition, towardsViewer(vNormal), vDiffuse);
 #else
     return vec3(1.0);
 #endif

@@ -17,13 +17,18 @@ out vec4 vColour;
 #ifdef FLAT_LIT
 // Flat shading lights each triangle at its provoking vertex, so the colour is constant.
 flat out vec3 vFlatPosition;
+flat out vec3 vFlatDiffuse;
 #endif
 #ifdef GOURAUD_LIT
-out vec3 vGouraud;
+// Both sides are lit at each vertex, the back with the negated normal; the fragment shader picks
+// the side it sees (gl_FrontFacing), so an open or inward-facing mesh is never black.
+out vec3 vGouraudFront;
+out vec3 vGouraudBack;
 #endif
 #ifdef PHONG_LIT
 out vec3 vPosition;
 out vec3 vNormal;
+out vec3 vDiffuse;
 #endif
 #ifdef TEXTURED
 out vec2 vTexcoord;
@@ -36,13 +41,18 @@ void main() {
 #endif
 #ifdef FLAT_LIT
     vFlatPosition = world.xyz;
+    vFlatDiffuse = vertexDiffuse(uUseVertexColour, aColour.rgb);
 #endif
 #ifdef GOURAUD_LIT
-    vGouraud = shade(world.xyz, uNormalMatrix * aNormal, materialDiffuse());
+    vec3 normal = uNormalMatrix * aNormal;
+    vec3 diffuse = vertexDiffuse(uUseVertexColour, aColour.rgb);
+    vGouraudFront = shade(world.xyz, normal, diffuse);
+    vGouraudBack = shade(world.xyz, -normal, diffuse);
 #endif
 #ifdef PHONG_LIT
     vPosition = world.xyz;
     vNormal = uNormalMatrix * aNormal;
+    vDiffuse = vertexDiffuse(uUseVertexColour, aColour.rgb);
 #endif
 #ifdef TEXTURED
     vTexcoord = aTexcoord;
