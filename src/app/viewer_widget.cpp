@@ -19,6 +19,8 @@ namespace {
 
 constexpr int kAnimationIntervalMs = 16;
 constexpr double kWheelNotch = 120.0;  // angleDelta units per notch
+// A wheel turned notch after notch: the view is still once no notch came for this long.
+constexpr int kWheelSettleMs = 150;
 
 }  // namespace
 
@@ -34,6 +36,13 @@ ViewerWidget::ViewerWidget(Viewer& viewer, QWidget* parent)
         update();
         emit stateChanged();
     });
+    wheelSettle_.setSingleShot(true);
+    wheelSettle_.setInterval(kWheelSettleMs);
+    connect(&wheelSettle_, &QTimer::timeout, this, [this] { update(); });
+}
+
+bool ViewerWidget::viewStill() const {
+    return !dragFrom_ && !wheelSettle_.isActive() && !viewer_.moving();
 }
 
 ViewerWidget::~ViewerWidget() {
@@ -96,6 +105,8 @@ void ViewerWidget::paintGL() {
         renderer_->setOverlay(drawHelpOverlay(width, height, ratio));
         overlaySize_ = QSize(width, height);
     }
+    lastFrameAntialiased_ = viewStill();
+    renderer_->setAntialiasing(lastFrameAntialiased_);
     renderer_->render(viewer_.buildFrame(), width, height, defaultFramebufferObject());
     for (const std::string& error : renderer_->takeErrors()) {
         glErrors_.append(QString::fromStdString(error));
@@ -161,6 +172,7 @@ void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
 void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
         dragFrom_.reset();
+        update();  // still now: the anti-aliased frame
     } else if (event->button() == Qt::RightButton) {
         pickAt(event->position().toPoint());
     }
@@ -170,6 +182,7 @@ void ViewerWidget::wheelEvent(QWheelEvent* event) {
     const double notches = event->angleDelta().y() / kWheelNotch;
     if (notches != 0.0) {
         viewer_.wheel(notches);
+        wheelSettle_.start();
         changed();
     }
     event->accept();

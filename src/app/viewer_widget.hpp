@@ -40,6 +40,13 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] QStringList glErrors() const { return glErrors_; }
     // Whether the clock is running: animation on, or the camera gliding to a picked object.
     [[nodiscard]] bool clockRunning() const { return animationTimer_.isActive(); }
+    // Whether the view is still, so frames are drawn anti-aliased: no drag in progress, no wheel
+    // turned in the last 150 ms, no animation or camera glide. Anti-aliasing costs
+    // 2-6x a frame on llvmpipe (docs/performance.md), so moving frames are drawn without it and
+    // the view is redrawn anti-aliased as soon as it is still.
+    [[nodiscard]] bool viewStill() const;
+    // Whether the last frame was drawn anti-aliased.
+    [[nodiscard]] bool lastFrameAntialiased() const { return lastFrameAntialiased_; }
 
   signals:
     void stateChanged();
@@ -67,7 +74,9 @@ class ViewerWidget : public QOpenGLWidget {
     std::function<void(Action)> applicationActions_;
     QTimer animationTimer_;
     QElapsedTimer clock_;
+    QTimer wheelSettle_;  // runs from a wheel notch until the view counts as still again
     std::optional<QPointF> dragFrom_;
+    bool lastFrameAntialiased_ = false;
     int framesDrawn_ = 0;
     double lastFrameMilliseconds_ = 0.0;
     QStringList glErrors_;

@@ -1,5 +1,6 @@
 #include <QApplication>
 #include <QImage>
+#include <QSet>
 #include <QSpinBox>
 #include <QTest>
 #include <QWheelEvent>
@@ -11,6 +12,20 @@
 #include "window_test_main.hpp"
 
 namespace igstudio {
+
+namespace {
+
+int colourCount(const QImage& image) {
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            colours.insert(image.pixel(x, y));
+        }
+    }
+    return static_cast<int>(colours.size());
+}
+
+}  // namespace
 
 // Real mouse events on the real view: drags turn the camera, the wheel moves it, right clicks
 // pick. Run once at the screen's own pixel ratio and once at twice that (QT_SCALE_FACTOR=2),
@@ -99,6 +114,34 @@ class MouseCameraTest : public QObject {
                          Qt::NoButton, Qt::NoButton, Qt::NoModifier);
         QApplication::sendEvent(view(), &move);
         QCOMPARE(viewer().camera().yawDegrees(), turned);
+    }
+
+    // Anti-aliasing costs several frames' time on llvmpipe: frames of a moving view are drawn
+    // without it, and the still view is redrawn with it.
+    void aMovingViewIsDrawnAliasedAndTheStillViewAntiAliased() {
+        QTest::keyClick(view(), Qt::Key_2);
+        const QImage still = frame();
+        QVERIFY(view()->lastFrameAntialiased());
+        const QPoint start = view()->rect().center();
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, start);
+        QTest::mouseMove(view(), start + QPoint(20, 5));
+        QVERIFY(!view()->viewStill());
+        const QImage moving = frame();
+        QVERIFY(!view()->lastFrameAntialiased());
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, start + QPoint(20, 5));
+        QVERIFY(view()->viewStill());
+        const QImage released = frame();
+        QVERIFY(view()->lastFrameAntialiased());
+        // Aliased: the background, the cube's one colour and the axes' few; anti-aliased, their
+        // blends along every edge as well.
+        QVERIFY2(colourCount(moving) <= 8, qPrintable(QString::number(colourCount(moving))));
+        QVERIFY(colourCount(released) > colourCount(moving) + 4);
+        QVERIFY(colourCount(still) > colourCount(moving) + 4);
+        // The wheel: aliased while notches come, redrawn anti-aliased once they stop.
+        const int drawn = view()->framesDrawn();
+        sendWheel(120);
+        QVERIFY(!view()->viewStill());
+        QTRY_VERIFY(view()->framesDrawn() > drawn + 1 && view()->lastFrameAntialiased());
     }
 
     void wheelMovesCloserAndFarther() {
