@@ -90,7 +90,8 @@ class FloorLoop {
     FloorLoop(const Mesh& mesh, const Frame& frame)
         : mesh_(mesh),
           gpu_(mesh),
-          meshProgram_(meshPrograms_.forStyle(frame.style, gpu_.hasTexcoords())) {
+          meshProgram_(
+              meshPrograms_.forStyle(frame.style, gpu_.hasTexcoords(), gpu_.cullsBackFaces())) {
         const DrawItem& item = frame.items.front();
         setFrameUniforms(meshProgram_, frame);
         meshProgram_.set("uModel", item.model);
@@ -233,6 +234,9 @@ void styleAgainstSolid(benchmark::State& state) {
             timeMs([&] { b.renderer.render(frames[which], kWidth, kHeight, b.target.id()); });
         return Timed{ms, processCpuMs() - cpuStart};
     };
+    // Single-sampled, as the figures before anti-aliasing were (and as the window draws a
+    // moving view).
+    b.renderer.setAntialiasing(false);
     draw(0);  // the data built on first use (face normals, chess colouring), not timed
     draw(1);
     double best[2] = {1e300, 1e300};
@@ -251,6 +255,7 @@ void styleAgainstSolid(benchmark::State& state) {
         cpuRatios.push_back(timed[0].cpuMs / timed[1].cpuMs);
         state.SetIterationTime(timed[0].ms / 1e3);
     }
+    b.renderer.setAntialiasing(true);
     state.counters["style_ms"] = best[0];
     state.counters["solid_ms"] = best[1];
     state.counters["ratio"] = best[0] / best[1];

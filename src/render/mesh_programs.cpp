@@ -58,10 +58,24 @@ MeshPrograms::MeshPrograms() {
             "mesh.vert", "mesh.frag", std::vector<std::string_view>{"lighting"},
             definesOf(static_cast<FillStyle>(style)));
     }
+    const FillStyle gouraudStyles[2] = {FillStyle::GouraudLit, FillStyle::TextureGouraudLit};
+    for (std::size_t i = 0; i < 2; ++i) {
+        std::vector<std::string_view> defines = definesOf(gouraudStyles[i]);
+        defines.emplace_back("FRONT_ONLY");
+        frontOnlyGouraud_[i] = std::make_unique<ShaderProgram>(
+            "mesh.vert", "mesh.frag", std::vector<std::string_view>{"lighting"}, defines);
+    }
 }
 
-ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords) {
-    return *programs_[static_cast<std::size_t>(drawnStyle(style, hasTexcoords))];
+ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled) {
+    const FillStyle drawn = drawnStyle(style, hasTexcoords);
+    if (backFacesCulled && drawn == FillStyle::GouraudLit) {
+        return *frontOnlyGouraud_[0];
+    }
+    if (backFacesCulled && drawn == FillStyle::TextureGouraudLit) {
+        return *frontOnlyGouraud_[1];
+    }
+    return *programs_[static_cast<std::size_t>(drawn)];
 }
 
 void setFrameUniforms(ShaderProgram& program, const Frame& frame) {

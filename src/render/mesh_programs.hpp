@@ -22,12 +22,16 @@ class MeshPrograms {
     MeshPrograms();
 
     // The program that fills a mesh in `style`. Without texture coordinates a textured style is
-    // drawn as its untextured lighting: the unlit texture as Gouraud.
-    ShaderProgram& forStyle(FillStyle style, bool hasTexcoords);
+    // drawn as its untextured lighting: the unlit texture as Gouraud. `backFacesCulled`: the
+    // Gouraud programs then light the front side only (FRONT_ONLY), since no back face is drawn;
+    // lighting both sides made a culled 1M-triangle Gouraud frame about 1.2x as long.
+    ShaderProgram& forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled = false);
 
   private:
     static constexpr std::size_t kStyleCount = static_cast<std::size_t>(FillStyle::PhongLit) + 1;
     std::array<std::unique_ptr<ShaderProgram>, kStyleCount> programs_;
+    // GouraudLit and TextureGouraudLit with FRONT_ONLY.
+    std::array<std::unique_ptr<ShaderProgram>, 2> frontOnlyGouraud_;
 };
 
 // What every item of `frame` shares: the view-projection, the light terms, the eye, the chess

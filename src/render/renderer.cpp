@@ -182,7 +182,8 @@ struct Renderer::State {
         std::vector<const ShaderProgram*> prepared;
         for (const DrawItem& item : frame.items) {
             GpuMesh& gpu = gpuMesh(item.mesh);
-            ShaderProgram& program = meshPrograms.forStyle(frame.style, gpu.hasTexcoords());
+            ShaderProgram& program =
+                meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), gpu.cullsBackFaces());
             if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
                 prepared.push_back(&program);

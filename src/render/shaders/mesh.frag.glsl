@@ -18,7 +18,9 @@ uniform mat3 uNormalMatrix;
 #endif
 #ifdef GOURAUD_LIT
 in vec3 vGouraudFront;
+#ifndef FRONT_ONLY
 in vec3 vGouraudBack;
+#endif
 #endif
 #ifdef PHONG_LIT
 in vec3 vPosition;
@@ -48,7 +50,11 @@ vec3 styleColour() {
     vec3 normal = uNormalMatrix * texelFetch(uFaceNormals, gl_PrimitiveID).xyz;
     return shade(vFlatPosition, towardsViewer(normal), vFlatDiffuse);
 #elif defined(GOURAUD_LIT)
+#ifdef FRONT_ONLY
+    return vGouraudFront;
+#else
     return gl_FrontFacing ? vGouraudFront : vGouraudBack;
+#endif
 #elif defined(PHONG_LIT)
     return shade(vPosition, towardsViewer(vNormal), vDiffuse);
 #else

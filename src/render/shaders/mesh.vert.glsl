@@ -22,8 +22,11 @@ flat out vec3 vFlatDiffuse;
 #ifdef GOURAUD_LIT
 // Both sides are lit at each vertex, the back with the negated normal; the fragment shader picks
 // the side it sees (gl_FrontFacing), so an open or inward-facing mesh is never black.
+// FRONT_ONLY: the mesh's back faces are culled, so only the front is lit.
 out vec3 vGouraudFront;
+#ifndef FRONT_ONLY
 out vec3 vGouraudBack;
+#endif
 #endif
 #ifdef PHONG_LIT
 out vec3 vPosition;
@@ -47,7 +50,9 @@ void main() {
     vec3 normal = uNormalMatrix * aNormal;
     vec3 diffuse = vertexDiffuse(uUseVertexColour, aColour.rgb);
     vGouraudFront = shade(world.xyz, normal, diffuse);
+#ifndef FRONT_ONLY
     vGouraudBack = shade(world.xyz, -normal, diffuse);
+#endif
 #endif
 #ifdef PHONG_LIT
     vPosition = world.xyz;
