@@ -157,7 +157,7 @@ QString MainWindow::saveScreenshot(const QString& directory) {
     for (int copy = 2; QFileInfo::exists(file); ++copy) {
         file = QDir(folder).filePath(QString("igstudio-%1-%2.png").arg(stamp).arg(copy));
     }
-    if (!view_->grabFramebuffer().save(file, "PNG")) {
+    if (!view_->grabStillFrame().save(file, "PNG")) {
         fail("cannot write the screenshot " + file);
         return {};
     }

@@ -42,7 +42,14 @@ ViewerWidget::ViewerWidget(Viewer& viewer, QWidget* parent)
 }
 
 bool ViewerWidget::viewStill() const {
-    return !dragFrom_ && !wheelSettle_.isActive() && !viewer_.moving();
+    return grabbingStill_ || (!dragFrom_ && !wheelSettle_.isActive() && !viewer_.moving());
+}
+
+QImage ViewerWidget::grabStillFrame() {
+    grabbingStill_ = true;
+    QImage image = grabFramebuffer();
+    grabbingStill_ = false;
+    return image;
 }
 
 ViewerWidget::~ViewerWidget() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QImage>
 #include <QOpenGLWidget>
 #include <QTimer>
 #include <functional>
@@ -45,6 +46,8 @@ class ViewerWidget : public QOpenGLWidget {
     // 2-6x a frame on llvmpipe (docs/performance.md), so moving frames are drawn without it and
     // the view is redrawn anti-aliased as soon as it is still.
     [[nodiscard]] bool viewStill() const;
+    // The current frame drawn anti-aliased whatever the view does (screenshots).
+    [[nodiscard]] QImage grabStillFrame();
     // Whether the last frame was drawn anti-aliased.
     [[nodiscard]] bool lastFrameAntialiased() const { return lastFrameAntialiased_; }
 
@@ -77,6 +80,7 @@ class ViewerWidget : public QOpenGLWidget {
     QTimer wheelSettle_;  // runs from a wheel notch until the view counts as still again
     std::optional<QPointF> dragFrom_;
     bool lastFrameAntialiased_ = false;
+    bool grabbingStill_ = false;
     int framesDrawn_ = 0;
     double lastFrameMilliseconds_ = 0.0;
     QStringList glErrors_;

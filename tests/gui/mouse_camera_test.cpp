@@ -128,6 +128,9 @@ class MouseCameraTest : public QObject {
         QVERIFY(!view()->viewStill());
         const QImage moving = frame();
         QVERIFY(!view()->lastFrameAntialiased());
+        // A screenshot is anti-aliased even mid-drag.
+        QVERIFY(colourCount(view()->grabStillFrame()) > colourCount(moving) + 4);
+        QVERIFY(view()->lastFrameAntialiased());
         QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, start + QPoint(20, 5));
         QVERIFY(view()->viewStill());
         const QImage released = frame();

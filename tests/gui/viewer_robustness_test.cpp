@@ -150,6 +150,8 @@ class ViewerRobustnessTest : public QObject {
         wheel(QPoint(0, 0), 240);
         wheel(QPoint(0, 0), -240);
         view()->setFixedSize(size);
+        // Frames right after a wheel notch are drawn without anti-aliasing: compare the still one.
+        QTRY_VERIFY(view()->viewStill());
         QVERIFY(frame() == before);
         view()->setMinimumSize(1, 1);
         view()->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
