@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "scene/crane.hpp"
 #include "scene/key_table.hpp"
 #include "scene/lighting.hpp"
@@ -23,6 +25,23 @@ TEST(StatusText, NamesTheObjectItsCountsAndTheDrawState) {
     EXPECT_NE(text.find("lights 0-"), std::string::npos) << text;
     EXPECT_NE(text.find("parallel"), std::string::npos) << text;
     EXPECT_NE(text.find("animation on"), std::string::npos) << text;
+}
+
+TEST(StatusText, SaysVertexColoursWhereTheyAreShown) {
+    Mesh coloured;
+    coloured.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    coloured.triangles = {{0, 1, 2}};
+    coloured.colors = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+    Viewer viewer;
+    viewer.setLoadedModel(std::make_shared<const Mesh>(coloured), "coloured");
+    EXPECT_EQ(statusText(viewer).find("vertex colours"), std::string::npos);  // object 1 shown
+    viewer.pressKey("6");
+    for (const char* style : {"F1", "F3", "F4", "F5", "F6", "F7", "F8"}) {
+        viewer.pressKey(style);
+        EXPECT_NE(statusText(viewer).find("vertex colours"), std::string::npos) << style;
+    }
+    viewer.pressKey("F2");  // chess ignores them
+    EXPECT_EQ(statusText(viewer).find("vertex colours"), std::string::npos);
 }
 
 TEST(StatusText, ShowsEveryDofsValueAndSpeed) {

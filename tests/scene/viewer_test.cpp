@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -90,6 +91,34 @@ TEST(Viewer, ObjectKeysSelectObjectsAndLayersToggle) {
     EXPECT_TRUE(viewer.layers().points);
     EXPECT_FALSE(viewer.layers().fill);
     EXPECT_FALSE(viewer.pressKey("g"));
+}
+
+// A point cloud has nothing to fill: showing it turns its points on, whether it is loaded
+// before or while object 6 is shown. A model with faces leaves the layers alone.
+TEST(Viewer, ShowingAPointCloudTurnsItsPointsOn) {
+    Mesh cloud;
+    cloud.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    Mesh triangle = cloud;
+    triangle.triangles = {{0, 1, 2}};
+
+    Viewer viewer;
+    viewer.setLoadedModel(std::make_shared<const Mesh>(triangle), "triangle");
+    viewer.pressKey("6");
+    EXPECT_FALSE(viewer.layers().points);
+    viewer.setLoadedModel(std::make_shared<const Mesh>(cloud), "cloud");
+    EXPECT_TRUE(viewer.layers().points);
+    EXPECT_TRUE(viewer.layers().fill);  // untouched: p and f still toggle as before
+    viewer.pressKey("p");
+    EXPECT_FALSE(viewer.layers().points);
+    viewer.pressKey("1");
+    viewer.pressKey("6");
+    EXPECT_TRUE(viewer.layers().points);
+
+    Viewer other;
+    other.setLoadedModel(std::make_shared<const Mesh>(cloud), "cloud");
+    EXPECT_FALSE(other.layers().points);  // not shown yet
+    other.pressKey("6");
+    EXPECT_TRUE(other.layers().points);
 }
 
 TEST(Viewer, CameraKeysOrbitClampAtThePolesAndNeverReachTheTarget) {
