@@ -104,6 +104,10 @@ void MainWindow::buildViewMenu() {
         viewer_.setAxesVisible(on);
         view_->sceneChanged();
     });
+    QAction* reset = viewMenu->addAction("&Reset view\tHome");
+    reset->setObjectName("resetView");
+    reset->setToolTip("The camera as showing the object left it (Home)");
+    connect(reset, &QAction::triggered, this, [this] { view_->apply(Action::ResetView); });
     QAction* panel = panel_->toggleViewAction();
     panel->setText("&Panel");
     panel->setObjectName("panel");

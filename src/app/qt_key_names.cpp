@@ -36,6 +36,8 @@ std::string keyNameOf(const QKeyEvent& event) {
             return "PgUp";
         case Qt::Key_PageDown:
             return "PgDown";
+        case Qt::Key_Home:
+            return "Home";
         case Qt::Key_Plus:
         case Qt::Key_Equal:  // the unshifted '+' key on most layouts
             return "+";

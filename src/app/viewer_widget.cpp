@@ -143,23 +143,31 @@ void ViewerWidget::keyPressEvent(QKeyEvent* event) {
 }
 
 void ViewerWidget::mousePressEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) {
+    // Left drag orbits; Shift + left drag and middle drag pan (as in most 3D viewers).
+    if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
         dragFrom_ = event->position();
+        dragButton_ = event->button();
+        panning_ =
+            event->button() == Qt::MiddleButton || (event->modifiers() & Qt::ShiftModifier) != 0;
     }
 }
 
 void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
-    if (!dragFrom_ || (event->buttons() & Qt::LeftButton) == 0) {
+    if (!dragFrom_ || (event->buttons() & dragButton_) == 0) {
         return;
     }
     const QPointF delta = (event->position() - *dragFrom_) * devicePixelRatioF();
     dragFrom_ = event->position();
-    viewer_.drag(delta.x(), delta.y());
+    if (panning_) {
+        viewer_.pan(delta.x(), delta.y());
+    } else {
+        viewer_.drag(delta.x(), delta.y());
+    }
     changed();
 }
 
 void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) {
+    if (dragFrom_ && event->button() == dragButton_) {
         dragFrom_.reset();
     } else if (event->button() == Qt::RightButton) {
         pickAt(event->position().toPoint());

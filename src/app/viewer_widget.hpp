@@ -68,6 +68,8 @@ class ViewerWidget : public QOpenGLWidget {
     QTimer animationTimer_;
     QElapsedTimer clock_;
     std::optional<QPointF> dragFrom_;
+    Qt::MouseButton dragButton_ = Qt::NoButton;
+    bool panning_ = false;  // the drag under way pans instead of orbiting
     int framesDrawn_ = 0;
     double lastFrameMilliseconds_ = 0.0;
     QStringList glErrors_;

@@ -1,12 +1,19 @@
 #include "core/mesh.hpp"
 
+#include <algorithm>
+#include <cfloat>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace igstudio {
 
 float Bounds::radius() const {
-    return empty ? 0.0F : 0.5F * glm::length(max - min);
+    // In double: the diagonal of a box at +-1e19 squares past the float range.
+    if (empty) {
+        return 0.0F;
+    }
+    const double radius = 0.5 * glm::length(glm::dvec3(max) - glm::dvec3(min));
+    return static_cast<float>(std::min(radius, static_cast<double>(FLT_MAX)));
 }
 
 void Bounds::extend(const glm::vec3& point) {

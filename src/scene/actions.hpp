@@ -51,6 +51,7 @@ enum class Action {
     OrbitDown,
     MoveCloser,
     MoveFarther,
+    ResetView,
     ToggleHelp,
     SaveScreenshot,
     OpenModel,

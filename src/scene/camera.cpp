@@ -4,37 +4,147 @@
 #include <cmath>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <limits>
 
 namespace igstudio {
 
 namespace {
 
-constexpr float kMinDistanceFraction = 0.02F;  // of the scene radius
-constexpr float kMaxDistanceFactor = 200.0F;   // of the scene radius
-constexpr float kMaxFramedFraction = 0.9F;
+constexpr double kMinDistanceFraction = 0.02;  // of the scene radius
+constexpr double kMaxDistanceFactor = 200.0;   // of the scene radius; also how far a pan goes
+constexpr double kBoxMargin = 0.05;            // of the scene radius, between the eye and the box
+constexpr double kFallbackFill = 0.8;          // of the view height, for the bounding sphere
 
-float wrapDegrees(float degrees) {
-    float wrapped = std::fmod(degrees, 360.0F);
-    if (wrapped < 0.0F) {
-        wrapped += 360.0F;
+double halfFovTangent() {
+    return std::tan(glm::radians(static_cast<double>(Camera::kFovyDegrees)) * 0.5);
+}
+
+double wrapDegrees(double degrees) {
+    double wrapped = std::fmod(degrees, 360.0);
+    if (wrapped < 0.0) {
+        wrapped += 360.0;
     }
     return wrapped;
 }
 
-}  // namespace
+// Where the ray target + t * direction enters and leaves the box, if it meets it.
+struct Span {
+    double enter;
+    double leave;
+};
 
-void Camera::orbit(float yawDegrees, float pitchDegrees) {
-    yawDegrees_ = wrapDegrees(yawDegrees_ + yawDegrees);
-    pitchDegrees_ = std::clamp(pitchDegrees_ + pitchDegrees, -kMaxPitchDegrees, kMaxPitchDegrees);
+std::optional<Span> rayThroughBox(const glm::dvec3& origin, const glm::dvec3& direction,
+                                  const Bounds& box) {
+    double enter = -std::numeric_limits<double>::infinity();
+    double leave = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 3; ++axis) {
+        const double low = box.min[axis];
+        const double high = box.max[axis];
+        if (std::abs(direction[axis]) < 1e-12) {
+            if (origin[axis] < low || origin[axis] > high) {
+                return std::nullopt;
+            }
+            continue;
+        }
+        double a = (low - origin[axis]) / direction[axis];
+        double b = (high - origin[axis]) / direction[axis];
+        if (a > b) {
+            std::swap(a, b);
+        }
+        enter = std::max(enter, a);
+        leave = std::min(leave, b);
+    }
+    if (enter > leave) {
+        return std::nullopt;
+    }
+    return Span{enter, leave};
 }
 
-void Camera::dolly(float factor) {
-    if (!(factor > 0.0F) || !std::isfinite(factor)) {
+}  // namespace
+
+void Camera::orbit(double yawDegrees, double pitchDegrees) {
+    const double previous = distance_;
+    // A turn too large to add (or not a number) leaves yaw where it is; pitch goes to its limit.
+    if (std::isfinite(yawDegrees)) {
+        yawDegrees_ = wrapDegrees(yawDegrees_ + wrapDegrees(yawDegrees));
+    }
+    if (!std::isnan(pitchDegrees)) {
+        pitchDegrees_ =
+            std::clamp(pitchDegrees_ + pitchDegrees, -static_cast<double>(kMaxPitchDegrees),
+                       static_cast<double>(kMaxPitchDegrees));
+    }
+    keepDistanceInLimits(previous);
+}
+
+void Camera::setAngles(double yawDegrees, double pitchDegrees) {
+    yawDegrees_ = 0.0;
+    pitchDegrees_ = 0.0;
+    orbit(yawDegrees, pitchDegrees);
+}
+
+void Camera::dolly(double factor) {
+    if (std::isnan(factor)) {
         return;
     }
-    distance_ = std::clamp(distance_ * factor, sceneRadius_ * kMinDistanceFraction,
-                           sceneRadius_ * kMaxDistanceFactor);
+    const double previous = distance_;
+    // An underflowed factor (0) means "as close as allowed"; an overflowed one "as far".
+    distance_ = factor > 0.0 ? distance_ * factor : 0.0;
+    keepDistanceInLimits(previous);
+}
+
+void Camera::pan(double dxPixels, double dyPixels, int viewHeight) {
+    if (!std::isfinite(dxPixels) || !std::isfinite(dyPixels)) {
+        return;
+    }
+    glide_.reset();
+    const double worldPerPixel = 2.0 * distance_ * halfFovTangent() / std::max(viewHeight, 1);
+    const ViewAxes view = axes();
+    // The scene follows the cursor, so the target moves the other way (screen y points down).
+    glm::dvec3 offset =
+        target_ - sceneCentre_ + (view.up * dyPixels - view.right * dxPixels) * worldPerPixel;
+    const double reach = glm::length(offset);
+    const double limit = kMaxDistanceFactor * sceneRadius_;
+    if (!(reach <= limit)) {
+        offset = std::isfinite(reach) && reach > 0.0
+                     ? offset * (limit / reach)
+                     : glm::normalize(view.up * dyPixels - view.right * dxPixels) * limit;
+    }
+    target_ = sceneCentre_ + offset;
+    keepDistanceInLimits(distance_);
+}
+
+void Camera::keepDistanceInLimits(double previous) {
+    const double closest = kMinDistanceFraction * sceneRadius_;
+    const double farthest = kMaxDistanceFactor * sceneRadius_;
+    double distance = std::clamp(distance_, closest, farthest);
+    if (box_) {
+        const std::optional<Span> span = rayThroughBox(target_, axes().back, *box_);
+        const double margin = kBoxMargin * sceneRadius_;
+        if (span && span->leave > 0.0) {
+            const double before = span->enter - margin;
+            const double after = span->leave + margin;
+            if (distance > before && distance < after) {
+                // Stay on the side of the box the eye was on: in front of it only when the
+                // target lies outside the box and the eye was between them.
+                distance = before > closest && previous <= before ? before : after;
+            }
+        }
+    }
+    distance_ = distance;
+}
+
+double Camera::closestDistance() const {
+    const double closest = kMinDistanceFraction * sceneRadius_;
+    if (!box_) {
+        return closest;
+    }
+    const std::optional<Span> span = rayThroughBox(target_, axes().back, *box_);
+    if (!span || span->leave <= 0.0) {
+        return closest;
+    }
+    return std::max(closest, span->leave + kBoxMargin * sceneRadius_);
 }
 
 void Camera::setTarget(const glm::vec3& target) {
@@ -61,47 +171,71 @@ void Camera::advance(double seconds) {
         return;
     }
     // Smoothstep: starts and stops without a jolt.
-    const auto t = static_cast<float>(glide_->elapsed / glide_->duration);
-    const float eased = t * t * (3.0F - 2.0F * t);
+    const double t = glide_->elapsed / glide_->duration;
+    const double eased = t * t * (3.0 - 2.0 * t);
     target_ = glide_->from + (glide_->to - glide_->from) * eased;
 }
 
-void Camera::frame(const Bounds& bounds, float fraction) {
+void Camera::frame(const Bounds& bounds, double distance) {
     glide_.reset();
-    const float radius = bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F);
-    target_ = bounds.empty ? glm::vec3(0.0F) : bounds.center();
+    box_.reset();
+    double radius = 1.0;
+    glm::dvec3 centre(0.0);
+    if (!bounds.empty) {
+        const glm::dvec3 low(bounds.min);
+        const glm::dvec3 high(bounds.max);
+        centre = 0.5 * (low + high);
+        radius = 0.5 * glm::length(high - low);
+        if (!(radius > 0.0) || !std::isfinite(radius)) {
+            // A single point: give it a size from its distance to the origin.
+            radius = std::max(glm::length(centre) * 1e-6, 1.0);
+        } else {
+            box_ = bounds;
+        }
+    }
+    sceneCentre_ = centre;
+    target_ = centre;
     sceneRadius_ = radius;
-    const float halfFov = glm::radians(kFovyDegrees) * 0.5F;
-    const float filled = std::isfinite(fraction) ? std::clamp(fraction, 0.01F, kMaxFramedFraction)
-                                                 : kMaxFramedFraction;
-    distance_ = radius / (filled * std::tan(halfFov));
+    distance_ = distance > 0.0 && std::isfinite(distance)
+                    ? distance
+                    : radius / (kFallbackFill * halfFovTangent());
+    keepDistanceInLimits(distance_);
+}
+
+ViewAxes Camera::axes() const {
+    const double yaw = glm::radians(yawDegrees_);
+    const double pitch = glm::radians(pitchDegrees_);
+    const glm::dvec3 back(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                          std::cos(pitch) * std::cos(yaw));
+    // As lookAt builds them, with world up (0, 1, 0).
+    const glm::dvec3 right = glm::normalize(glm::cross(-back, glm::dvec3(0.0, 1.0, 0.0)));
+    return {right, glm::cross(right, -back), back};
 }
 
 glm::vec3 Camera::eye() const {
-    const float yaw = glm::radians(yawDegrees_);
-    const float pitch = glm::radians(pitchDegrees_);
-    const glm::vec3 direction(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
-                              std::cos(pitch) * std::cos(yaw));
-    return target_ + distance_ * direction;
+    return glm::vec3(target_ + distance_ * axes().back);
 }
 
 glm::mat4 Camera::viewMatrix() const {
-    return glm::lookAt(eye(), target_, glm::vec3(0.0F, 1.0F, 0.0F));
+    return glm::mat4(
+        glm::lookAt(target_ + distance_ * axes().back, target_, glm::dvec3(0.0, 1.0, 0.0)));
 }
 
 glm::mat4 Camera::projectionMatrix(float aspect) const {
-    const float safeAspect = aspect > 0.0F && std::isfinite(aspect) ? aspect : 1.0F;
-    // Depth range wide enough for the framed scene in front of and behind the target.
-    const float depthReach = 3.0F * sceneRadius_;
-    const float far = distance_ + depthReach;
+    const double safeAspect = aspect > 0.0F && std::isfinite(aspect) ? aspect : 1.0;
+    // Depth range wide enough for the framed scene in front of and behind the target, wherever
+    // a pan has moved the target.
+    const double depthReach = 3.0 * sceneRadius_ + glm::length(target_ - sceneCentre_);
+    const double far = distance_ + depthReach;
     if (projection_ == Projection::Parallel) {
-        const float halfHeight = distance_ * std::tan(glm::radians(kFovyDegrees) * 0.5F);
-        const float halfWidth = halfHeight * safeAspect;
-        return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, distance_ - depthReach,
-                          far);
+        const double halfHeight = distance_ * halfFovTangent();
+        const double halfWidth = halfHeight * safeAspect;
+        return glm::mat4(glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight,
+                                    distance_ - depthReach, far));
     }
-    const float near = std::max(distance_ - depthReach, distance_ * 0.01F);
-    return glm::perspective(glm::radians(kFovyDegrees), safeAspect, near, far);
+    const double near = std::max(distance_ - depthReach, distance_ * 0.01);
+    return glm::mat4(
+        glm::perspective(glm::radians(static_cast<double>(kFovyDegrees)), safeAspect, near, far));
 }
 
 }  // namespace igstudio

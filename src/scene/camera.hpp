@@ -10,22 +10,39 @@ namespace igstudio {
 
 enum class Projection { Perspective, Parallel };
 
+// The camera's axes in world space: to the right of the view, up in the view, and from the
+// target towards the eye.
+struct ViewAxes {
+    glm::dvec3 right;
+    glm::dvec3 up;
+    glm::dvec3 back;
+};
+
 // An orbit camera: it always looks at `target` from `distance` away, turned by yaw (about the
 // vertical axis) and pitch (clamped short of the poles). The parallel projection's half-height
 // is distance * tan(fovy / 2), so what lies at the target's depth keeps its size on screen when
 // the projection is switched, and zooming (changing the distance) works in both. The view is
 // always computed from the target (lookAt), so orbiting re-aims at it and never drifts.
+// State is kept in double: a model at 1e19 or of size 1e-8 is framed as well as a unit cube.
 class Camera {
   public:
     static constexpr float kFovyDegrees = 45.0F;
     static constexpr float kMaxPitchDegrees = 85.0F;
 
-    void orbit(float yawDegrees, float pitchDegrees);
-    // distance *= factor, never reaching the target.
-    void dolly(float factor);
-    // Aims at the box's centre from a distance at which the box's bounding sphere spans
-    // `fraction` of the view height (at most 0.9, so the sphere's outline stays inside the view).
-    void frame(const Bounds& bounds, float fraction = 0.5F);
+    // Turns by the given angles; yaw wraps, pitch stops at the limit (however large the turn).
+    void orbit(double yawDegrees, double pitchDegrees);
+    void setAngles(double yawDegrees, double pitchDegrees);
+    // distance *= factor, within the limits: never into the framed box, never farther than
+    // 200 scene radii. A factor too small (or zero) goes to the closest limit, too large to the
+    // farthest.
+    void dolly(double factor);
+    // Moves the target in the view plane by a drag of (dx, dy) pixels in a view `viewHeight`
+    // pixels high, so that what lies at the target's depth follows the cursor. The same in both
+    // projections, because the parallel half-height is the perspective one at the target.
+    void pan(double dxPixels, double dyPixels, int viewHeight);
+    // Aims at the box's centre from `distance`, and keeps the eye outside this box from now on.
+    // A distance that is not positive falls back to one that frames the box's bounding sphere.
+    void frame(const Bounds& bounds, double distance = 0.0);
     // Jumps to `target` (ending any glide).
     void setTarget(const glm::vec3& target);
     // Moves the target to `goal` over `seconds`, eased in and out, as advance() is called: the
@@ -35,30 +52,39 @@ class Camera {
     [[nodiscard]] bool gliding() const { return glide_.has_value(); }
     void setProjection(Projection projection) { projection_ = projection; }
 
-    [[nodiscard]] glm::vec3 target() const { return target_; }
-    [[nodiscard]] float yawDegrees() const { return yawDegrees_; }
-    [[nodiscard]] float pitchDegrees() const { return pitchDegrees_; }
-    [[nodiscard]] float distance() const { return distance_; }
-    [[nodiscard]] float sceneRadius() const { return sceneRadius_; }
+    [[nodiscard]] glm::vec3 target() const { return glm::vec3(target_); }
+    [[nodiscard]] float yawDegrees() const { return static_cast<float>(yawDegrees_); }
+    [[nodiscard]] float pitchDegrees() const { return static_cast<float>(pitchDegrees_); }
+    [[nodiscard]] float distance() const { return static_cast<float>(distance_); }
+    [[nodiscard]] float sceneRadius() const { return static_cast<float>(sceneRadius_); }
+    // The closest the eye may come to the target now (outside the framed box).
+    [[nodiscard]] double closestDistance() const;
     [[nodiscard]] Projection projection() const { return projection_; }
+    [[nodiscard]] ViewAxes axes() const;
     [[nodiscard]] glm::vec3 eye() const;
     [[nodiscard]] glm::mat4 viewMatrix() const;
     [[nodiscard]] glm::mat4 projectionMatrix(float aspect) const;
 
   private:
     struct Glide {
-        glm::vec3 from;
-        glm::vec3 to;
+        glm::dvec3 from;
+        glm::dvec3 to;
         double duration;
         double elapsed;
     };
 
-    glm::vec3 target_{0.0F};
+    // Puts the distance back within the limits; `previous` tells on which side of the box the
+    // eye was when the target lies outside it.
+    void keepDistanceInLimits(double previous);
+
+    glm::dvec3 target_{0.0};
     std::optional<Glide> glide_;
-    float yawDegrees_ = 35.0F;
-    float pitchDegrees_ = 25.0F;
-    float distance_ = 6.0F;
-    float sceneRadius_ = 1.7320508F;
+    double yawDegrees_ = 35.0;
+    double pitchDegrees_ = 25.0;
+    double distance_ = 6.0;
+    double sceneRadius_ = 1.7320508;
+    glm::dvec3 sceneCentre_{0.0};
+    std::optional<Bounds> box_;  // the framed box the eye stays out of
     Projection projection_ = Projection::Perspective;
 };
 

@@ -15,9 +15,8 @@ namespace {
 
 // Keys on a keyboard that the viewer receives but does not bind: replay ignores them just as the
 // window does. Anything else that is not an event is a typo and is reported.
-constexpr std::array<std::string_view, 12> kKnownUnboundKeys = {
-    "Home",  "End",       "Escape", "Space", "Tab", "Return",
-    "Enter", "Backspace", "Delete", "F9",    "F10", "F11"};
+constexpr std::array<std::string_view, 11> kKnownUnboundKeys = {
+    "End", "Escape", "Space", "Tab", "Return", "Enter", "Backspace", "Delete", "F9", "F10", "F11"};
 
 bool parseNumber(std::string_view text, double& value) {
     if (text.empty()) {
@@ -58,6 +57,9 @@ InputEvent parseToken(std::string_view token) {
         bool ok = false;
         if (name == "drag") {
             event.kind = InputEvent::Kind::Drag;
+            ok = parsePair(value, event.x, event.y);
+        } else if (name == "pan") {
+            event.kind = InputEvent::Kind::Pan;
             ok = parsePair(value, event.x, event.y);
         } else if (name == "pick") {
             event.kind = InputEvent::Kind::Pick;

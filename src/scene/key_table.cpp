@@ -58,6 +58,8 @@ constexpr std::array kBindings = {
     KeyBinding{"m", Action::NextMaterial, "next material", kP4},
     KeyBinding{"c", Action::PerspectiveProjection, "perspective projection", kP5},
     KeyBinding{"v", Action::ParallelProjection, "parallel (orthographic) projection", kP5},
+    KeyBinding{"Home", Action::ResetView,
+               "reset the view: the camera as showing the object left it", kP5},
     KeyBinding{"9", Action::ToggleArray, "n x n array of the current object on/off", kP5},
     KeyBinding{"+", Action::GrowArray, "array: one more row and column (up to 10)", kP5},
     KeyBinding{"-", Action::ShrinkArray, "array: one row and column fewer (down to 1)", kP5},

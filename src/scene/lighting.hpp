@@ -30,7 +30,7 @@ inline constexpr int kMaterialCount = 3;
 // Light 0: white, at infinity, from above, right and in front.
 [[nodiscard]] Light whiteDirectionalLight();
 // Light 1: magenta diffuse and specular at a finite position orbiting `centre` at `radius`;
-// `angleRadians` is its place on the orbit, 0 at the front left.
+// `angleRadians` is its place on the orbit, 0 where it starts: in front, above and to the left.
 [[nodiscard]] Light magentaOrbitingLight(const glm::vec3& centre, float radius, float angleRadians);
 
 }  // namespace igstudio

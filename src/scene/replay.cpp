@@ -22,6 +22,9 @@ void handleEvent(Viewer& viewer, const InputEvent& event, const PickFunction& pi
         case InputEvent::Kind::Drag:
             viewer.drag(event.x, event.y);
             break;
+        case InputEvent::Kind::Pan:
+            viewer.pan(event.x, event.y);
+            break;
         case InputEvent::Kind::Wheel:
             viewer.wheel(event.amount);
             break;

@@ -11,6 +11,7 @@
 #include "core/solids.hpp"
 #include "scene/crane.hpp"
 #include "scene/default_model.hpp"
+#include "scene/framing.hpp"
 #include "scene/key_table.hpp"
 #include "scene/primitive_meshes.hpp"
 
@@ -18,18 +19,14 @@ namespace igstudio {
 
 namespace {
 
-constexpr float kOrbitStepDegrees = 5.0F;
-constexpr float kDollyStep = 0.9F;               // PgUp and one wheel notch: 10% closer
+constexpr double kOrbitStepDegrees = 5.0;
+constexpr double kDollyStep = 0.9;               // PgUp and one wheel notch: 10% closer
 constexpr double kDragDegreesPerHeight = 180.0;  // a drag over the full view height turns 180
 constexpr double kLightOrbitSpeed = 0.8;         // radians per second while animating
 // Array neighbours are this many bounding radii apart: 2 would let their bounding spheres
 // touch, and an oblique view foreshortens the gap, so 3 keeps them apart on screen.
 constexpr float kArraySpacing = 3.0F;
 constexpr double kTargetGlideSeconds = 0.5;  // the camera turning to a picked array object
-// A single object's bounding sphere spans half the view height. An array is a flat slab whose
-// bounding sphere is much larger than what it shows, so it is framed tighter.
-constexpr float kObjectFraming = 0.5F;
-constexpr float kArrayFraming = 0.8F;
 
 const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
 
@@ -67,7 +64,7 @@ Viewer::Viewer() : objects_(std::make_unique<Objects>()) {
     objects_->texturedMeshes[4] = withNormals(makeTexturedCylinder(kSolidSides));
     objects_->texturedMeshes[5] = withNormals(makeTexturedSphere(kSolidSides, kSolidSides / 2));
     loadedName_ = "trefoil knot";
-    reframe();
+    refit();
 }
 
 Viewer::~Viewer() = default;
@@ -79,7 +76,7 @@ void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
     loadedName_ = std::move(name);
     if (object_ == 6) {
         selection_.reset();
-        reframe();
+        refit();
     }
 }
 
@@ -88,7 +85,7 @@ void Viewer::showObject(int object) {
         selection_.reset();
     }
     object_ = object;
-    reframe();
+    refit();
 }
 
 Bounds Viewer::framingBounds() const {
@@ -99,7 +96,8 @@ Bounds Viewer::framingBounds() const {
 float Viewer::arrayStep() const {
     // From the framing bounds, so the crane's array keeps its spacing whatever its pose.
     const Bounds bounds = framingBounds();
-    return kArraySpacing * (bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F));
+    const float radius = bounds.radius();
+    return kArraySpacing * (radius > 0.0F ? radius : 1.0F);
 }
 
 glm::vec3 Viewer::arrayOffset(std::uint32_t object) const {
@@ -112,14 +110,46 @@ glm::vec3 Viewer::arrayOffset(std::uint32_t object) const {
     return {static_cast<float>(column) * step - half, half - static_cast<float>(row) * step, 0.0F};
 }
 
+void Viewer::refit() {
+    homeYaw_ = camera_.yawDegrees();
+    homePitch_ = camera_.pitchDegrees();
+    reframe();
+}
+
 void Viewer::reframe() {
+    camera_.setAngles(homeYaw_, homePitch_);
     Bounds bounds = framingBounds();
-    if (arrayMode_ && !bounds.empty) {
+    const bool array = arrayMode_ && arraySize_ > 1 && !bounds.empty;
+    if (array) {
         const float span = arrayStep() * static_cast<float>(arraySize_ - 1);
         bounds.min -= glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
         bounds.max += glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
     }
-    camera_.frame(bounds, arrayMode_ && arraySize_ > 1 ? kArrayFraming : kObjectFraming);
+    const glm::dvec3 centre = glm::dvec3(bounds.min) * 0.5 + glm::dvec3(bounds.max) * 0.5;
+    FramingFit fit(centre, camera_.axes(),
+                   static_cast<double>(viewportWidth_) / static_cast<double>(viewportHeight_));
+    if (array || object_ == 7) {
+        // The array's slab and the crane's envelope of poses are framed by their box: what
+        // the crane shows changes as it moves, the box does not.
+        for (int corner = 0; corner < 8; ++corner) {
+            fit.add({(corner & 1) != 0 ? bounds.max.x : bounds.min.x,
+                     (corner & 2) != 0 ? bounds.max.y : bounds.min.y,
+                     (corner & 4) != 0 ? bounds.max.z : bounds.min.z});
+        }
+    } else {
+        // Every vertex: a sphere fills the view as a sphere, not as the box around it.
+        for (const DrawItem& item : currentObjectItems()) {
+            if (!item.mesh) {
+                continue;
+            }
+            const glm::dmat4 model(item.model);
+            for (const glm::vec3& position : item.mesh->positions) {
+                fit.add(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)));
+            }
+        }
+    }
+    camera_.frame(bounds, fit.distance());
+    atHome_ = true;
 }
 
 std::vector<DrawItem> Viewer::currentObjectItems() const {
@@ -242,7 +272,7 @@ void Viewer::apply(Action action) {
         case Action::ToggleArray:
             arrayMode_ = !arrayMode_;
             selection_.reset();
-            reframe();
+            refit();
             break;
         case Action::GrowArray:
         case Action::ShrinkArray: {
@@ -254,7 +284,7 @@ void Viewer::apply(Action action) {
             if (size != arraySize_) {
                 arraySize_ = size;
                 selection_.reset();
-                reframe();
+                refit();
             }
             break;
         }
@@ -301,22 +331,31 @@ void Viewer::apply(Action action) {
             camera_.setProjection(Projection::Parallel);
             break;
         case Action::OrbitLeft:
-            camera_.orbit(-kOrbitStepDegrees, 0.0F);
+            camera_.orbit(-kOrbitStepDegrees, 0.0);
+            atHome_ = false;
             break;
         case Action::OrbitRight:
-            camera_.orbit(kOrbitStepDegrees, 0.0F);
+            camera_.orbit(kOrbitStepDegrees, 0.0);
+            atHome_ = false;
             break;
         case Action::OrbitUp:
-            camera_.orbit(0.0F, kOrbitStepDegrees);
+            camera_.orbit(0.0, kOrbitStepDegrees);
+            atHome_ = false;
             break;
         case Action::OrbitDown:
-            camera_.orbit(0.0F, -kOrbitStepDegrees);
+            camera_.orbit(0.0, -kOrbitStepDegrees);
+            atHome_ = false;
             break;
         case Action::MoveCloser:
             camera_.dolly(kDollyStep);
+            atHome_ = false;
             break;
         case Action::MoveFarther:
-            camera_.dolly(1.0F / kDollyStep);
+            camera_.dolly(1.0 / kDollyStep);
+            atHome_ = false;
+            break;
+        case Action::ResetView:
+            reframe();
             break;
         case Action::ToggleHelp:
             help_ = !help_;
@@ -366,12 +405,20 @@ void Viewer::apply(Action action) {
 void Viewer::drag(double dx, double dy) {
     const double degreesPerPixel = kDragDegreesPerHeight / std::max(viewportHeight_, 1);
     // Dragging right turns the scene right (the camera left); dragging down tilts it towards us.
-    camera_.orbit(static_cast<float>(-dx * degreesPerPixel),
-                  static_cast<float>(dy * degreesPerPixel));
+    camera_.orbit(-dx * degreesPerPixel, dy * degreesPerPixel);
+    atHome_ = false;
+}
+
+void Viewer::pan(double dx, double dy) {
+    camera_.pan(dx, dy, viewportHeight_);
+    atHome_ = false;
 }
 
 void Viewer::wheel(double notches) {
-    camera_.dolly(static_cast<float>(std::pow(static_cast<double>(kDollyStep), notches)));
+    // pow underflows to 0 or overflows to infinity for huge turns: dolly takes those as the
+    // closest and the farthest limit.
+    camera_.dolly(std::pow(kDollyStep, notches));
+    atHome_ = false;
 }
 
 void Viewer::advanceTime(double seconds) {
@@ -399,6 +446,7 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
         const Bounds bounds = framingBounds();
         const glm::vec3 centre = bounds.empty ? glm::vec3(0.0F) : bounds.center();
         camera_.glideTargetTo(centre + arrayOffset(item.pickObject), kTargetGlideSeconds);
+        atHome_ = false;
     }
 }
 
@@ -411,8 +459,17 @@ void Viewer::setDofSpeed(int index, double speed) {
 }
 
 void Viewer::setViewportSize(int width, int height) {
-    viewportWidth_ = std::max(width, 1);
-    viewportHeight_ = std::max(height, 1);
+    const int newWidth = std::max(width, 1);
+    const int newHeight = std::max(height, 1);
+    if (newWidth == viewportWidth_ && newHeight == viewportHeight_) {
+        return;
+    }
+    viewportWidth_ = newWidth;
+    viewportHeight_ = newHeight;
+    // The framing depends on the view's shape: a camera the user has not moved is framed anew.
+    if (atHome_) {
+        reframe();
+    }
 }
 
 Frame Viewer::buildFrame() const {
@@ -430,7 +487,7 @@ Frame Viewer::buildFrame() const {
 
     const std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();
-    const float radius = bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F);
+    const float radius = bounds.radius() > 0.0F ? bounds.radius() : 1.0F;
     // Long enough to stick out of the object wherever it sits.
     const glm::vec3 reach =
         bounds.empty ? glm::vec3(1.0F) : glm::max(glm::abs(bounds.min), glm::abs(bounds.max));

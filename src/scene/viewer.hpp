@@ -43,6 +43,8 @@ class Viewer {
     // A key by name; keys that are not in the key table are ignored. Returns whether it was bound.
     bool pressKey(std::string_view keyName);
     void drag(double dx, double dy);
+    // Moves the camera's target in the view plane with the cursor (Shift + left or middle drag).
+    void pan(double dx, double dy);
     void wheel(double notches);
     void advanceTime(double seconds);
     void applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame);
@@ -91,6 +93,9 @@ class Viewer {
     struct Objects;
 
     void showObject(int object);
+    // Frames the current object from the camera's present angles, which Home then returns to.
+    void refit();
+    // Frames the current object from the angles it was shown at (Home, a new view size).
     void reframe();
     [[nodiscard]] Bounds currentObjectBounds() const;
     // What the camera frames for one copy of the current object.
@@ -111,6 +116,10 @@ class Viewer {
     int arraySize_ = 3;
     bool lightOn_[2] = {true, true};
     int material_ = 0;
+    // The angles the current object was framed from, and whether the camera is still as framed.
+    double homeYaw_ = 35.0;
+    double homePitch_ = 25.0;
+    bool atHome_ = true;
     double clock_ = 0.0;
     double lightAngle_ = 0.0;
     Camera camera_;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/primitives.hpp"
 #include "scene/crane.hpp"
 #include "scene/input_event.hpp"
 #include "scene/key_table.hpp"
@@ -34,8 +35,9 @@ TEST(KeyTable, EveryKeyIsBoundOnceAndHasHelp) {
 }
 
 TEST(InputEvents, ParsesEveryTokenKind) {
-    const auto events = parseInputEvents("  P F2 drag:10,-4 wheel:2 pick:400,300 wait:1.5  PgUp +");
-    ASSERT_EQ(events.size(), 8U);
+    const auto events =
+        parseInputEvents("  P F2 drag:10,-4 wheel:2 pick:400,300 wait:1.5  PgUp + pan:-3,7.5 home");
+    ASSERT_EQ(events.size(), 10U);
     EXPECT_EQ(events[0].kind, InputEvent::Kind::Key);
     EXPECT_EQ(events[0].key, "p");
     EXPECT_EQ(events[1].key, "F2");
@@ -50,11 +52,16 @@ TEST(InputEvents, ParsesEveryTokenKind) {
     EXPECT_EQ(events[5].amount, 1.5);
     EXPECT_EQ(events[6].key, "PgUp");
     EXPECT_EQ(events[7].key, "+");
+    EXPECT_EQ(events[8].kind, InputEvent::Kind::Pan);
+    EXPECT_EQ(events[8].x, -3.0);
+    EXPECT_EQ(events[8].y, 7.5);
+    EXPECT_EQ(events[9].kind, InputEvent::Kind::Key);
+    EXPECT_EQ(events[9].key, "Home");
 }
 
 TEST(InputEvents, UnknownTokensAreErrorsThatNameThem) {
-    for (const char* bad :
-         {"jump", "drag:1", "pick:-1,2", "wheel:x", "wait:-1", "F99", "wait:nan"}) {
+    for (const char* bad : {"jump", "drag:1", "pan:1", "pan:x,2", "pick:-1,2", "wheel:x", "wait:-1",
+                            "F99", "wait:nan"}) {
         try {
             (void)parseInputEvents(std::string("p ") + bad);
             ADD_FAILURE() << bad << " was accepted";
@@ -121,15 +128,18 @@ TEST(Viewer, CameraKeysOrbitClampAtThePolesAndNeverReachTheTarget) {
 TEST(Viewer, ObjectsAreFramedAlikeWhateverTheirSize) {
     Viewer viewer;
     viewer.pressKey("2");
-    const float cubeRatio = viewer.camera().distance() / viewer.camera().sceneRadius();
-    Mesh big;
-    big.positions = {{1000, 1000, 1000}, {1010, 1000, 1000}, {1000, 1020, 1000}};
-    big.triangles = {{0, 1, 2}};
+    const float cubeDistance = viewer.camera().distance();
+    // The same cube 500 times larger, far from the origin: the same picture, 500 times farther.
+    Mesh big = makeCube();
+    for (glm::vec3& position : big.positions) {
+        position = position * 500.0F + glm::vec3(1000.0F, 2000.0F, -3000.0F);
+    }
     viewer.setLoadedModel(std::make_shared<const Mesh>(big), "big");
     viewer.pressKey("6");
-    EXPECT_FLOAT_EQ(viewer.camera().distance() / viewer.camera().sceneRadius(), cubeRatio);
-    EXPECT_NEAR(viewer.camera().target().x, 1005.0F, 1e-3F);
-    EXPECT_NEAR(viewer.camera().target().y, 1010.0F, 1e-3F);
+    EXPECT_NEAR(viewer.camera().distance(), 500.0F * cubeDistance, 1e-4F * 500.0F * cubeDistance);
+    EXPECT_NEAR(viewer.camera().target().x, 1000.0F, 1e-3F);
+    EXPECT_NEAR(viewer.camera().target().y, 2000.0F, 1e-3F);
+    EXPECT_NEAR(viewer.camera().target().z, -3000.0F, 1e-3F);
 }
 
 TEST(Viewer, DofKeysMoveTheirDofAndSpeedKeysTheirSpeed) {
