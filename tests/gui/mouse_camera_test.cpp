@@ -1,3 +1,4 @@
+#include <QAction>
 #include <QApplication>
 #include <QImage>
 #include <QSpinBox>
@@ -99,6 +100,67 @@ class MouseCameraTest : public QObject {
                          Qt::NoButton, Qt::NoButton, Qt::NoModifier);
         QApplication::sendEvent(view(), &move);
         QCOMPARE(viewer().camera().yawDegrees(), turned);
+    }
+
+    // Where the viewer's frame puts a world point, in device pixels (origin top-left).
+    QPointF devicePixelOf(const glm::vec3& point) {
+        const Frame frame = viewer().buildFrame();
+        const glm::vec4 clip = frame.projection * frame.view * glm::vec4(point, 1.0F);
+        return {(clip.x / clip.w + 1.0) * 0.5 * viewer().viewportWidth(),
+                (1.0 - clip.y / clip.w) * 0.5 * viewer().viewportHeight()};
+    }
+
+    // A drag of (40, 10) logical pixels with `button` and `modifiers` held.
+    void dragBy(Qt::MouseButton button, Qt::KeyboardModifiers modifiers) {
+        const QPoint start = view()->rect().center();
+        QTest::mousePress(view(), button, modifiers, start);
+        QTest::mouseMove(view(), start + QPoint(20, 5));
+        QTest::mouseMove(view(), start + QPoint(40, 10));
+        QTest::mouseRelease(view(), button, modifiers, start + QPoint(40, 10));
+    }
+
+    void shiftDragAndMiddleDragPanWithTheCursor() {
+        for (const bool middle : {false, true}) {
+            for (const char key : {'c', 'v'}) {
+                QTest::keyClick(view(), Qt::Key_2);
+                QTest::keyClick(view(), Qt::Key_Home);
+                QTest::keyClick(view(), key == 'c' ? Qt::Key_C : Qt::Key_V);
+                const QImage before = frame();
+                const glm::vec3 target = viewer().camera().target();
+                const float yaw = viewer().camera().yawDegrees();
+                const QPointF was = devicePixelOf(target);
+                if (middle) {
+                    dragBy(Qt::MiddleButton, Qt::NoModifier);
+                } else {
+                    dragBy(Qt::LeftButton, Qt::ShiftModifier);
+                }
+                // The old target, at the target's depth, followed the cursor; nothing turned.
+                const QPointF moved = devicePixelOf(target) - was;
+                const double ratio = view()->devicePixelRatioF();
+                QVERIFY2(std::abs(moved.x() - 40.0 * ratio) < 1e-2 &&
+                             std::abs(moved.y() - 10.0 * ratio) < 1e-2,
+                         qPrintable(QString("moved %1,%2").arg(moved.x()).arg(moved.y())));
+                QCOMPARE(viewer().camera().yawDegrees(), yaw);
+                QVERIFY(frame() != before);
+            }
+        }
+    }
+
+    void homeAndResetViewGiveBackTheFirstFrame() {
+        QTest::keyClick(view(), Qt::Key_5);
+        const QImage first = frame();
+        dragBy(Qt::LeftButton, Qt::NoModifier);
+        dragBy(Qt::MiddleButton, Qt::NoModifier);
+        sendWheel(240);
+        QVERIFY(frame() != first);
+        QTest::keyClick(view(), Qt::Key_Home);
+        QCOMPARE(frame(), first);
+        dragBy(Qt::LeftButton, Qt::ShiftModifier);
+        QVERIFY(frame() != first);
+        auto* reset = window_->findChild<QAction*>("resetView");
+        QVERIFY(reset != nullptr);
+        reset->trigger();
+        QCOMPARE(frame(), first);
     }
 
     void wheelMovesCloserAndFarther() {
