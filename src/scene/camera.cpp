@@ -176,7 +176,7 @@ void Camera::advance(double seconds) {
     target_ = glide_->from + (glide_->to - glide_->from) * eased;
 }
 
-void Camera::frame(const Bounds& bounds, double distance) {
+void Camera::frame(const Bounds& bounds, double distance, const std::optional<glm::dvec3>& target) {
     glide_.reset();
     box_.reset();
     double radius = 1.0;
@@ -194,7 +194,9 @@ void Camera::frame(const Bounds& bounds, double distance) {
         }
     }
     sceneCentre_ = centre;
-    target_ = centre;
+    const bool finiteTarget =
+        target && std::isfinite(target->x) && std::isfinite(target->y) && std::isfinite(target->z);
+    target_ = finiteTarget ? *target : centre;
     sceneRadius_ = radius;
     distance_ = distance > 0.0 && std::isfinite(distance)
                     ? distance

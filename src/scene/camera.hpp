@@ -40,9 +40,11 @@ class Camera {
     // pixels high, so that what lies at the target's depth follows the cursor. The same in both
     // projections, because the parallel half-height is the perspective one at the target.
     void pan(double dxPixels, double dyPixels, int viewHeight);
-    // Aims at the box's centre from `distance`, and keeps the eye outside this box from now on.
-    // A distance that is not positive falls back to one that frames the box's bounding sphere.
-    void frame(const Bounds& bounds, double distance = 0.0);
+    // Aims at `target` (the box's centre if none) from `distance`, and keeps the eye outside
+    // this box from now on. A distance that is not positive falls back to one that frames the
+    // box's bounding sphere.
+    void frame(const Bounds& bounds, double distance = 0.0,
+               const std::optional<glm::dvec3>& target = std::nullopt);
     // Jumps to `target` (ending any glide).
     void setTarget(const glm::vec3& target);
     // Moves the target to `goal` over `seconds`, eased in and out, as advance() is called: the

@@ -1,57 +1,229 @@
 #include "scene/framing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <limits>
+#include <vector>
 
 namespace igstudio {
 
 namespace {
 
-// Perspective enlarges what is nearer than the target and parallel does not, so one distance
-// cannot give both the same fill: perspective aims at 86% and never passes 90% (the outline
-// stays inside the view), parallel is kept at 76% or more where both can hold.
-constexpr double kAimedFill = 0.86;
-constexpr double kWidestFill = 0.9;
-constexpr double kLeastParallelFill = 0.76;
+// Points are kept as the extremes of each depth bin, at the bin's near edge: perspective
+// enlarges a point by at most (bin depth / distance) more than it should, under 0.1% here.
+constexpr int kBins = 1024;
+constexpr int kSolveSteps = 60;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 double halfFovTangent() {
     return std::tan(glm::radians(static_cast<double>(Camera::kFovyDegrees)) * 0.5);
 }
 
-}  // namespace
+// The extremes of the points' view-plane coordinates (x in view-height units) in one depth bin.
+struct Bin {
+    double depth = -kInfinity;  // the bin's near edge, towards the eye from the target
+    double lowX = kInfinity;
+    double highX = -kInfinity;
+    double lowY = kInfinity;
+    double highY = -kInfinity;
+};
 
-FramingFit::FramingFit(const glm::dvec3& target, const ViewAxes& axes, double aspect)
-    : target_(target), axes_(axes), aspect_(aspect > 0.0 && std::isfinite(aspect) ? aspect : 1.0) {}
+class Extremes {
+  public:
+    Extremes(const glm::dvec3& centre, const ViewAxes& axes, double aspect)
+        : centre_(centre), axes_(axes), aspect_(aspect) {}
 
-void FramingFit::add(const glm::dvec3& point) {
-    const glm::dvec3 offset = point - target_;
-    const double x = glm::dot(offset, axes_.right);
-    const double y = glm::dot(offset, axes_.up);
-    const double towardsEye = glm::dot(offset, axes_.back);
-    const double half = std::max(std::abs(x) / aspect_, std::abs(y));
-    if (!std::isfinite(half) || !std::isfinite(towardsEye)) {
-        return;
+    // View-plane x (divided by the aspect), y and depth towards the eye, from the centre.
+    [[nodiscard]] glm::dvec3 local(const glm::dvec3& point) const {
+        const glm::dvec3 offset = point - centre_;
+        return {glm::dot(offset, axes_.right) / aspect_, glm::dot(offset, axes_.up),
+                glm::dot(offset, axes_.back)};
     }
-    empty_ = false;
-    halfExtent_ = std::max(halfExtent_, half);
-    // In perspective a point `towardsEye` nearer than the target is at fill F exactly when the
-    // eye is half / (F tan(fovy / 2)) in front of it.
+
+    std::vector<Bin> bins(const PointVisitor& points) {
+        double nearest = -kInfinity;
+        double farthest = kInfinity;
+        points([&](const glm::dvec3& point) {
+            const glm::dvec3 p = local(point);
+            if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+                nearest = std::max(nearest, p.z);
+                farthest = std::min(farthest, p.z);
+            }
+        });
+        std::vector<Bin> bins;
+        if (!(nearest >= farthest)) {
+            return bins;
+        }
+        bins.resize(kBins);
+        const double width = (nearest - farthest) / kBins;
+        for (int i = 0; i < kBins; ++i) {
+            bins[static_cast<std::size_t>(i)].depth =
+                i + 1 == kBins ? nearest : farthest + width * (i + 1);
+        }
+        points([&](const glm::dvec3& point) {
+            const glm::dvec3 p = local(point);
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+                return;
+            }
+            const double slot = width > 0.0 ? (p.z - farthest) / width : 0.0;
+            Bin& bin = bins[static_cast<std::size_t>(std::clamp(slot, 0.0, kBins - 1.0))];
+            bin.lowX = std::min(bin.lowX, p.x);
+            bin.highX = std::max(bin.highX, p.x);
+            bin.lowY = std::min(bin.lowY, p.y);
+            bin.highY = std::max(bin.highY, p.y);
+        });
+        std::erase_if(bins, [](const Bin& bin) { return bin.lowX > bin.highX; });
+        return bins;
+    }
+
+  private:
+    glm::dvec3 centre_;
+    ViewAxes axes_;
+    double aspect_;
+};
+
+// Perspective at distance d with the target moved by `shift` in the view plane: the picture's
+// extent along one axis, in units of the view's half side (so 2 = edge to edge).
+struct Extent {
+    double low;
+    double high;
+};
+
+Extent perspectiveExtent(const std::vector<Bin>& bins, double distance, double shift, bool alongX) {
+    Extent extent{kInfinity, -kInfinity};
     const double tangent = halfFovTangent();
-    aimedPerspective_ = std::max(aimedPerspective_, towardsEye + half / (kAimedFill * tangent));
-    widestPerspective_ = std::max(widestPerspective_, towardsEye + half / (kWidestFill * tangent));
+    for (const Bin& bin : bins) {
+        const double scale = 1.0 / ((distance - bin.depth) * tangent);
+        const double low = alongX ? bin.lowX : bin.lowY;
+        const double high = alongX ? bin.highX : bin.highY;
+        extent.low = std::min(extent.low, (low - shift) * scale);
+        extent.high = std::max(extent.high, (high - shift) * scale);
+    }
+    return extent;
 }
 
-double FramingFit::distance() const {
-    if (empty_ || !(halfExtent_ > 0.0)) {
+// The shift that centres the perspective picture along one axis (the extent's ends move
+// monotonically with it).
+double centringShift(const std::vector<Bin>& bins, double distance, double low, double high,
+                     bool alongX) {
+    for (int step = 0; step < kSolveSteps; ++step) {
+        const double middle = 0.5 * (low + high);
+        const Extent extent = perspectiveExtent(bins, distance, middle, alongX);
+        if (extent.high + extent.low > 0.0) {
+            low = middle;
+        } else {
+            high = middle;
+        }
+    }
+    return 0.5 * (low + high);
+}
+
+// The picture at one distance, in units of the view's half side: `span` is half the larger
+// extent (the fill), `reach` the farthest any point gets from the centre (1 = the border).
+struct Fit {
+    double perspectiveSpan;
+    double perspectiveReach;
+    double parallelSpan;
+    double parallelReach;
+    double shiftX;
+    double shiftY;
+    [[nodiscard]] double span() const { return std::max(perspectiveSpan, parallelSpan); }
+    [[nodiscard]] double reach() const { return std::max(perspectiveReach, parallelReach); }
+};
+
+}  // namespace
+
+std::optional<Framed> frameFor(const PointVisitor& points, const glm::dvec3& centre,
+                               const ViewAxes& axes, double aspect, const FramingGoal& goal) {
+    const double safeAspect = aspect > 0.0 && std::isfinite(aspect) ? aspect : 1.0;
+    Extremes extremes(centre, axes, safeAspect);
+    const std::vector<Bin> bins = extremes.bins(points);
+    Bin all;
+    for (const Bin& bin : bins) {
+        all.depth = std::max(all.depth, bin.depth);
+        all.lowX = std::min(all.lowX, bin.lowX);
+        all.highX = std::max(all.highX, bin.highX);
+        all.lowY = std::min(all.lowY, bin.lowY);
+        all.highY = std::max(all.highY, bin.highY);
+    }
+    // Half of the larger span, in view-height units: what parallel projection sees.
+    const double halfSpan = 0.5 * std::max(all.highX - all.lowX, all.highY - all.lowY);
+    if (bins.empty() || !(halfSpan > 0.0) || !std::isfinite(halfSpan)) {
+        return std::nullopt;
+    }
+    const double tangent = halfFovTangent();
+    const auto fit = [&](double distance) {
+        // Halfway between the shifts that centre each projection's picture: neither is off
+        // centre by more than half their difference.
+        const double shiftX = 0.5 * (centringShift(bins, distance, all.lowX, all.highX, true) +
+                                     0.5 * (all.lowX + all.highX));
+        const double shiftY = 0.5 * (centringShift(bins, distance, all.lowY, all.highY, false) +
+                                     0.5 * (all.lowY + all.highY));
+        const Extent x = perspectiveExtent(bins, distance, shiftX, true);
+        const Extent y = perspectiveExtent(bins, distance, shiftY, false);
+        const double scale = 1.0 / (distance * tangent);
+        const double parallelReach = scale * std::max({shiftX - all.lowX, all.highX - shiftX,
+                                                       shiftY - all.lowY, all.highY - shiftY});
+        const double perspectiveReach = std::max({-x.low, x.high, -y.low, y.high});
+        return Fit{0.5 * std::max(x.high - x.low, y.high - y.low),
+                   perspectiveReach,
+                   halfSpan * scale,
+                   parallelReach,
+                   shiftX,
+                   shiftY};
+    };
+    // The distance at which a measure of the picture that falls with the distance is `wanted`.
+    // The eye never comes closer than the nearest point.
+    const auto distanceFor = [&](double wanted, auto measure) {
+        double near = all.depth + 1e-9 * halfSpan;
+        double far = all.depth + halfSpan / (wanted * tangent) * 4.0 + halfSpan;
+        for (int step = 0; step < kSolveSteps; ++step) {
+            const double middle = 0.5 * (near + far);
+            if (measure(fit(middle)) > wanted) {
+                near = middle;
+            } else {
+                far = middle;
+            }
+        }
+        return far;
+    };
+    // The larger of the two projections' fills is aimed at; if that would bring a point of
+    // either too near the border, the distance that keeps it inside wins.
+    double distance = distanceFor(goal.fill, [](const Fit& f) { return f.span(); });
+    if (fit(distance).reach() > goal.reach) {
+        distance = distanceFor(goal.reach, [](const Fit& f) { return f.reach(); });
+    }
+    const Fit chosen = fit(distance);
+    return Framed{centre + axes.right * (chosen.shiftX * safeAspect) + axes.up * chosen.shiftY,
+                  distance};
+}
+
+double framedFill(const PointVisitor& points, const Framed& framed, const ViewAxes& axes,
+                  double aspect) {
+    const double safeAspect = aspect > 0.0 && std::isfinite(aspect) ? aspect : 1.0;
+    const Extremes extremes(framed.target, axes, safeAspect);
+    glm::dvec2 low(kInfinity);
+    glm::dvec2 high(-kInfinity);
+    glm::dvec2 lowParallel(kInfinity);
+    glm::dvec2 highParallel(-kInfinity);
+    points([&](const glm::dvec3& point) {
+        const glm::dvec3 p = extremes.local(point);
+        const glm::dvec2 seen = glm::dvec2(p) / (framed.distance - p.z);
+        low = glm::min(low, seen);
+        high = glm::max(high, seen);
+        lowParallel = glm::min(lowParallel, glm::dvec2(p));
+        highParallel = glm::max(highParallel, glm::dvec2(p));
+    });
+    if (!(low.x <= high.x)) {
         return 0.0;
     }
-    const double parallelLimit = halfExtent_ / (kLeastParallelFill * halfFovTangent());
-    if (aimedPerspective_ <= parallelLimit) {
-        return aimedPerspective_;
-    }
-    return std::max(parallelLimit, widestPerspective_);
+    const glm::dvec2 perspective = (high - low) / halfFovTangent();
+    const glm::dvec2 parallel = (highParallel - lowParallel) / (framed.distance * halfFovTangent());
+    return 0.5 * std::max({perspective.x, perspective.y, parallel.x, parallel.y});
 }
 
 }  // namespace igstudio

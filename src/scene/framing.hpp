@@ -1,36 +1,44 @@
 #pragma once
 
+#include <functional>
 #include <glm/vec3.hpp>
+#include <optional>
 
 #include "scene/camera.hpp"
 
 namespace igstudio {
 
-// Finds the camera distance at which a set of points, seen from given view axes and aimed at
-// `target`, fills most of the view's binding side (the side the points reach first) in both
-// projections. Points are added one at a time, so a model of millions of vertices is framed in
-// one pass without a copy. Everything is in double: a model at 1e19 or of size 1e-8 is framed
-// like a unit cube.
-class FramingFit {
-  public:
-    FramingFit(const glm::dvec3& target, const ViewAxes& axes, double aspect);
+// Calls its argument once for every point of what is framed (vertices in world space).
+using PointVisitor = std::function<void(const std::function<void(const glm::dvec3&)>&)>;
 
-    void add(const glm::dvec3& point);
-    [[nodiscard]] bool empty() const { return empty_; }
-    // The distance; 0 when no point (or only the target) was added.
-    [[nodiscard]] double distance() const;
-
-  private:
-    glm::dvec3 target_;
-    ViewAxes axes_;
-    double aspect_;
-    bool empty_ = true;
-    // The largest half-extent in view-height units (x divided by the aspect), as the parallel
-    // projection sees it, and the distances at which perspective puts the outermost point at
-    // the aimed and at the largest fill.
-    double halfExtent_ = 0.0;
-    double aimedPerspective_ = 0.0;
-    double widestPerspective_ = 0.0;
+struct Framed {
+    glm::dvec3 target;
+    double distance;
 };
+
+// How full the framed picture is: the larger of the two projections' fills (half the larger
+// extent over the half side), and how close any point may come to the border (1 = on it).
+struct FramingGoal {
+    double fill = 0.86;
+    double reach = 0.9;
+};
+
+// Where the camera, turned by `axes`, must look from and at so that the points span most of
+// the view's binding side (the side they reach first) in both projections, never cut: the
+// larger of the two projections' fills is goal.fill, and no point comes closer to the border
+// than goal.reach in either. Perspective enlarges what is nearer than the target and
+// parallel does not, so one distance cannot give both the same fill, and the no-jump rule
+// between them needs one distance. The target is moved in the view plane from `centre` so
+// that both pictures are centred as well as one target can. Two passes over the points and a
+// solve on at most 1024 depth bins, in double: a model of millions of vertices is framed
+// without a copy, and one at 1e19 or of size 1e-8 like a unit cube. None when there are no
+// points or they are all one point.
+[[nodiscard]] std::optional<Framed> frameFor(const PointVisitor& points, const glm::dvec3& centre,
+                                             const ViewAxes& axes, double aspect,
+                                             const FramingGoal& goal = {});
+
+// The larger of the two projections' fills of the points seen from `framed` (0 for none).
+[[nodiscard]] double framedFill(const PointVisitor& points, const Framed& framed,
+                                const ViewAxes& axes, double aspect);
 
 }  // namespace igstudio

@@ -32,10 +32,10 @@ Light whiteDirectionalLight() {
 Light magentaOrbitingLight(const glm::vec3& centre, float radius, float angleRadians) {
     Light light;
     // It starts in front of the object as the default camera sees it (the camera sits at yaw
-    // 35 degrees), 55 degrees to its left and above, so with light 0 off it still lights the
-    // side the camera sees; light 0 lights it from the right.
+    // 35 degrees), 30 degrees to its left and about 30 degrees above, so with light 0 off it
+    // still lights the side the camera sees; light 0 lights it from the right.
     const float orbit = 2.5F * radius;
-    const float angle = angleRadians - std::numbers::pi_v<float> / 9.0F;
+    const float angle = angleRadians + std::numbers::pi_v<float> / 36.0F;
     light.position = glm::vec4(centre.x + orbit * std::sin(angle), centre.y + 1.5F * radius,
                                centre.z + orbit * std::cos(angle), 1.0F);
     light.ambient = glm::vec3(0.0F);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <glm/ext/matrix_transform.hpp>
 #include <numbers>
 
@@ -27,8 +28,30 @@ constexpr double kLightOrbitSpeed = 0.8;         // radians per second while ani
 // touch, and an oblique view foreshortens the gap, so 3 keeps them apart on screen.
 constexpr float kArraySpacing = 3.0F;
 constexpr double kTargetGlideSeconds = 0.5;  // the camera turning to a picked array object
+constexpr double kCraneEnvelopeFill = 0.94;
+constexpr double kCraneEnvelopeReach = 0.98;
+constexpr double kCranePoseFill = 0.86;
 
 const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
+
+// The crane's envelope of poses is a cylinder about the tower (slewing turns the jib all the
+// way round) that `box` holds. Visits polygons around its top and bottom circles that contain
+// them, moved by `offset`: the framing is as tight as the cylinder and does not change as the
+// crane moves.
+void visitCraneEnvelope(const Bounds& box, const glm::dvec3& offset,
+                        const std::function<void(const glm::dvec3&)>& visit) {
+    constexpr int kSides = 64;
+    const double radius =
+        0.5 * static_cast<double>(box.max.x - box.min.x) / std::cos(std::numbers::pi / kSides);
+    const glm::dvec3 axis = glm::dvec3(box.min) * 0.5 + glm::dvec3(box.max) * 0.5 + offset;
+    for (int side = 0; side < kSides; ++side) {
+        const double angle = 2.0 * std::numbers::pi * side / kSides;
+        const double x = axis.x + radius * std::cos(angle);
+        const double z = axis.z + radius * std::sin(angle);
+        visit({x, static_cast<double>(box.min.y) + offset.y, z});
+        visit({x, static_cast<double>(box.max.y) + offset.y, z});
+    }
+}
 
 }  // namespace
 
@@ -126,29 +149,65 @@ void Viewer::reframe() {
         bounds.max += glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
     }
     const glm::dvec3 centre = glm::dvec3(bounds.min) * 0.5 + glm::dvec3(bounds.max) * 0.5;
-    FramingFit fit(centre, camera_.axes(),
-                   static_cast<double>(viewportWidth_) / static_cast<double>(viewportHeight_));
-    if (array || object_ == 7) {
-        // The array's slab and the crane's envelope of poses are framed by their box: what
-        // the crane shows changes as it moves, the box does not.
-        for (int corner = 0; corner < 8; ++corner) {
-            fit.add({(corner & 1) != 0 ? bounds.max.x : bounds.min.x,
-                     (corner & 2) != 0 ? bounds.max.y : bounds.min.y,
-                     (corner & 4) != 0 ? bounds.max.z : bounds.min.z});
-        }
-    } else {
-        // Every vertex: a sphere fills the view as a sphere, not as the box around it.
-        for (const DrawItem& item : currentObjectItems()) {
-            if (!item.mesh) {
-                continue;
-            }
-            const glm::dmat4 model(item.model);
-            for (const glm::vec3& position : item.mesh->positions) {
-                fit.add(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)));
-            }
+    const Bounds single = framingBounds();
+    // The copies at the array's corners: the outline of n x n translated copies is the outline
+    // of those four, so their points frame the whole array.
+    std::vector<glm::dvec3> offsets{glm::dvec3(0.0)};
+    if (array) {
+        const int last = arraySize_ - 1;
+        offsets.clear();
+        for (const int copy : {0, last, last * arraySize_, last * arraySize_ + last}) {
+            offsets.emplace_back(arrayOffset(static_cast<std::uint32_t>(copy)));
         }
     }
-    camera_.frame(bounds, fit.distance());
+    const PointVisitor points = [&](const std::function<void(const glm::dvec3&)>& visit) {
+        for (const glm::dvec3& offset : offsets) {
+            if (object_ == 7) {
+                visitCraneEnvelope(single, offset, visit);
+                continue;
+            }
+            // Every vertex: a sphere fills the view as a sphere, not as the box around it.
+            for (const DrawItem& item : currentObjectItems()) {
+                if (!item.mesh) {
+                    continue;
+                }
+                const glm::dmat4 model(item.model);
+                for (const glm::vec3& position : item.mesh->positions) {
+                    visit(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)) + offset);
+                }
+            }
+        }
+    };
+    const double aspect =
+        static_cast<double>(viewportWidth_) / static_cast<double>(viewportHeight_);
+    const ViewAxes axes = camera_.axes();
+    // The crane's envelope is much wider than any one pose, so it is framed to reach nearly to
+    // the border (it cannot be cut while it moves) and then moved back only as far as keeps the
+    // pose itself within the usual fill.
+    std::optional<Framed> framed = frameFor(
+        points, centre, axes, aspect,
+        object_ == 7 ? FramingGoal{kCraneEnvelopeFill, kCraneEnvelopeReach} : FramingGoal{});
+    if (framed && object_ == 7) {
+        const PointVisitor pose = [&](const std::function<void(const glm::dvec3&)>& visit) {
+            for (const glm::dvec3& offset : offsets) {
+                for (const DrawItem& item : currentObjectItems()) {
+                    const glm::dmat4 model(item.model);
+                    for (const glm::vec3& position : item.mesh->positions) {
+                        visit(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)) + offset);
+                    }
+                }
+            }
+        };
+        for (int step = 0; step < 8; ++step) {
+            const double fill = framedFill(pose, *framed, axes, aspect);
+            if (!(fill > kCranePoseFill)) {
+                break;
+            }
+            framed->distance *= fill / kCranePoseFill;
+        }
+    }
+    camera_.frame(bounds, framed ? framed->distance : 0.0,
+                  framed ? std::optional<glm::dvec3>(framed->target) : std::nullopt);
     atHome_ = true;
 }
 

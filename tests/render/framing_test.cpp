@@ -128,8 +128,8 @@ TEST_F(Framing, HomeGivesBackTheFirstFramePixelForPixel) {
 }
 
 TEST_F(Framing, APanMovesThePictureByTheDraggedPixelsInBothProjections) {
-    // The chess board face-on lies in the plane through the target, where a pan is exact.
-    const std::string faceOn = "8 Left Left Left Left Left Left Left Down Down Down Down Down";
+    // The chess board framed face-on lies in the plane through the target, where a pan is exact.
+    const std::string faceOn = "Left Left Left Left Left Left Left Down Down Down Down Down 8";
     for (const char* projection : {"c", "v"}) {
         Viewer viewer;
         viewer.setAxesVisible(false);
@@ -148,7 +148,7 @@ TEST_F(Framing, APanKeepsPickingRight) {
     // The cube's centre pixel picks the same triangle once the view and the cursor have both
     // moved by the same pan.
     Viewer viewer;
-    replay(viewer, "8 Left Left Left Left Left Left Left Down Down Down Down Down");
+    replay(viewer, "Left Left Left Left Left Left Left Down Down Down Down Down 8");
     const std::string before = replay(viewer, "pick:350,330");
     replay(viewer, "pan:60,-40");
     EXPECT_EQ(replay(viewer, "pick:410,290"), before);

@@ -8,9 +8,11 @@ namespace {
 using Projections = RenderTest;
 
 // The chess board seen face-on: from the default yaw 35 and pitch 25, seven steps left and five
-// down (5 degrees each) look straight along -Z at the board in the plane z = 0.
+// down (5 degrees each) look straight along -Z; the board in the plane z = 0 is shown (framed)
+// from there, so its plane passes through the target (framing centres the picture by moving
+// the target in the view plane).
 constexpr const char* kBoardFaceOn =
-    "8 Left Left Left Left Left Left Left Down Down Down Down Down";
+    "Left Left Left Left Left Left Left Down Down Down Down Down 8";
 
 // Width in pixels of what is not background in the middle row.
 int widthOnMiddleRow(const RgbaImage& image) {
