@@ -94,7 +94,7 @@ class ViewerWindowTest : public QObject {
     void unknownKeysAreIgnored() {
         const QImage before = frame();
         QTest::keyClick(view(), Qt::Key_G);
-        QTest::keyClick(view(), Qt::Key_Home);
+        QTest::keyClick(view(), Qt::Key_End);
         QCOMPARE(test::differingPixels(before, frame()), 0);
     }
 

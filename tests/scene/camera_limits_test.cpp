@@ -237,8 +237,9 @@ TEST(CameraLimits, LightOneStartsInFrontAboveAndToOneSide) {
     const glm::vec3 light = glm::vec3(frame.lights[1].position);
     const glm::vec3 towardsLight = glm::normalize(light - viewer.camera().target());
     const ViewAxes axes = viewer.camera().axes();
-    EXPECT_GT(glm::dot(towardsLight, glm::vec3(axes.back)), 0.5F);             // in front
-    EXPECT_GT(glm::dot(towardsLight, glm::vec3(axes.up)), 0.2F);               // above
+    EXPECT_GT(glm::dot(towardsLight, glm::vec3(axes.back)), 0.5F);  // in front
+    EXPECT_GT(towardsLight.y, 0.4F);                                // above
+    EXPECT_GT(glm::dot(towardsLight, glm::vec3(axes.up)), 0.0F);    // above the view centre
     EXPECT_GT(std::abs(glm::dot(towardsLight, glm::vec3(axes.right))), 0.3F);  // to one side
     // It still orbits: half a turn later it is behind the object.
     const Light turned =

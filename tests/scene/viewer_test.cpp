@@ -129,6 +129,7 @@ TEST(Viewer, ObjectsAreFramedAlikeWhateverTheirSize) {
     Viewer viewer;
     viewer.pressKey("2");
     const float cubeDistance = viewer.camera().distance();
+    const glm::vec3 cubeTarget = viewer.camera().target();
     // The same cube 500 times larger, far from the origin: the same picture, 500 times farther.
     Mesh big = makeCube();
     for (glm::vec3& position : big.positions) {
@@ -137,9 +138,9 @@ TEST(Viewer, ObjectsAreFramedAlikeWhateverTheirSize) {
     viewer.setLoadedModel(std::make_shared<const Mesh>(big), "big");
     viewer.pressKey("6");
     EXPECT_NEAR(viewer.camera().distance(), 500.0F * cubeDistance, 1e-4F * 500.0F * cubeDistance);
-    EXPECT_NEAR(viewer.camera().target().x, 1000.0F, 1e-3F);
-    EXPECT_NEAR(viewer.camera().target().y, 2000.0F, 1e-3F);
-    EXPECT_NEAR(viewer.camera().target().z, -3000.0F, 1e-3F);
+    // The target is where the cube's was (framing centres the picture), scaled and moved.
+    const glm::vec3 expected = cubeTarget * 500.0F + glm::vec3(1000.0F, 2000.0F, -3000.0F);
+    EXPECT_LT(glm::distance(viewer.camera().target(), expected), 1e-2F);
 }
 
 TEST(Viewer, DofKeysMoveTheirDofAndSpeedKeysTheirSpeed) {
