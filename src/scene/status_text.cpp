@@ -79,8 +79,8 @@ std::string helpText() {
              << std::string(binding.key.size() < 8 ? 8 - binding.key.size() : 1, ' ')
              << binding.help << "\n";
     }
-    text << "\n  drag    turn the camera\n  wheel   closer / farther\n  right click  pick a "
-            "triangle\n";
+    text << "\n  drag    turn the camera\n  Shift+drag, middle drag  pan\n  wheel   closer / "
+            "farther\n  right click  pick a triangle\n";
     return text.str();
 }
 

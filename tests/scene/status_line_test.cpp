@@ -47,6 +47,13 @@ TEST(StatusText, HelpListsEveryKeyOfTheTableUnderItsPractical) {
     }
 }
 
+TEST(StatusText, HelpNamesTheMouseGesturesPanIncluded) {
+    const std::string help = helpText();
+    EXPECT_NE(help.find("drag    turn the camera"), std::string::npos) << help;
+    EXPECT_NE(help.find("Shift+drag, middle drag  pan"), std::string::npos) << help;
+    EXPECT_NE(help.find("right click  pick a triangle"), std::string::npos) << help;
+}
+
 TEST(ViewerDofs, SettersKeepTheDofWithinItsLimits) {
     Viewer viewer;
     const Dof& trolley = viewer.crane().dof(1);
