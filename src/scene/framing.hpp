@@ -25,14 +25,14 @@ struct FramingGoal {
 
 // Where the camera, turned by `axes`, must look from and at so that the points span most of
 // the view's binding side (the side they reach first) in both projections, never cut: the
-// larger of the two projections' fills is goal.fill, and no point comes closer to the border
-// than goal.reach in either. Perspective enlarges what is nearer than the target and
-// parallel does not, so one distance cannot give both the same fill, and the no-jump rule
-// between them needs one distance. The target is moved in the view plane from `centre` so
-// that both pictures are centred as well as one target can. Two passes over the points and a
-// solve on at most 1024 depth bins, in double: a model of millions of vertices is framed
-// without a copy, and one at 1e19 or of size 1e-8 like a unit cube. None when there are no
-// points or they are all one point.
+// larger of the two projections' fills is goal.fill, and no point lies farther from the view's
+// centre than goal.reach of the half side in either. Perspective enlarges what is nearer than the
+// target and parallel does not, so one distance cannot give both the same fill, and the no-jump
+// rule between them needs one distance. The target is moved in the view plane from `centre` so that
+// both pictures are centred as well as one target can. Two passes over the points and a solve on at
+// most 1024 depth bins, in double: a model of millions of vertices is framed without a copy, and
+// one at 1e19 or of size 1e-8 like a unit cube. None when there are no points or they are all one
+// point.
 [[nodiscard]] std::optional<Framed> frameFor(const PointVisitor& points, const glm::dvec3& centre,
                                              const ViewAxes& axes, double aspect,
                                              const FramingGoal& goal = {});

@@ -191,6 +191,9 @@ void Viewer::reframe() {
         const PointVisitor pose = [&](const std::function<void(const glm::dvec3&)>& visit) {
             for (const glm::dvec3& offset : offsets) {
                 for (const DrawItem& item : currentObjectItems()) {
+                    if (!item.mesh) {
+                        continue;
+                    }
                     const glm::dmat4 model(item.model);
                     for (const glm::vec3& position : item.mesh->positions) {
                         visit(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)) + offset);
