@@ -135,7 +135,8 @@ std::string stateOptionsHelp() {
            "  --sides N           sides of solids of revolution (default 32)\n"
            "  --texture IMAGE     image for the textured modes\n"
            "  --keys \"T1 T2 ..\"   events replayed from the default state: key names (p 1 F2\n"
-           "                      Left PgUp + -), drag:DX,DY, wheel:N, pick:X,Y, wait:S\n";
+           "                      Left PgUp Home + -), drag:DX,DY, pan:DX,DY, wheel:N,\n"
+           "                      pick:X,Y, wait:S\n";
 }
 
 void applyStateOptions(Viewer& viewer, const StateOptions& options) {

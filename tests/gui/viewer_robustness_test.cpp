@@ -24,7 +24,7 @@ std::optional<Qt::Key> qtKeyOf(std::string_view name) {
     static const std::pair<std::string_view, Qt::Key> kNamed[] = {
         {"Left", Qt::Key_Left}, {"Right", Qt::Key_Right}, {"Up", Qt::Key_Up},
         {"Down", Qt::Key_Down}, {"PgUp", Qt::Key_PageUp}, {"PgDown", Qt::Key_PageDown},
-        {"+", Qt::Key_Plus},    {"-", Qt::Key_Minus}};
+        {"Home", Qt::Key_Home}, {"+", Qt::Key_Plus},      {"-", Qt::Key_Minus}};
     for (const auto& [key, code] : kNamed) {
         if (key == name) {
             return code;
@@ -150,6 +150,9 @@ class ViewerRobustnessTest : public QObject {
         wheel(QPoint(0, 0), 240);
         wheel(QPoint(0, 0), -240);
         view()->setFixedSize(size);
+        // The 1x1 view was framed for its own shape and then zoomed, so the camera is no longer
+        // as framed and the new size keeps it; Home frames for the size again.
+        QTest::keyClick(view(), Qt::Key_Home);
         QVERIFY(frame() == before);
         view()->setMinimumSize(1, 1);
         view()->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
