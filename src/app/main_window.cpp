@@ -120,6 +120,10 @@ void MainWindow::buildViewMenu() {
     QAction* background = viewMenu->addAction("&Background colour...");
     background->setObjectName("backgroundColour");
     connect(background, &QAction::triggered, this, &MainWindow::chooseBackground);
+    QAction* reset = viewMenu->addAction("&Reset view\tHome");
+    reset->setObjectName("resetView");
+    reset->setToolTip("The camera as showing the object left it (Home)");
+    connect(reset, &QAction::triggered, this, [this] { view_->apply(Action::ResetView); });
     QAction* panel = panel_->toggleViewAction();
     panel->setText("&Panel");
     panel->setObjectName("panel");

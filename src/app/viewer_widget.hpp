@@ -81,6 +81,8 @@ class ViewerWidget : public QOpenGLWidget {
     std::optional<QPointF> dragFrom_;
     bool lastFrameAntialiased_ = false;
     bool grabbingStill_ = false;
+    Qt::MouseButton dragButton_ = Qt::NoButton;
+    bool panning_ = false;  // the drag under way pans instead of orbiting
     int framesDrawn_ = 0;
     double lastFrameMilliseconds_ = 0.0;
     QStringList glErrors_;

@@ -62,6 +62,7 @@ constexpr std::array kBindings = {
     KeyBinding{"+", Action::GrowArray, "array: one more row and column (up to 10)", kP5},
     KeyBinding{"-", Action::ShrinkArray, "array: one row and column fewer (down to 1)", kP5},
     KeyBinding{"F8", Action::FillPhongLit, "fill style: per-pixel (Phong) lighting", kViewer},
+    KeyBinding{"Home", Action::ResetView, "reset the view (as the object was shown)", kViewer},
     KeyBinding{"h", Action::ToggleHelp, "help overlay on/off", kViewer},
     KeyBinding{"F12", Action::SaveScreenshot, "save a screenshot (PNG)", kViewer},
     KeyBinding{"Ctrl+O", Action::OpenModel, "open a PLY model", kViewer},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <glm/ext/matrix_transform.hpp>
 #include <numbers>
 
@@ -11,6 +12,7 @@
 #include "core/solids.hpp"
 #include "scene/crane/crane.hpp"
 #include "scene/default_model.hpp"
+#include "scene/framing.hpp"
 #include "scene/key_table.hpp"
 #include "scene/primitive_meshes.hpp"
 
@@ -18,20 +20,38 @@ namespace igstudio {
 
 namespace {
 
-constexpr float kOrbitStepDegrees = 5.0F;
-constexpr float kDollyStep = 0.9F;               // PgUp and one wheel notch: 10% closer
+constexpr double kOrbitStepDegrees = 5.0;
+constexpr double kDollyStep = 0.9;               // PgUp and one wheel notch: 10% closer
 constexpr double kDragDegreesPerHeight = 180.0;  // a drag over the full view height turns 180
 constexpr double kLightOrbitSpeed = 0.8;         // radians per second while animating
 // Array neighbours are this many bounding radii apart: 2 would let their bounding spheres
 // touch, and an oblique view foreshortens the gap, so 3 keeps them apart on screen.
 constexpr float kArraySpacing = 3.0F;
 constexpr double kTargetGlideSeconds = 0.5;  // the camera turning to a picked array object
-// A single object's bounding sphere spans half the view height. An array is a flat slab whose
-// bounding sphere is much larger than what it shows, so it is framed tighter.
-constexpr float kObjectFraming = 0.5F;
-constexpr float kArrayFraming = 0.8F;
+constexpr double kCraneEnvelopeFill = 0.94;
+constexpr double kCraneEnvelopeReach = 0.98;
+constexpr double kCranePoseFill = 0.86;
 
 const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
+
+// The crane's envelope of poses is a cylinder about the tower (slewing turns the jib all the
+// way round) that `box` holds. Visits polygons around its top and bottom circles that contain
+// them, moved by `offset`: the framing is as tight as the cylinder and does not change as the
+// crane moves.
+void visitCraneEnvelope(const Bounds& box, const glm::dvec3& offset,
+                        const std::function<void(const glm::dvec3&)>& visit) {
+    constexpr int kSides = 64;
+    const double radius =
+        0.5 * static_cast<double>(box.max.x - box.min.x) / std::cos(std::numbers::pi / kSides);
+    const glm::dvec3 axis = glm::dvec3(box.min) * 0.5 + glm::dvec3(box.max) * 0.5 + offset;
+    for (int side = 0; side < kSides; ++side) {
+        const double angle = 2.0 * std::numbers::pi * side / kSides;
+        const double x = axis.x + radius * std::cos(angle);
+        const double z = axis.z + radius * std::sin(angle);
+        visit({x, static_cast<double>(box.min.y) + offset.y, z});
+        visit({x, static_cast<double>(box.max.y) + offset.y, z});
+    }
+}
 
 }  // namespace
 
@@ -67,7 +87,7 @@ Viewer::Viewer() : objects_(std::make_unique<Objects>()) {
     objects_->texturedMeshes[4] = withNormals(makeTexturedCylinder(kSolidSides));
     objects_->texturedMeshes[5] = withNormals(makeTexturedSphere(kSolidSides, kSolidSides / 2));
     loadedName_ = "trefoil knot";
-    reframe();
+    refit();
 }
 
 Viewer::~Viewer() = default;
@@ -80,7 +100,7 @@ void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
     if (object_ == 6) {
         selection_.reset();
         showPointsOfACloud();
-        reframe();
+        refit();
     }
 }
 
@@ -90,7 +110,7 @@ void Viewer::showObject(int object) {
     }
     object_ = object;
     showPointsOfACloud();
-    reframe();
+    refit();
 }
 
 void Viewer::showPointsOfACloud() {
@@ -108,7 +128,8 @@ Bounds Viewer::framingBounds() const {
 float Viewer::arrayStep() const {
     // From the framing bounds, so the crane's array keeps its spacing whatever its pose.
     const Bounds bounds = framingBounds();
-    return kArraySpacing * (bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F));
+    const float radius = bounds.radius();
+    return kArraySpacing * (radius > 0.0F ? radius : 1.0F);
 }
 
 glm::vec3 Viewer::arrayOffset(std::uint32_t object) const {
@@ -121,14 +142,85 @@ glm::vec3 Viewer::arrayOffset(std::uint32_t object) const {
     return {static_cast<float>(column) * step - half, half - static_cast<float>(row) * step, 0.0F};
 }
 
+void Viewer::refit() {
+    homeYaw_ = camera_.yawDegrees();
+    homePitch_ = camera_.pitchDegrees();
+    reframe();
+}
+
 void Viewer::reframe() {
+    camera_.setAngles(homeYaw_, homePitch_);
     Bounds bounds = framingBounds();
-    if (arrayMode_ && !bounds.empty) {
+    const bool array = arrayMode_ && arraySize_ > 1 && !bounds.empty;
+    if (array) {
         const float span = arrayStep() * static_cast<float>(arraySize_ - 1);
         bounds.min -= glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
         bounds.max += glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
     }
-    camera_.frame(bounds, arrayMode_ && arraySize_ > 1 ? kArrayFraming : kObjectFraming);
+    const glm::dvec3 centre = glm::dvec3(bounds.min) * 0.5 + glm::dvec3(bounds.max) * 0.5;
+    const Bounds single = framingBounds();
+    // The copies at the array's corners: the outline of n x n translated copies is the outline
+    // of those four, so their points frame the whole array.
+    std::vector<glm::dvec3> offsets{glm::dvec3(0.0)};
+    if (array) {
+        const int last = arraySize_ - 1;
+        offsets.clear();
+        for (const int copy : {0, last, last * arraySize_, last * arraySize_ + last}) {
+            offsets.emplace_back(arrayOffset(static_cast<std::uint32_t>(copy)));
+        }
+    }
+    const PointVisitor points = [&](const std::function<void(const glm::dvec3&)>& visit) {
+        for (const glm::dvec3& offset : offsets) {
+            if (object_ == 7) {
+                visitCraneEnvelope(single, offset, visit);
+                continue;
+            }
+            // Every vertex: a sphere fills the view as a sphere, not as the box around it.
+            for (const DrawItem& item : currentObjectItems()) {
+                if (!item.mesh) {
+                    continue;
+                }
+                const glm::dmat4 model(item.model);
+                for (const glm::vec3& position : item.mesh->positions) {
+                    visit(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)) + offset);
+                }
+            }
+        }
+    };
+    const double aspect =
+        static_cast<double>(viewportWidth_) / static_cast<double>(viewportHeight_);
+    const ViewAxes axes = camera_.axes();
+    // The crane's envelope is much wider than any one pose, so it is framed to reach nearly to
+    // the border (it cannot be cut while it moves) and then moved back only as far as keeps the
+    // pose itself within the usual fill.
+    std::optional<Framed> framed = frameFor(
+        points, centre, axes, aspect,
+        object_ == 7 ? FramingGoal{kCraneEnvelopeFill, kCraneEnvelopeReach} : FramingGoal{});
+    if (framed && object_ == 7) {
+        const PointVisitor pose = [&](const std::function<void(const glm::dvec3&)>& visit) {
+            for (const glm::dvec3& offset : offsets) {
+                for (const DrawItem& item : currentObjectItems()) {
+                    if (!item.mesh) {
+                        continue;
+                    }
+                    const glm::dmat4 model(item.model);
+                    for (const glm::vec3& position : item.mesh->positions) {
+                        visit(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)) + offset);
+                    }
+                }
+            }
+        };
+        for (int step = 0; step < 8; ++step) {
+            const double fill = framedFill(pose, *framed, axes, aspect);
+            if (!(fill > kCranePoseFill)) {
+                break;
+            }
+            framed->distance *= fill / kCranePoseFill;
+        }
+    }
+    camera_.frame(bounds, framed ? framed->distance : 0.0,
+                  framed ? std::optional<glm::dvec3>(framed->target) : std::nullopt);
+    atHome_ = true;
 }
 
 std::vector<DrawItem> Viewer::currentObjectItems() const {
@@ -257,7 +349,7 @@ void Viewer::apply(Action action) {
         case Action::ToggleArray:
             arrayMode_ = !arrayMode_;
             selection_.reset();
-            reframe();
+            refit();
             break;
         case Action::GrowArray:
         case Action::ShrinkArray: {
@@ -269,7 +361,7 @@ void Viewer::apply(Action action) {
             if (size != arraySize_) {
                 arraySize_ = size;
                 selection_.reset();
-                reframe();
+                refit();
             }
             break;
         }
@@ -316,22 +408,31 @@ void Viewer::apply(Action action) {
             camera_.setProjection(Projection::Parallel);
             break;
         case Action::OrbitLeft:
-            camera_.orbit(-kOrbitStepDegrees, 0.0F);
+            camera_.orbit(-kOrbitStepDegrees, 0.0);
+            atHome_ = false;
             break;
         case Action::OrbitRight:
-            camera_.orbit(kOrbitStepDegrees, 0.0F);
+            camera_.orbit(kOrbitStepDegrees, 0.0);
+            atHome_ = false;
             break;
         case Action::OrbitUp:
-            camera_.orbit(0.0F, kOrbitStepDegrees);
+            camera_.orbit(0.0, kOrbitStepDegrees);
+            atHome_ = false;
             break;
         case Action::OrbitDown:
-            camera_.orbit(0.0F, -kOrbitStepDegrees);
+            camera_.orbit(0.0, -kOrbitStepDegrees);
+            atHome_ = false;
             break;
         case Action::MoveCloser:
             camera_.dolly(kDollyStep);
+            atHome_ = false;
             break;
         case Action::MoveFarther:
-            camera_.dolly(1.0F / kDollyStep);
+            camera_.dolly(1.0 / kDollyStep);
+            atHome_ = false;
+            break;
+        case Action::ResetView:
+            reframe();
             break;
         case Action::ToggleHelp:
             help_ = !help_;
@@ -381,12 +482,20 @@ void Viewer::apply(Action action) {
 void Viewer::drag(double dx, double dy) {
     const double degreesPerPixel = kDragDegreesPerHeight / std::max(viewportHeight_, 1);
     // Dragging right turns the scene right (the camera left); dragging down tilts it towards us.
-    camera_.orbit(static_cast<float>(-dx * degreesPerPixel),
-                  static_cast<float>(dy * degreesPerPixel));
+    camera_.orbit(-dx * degreesPerPixel, dy * degreesPerPixel);
+    atHome_ = false;
+}
+
+void Viewer::pan(double dx, double dy) {
+    camera_.pan(dx, dy, viewportHeight_);
+    atHome_ = false;
 }
 
 void Viewer::wheel(double notches) {
-    camera_.dolly(static_cast<float>(std::pow(static_cast<double>(kDollyStep), notches)));
+    // pow underflows to 0 or overflows to infinity for huge turns: dolly takes those as the
+    // closest and the farthest limit.
+    camera_.dolly(std::pow(kDollyStep, notches));
+    atHome_ = false;
 }
 
 void Viewer::advanceTime(double seconds) {
@@ -414,6 +523,7 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
         const Bounds bounds = framingBounds();
         const glm::vec3 centre = bounds.empty ? glm::vec3(0.0F) : bounds.center();
         camera_.glideTargetTo(centre + arrayOffset(item.pickObject), kTargetGlideSeconds);
+        atHome_ = false;
     }
 }
 
@@ -432,8 +542,17 @@ void Viewer::turnCamera(double yawDegrees) {
 }
 
 void Viewer::setViewportSize(int width, int height) {
-    viewportWidth_ = std::max(width, 1);
-    viewportHeight_ = std::max(height, 1);
+    const int newWidth = std::max(width, 1);
+    const int newHeight = std::max(height, 1);
+    if (newWidth == viewportWidth_ && newHeight == viewportHeight_) {
+        return;
+    }
+    viewportWidth_ = newWidth;
+    viewportHeight_ = newHeight;
+    // The framing depends on the view's shape: a camera the user has not moved is framed anew.
+    if (atHome_) {
+        reframe();
+    }
 }
 
 Frame Viewer::buildFrame() const {
@@ -453,7 +572,7 @@ Frame Viewer::buildFrame() const {
 
     const std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();
-    const float radius = bounds.empty ? 1.0F : std::max(bounds.radius(), 1e-6F);
+    const float radius = bounds.radius() > 0.0F ? bounds.radius() : 1.0F;
     // Long enough to stick out of the object wherever it sits.
     const glm::vec3 reach =
         bounds.empty ? glm::vec3(1.0F) : glm::max(glm::abs(bounds.min), glm::abs(bounds.max));
