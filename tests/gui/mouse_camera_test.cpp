@@ -200,6 +200,8 @@ class MouseCameraTest : public QObject {
         sendWheel(240);
         QVERIFY(frame() != first);
         QTest::keyClick(view(), Qt::Key_Home);
+        // Right after a wheel notch frames are drawn without anti-aliasing: compare the still one.
+        QTRY_VERIFY(view()->viewStill());
         QCOMPARE(frame(), first);
         dragBy(Qt::LeftButton, Qt::ShiftModifier);
         QVERIFY(frame() != first);
