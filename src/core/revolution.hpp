@@ -23,8 +23,9 @@ inline constexpr long long kMaxRevolutionVertices = 50'000'000;
 
 // A profile is described in a half-plane bounded by the axis: a point's "radius" is its full
 // perpendicular distance to the axis and its "height" its coordinate along the axis. The
-// half-plane is the one of the profile's reference coordinate: x for the Y and Z axes, y for
-// the X axis (the planes the course's profiles are drawn in: XY for Y and X, XZ for Z).
+// profile lies in one plane through the axis; its rings start on the reference coordinate's side
+// the profile is on: x for the Y and Z axes, y for the X axis (the planes the course's profiles
+// are drawn in: XY for Y and X, XZ for Z).
 
 // Where texturing needs them: the texture v of a vertex and its normal as (radial, axial)
 // components; RevolutionBuilder turns that into 3D for each angle.
@@ -100,18 +101,21 @@ struct RevolutionOptions {
 // The solid of revolution of a profile (seed section 2.2): off-axis points become rings of
 // `sides` vertices, points on the axis (within 1e-5 of the profile's size) single vertices,
 // and an end point off the axis gets a cap: a centre vertex, its projection on the axis, and
-// a fan. The profile may run either way along the axis, and in and out: each part is oriented
-// outward by the sign of its swept volume. Consecutive duplicate points are dropped. A
-// profile touching the axis between its ends makes one closed shell per part, sharing that
-// axis vertex. The result has no repeated vertices, no degenerate or unused ones, and every
-// edge is shared by exactly two triangles in opposite directions. No normals: see normals.hpp.
+// a fan. The profile may run either way along the axis, and in and out. With its end caps and
+// the axis it must enclose one region without crossing itself; the orientation is decided once
+// for that whole region (by the sign of its swept volume), so a part lying inside another is a
+// cavity facing inward. Consecutive duplicate points are dropped. A profile touching the axis
+// between its ends makes one closed shell per part, sharing that axis vertex. The result has no
+// repeated vertices, no degenerate or unused ones, and every edge is shared by exactly two
+// triangles in opposite directions. No normals: see normals.hpp.
 //
 // Throws LoadError for a profile that cannot make a solid: a coordinate that is not finite,
-// fewer than two distinct points, every point on the axis, points on both sides of the axis
-// (by the sign of the reference coordinate, for points off the axis by more than the
-// tolerance), a part that encloses no volume, a part whose two ends meet on the axis, a point
-// visited twice, a side count outside [kMinRevolutionSides, kMaxRevolutionSides], or more
-// than kMaxRevolutionVertices vertices.
+// fewer than two distinct points, every point on the axis, points that do not lie in one plane
+// through the axis (each within 15 degrees of it, turning about the axis), points on both sides
+// of the axis in that plane, a part that encloses no volume, a part whose two ends meet on the
+// axis, a point visited twice, a profile crossing, touching or folding back on itself or its
+// caps, a side count outside [kMinRevolutionSides, kMaxRevolutionSides], or more than
+// kMaxRevolutionVertices vertices.
 [[nodiscard]] Mesh revolve(std::span<const glm::vec3> profile, const RevolutionOptions& options);
 
 // The same solid for textured drawing, with normals and texture coordinates: u = 0 .. 1 with

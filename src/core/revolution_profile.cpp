@@ -4,33 +4,38 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 #include <string>
 #include <utility>
 
 #include "core/load_error.hpp"
+#include "core/revolution_crossing.hpp"
 
 namespace igstudio {
+
+void failProfile(const std::string& message) {
+    throw LoadError("solid of revolution: " + message);
+}
+
+std::string profilePointName(std::span<const glm::vec3> profile, std::size_t index) {
+    const glm::vec3& p = profile[index];
+    std::ostringstream text;
+    text << "point " << index << " (" << p.x << ", " << p.y << ", " << p.z << ')';
+    return text.str();
+}
+
 namespace {
 
 // Relative to the profile's size; well above float rounding of coordinates near 1, well below
 // any feature a modelled profile has.
 constexpr double kRelativeTolerance = 1e-5;
 
-[[noreturn]] void fail(const std::string& message) {
-    throw LoadError("solid of revolution: " + message);
-}
-
-std::string describe(const glm::vec3& p) {
-    std::ostringstream text;
-    text << '(' << p.x << ", " << p.y << ", " << p.z << ')';
-    return text.str();
-}
-
-std::string pointName(std::span<const glm::vec3> profile, std::size_t index) {
-    return "point " + std::to_string(index) + ' ' + describe(profile[index]);
-}
+// How far a point may turn about the axis away from the profile's plane: enough for a slip of
+// the pen (peon.ply's first point is 7 degrees off), far less than a profile drawn in a plane
+// that does not contain the axis.
+constexpr double kMaxAngleOffPlane = 15.0;
 
 int axisIndex(Axis axis) {
     switch (axis) {
@@ -69,7 +74,8 @@ std::vector<ProfilePoint> toHalfPlane(std::span<const glm::vec3> profile, Axis a
     for (std::size_t i = 0; i < profile.size(); ++i) {
         const glm::vec3& p = profile[i];
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-            fail(pointName(profile, i) + " has a coordinate that is not a finite number");
+            failProfile(profilePointName(profile, i) +
+                        " has a coordinate that is not a finite number");
         }
         double squared = 0.0;
         for (int c = 0; c < 3; ++c) {
@@ -81,7 +87,7 @@ std::vector<ProfilePoint> toHalfPlane(std::span<const glm::vec3> profile, Axis a
         const double height = p[along];
         // Two coordinates near the float limit give a distance to the axis beyond it.
         if (radius > std::numeric_limits<float>::max()) {
-            fail(pointName(profile, i) + " is too far from the axis");
+            failProfile(profilePointName(profile, i) + " is too far from the axis");
         }
         maxRadius = std::max(maxRadius, radius);
         minHeight = std::min(minHeight, height);
@@ -111,30 +117,71 @@ std::vector<ProfilePoint> withoutConsecutiveDuplicates(const std::vector<Profile
     return kept;
 }
 
+// The plane through the axis that the profile is drawn in, found as the principal direction of
+// the off-axis points' directions from the axis (each point weighs the same, whatever its
+// radius). Every point must lie within kMaxAngleOffPlane of that plane and all on one side of
+// the axis in it; returns the side of the reference coordinate the profile's half of the plane
+// is on, so that rings can start at the profile's own points when it is drawn there.
 float sideOfAxis(std::span<const glm::vec3> profile, const std::vector<ProfilePoint>& points,
                  Axis axis, double tolerance) {
-    const int reference = referenceIndex(axis);
-    const ProfilePoint* positive = nullptr;
-    const ProfilePoint* negative = nullptr;
+    const int along = axisIndex(axis);
+    const int first = referenceIndex(axis);
+    const int second = 3 - along - first;
+    std::vector<glm::dvec2> offsets(points.size(), glm::dvec2(0.0));
+    double xx = 0.0;
+    double xy = 0.0;
+    double yy = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (points[i].onAxis) {
+            continue;
+        }
+        const glm::vec3& p = profile[points[i].source];
+        offsets[i] = {p[first], p[second]};
+        const glm::dvec2 unit = offsets[i] / static_cast<double>(points[i].at.x);
+        xx += unit.x * unit.x;
+        xy += unit.x * unit.y;
+        yy += unit.y * unit.y;
+    }
+    const double angle = 0.5 * std::atan2(2.0 * xy, xx - yy);
+    glm::dvec2 direction{std::cos(angle), std::sin(angle)};
+    const char* plane = axis == Axis::Z ? "XZ" : "XY";
+    const std::size_t* positive = nullptr;
+    const std::size_t* negative = nullptr;
     for (const ProfilePoint& point : points) {
-        const float coordinate = profile[point.source][reference];
         if (point.onAxis) {
             continue;
         }
-        if (coordinate > tolerance && positive == nullptr) {
-            positive = &point;
-        } else if (coordinate < -tolerance && negative == nullptr) {
-            negative = &point;
+        const glm::dvec2 offset = offsets[static_cast<std::size_t>(&point - points.data())];
+        const double inPlane = glm::dot(offset, direction);
+        const double offPlane = offset.x * direction.y - offset.y * direction.x;
+        const double degrees =
+            std::atan2(std::abs(offPlane), std::abs(inPlane)) * 180.0 / std::numbers::pi;
+        if (std::abs(offPlane) > tolerance && degrees > kMaxAngleOffPlane) {
+            failProfile(std::string("the profile does not lie in a plane containing the ") +
+                        axisName(axis) + " axis: " + profilePointName(profile, point.source) +
+                        " is " + std::to_string(static_cast<int>(std::lround(degrees))) +
+                        " degrees off the plane through the axis nearest to its points (at most " +
+                        std::to_string(static_cast<int>(kMaxAngleOffPlane)) +
+                        " allowed), so revolving it would not turn the outline it draws into a "
+                        "solid. Draw it "
+                        "in a plane containing the axis, such as " +
+                        plane + " for the " + axisName(axis) + " axis");
+        }
+        const std::size_t*& side = inPlane > 0.0 ? positive : negative;
+        if (side == nullptr) {
+            side = &point.source;
         }
     }
     if (positive != nullptr && negative != nullptr) {
-        const char name = "xyz"[reference];
-        fail(std::string("the profile has points on both sides of the ") + axisName(axis) +
-             " axis (" + pointName(profile, positive->source) + " has " + name + " > 0, " +
-             pointName(profile, negative->source) + " has " + name +
-             " < 0); a profile must lie on one side of its axis");
+        failProfile(std::string("the profile has points on both sides of the ") + axisName(axis) +
+                    " axis in its plane (" + profilePointName(profile, *positive) + " and " +
+                    profilePointName(profile, *negative) +
+                    "); a profile must lie on one side of its axis");
     }
-    return negative != nullptr ? -1.0F : 1.0F;
+    if (negative != nullptr) {
+        direction = -direction;
+    }
+    return direction.x < 0.0 ? -1.0F : 1.0F;
 }
 
 // Two points closer than the tolerance would become the same ring or cap vertex twice.
@@ -153,9 +200,10 @@ void rejectRevisits(std::span<const glm::vec3> profile, const std::vector<Profil
             }
             if (!a.onAxis && profileDistance(a.at, b.at) <= tolerance) {
                 const auto [first, second] = std::minmax(a.source, b.source);
-                fail("the profile passes through the same place twice (" +
-                     pointName(profile, first) + " and " + pointName(profile, second) +
-                     "), which would make the solid pass through itself");
+                failProfile("the profile passes through the same place twice (" +
+                            profilePointName(profile, first) + " and " +
+                            profilePointName(profile, second) +
+                            "), which would make the solid pass through itself");
             }
         }
     }
@@ -210,7 +258,10 @@ std::vector<ProfileShell> cutIntoShells(const std::vector<ProfilePoint>& points)
     return shells;
 }
 
-void orientOutward(std::span<const glm::vec3> profile, ProfileShell& shell, double tolerance) {
+// A part's swept volume over 2 pi, signed by the way it runs; refuses flat parts and parts whose
+// caps would overlap.
+double checkedPartVolume(std::span<const glm::vec3> profile, const ProfileShell& shell,
+                         double tolerance) {
     const std::vector<ProfilePoint>& points = shell.points;
     double volume = 0.0;
     double perimeter = std::abs(static_cast<double>(points.back().at.y) - points.front().at.y);
@@ -221,18 +272,31 @@ void orientOutward(std::span<const glm::vec3> profile, ProfileShell& shell, doub
         maxRadius = std::max(maxRadius, static_cast<double>(points[i].at.x));
     }
     auto part = [&] {
-        return "the part of the profile from " + pointName(profile, shell.points.front().source) +
-               " to " + pointName(profile, shell.points.back().source);
+        return "the part of the profile from " +
+               profilePointName(profile, shell.points.front().source) + " to " +
+               profilePointName(profile, shell.points.back().source);
     };
     // Its area is at most half its perimeter times its thickness, and every bit of area lies
     // within maxRadius of the axis: a part nowhere thicker than the tolerance is flat.
     if (std::abs(volume) <= 0.5 * tolerance * perimeter * maxRadius) {
-        fail(part() + " encloses no volume: revolving it gives a flat surface, not a solid");
+        failProfile(part() + " encloses no volume: revolving it gives a flat surface, not a solid");
     }
     if (std::abs(shell.points.front().at.y - shell.points.back().at.y) <= tolerance) {
-        fail(part() + " starts and ends at the same point of the axis, so its caps would overlap");
+        failProfile(part() +
+                    " starts and ends at the same point of the axis, so its caps would overlap");
     }
-    if (volume < 0.0) {
+    return volume;
+}
+
+// The curve of all parts, closed along the axis, bounds one region once the profile is known
+// not to cross itself: the sign of its swept volume says which way the whole curve runs round
+// it. Every part is turned the same way, so a part inside another is a cavity, not a second
+// solid.
+void orientOutward(std::vector<ProfileShell>& shells, double volume) {
+    if (volume >= 0.0) {
+        return;
+    }
+    for (ProfileShell& shell : shells) {
         std::reverse(shell.points.begin(), shell.points.end());
         std::swap(shell.flatStart, shell.flatEnd);
     }
@@ -249,13 +313,14 @@ RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis) 
     const std::vector<ProfilePoint> all = toHalfPlane(profile, axis, tolerance);
     std::vector<ProfilePoint> points = withoutConsecutiveDuplicates(all, tolerance);
     if (points.size() < 2) {
-        fail("a profile needs at least 2 distinct points; this one has " +
-             std::to_string(points.size()) + " (of " + std::to_string(profile.size()) + " given)");
+        failProfile("a profile needs at least 2 distinct points; this one has " +
+                    std::to_string(points.size()) + " (of " + std::to_string(profile.size()) +
+                    " given)");
     }
     if (std::all_of(points.begin(), points.end(),
                     [](const ProfilePoint& point) { return point.onAxis; })) {
-        fail(std::string("every point of the profile lies on the ") + axisName(axis) +
-             " axis, so revolving it gives no surface");
+        failProfile(std::string("every point of the profile lies on the ") + axisName(axis) +
+                    " axis, so revolving it gives no surface");
     }
     RevolutionProfile result;
     result.tolerance = static_cast<float>(tolerance);
@@ -263,9 +328,12 @@ RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis) 
     rejectRevisits(profile, points, tolerance);
     assignTextureV(points);
     result.shells = cutIntoShells(points);
-    for (ProfileShell& shell : result.shells) {
-        orientOutward(profile, shell, tolerance);
+    double volume = 0.0;
+    for (const ProfileShell& shell : result.shells) {
+        volume += checkedPartVolume(profile, shell, tolerance);
     }
+    rejectSelfCrossing(profile, points, tolerance);
+    orientOutward(result.shells, volume);
     return result;
 }
 

@@ -4,6 +4,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/revolution.hpp"
@@ -33,6 +34,12 @@ struct RevolutionProfile {
     float startSide = 1.0F;  // the side of the axis the profile is on: +1 or -1
     float tolerance = 0.0F;  // distances below it are zero: 1e-5 of the profile's size
 };
+
+// "point 3 (1, 2, 0)": a profile point named for messages.
+[[nodiscard]] std::string profilePointName(std::span<const glm::vec3> profile, std::size_t index);
+
+// Throws LoadError with "solid of revolution: " and the message.
+[[noreturn]] void failProfile(const std::string& message);
 
 // In double: two profile points up to the float limit apart overflow a float distance.
 [[nodiscard]] double profileDistance(const glm::vec2& a, const glm::vec2& b);

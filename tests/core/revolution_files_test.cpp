@@ -107,6 +107,21 @@ TEST(RevolveFiles, TopDownAndBottomUpPawnsAreTheSameSolid) {
     }
 }
 
+TEST(RevolveFiles, APawnDrawnAcrossTheAxisIsRefusedWhicheverWayItIsListed) {
+    // Issue 23: peon.ply about Z gave flat rings, the top-down pawn "encloses no volume".
+    for (const std::string name : {"peon.ply", "peon_topdown.ply"}) {
+        std::string message;
+        try {
+            static_cast<void>(revolve(profile(name), {Axis::Z, 16}));
+        } catch (const LoadError& error) {
+            message = error.what();
+        }
+        EXPECT_NE(message.find("does not lie in a plane containing the Z axis"), std::string::npos)
+            << name << ": " << message;
+        EXPECT_NE(message.find("such as XZ for the Z axis"), std::string::npos) << message;
+    }
+}
+
 TEST(RevolveFiles, PawnsOnEachAxisAreTheSameSolidTurned) {
     const double onY = signedVolume(revolve(profile("peon_topdown.ply"), {Axis::Y, 24}));
     EXPECT_NEAR(signedVolume(revolve(profile("peonX.ply"), {Axis::X, 24})), onY, 1e-4);

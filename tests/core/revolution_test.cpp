@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <limits>
 #include <numbers>
@@ -62,6 +63,36 @@ template <typename T>
 std::vector<T> reversed(std::vector<T> points) {
     std::reverse(points.begin(), points.end());
     return points;
+}
+
+// The region a (radius, height) profile and the axis enclose, as a polygon: the profile, closed
+// by its caps and the axis. By Pappus' theorem its solid of revolution has volume
+// 2 pi x area x centroid radius = 2 pi x the integral of r dA, taken here by the shoelace
+// formula (independent of revolve's own sum over segments).
+double pappusVolume(const std::vector<glm::vec2>& profile) {
+    std::vector<glm::dvec2> polygon;
+    if (profile.front().x != 0.0F) {
+        polygon.emplace_back(0.0, profile.front().y);
+    }
+    polygon.insert(polygon.end(), profile.begin(), profile.end());
+    if (profile.back().x != 0.0F) {
+        polygon.emplace_back(0.0, profile.back().y);
+    }
+    double moment = 0.0;  // 6 x the integral of r dA
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const glm::dvec2& a = polygon[i];
+        const glm::dvec2& b = polygon[(i + 1) % polygon.size()];
+        moment += (a.x + b.x) * (a.x * b.y - b.x * a.y);
+    }
+    return 2.0 * std::numbers::pi * std::abs(moment) / 6.0;
+}
+
+// The same for the mesh, whose rings are regular polygons of `sides` sides: their area is
+// sides x sin(2 pi / sides) / (2 pi) times the circle's, and so is the solid's volume.
+double meshVolume(const std::vector<glm::vec2>& profile, int sides) {
+    const double n = sides;
+    return pappusVolume(profile) * n * std::sin(2.0 * std::numbers::pi / n) /
+           (2.0 * std::numbers::pi);
 }
 
 // The solid as geometry, independent of vertex numbering: each triangle as its three
@@ -232,10 +263,78 @@ TEST(Revolve, AProfileTouchingTheAxisMidwayMakesShellsSharingThatVertex) {
     EXPECT_EQ(testing::edgeConnectedParts(apart).size(), 2U);
     expectWatertightSolid(apart, "beads");
 
-    // One part going up, the next coming back down: each faces outward on its own.
-    const std::vector<glm::vec3> zigzag = {{0, 0, 0},    {1, 1, 0},       {0, 2, 0},
-                                           {2, 1.5F, 0}, {0.5F, 0.5F, 0}, {0, -1, 0}};
-    expectWatertightSolid(revolve(zigzag, {Axis::Y, 9}), "zigzag");
+    // One part going up, the next coming back down around it: the first is a cavity.
+    const std::vector<glm::vec2> zigzag = {{0, 0},    {1, 1},       {0, 2},
+                                           {2, 1.5F}, {0.8F, 0.5F}, {0, -1}};
+    const Mesh hollow = revolve(placed(zigzag, Axis::Y), {Axis::Y, 9});
+    expectWatertightSolid(hollow, "zigzag");
+    EXPECT_EQ(testing::inwardParts(hollow), 1U);
+    EXPECT_NEAR(signedVolume(hollow), meshVolume(zigzag, 9), 1e-5);
+}
+
+TEST(Revolve, TheArrowheadIsASolidWithAConicalHollow) {
+    // Issue 23: area 1, centroid radius 1, so 2 pi by Pappus; not the outer shell plus the inner.
+    const std::vector<glm::vec2> arrowhead = {{0, 0}, {1, 1}, {0, 2}, {2, 1}, {0, 0}};
+    EXPECT_NEAR(pappusVolume(arrowhead), 2.0 * std::numbers::pi, 1e-12);
+    for (int sides : {3, 32, 5000}) {
+        for (const auto& points : {arrowhead, reversed(arrowhead)}) {
+            const Mesh mesh = revolve(placed(points, Axis::Y), {Axis::Y, sides});
+            expectWatertightSolid(mesh, "arrowhead N=" + std::to_string(sides));
+            EXPECT_EQ(testing::inwardParts(mesh), 1U);
+            EXPECT_NEAR(signedVolume(mesh), meshVolume(arrowhead, sides), 1e-5);
+        }
+    }
+    const Mesh fine = revolve(placed(arrowhead, Axis::Y), {Axis::Y, 5000});
+    EXPECT_NEAR(signedVolume(fine), 2.0 * std::numbers::pi, 1e-3);
+}
+
+TEST(Revolve, SelfCrossingAndFoldedProfilesAreRefused) {
+    const std::vector<std::pair<std::vector<glm::vec3>, std::string>> cases = {
+        // Issue 23's crescent and fold.
+        {{{1, 0, 0}, {2, 1, 0}, {2, 0, 0}, {1, 1, 0}},
+         "crosses itself: the segment from point 0 (1, 0, 0) to point 1 (2, 1, 0) and the "
+         "segment from point 2 (2, 0, 0) to point 3 (1, 1, 0) meet"},
+        {{{1, 0, 0}, {1, 1, 0}, {1, 0.5F, 0}}, "folds back on itself at point 1 (1, 1, 0)"},
+        // A segment crossing the cap of the first point.
+        {{{1, 0, 0}, {1, 1, 0}, {0.5F, -1, 0}}, "the cap from the axis to point 0 (1, 0, 0)"},
+        // Touching an earlier segment off the axis is a crossing too.
+        {{{0, 0, 0}, {1, 1, 0}, {0, 2, 0}, {2, 1.5F, 0}, {0.5F, 0.5F, 0}, {0, -1, 0}},
+         "crosses itself"},
+        // A fold along the axis's direction at the top of a part.
+        {{{1, 0, 0}, {1, 2, 0}, {1, 1, 0}, {0, 3, 0}}, "folds back on itself at point 1"},
+    };
+    for (const auto& [profile, expected] : cases) {
+        const std::string message = errorOf(profile);
+        EXPECT_NE(message.find(expected), std::string::npos) << message;
+        EXPECT_THROW(static_cast<void>(revolveTextured(profile, {})), LoadError) << expected;
+    }
+}
+
+TEST(Revolve, AProfileMustLieInAPlaneContainingTheAxis) {
+    // Issue 23: in the YZ plane, crossing the Y axis; the XY twin is refused the same way.
+    const std::vector<glm::vec3> yz = {{0, 0, 1}, {0, 1, 1}, {0, 2, -1}, {0, 3, -1}};
+    EXPECT_NE(errorOf(yz).find("both sides of the Y axis in its plane (point 0 (0, 0, 1) and "
+                               "point 2 (0, 2, -1))"),
+              std::string::npos)
+        << errorOf(yz);
+    const std::vector<glm::vec3> xy = {{1, 0, 0}, {1, 1, 0}, {-1, 2, 0}, {-1, 3, 0}};
+    EXPECT_NE(errorOf(xy).find("both sides of the Y axis"), std::string::npos);
+    // On one side in the YZ plane is as good as in the XY plane.
+    const Mesh inYz = revolve(std::vector<glm::vec3>{{0, 0, 1}, {0, 1, 1}}, {Axis::Y, 8});
+    expectWatertightSolid(inYz, "YZ plane");
+    EXPECT_NEAR(signedVolume(inYz), 8.0 * std::sin(2.0 * std::numbers::pi / 8.0) / 2.0, 1e-5);
+    // Points turned about the axis away from each other: no plane holds them.
+    const std::vector<glm::vec3> twisted = {{1, 0, 0.5F}, {0.5F, 1, -0.5F}, {0, 2, 0}};
+    EXPECT_NE(errorOf(twisted).find("does not lie in a plane containing the Y axis: point 0 (1, "
+                                    "0, 0.5) is 36 degrees off"),
+              std::string::npos)
+        << errorOf(twisted);
+    const std::vector<glm::vec3> quarter = {{-1, 0, 0}, {0, 1, 0.5F}, {-0.5F, 2, 0}};
+    EXPECT_NE(errorOf(quarter).find("point 1 (0, 1, 0.5) is 90 degrees off"), std::string::npos)
+        << errorOf(quarter);
+    // A slip of a few degrees is still the plane.
+    const std::vector<glm::vec3> slipped = {{1, 0, 0.1F}, {1, 1, -0.1F}, {0, 2, 0}};
+    expectWatertightSolid(revolve(slipped, {Axis::Y, 10}), "slipped");
 }
 
 TEST(Revolve, ProfilesThatMakeNoSolidAreClearErrors) {
@@ -281,15 +380,6 @@ TEST(Revolve, ProfilesThatMakeNoSolidAreClearErrors) {
     EXPECT_NE(errorOf(kPawn, {Axis::X, 8}).find("both sides of the X axis"), std::string::npos);
 }
 
-TEST(Revolve, ASideOfTheAxisIsTheSignOfTheReferenceCoordinate) {
-    // Points off the reference plane but on the same side of it are fine...
-    const std::vector<glm::vec3> twisted = {{1, 0, 0.5F}, {0.5F, 1, -0.5F}, {0, 2, 0}};
-    expectWatertightSolid(revolve(twisted, {Axis::Y, 10}), "twisted");
-    // ...and a point with no reference coordinate (z only) is on neither side.
-    const std::vector<glm::vec3> neutral = {{-1, 0, 0}, {0, 1, 0.5F}, {-0.5F, 2, 0}};
-    expectWatertightSolid(revolve(neutral, {Axis::Y, 10}), "neutral");
-}
-
 TEST(Revolve, InvariantsHoldForThePawnOnEveryAxisInBothDirections) {
     for (Axis axis : kAxes) {
         const std::vector<glm::vec3> profile = placed(halfPlaneOf(kPawn), axis);
@@ -305,53 +395,72 @@ TEST(Revolve, InvariantsHoldForThePawnOnEveryAxisInBothDirections) {
     }
 }
 
-// Random profiles going mostly up, sometimes back down or inwards, with ends and middle
-// points on the axis now and then, off the reference plane, on either side.
-std::vector<glm::vec2> randomProfile(std::mt19937& random) {
+// Random profiles going up the axis, with ends and middle points on the axis now and then:
+// they cannot cross themselves.
+std::vector<glm::vec2> randomProfile(std::mt19937& random, bool touchAxis = true) {
     std::uniform_int_distribution<int> count(2, 14);
     std::uniform_real_distribution<float> radius(0.05F, 2.0F);
     std::uniform_real_distribution<float> up(0.05F, 0.5F);
-    std::uniform_real_distribution<float> down(0.01F, 0.2F);
     std::uniform_real_distribution<float> chance(0.0F, 1.0F);
     const int m = count(random);
     std::vector<glm::vec2> points;
     float height = -1.0F;
     for (int i = 0; i < m; ++i) {
         const bool end = i == 0 || i == m - 1;
-        const bool onAxis = chance(random) < (end ? 0.3F : 0.08F);
+        const bool onAxis = touchAxis && chance(random) < (end ? 0.3F : 0.08F);
         points.emplace_back(onAxis ? 0.0F : radius(random), height);
-        height += chance(random) < 0.8F ? up(random) : -down(random);
+        height += up(random);
+    }
+    return points;
+}
+
+// The profile placed for the axis, each point turned about it by its own angle in [-turn, turn]
+// on the given side.
+std::vector<glm::vec3> turned(const std::vector<glm::vec2>& halfPlane, Axis axis, float side,
+                              float turn, std::mt19937& random) {
+    std::uniform_real_distribution<float> azimuth(-turn, turn);
+    std::vector<glm::vec3> profile;
+    for (const glm::vec3& p : placed(halfPlane, axis)) {
+        const float a = azimuth(random);
+        const float c = std::cos(a) * side;
+        const float s = std::sin(a);
+        switch (axis) {
+            case Axis::X:
+                profile.emplace_back(p.x, c * p.y, s * p.y);
+                break;
+            case Axis::Y:
+                profile.emplace_back(c * p.x, p.y, s * p.x);
+                break;
+            case Axis::Z:
+                profile.emplace_back(c * p.x, s * p.x, p.z);
+                break;
+        }
+    }
+    return profile;
+}
+
+// Turning a point about the axis keeps its distance to it: the half-plane profile, in float.
+std::vector<glm::vec2> radiusHeight(const std::vector<glm::vec3>& profile, Axis axis) {
+    const int along = axis == Axis::X ? 0 : axis == Axis::Y ? 1 : 2;
+    std::vector<glm::vec2> points;
+    for (const glm::vec3& p : profile) {
+        const double squared = glm::dot(glm::dvec3(p), glm::dvec3(p)) -
+                               static_cast<double>(p[along]) * static_cast<double>(p[along]);
+        points.emplace_back(static_cast<float>(std::sqrt(std::max(0.0, squared))), p[along]);
     }
     return points;
 }
 
 TEST(Revolve, InvariantsHoldForRandomProfiles) {
     std::mt19937 random(20191);
-    std::uniform_real_distribution<float> azimuth(-1.3F, 1.3F);
     std::uniform_int_distribution<std::size_t> pick(0, kSideCounts.size() - 1);
     int built = 0;
     for (int trial = 0; trial < 300; ++trial) {
-        std::vector<glm::vec2> halfPlane = randomProfile(random);
+        const std::vector<glm::vec2> halfPlane = randomProfile(random);
         const Axis axis = kAxes[static_cast<std::size_t>(trial) % kAxes.size()];
         const float side = trial % 2 == 0 ? 1.0F : -1.0F;
-        // Turn each point about the axis by its own angle, within the same side.
-        std::vector<glm::vec3> profile;
-        for (const glm::vec3& p : placed(halfPlane, axis)) {
-            const float a = azimuth(random);
-            const float c = std::cos(a) * side;
-            const float s = std::sin(a);
-            switch (axis) {
-                case Axis::X:
-                    profile.emplace_back(p.x, c * p.y, s * p.y);
-                    break;
-                case Axis::Y:
-                    profile.emplace_back(c * p.x, p.y, s * p.x);
-                    break;
-                case Axis::Z:
-                    profile.emplace_back(c * p.x, s * p.x, p.z);
-                    break;
-            }
-        }
+        // Within a few degrees of the profile's plane, as a hand-made file may be.
+        const std::vector<glm::vec3> profile = turned(halfPlane, axis, side, 0.1F, random);
         const int sides = kSideCounts[pick(random)];
         try {
             const Mesh forward = revolve(profile, {axis, sides});
@@ -360,6 +469,9 @@ TEST(Revolve, InvariantsHoldForRandomProfiles) {
             expectWatertightSolid(forward, "random profile " + std::to_string(trial));
             expectWatertightSolid(backward, "reversed random profile " + std::to_string(trial));
             EXPECT_EQ(geometry(forward), geometry(backward)) << trial;
+            EXPECT_EQ(testing::inwardParts(forward), 0U) << trial;
+            const double expected = meshVolume(radiusHeight(profile, axis), sides);
+            EXPECT_NEAR(signedVolume(forward), expected, 1e-4 * expected) << trial;
         } catch (const LoadError& error) {
             // Only profiles whose every point is on the axis may be refused here.
             EXPECT_NE(std::string(error.what()).find("every point"), std::string::npos)
@@ -367,6 +479,110 @@ TEST(Revolve, InvariantsHoldForRandomProfiles) {
         }
     }
     EXPECT_GT(built, 275);
+}
+
+TEST(Revolve, RandomSelfCrossingProfilesAreRefused) {
+    // Up the axis and back down through the same heights but the lowest, outside the way up at
+    // the top and inside it lower down: the way down crosses the way up between two heights.
+    std::mt19937 random(2323);
+    std::uniform_int_distribution<std::size_t> pick(0, kSideCounts.size() - 1);
+    for (int trial = 0; trial < 200; ++trial) {
+        std::vector<glm::vec2> up = randomProfile(random, false);
+        while (up.size() < 4) {
+            up = randomProfile(random, false);
+        }
+        std::uniform_int_distribution<std::size_t> switchAt(1, up.size() - 3);
+        const std::size_t below = switchAt(random);
+        std::vector<glm::vec2> profile = up;
+        for (std::size_t k = up.size() - 2; k > 0; --k) {
+            const float radius = k > below ? up[k].x + 0.3F : 0.5F * up[k].x;
+            profile.emplace_back(radius, up[k].y);
+        }
+        const Axis axis = kAxes[static_cast<std::size_t>(trial) % kAxes.size()];
+        const std::vector<glm::vec3> points = placed(profile, axis);
+        const std::string message = errorOf(points, {axis, kSideCounts[pick(random)]});
+        EXPECT_NE(message.find("crosses itself"), std::string::npos) << trial << ": " << message;
+        EXPECT_NE(errorOf(reversed(points), {axis, 5}).find("crosses itself"), std::string::npos)
+            << trial;
+    }
+}
+
+TEST(Revolve, RandomNestedProfilesMakeOneSolidWithAHollow) {
+    // Up the outside from the axis at 0 to the axis at the top, then down the inside to the
+    // axis or to a cap: the solid is the region between, by Pappus.
+    std::mt19937 random(1509);
+    std::uniform_int_distribution<int> count(1, 8);
+    std::uniform_real_distribution<float> outer(1.5F, 2.0F);
+    std::uniform_real_distribution<float> inner(0.1F, 1.2F);
+    std::uniform_real_distribution<float> chance(0.0F, 1.0F);
+    std::uniform_int_distribution<std::size_t> pick(0, kSideCounts.size() - 1);
+    for (int trial = 0; trial < 200; ++trial) {
+        const float top = 3.0F;
+        std::vector<glm::vec2> profile = {{0.0F, 0.0F}};
+        std::vector<float> heights(static_cast<std::size_t>(count(random)));
+        for (float& h : heights) {
+            h = 0.5F + (top - 1.0F) * chance(random);
+        }
+        heights.push_back(0.5F);
+        heights.push_back(top - 0.5F);
+        std::sort(heights.begin(), heights.end());
+        for (float h : heights) {
+            profile.emplace_back(outer(random), h);
+        }
+        profile.emplace_back(0.0F, top);
+        std::vector<float> down(static_cast<std::size_t>(count(random)));
+        for (float& h : down) {
+            h = 0.7F + (top - 1.4F) * chance(random);
+        }
+        std::sort(down.begin(), down.end(), std::greater<>());
+        for (float h : down) {
+            profile.emplace_back(inner(random), h);
+        }
+        if (chance(random) < 0.5F) {
+            profile.emplace_back(0.0F, 0.6F);  // back on the axis, else a cap ends it
+        }
+        const Axis axis = kAxes[static_cast<std::size_t>(trial) % kAxes.size()];
+        const int sides = kSideCounts[pick(random)];
+        const std::string what = "nested " + std::to_string(trial);
+        for (const auto& points : {profile, reversed(profile)}) {
+            const Mesh mesh = revolve(placed(points, axis), {axis, sides});
+            expectWatertightSolid(mesh, what);
+            EXPECT_EQ(testing::inwardParts(mesh), 1U) << what;
+            const double expected = meshVolume(profile, sides);
+            EXPECT_NEAR(signedVolume(mesh), expected, 1e-4 * expected) << what;
+        }
+    }
+}
+
+TEST(Revolve, RandomProfilesOffThePlaneOfTheAxisAreRefused) {
+    std::mt19937 random(777);
+    int refused = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const std::vector<glm::vec2> halfPlane = randomProfile(random, false);
+        if (halfPlane.size() < 3) {
+            continue;
+        }
+        const Axis axis = kAxes[static_cast<std::size_t>(trial) % kAxes.size()];
+        // Points turned up to 80 degrees each way: some pair is more than 30 degrees apart.
+        std::vector<glm::vec3> profile = turned(halfPlane, axis, 1.0F, 1.4F, random);
+        const std::vector<glm::vec3> flat = turned(halfPlane, axis, 1.0F, 0.0F, random);
+        // Make sure of it: the last point a right angle away from the first.
+        const std::size_t last = profile.size() - 1;
+        const std::vector<glm::vec3> quarter = turned({halfPlane[last]}, axis, 1.0F, 0.0F, random);
+        const int along = axis == Axis::X ? 0 : axis == Axis::Y ? 1 : 2;
+        const int first = axis == Axis::X ? 1 : 0;
+        const int second = 3 - along - first;
+        profile[0] = flat[0];
+        profile[last] = quarter[0];
+        std::swap(profile[last][first], profile[last][second]);
+        const std::string message = errorOf(profile, {axis, 8});
+        EXPECT_NE(message.find(std::string("does not lie in a plane containing the ") +
+                               axisName(axis) + " axis"),
+                  std::string::npos)
+            << trial << ": " << message;
+        ++refused;
+    }
+    EXPECT_GT(refused, 150);
 }
 
 TEST(RevolutionBuilder, BuildsACapsuleFromCapsRingsAndStitches) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <glm/geometric.hpp>
@@ -135,7 +136,9 @@ inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
     }
     EXPECT_EQ(badEdges, 0U) << "edges not shared by exactly two opposite triangles";
 
-    // Each part is a sphere (Euler characteristic 2) enclosing positive volume.
+    // Each part is a sphere (Euler characteristic 2) enclosing volume: outward, or inward
+    // where it is a cavity; the whole encloses positive volume.
+    EXPECT_GT(signedVolume(mesh), 0.0) << "inside out or flat";
     for (const std::vector<std::size_t>& part : edgeConnectedParts(mesh)) {
         std::vector<unsigned> vertices;
         for (std::size_t i : part) {
@@ -148,8 +151,17 @@ inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
         const auto f = static_cast<long>(part.size());
         EXPECT_EQ(f % 2, 0);
         EXPECT_EQ(v - 3 * f / 2 + f, 2) << "Euler characteristic of a part";
-        EXPECT_GT(signedVolume(mesh, part), 0.0) << "part inside out or flat";
+        EXPECT_GT(std::abs(signedVolume(mesh, part)), 1e-12 * size * size * size) << "flat part";
     }
+}
+
+// How many of the mesh's edge-connected parts face inward: cavities.
+inline std::size_t inwardParts(const Mesh& mesh) {
+    std::size_t inward = 0;
+    for (const std::vector<std::size_t>& part : edgeConnectedParts(mesh)) {
+        inward += signedVolume(mesh, part) < 0.0 ? 1 : 0;
+    }
+    return inward;
 }
 
 }  // namespace igstudio::testing
