@@ -141,6 +141,7 @@ std::string stateOptionsHelp() {
 void applyStateOptions(Viewer& viewer, const StateOptions& options) {
     viewer.setAxesVisible(options.axes);
     viewer.setViewportSize(options.width, options.height);
+    viewer.setSolidSides(options.sides);
     if (options.plyFile) {
         LoadedModel model = loadModel(*options.plyFile);
         for (const std::string& warning : model.warnings) {

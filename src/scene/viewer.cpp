@@ -38,6 +38,7 @@ const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
 namespace {
 
 constexpr int kSolidSides = 32;
+constexpr int kMaxSphereVertices = 2'000'000;
 
 std::shared_ptr<const Mesh> withNormals(Mesh mesh) {
     ensureVertexNormals(mesh);
@@ -52,22 +53,40 @@ struct Viewer::Objects {
     std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> meshes{};
     std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> texturedMeshes{};
     Crane crane{makePrimitiveMeshes()};
+    int solidSides = 0;  // the wedges of objects 3 to 5
 };
 
 Viewer::Viewer() : objects_(std::make_unique<Objects>()) {
     auto& meshes = objects_->meshes;
     meshes[1] = withNormals(makeTetrahedron());
     meshes[2] = withNormals(makeCube());
-    meshes[3] = withNormals(makeCone(kSolidSides));
-    meshes[4] = withNormals(makeCylinder(kSolidSides));
-    meshes[5] = withNormals(makeSphere(kSolidSides, kSolidSides / 2));
     meshes[6] = withNormals(makeTrefoilKnot());
     meshes[8] = withNormals(makeChessBoard());
     objects_->texturedMeshes = meshes;
-    objects_->texturedMeshes[4] = withNormals(makeTexturedCylinder(kSolidSides));
-    objects_->texturedMeshes[5] = withNormals(makeTexturedSphere(kSolidSides, kSolidSides / 2));
+    setSolidSides(kSolidSides);
     loadedName_ = "trefoil knot";
     reframe();
+}
+
+void Viewer::setSolidSides(int sides) {
+    if (sides == objects_->solidSides) {
+        return;
+    }
+    objects_->solidSides = sides;
+    // Half as many rings as sides, but not a sphere of billions of vertices for --sides 100000.
+    const int rings =
+        std::clamp(sides / 2, 2, std::max(2, kMaxSphereVertices / std::max(sides, 1)));
+    auto& meshes = objects_->meshes;
+    auto& textured = objects_->texturedMeshes;
+    meshes[3] = textured[3] = withNormals(makeCone(sides));
+    meshes[4] = withNormals(makeCylinder(sides));
+    meshes[5] = withNormals(makeSphere(sides, rings));
+    textured[4] = withNormals(makeTexturedCylinder(sides));
+    textured[5] = withNormals(makeTexturedSphere(sides, rings));
+    if (object_ >= 3 && object_ <= 5) {
+        selection_.reset();
+        reframe();
+    }
 }
 
 Viewer::~Viewer() = default;

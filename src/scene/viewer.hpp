@@ -39,6 +39,10 @@ class Viewer {
     void setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
                         std::shared_ptr<const Mesh> texturedMesh = nullptr);
 
+    // Objects 3, 4 and 5 (cone, cylinder, sphere) with `sides` wedges, the sphere with half as
+    // many rings: they are solids of revolution like a revolved profile, so --sides applies.
+    void setSolidSides(int sides);
+
     void apply(Action action);
     // A key by name; keys that are not in the key table are ignored. Returns whether it was bound.
     bool pressKey(std::string_view keyName);

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "scene/crane.hpp"
 #include "scene/input_event.hpp"
@@ -74,6 +75,25 @@ TEST(Viewer, DefaultStateIsObjectOneSolidFillPerspective) {
     EXPECT_EQ(viewer.camera().projection(), Projection::Perspective);
     EXPECT_FALSE(viewer.animating());
     EXPECT_TRUE(viewer.axesVisible());
+}
+
+// Issue 23: --sides was ignored for objects 3 to 5 (the sphere kept 482 vertices).
+TEST(Viewer, SolidSidesSetTheConeCylinderAndSphere) {
+    Viewer viewer;
+    auto vertices = [&viewer](int object) {
+        viewer.pressKey(std::to_string(object));
+        return viewer.currentObjectItems().at(0).mesh->vertexCount();
+    };
+    EXPECT_EQ(vertices(3), 32U + 2U);
+    EXPECT_EQ(vertices(4), 2U * 32U + 2U);
+    EXPECT_EQ(vertices(5), 15U * 32U + 2U);
+    viewer.setSolidSides(3);
+    EXPECT_EQ(vertices(3), 3U + 2U);       // base centre, a triangle, apex
+    EXPECT_EQ(vertices(4), 2U * 3U + 2U);  // two triangles and their centres
+    EXPECT_EQ(vertices(5), 3U + 2U);       // two rings: poles and the equator
+    viewer.setSolidSides(100000);
+    EXPECT_EQ(vertices(4), 2U * 100000U + 2U);
+    EXPECT_EQ(vertices(5), 19U * 100000U + 2U);  // rings limited to 2 million vertices
 }
 
 TEST(Viewer, ObjectKeysSelectObjectsAndLayersToggle) {
