@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/export_formats.hpp"
 #include "app/state_options.hpp"
 #include "app/usage_error.hpp"
 #include "core/load_error.hpp"
@@ -60,6 +61,10 @@ int runExportCommand(const std::vector<std::string>& args) {
     if (const auto done =
             parseCommandOptions(args, false, true, kUsage, "export needs -o OUT.ply", options)) {
         return *done;
+    }
+    if (!exportSuffixOf(*options.output)) {
+        std::cerr << "igstudio: " << unknownExportSuffixMessage(*options.output) << "\n" << kUsage;
+        return 2;
     }
     try {
         Viewer viewer;

@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
         std::cout << "igstudio " << IGSTUDIO_VERSION << "\n";
         return 0;
     }
+    if (command.starts_with("-")) {
+        std::cerr << "igstudio: unknown option '" << command << "' (see igstudio --help)\n"
+                  << kUsage;
+        return 2;
+    }
     if (command == "info") {
         return igstudio::runInfoCommand(std::vector<std::string>(args.begin() + 1, args.end()));
     }

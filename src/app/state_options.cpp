@@ -89,6 +89,9 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             }
         } else if (arg == "-o" || arg == "--output") {
             options.output = value();
+            if (options.output->empty()) {
+                throw UsageError(arg + " needs a file name, not an empty string");
+            }
         } else if (allowFrames && arg == "--frames") {
             options.frames = parseInteger(value(), "--frames");
             if (*options.frames < 1 || *options.frames > 100000) {

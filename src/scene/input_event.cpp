@@ -61,7 +61,8 @@ InputEvent parseToken(std::string_view token) {
             ok = parsePair(value, event.x, event.y);
         } else if (name == "pick") {
             event.kind = InputEvent::Kind::Pick;
-            ok = parsePair(value, event.x, event.y) && event.x >= 0 && event.y >= 0;
+            // Any position: one outside the image picks nothing, as a click outside would.
+            ok = parsePair(value, event.x, event.y);
         } else if (name == "wheel") {
             event.kind = InputEvent::Kind::Wheel;
             ok = parseNumber(value, event.amount);

@@ -31,8 +31,9 @@ void handleEvent(Viewer& viewer, const InputEvent& event, const PickFunction& pi
         case InputEvent::Kind::Pick: {
             const Frame frame = viewer.buildFrame();
             std::optional<PickHit> hit;
-            const bool inside =
-                event.x < viewer.viewportWidth() && event.y < viewer.viewportHeight();
+            const bool inside = event.x >= 0.0 && event.y >= 0.0 &&
+                                event.x < viewer.viewportWidth() &&
+                                event.y < viewer.viewportHeight();
             if (pick && inside) {
                 hit = pick(frame, static_cast<int>(std::floor(event.x)),
                            static_cast<int>(std::floor(event.y)));

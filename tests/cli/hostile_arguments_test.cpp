@@ -19,7 +19,7 @@ TEST_F(CliTest, BadKeysNameTheToken) {
     for (const std::string command : {"render", "export"}) {
         const std::string out = path(command == "render" ? "out.png" : "out.ply");
         for (const std::string token : {"bogus", "drag:1", "drag:a,b", "wheel:nan",
-                                        "wheel:", "pick:-1,3", "wait:-2", "wait:inf", "F99"}) {
+                                        "wheel:", "pick:a,3", "wait:-2", "wait:inf", "F99"}) {
             const ProcessResult result = igstudio({command, "--keys", "p " + token, "-o", out});
             EXPECT_TRUE(failedWith(result, 2, {"'" + token + "'"})) << command << " " << token;
         }
@@ -109,6 +109,38 @@ TEST_F(CliTest, ExtremeEventsStillRender) {
         EXPECT_TRUE(std::filesystem::exists(out)) << keys;
         std::filesystem::remove(out);
     }
+}
+
+// Issue 23, items 10, 11 and 13.
+TEST_F(CliTest, EmptyOutputsUnknownSuffixesAndMisspeltOptionsAreUsageErrors) {
+    for (const std::string command : {"render", "export"}) {
+        EXPECT_TRUE(failedWith(igstudio({command, "-o", ""}), 2, {"-o needs a file name"}))
+            << command;
+        EXPECT_TRUE(failedWith(igstudio({command, "--output", ""}), 2, {"--output needs"}));
+    }
+    for (const std::string name : {"out.png", "out", "out.ply.txt"}) {
+        EXPECT_TRUE(failedWith(igstudio({"export", "-o", path(name)}), 2,
+                               {"'" + path(name) + "'", "(known: .ply)"}))
+            << name;
+        EXPECT_FALSE(std::filesystem::exists(path(name))) << name;
+    }
+    const ProcessResult upper = igstudio({"export", "-o", path("OUT.PLY")});
+    EXPECT_TRUE(upper.exited && upper.exitCode == 0) << upper.err;
+    for (const std::string option : {"--versio", "-v", "--frobnicate"}) {
+        const ProcessResult result = igstudio({option});
+        EXPECT_TRUE(failedWith(result, 2, {"unknown option '" + option + "'"})) << option;
+        EXPECT_NE(result.err.find("usage:"), std::string::npos);
+    }
+}
+
+// Issue 23, item 12: any position is a pick; one outside the image picks nothing.
+TEST_F(CliTest, PicksOutsideTheImagePickNothing) {
+    const ProcessResult result =
+        igstudio({"export", "--size", "64x48", "-o", path("out.ply"), "--keys",
+                  "pick:-1,-1 pick:32,24 pick:1000000000,1000000000 pick:-5,20 pick:64,10"});
+    EXPECT_TRUE(result.exited && result.exitCode == 0) << result.err;
+    EXPECT_TRUE(result.out.starts_with("pick: none\npick: object 0 triangle ")) << result.out;
+    EXPECT_TRUE(result.out.ends_with("\npick: none\npick: none\npick: none\n")) << result.out;
 }
 
 TEST_F(CliTest, SmallestAndLargestSizesRender) {

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "scene/crane.hpp"
 #include "scene/input_event.hpp"
@@ -55,7 +57,7 @@ TEST(InputEvents, ParsesEveryTokenKind) {
 
 TEST(InputEvents, UnknownTokensAreErrorsThatNameThem) {
     for (const char* bad :
-         {"jump", "drag:1", "pick:-1,2", "wheel:x", "wait:-1", "F99", "wait:nan"}) {
+         {"jump", "drag:1", "pick:1;2", "wheel:x", "wait:-1", "F99", "wait:nan"}) {
         try {
             (void)parseInputEvents(std::string("p ") + bad);
             ADD_FAILURE() << bad << " was accepted";
@@ -216,6 +218,23 @@ TEST(Replay, PicksWithoutAGpuReportNone) {
     std::ostringstream log;
     replayEvents(viewer, parseInputEvents("2 pick:10,10"), {}, log);
     EXPECT_EQ(log.str(), "pick: none\n");
+}
+
+TEST(Replay, PicksAtAnyPositionOutsideTheImagePickNothing) {
+    Viewer viewer;
+    viewer.setViewportSize(64, 48);
+    std::ostringstream log;
+    std::vector<std::pair<int, int>> asked;
+    const PickFunction pick = [&asked](const Frame&, int x, int y) -> std::optional<PickHit> {
+        asked.emplace_back(x, y);
+        return PickHit{0, 1};
+    };
+    replayEvents(viewer, parseInputEvents("pick:-1,-1 pick:0,47 pick:64,0 pick:-1e9,3 pick:63,0"),
+                 pick, log);
+    EXPECT_EQ(log.str(),
+              "pick: none\npick: object 0 triangle 1\npick: none\npick: none\npick: object 0 "
+              "triangle 1\n");
+    EXPECT_EQ(asked, (std::vector<std::pair<int, int>>{{0, 47}, {63, 0}}));
 }
 
 TEST(Replay, PicksReportTheObjectAndTheFlattenedTriangle) {
