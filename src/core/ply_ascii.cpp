@@ -184,8 +184,8 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
         finished.push_back(std::move(*sink));
     }
     FaceDropStats stats;
-    for (const TriangleSink& sink : finished) {
-        stats.merge(sink.stats());
+    for (TriangleSink& sink : finished) {
+        stats.merge(sink.takeStats());
     }
     if (face != kNoIndex) {
         assembleTriangles(context.mesh.triangles, finished);

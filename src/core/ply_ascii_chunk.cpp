@@ -1,5 +1,6 @@
 #include "core/ply_ascii_chunk.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -462,8 +463,21 @@ void AsciiChunk::failNotNumber(std::size_t property, const char* token, const ch
 }
 
 void AsciiChunk::failNotFinite(std::size_t property, const char* token) const {
-    fail("property " + context_.header.elements[element_].properties[property].name +
-         " is not a finite number: " + quoteToken(token, end_));
+    const std::string& name = context_.header.elements[element_].properties[property].name;
+    // A number too large for a float (1e39) is not "not a number": say what is wrong with it.
+    const char* digits = *token == '+' ? token + 1 : token;
+    const char* stop = digits;
+    while (stop < end_ && *stop != '\0' && !isLineBlank(*stop) && *stop != '\n') {
+        ++stop;
+    }
+    double value = 0.0;
+    const auto [last, error] = std::from_chars(digits, stop, value);
+    if (last == stop && (error == std::errc::result_out_of_range ||
+                         (error == std::errc() && std::isfinite(value)))) {
+        fail("property " + name + " is out of the float range (at most about 3.4e38 either way): " +
+             quoteToken(token, end_));
+    }
+    fail("property " + name + " is not a finite number: " + quoteToken(token, end_));
 }
 
 }  // namespace igstudio

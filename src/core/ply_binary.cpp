@@ -123,7 +123,10 @@ class BinaryReader {
                 skipElement();
             }
         }
-        if (last == elements.size() && position_ != size_) {
+        const bool oneNewline = size_ - position_ == 1 && context_.bytes[position_] == '\n';
+        if (last == elements.size() && oneNewline && context_.trailingNewline != nullptr) {
+            *context_.trailingNewline = true;
+        } else if (last == elements.size() && position_ != size_) {
             element_ = elements.size();
             fail(position_, std::to_string(size_ - position_) +
                                 " bytes of trailing data after the last element");
@@ -550,7 +553,7 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
             std::rethrow_exception(errors.faces);
         }
         if (!errors.vertices && trianglesOnly) {
-            return faceSink->stats();
+            return faceSink->takeStats();
         }
         context.mesh.triangles.clear();
         // Polygons, or a malformed file: read again below.
@@ -584,10 +587,10 @@ FaceDropStats readBody(const PlyBodyContext& context, const PlyThreading& thread
                 std::rethrow_exception(error);
             }
         }
-        return faceSink.stats();
+        return faceSink.takeStats();
     }
     BinaryReader<Swap>(context, faceSink).read();
-    return faceSink.stats();
+    return faceSink.takeStats();
 }
 
 }  // namespace

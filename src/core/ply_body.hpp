@@ -38,6 +38,9 @@ struct PlyBodyContext {
     // all there is. With a file, readers copy blocks out of it (BlockFetcher) and may discard
     // the mapping's pages they have read (ConsumedPages).
     int fileDescriptor = -1;
+    // Set by a binary reader when the only bytes after the last element are one newline, which
+    // text tools add: a warning, not an error. Null: that newline is an error too.
+    bool* trailingNewline = nullptr;
 };
 
 // First touch of the vertex arrays, within the capacity already reserved.

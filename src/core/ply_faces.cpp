@@ -18,6 +18,11 @@ void FaceDropStats::merge(const FaceDropStats& later) {
     }
     outOfRange += later.outOfRange;
     degenerate += later.degenerate;
+    for (FannedPolygon polygon : later.polygons) {
+        polygon.firstTriangle += triangles;
+        polygons.push_back(polygon);
+    }
+    triangles += later.triangles;
 }
 
 std::string FaceDropStats::outOfRangeWarning(const std::string& source,
@@ -64,7 +69,12 @@ void TriangleSink::addPolygon(std::uint64_t face, std::span<const std::int64_t> 
             return;
         }
     }
-    // A fan around the first corner: exact for the convex polygons files contain.
+    // A fan around the first corner: exact for the convex polygons files mostly contain; the
+    // others are triangulated again once the positions are known.
+    if (indices.size() > 3) {
+        stats_.polygons.push_back(
+            {written_ + overflow_.size(), static_cast<std::uint32_t>(indices.size())});
+    }
     const auto first = static_cast<std::uint32_t>(indices[0]);
     for (std::size_t i = 1; i + 1 < indices.size(); ++i) {
         push(face, glm::uvec3(first, static_cast<std::uint32_t>(indices[i]),

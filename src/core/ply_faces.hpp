@@ -5,17 +5,23 @@
 #include <glm/vec3.hpp>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "core/polygon_triangulation.hpp"
 
 namespace igstudio {
 
-// Faces that were not turned into triangles, reported once per load as a warning.
+// Faces that were not turned into triangles, reported once per load as a warning; and the
+// polygons that were fanned, for triangulateConcavePolygons once the positions are read.
 struct FaceDropStats {
     std::uint64_t outOfRange = 0;
     std::uint64_t firstOutOfRangeFace = 0;
     std::int64_t firstOutOfRangeIndex = 0;
     std::uint64_t degenerate = 0;  // fewer than 3 indices
     std::uint64_t firstDegenerateFace = 0;
+    std::vector<FannedPolygon> polygons;  // first triangles counted from the first of ours
+    std::uint64_t triangles = 0;          // how many triangles ours are
 
     // `later` holds the stats of faces that come after all of ours in the file.
     void merge(const FaceDropStats& later);
@@ -63,7 +69,11 @@ class TriangleSink {
 
     void addPolygon(std::uint64_t face, std::span<const std::int64_t> indices);
 
-    [[nodiscard]] const FaceDropStats& stats() const { return stats_; }
+    // What was dropped and fanned; call once, when the run is over.
+    [[nodiscard]] FaceDropStats takeStats() {
+        stats_.triangles = written_ + overflow_.size();
+        return std::move(stats_);
+    }
     [[nodiscard]] std::size_t regionOffset() const { return firstFace_; }
     [[nodiscard]] std::size_t written() const { return written_; }
     [[nodiscard]] const std::vector<glm::uvec3>& overflow() const { return overflow_; }

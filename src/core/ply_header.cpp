@@ -82,6 +82,12 @@ class HeaderParser {
         : bytes_(bytes), source_(sourceName) {}
 
     PlyHeader parse() {
+        // Some editors start a text file with a UTF-8 byte order mark; the header is still ascii.
+        constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+        if (std::string_view(bytes_.data(), bytes_.size()).starts_with(kByteOrderMark)) {
+            position_ = kByteOrderMark.size();
+            header_.byteOrderMark = true;
+        }
         bool sawFormat = false;
         bool sawEnd = false;
         while (!sawEnd) {

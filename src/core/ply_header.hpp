@@ -44,6 +44,7 @@ struct PlyHeader {
     std::vector<std::string> objInfo;
     std::size_t dataOffset = 0;   // first byte after the end_header line
     std::size_t headerLines = 0;  // lines up to and including end_header
+    bool byteOrderMark = false;   // the file began with a UTF-8 BOM, which was skipped
 
     // Index into `elements`, or npos.
     [[nodiscard]] std::size_t findElement(std::string_view name) const;

@@ -8,6 +8,7 @@
 #include "core/ply_mapped_file.hpp"
 #include "core/ply_memory.hpp"
 #include "core/ply_size_check.hpp"
+#include "core/polygon_triangulation.hpp"
 
 namespace igstudio {
 namespace {
@@ -71,12 +72,23 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
             : static_cast<std::size_t>(capacity.instances[layout.faceElement]);
     reserveMesh(layout, vertexSlots, triangleSlots, options.verticesOnly, result.mesh);
 
+    bool trailingNewline = false;
     const PlyBodyContext context{
-        bytes,         header,        layout,
-        sourceName,    result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
-        vertexSlots,   triangleSlots, options.verticesOnly,
-        fileDescriptor};
+        bytes,          header,          layout,
+        sourceName,     result.mesh,     PlyMeshTarget(result.mesh, layout, vertexSlots),
+        vertexSlots,    triangleSlots,   options.verticesOnly,
+        fileDescriptor, &trailingNewline};
     const FaceDropStats dropped = readBody(context, options, capacity);
+    triangulateConcavePolygons(result.mesh.positions, result.mesh.triangles, dropped.polygons);
+    if (header.byteOrderMark) {
+        result.warnings.push_back(sourceName +
+                                  ": skipped a UTF-8 byte order mark before 'ply' (bytes 0-2)");
+    }
+    if (trailingNewline) {
+        result.warnings.push_back(
+            sourceName + ": ignored one newline after the binary body (byte " +
+            std::to_string(bytes.size() - 1) + "); a binary PLY file ends with its last element");
+    }
 
     if (layout.faceElement != kNoIndex) {
         result.faceCount = header.elements[layout.faceElement].count;

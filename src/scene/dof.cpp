@@ -62,7 +62,13 @@ void Dof::advance(double seconds) {
     if (!(seconds > 0.0) || !std::isfinite(seconds) || range <= 0.0) {
         return;
     }
-    const double distance = speed_ * seconds;
+    if (speed_ <= 0.0) {
+        return;
+    }
+    // Only the time within one cycle moves the DOF: speed x a huge time would overflow to
+    // infinity (wait:2e307), whose place on the cycle is NaN.
+    const double cycle = (wraps() ? range : 2.0 * range) / speed_;
+    const double distance = speed_ * positiveModulo(seconds, cycle);
     if (wraps()) {
         value_ = spec_.min + positiveModulo(value_ - spec_.min + distance, range);
         return;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <glm/ext/matrix_transform.hpp>
+#include <limits>
 #include <numbers>
 
 #include "core/normals.hpp"
@@ -397,7 +398,7 @@ void Viewer::advanceTime(double seconds) {
     if (!(seconds > 0.0) || !std::isfinite(seconds)) {
         return;
     }
-    clock_ += seconds;
+    clock_ = std::min(clock_ + seconds, std::numeric_limits<double>::max());
     camera_.advance(seconds);
     if (animating_) {
         lightAngle_ = std::fmod(lightAngle_ + kLightOrbitSpeed * seconds, 2.0 * std::numbers::pi);

@@ -162,16 +162,24 @@ TEST(PlyErrors, AsciiTokensThatAreNotNumbers) {
 }
 
 TEST(PlyErrors, NonFiniteCoordinatesNeverReachTheMesh) {
-    for (const char* token : {"nan", "inf", "-inf", "1e400", "-1e39"}) {
+    for (const char* token : {"nan", "inf", "-inf", "+inf"}) {
         EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 " + token + " 1\n3 0 1 0\n"),
                   std::string("bad.ply: line 11: vertex 1: property y is not a finite number: '") +
+                      token + "'");
+    }
+    // Issue 23: a number too large for a float is not "not a finite number".
+    for (const char* token : {"1e39", "-1e39", "+1e39", "1e400", "3.5e38"}) {
+        EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 " + token + " 1\n3 0 1 0\n"),
+                  std::string("bad.ply: line 11: vertex 1: property y is out of the float range "
+                              "(at most about 3.4e38 either way): '") +
                       token + "'");
     }
     const std::string doubles =
         "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
         "property double z\nend_header\n0 1e300 0\n";
     EXPECT_EQ(errorOf(doubles),
-              "bad.ply: line 8: vertex 0: property y is not a finite number: '1e300'");
+              "bad.ply: line 8: vertex 0: property y is out of the float range (at most about "
+              "3.4e38 either way): '1e300'");
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const std::string header = binaryXyz(2, 0);
     EXPECT_EQ(errorOf(header + floats({0, 0, 0, 1, 1, nan})),
@@ -192,6 +200,33 @@ TEST(PlyErrors, AsciiTruncatedAndTrailingData) {
     EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 1 1\n-1 0 1 0\n"),
               "bad.ply: line 12: face 0: value '-1' is out of range for uint8 "
               "(property vertex_indices)");
+}
+
+// Issue 23: what text tools add to a file is a warning, not a lost model.
+TEST(PlyErrors, AByteOrderMarkAndOneNewlineAfterABinaryBodyAreWarnings) {
+    const std::string ascii = "\xEF\xBB\xBF" + kXyz + "0 0 0\n1 1 1\n3 0 1 0\n";
+    const PlyReadResult bom = readPlyFromMemory({ascii.data(), ascii.size()}, "bom.ply");
+    EXPECT_EQ(bom.mesh.vertexCount(), 2U);
+    EXPECT_EQ(bom.mesh.triangleCount(), 1U);
+    ASSERT_FALSE(bom.warnings.empty());
+    EXPECT_EQ(bom.warnings.front(),
+              "bom.ply: skipped a UTF-8 byte order mark before 'ply' (bytes 0-2)");
+    // Only a whole mark: two of its bytes are not one.
+    EXPECT_EQ(errorOf("\xEF\xBB" + kXyz),
+              "bad.ply: line 1: not a PLY file: the first line must be 'ply'");
+
+    const std::string header = binaryXyz(3, 1);
+    std::string binary = header + floats({0, 0, 0, 1, 0, 0, 0, 1, 0}) + "\x03";
+    for (int index : {0, 1, 2}) {
+        binary.append(reinterpret_cast<const char*>(&index), sizeof(index));
+    }
+    binary += "\n";
+    const PlyReadResult newline = readPlyFromMemory({binary.data(), binary.size()}, "nl.ply");
+    EXPECT_EQ(newline.mesh.triangleCount(), 1U);
+    ASSERT_EQ(newline.warnings.size(), 1U);
+    EXPECT_EQ(newline.warnings[0], "nl.ply: ignored one newline after the binary body (byte " +
+                                       std::to_string(binary.size() - 1) +
+                                       "); a binary PLY file ends with its last element");
 }
 
 TEST(PlyErrors, BinaryTruncatedListsAndTrailingData) {
@@ -218,6 +253,12 @@ TEST(PlyErrors, BinaryTruncatedListsAndTrailingData) {
     EXPECT_EQ(errorOf(header + vertices + triangle + "abc"),
               "bad.ply: byte " + std::to_string(body + 37) +
                   ": 3 bytes of trailing data after the last element");
+    EXPECT_EQ(errorOf(header + vertices + triangle + "\n\n"),
+              "bad.ply: byte " + std::to_string(body + 37) +
+                  ": 2 bytes of trailing data after the last element");
+    EXPECT_EQ(errorOf(header + vertices + triangle + " "),
+              "bad.ply: byte " + std::to_string(body + 37) +
+                  ": 1 bytes of trailing data after the last element");
     std::string negative =
         "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
         "property float x\nproperty float y\nproperty float z\n"

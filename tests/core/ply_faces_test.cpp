@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/load_error.hpp"
@@ -102,6 +105,78 @@ TEST(PlyFaces, PolygonsAreFanTriangulated) {
         EXPECT_EQ(result.mesh.triangles[1], glm::uvec3(0, 2, 3));
         EXPECT_EQ(result.mesh.triangles[2], glm::uvec3(3, 2, 1));
         EXPECT_TRUE(result.warnings.empty());
+    }
+}
+
+// One polygon in the plane z = 0 (or x = 0 with `inYz`), listed from corner `start`.
+std::string polygonFile(PlyFormat format, const std::vector<glm::vec2>& corners, std::size_t start,
+                        bool inYz = false) {
+    TestPly ply(format);
+    ply.line("element vertex " + std::to_string(corners.size()))
+        .line("property float x")
+        .line("property float y")
+        .line("property float z")
+        .line("element face 1")
+        .line("property list uchar int vertex_indices")
+        .endHeader();
+    for (const glm::vec2& c : corners) {
+        const glm::vec3 p = inYz ? glm::vec3(0.0F, c.x, c.y) : glm::vec3(c.x, c.y, 0.0F);
+        ply.value(PlyScalarType::Float32, p.x).value(PlyScalarType::Float32, p.y);
+        ply.value(PlyScalarType::Float32, p.z).endLine();
+    }
+    ply.value(PlyScalarType::UInt8, static_cast<double>(corners.size()));
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        ply.value(PlyScalarType::Int32, static_cast<double>((start + i) % corners.size()));
+    }
+    ply.endLine();
+    return ply.str();
+}
+
+// Each triangle's area along the polygon's normal: negative when wound against it.
+std::vector<double> windedAreas(const Mesh& mesh, const glm::vec3& normal) {
+    std::vector<double> areas;
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 a = mesh.positions[t.x];
+        const glm::vec3 b = mesh.positions[t.y];
+        const glm::vec3 c = mesh.positions[t.z];
+        areas.push_back(0.5 * glm::dot(glm::cross(b - a, c - a), normal));
+    }
+    return areas;
+}
+
+// Issue 23: the L-shaped hexagon was fanned into area 4 with a reversed triangle.
+TEST(PlyFaces, ConcavePolygonsAreEarClippedWhicheverCornerComesFirst) {
+    const std::vector<glm::vec2> ell = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+    const std::vector<glm::vec2> dart = {{0, 0}, {2, 1}, {0, 2}, {0.5F, 1}};
+    const std::vector<std::pair<std::vector<glm::vec2>, double>> shapes = {{ell, 3.0}, {dart, 1.5}};
+    for (const auto& [corners, area] : shapes) {
+        for (PlyFormat format : kAllFormats) {
+            for (std::size_t start = 0; start < corners.size(); ++start) {
+                for (bool inYz : {false, true}) {
+                    SCOPED_TRACE(formatName(format) + " from corner " + std::to_string(start) +
+                                 (inYz ? " in YZ" : " in XY"));
+                    const Mesh mesh = load(polygonFile(format, corners, start, inYz)).mesh;
+                    ASSERT_EQ(mesh.triangleCount(), corners.size() - 2);
+                    double total = 0.0;
+                    for (double a :
+                         windedAreas(mesh, inYz ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1))) {
+                        EXPECT_GT(a, 0.0);
+                        total += a;
+                    }
+                    EXPECT_NEAR(total, area, 1e-6);
+                }
+            }
+        }
+    }
+}
+
+TEST(PlyFaces, ConvexPolygonsKeepTheirFan) {
+    const std::vector<glm::vec2> hexagon = {{2, 0},  {1, 1.7F},   {-1, 1.7F},
+                                            {-2, 0}, {-1, -1.7F}, {1, -1.7F}};
+    const Mesh mesh = load(polygonFile(PlyFormat::BinaryLittleEndian, hexagon, 2)).mesh;
+    ASSERT_EQ(mesh.triangleCount(), 4U);
+    for (unsigned i = 0; i < 4; ++i) {
+        EXPECT_EQ(mesh.triangles[i], glm::uvec3(2, (3 + i) % 6, (4 + i) % 6));
     }
 }
 

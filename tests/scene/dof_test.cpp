@@ -195,6 +195,19 @@ TEST(Dof, ADayOfAnimationStaysBoundedAndFinite) {
     }
 }
 
+TEST(Dof, TimesWhoseDistanceOverflowsStillLandOnTheCycle) {
+    for (DofSpec spec : {pingPongSpec(), wrapSpec()}) {
+        spec.speed = spec.maxSpeed;
+        for (double seconds : {2e307, 1e308, std::numeric_limits<double>::max()}) {
+            Dof dof(spec);
+            dof.advance(seconds);
+            EXPECT_TRUE(std::isfinite(dof.value())) << spec.name << " " << seconds;
+            EXPECT_GE(dof.value(), dof.min());
+            EXPECT_LE(dof.value(), dof.max());
+        }
+    }
+}
+
 TEST(Dof, ADegenerateRangeStaysPut) {
     DofSpec spec = pingPongSpec();
     spec.min = 0.5;

@@ -8,6 +8,7 @@
 
 #include "../common/finite_matrix.hpp"
 #include "scene/crane.hpp"
+#include "scene/flatten.hpp"
 #include "scene/viewer.hpp"
 
 namespace igstudio {
@@ -92,6 +93,22 @@ TEST(LongRun, EveryObjectAndStyleAfterADay) {
         expectSane(viewer, 86400.0);
     }
     EXPECT_LE(std::abs(viewer.camera().pitchDegrees()), Camera::kMaxPitchDegrees);
+}
+
+// Issue 23, item 7: wait:2e307 wrote 4998 nan vertices; speed x time overflowed to infinity.
+TEST(LongRun, WaitsNearTheDoubleLimitKeepTheCraneFinite) {
+    Viewer viewer;
+    animatedCraneAtFullSpeed(viewer);
+    for (double seconds : {2e307, 1e308, std::numeric_limits<double>::max(), 2e307}) {
+        viewer.advanceTime(seconds);
+        expectSane(viewer, seconds);
+        const Mesh mesh = flattenItems(viewer.currentObjectItems());
+        ASSERT_FALSE(mesh.positions.empty());
+        for (const glm::vec3& p : mesh.positions) {
+            ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+                << seconds << " s";
+        }
+    }
 }
 
 }  // namespace

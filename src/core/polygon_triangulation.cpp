@@ -1,0 +1,167 @@
+#include "core/polygon_triangulation.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+namespace igstudio {
+namespace {
+
+// Newell's normal: twice the vector area, for any polygon, planar or not.
+glm::dvec3 newellNormal(std::span<const glm::vec3> corners) {
+    glm::dvec3 normal(0.0);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        const glm::dvec3 a = corners[i];
+        const glm::dvec3 b = corners[(i + 1) % corners.size()];
+        normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x),
+                             (a.x - b.x) * (a.y + b.y));
+    }
+    return normal;
+}
+
+// The corners in the polygon's plane, counter-clockwise seen from its normal's side.
+std::vector<glm::dvec2> inPlane(std::span<const glm::vec3> corners, const glm::dvec3& normal) {
+    const glm::dvec3 n = glm::normalize(normal);
+    const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 u = glm::normalize(glm::cross(helper, n));
+    const glm::dvec3 v = glm::cross(n, u);
+    std::vector<glm::dvec2> points;
+    points.reserve(corners.size());
+    for (const glm::vec3& c : corners) {
+        const glm::dvec3 p = c;
+        points.emplace_back(glm::dot(p, u), glm::dot(p, v));
+    }
+    return points;
+}
+
+double cross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+bool insideTriangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b,
+                    const glm::dvec2& c) {
+    return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
+}
+
+bool segmentsCross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
+                   const glm::dvec2& d) {
+    const double d1 = cross(c, d, a);
+    const double d2 = cross(c, d, b);
+    const double d3 = cross(a, b, c);
+    const double d4 = cross(a, b, d);
+    return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+           ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+}
+
+bool simple(const std::vector<glm::dvec2>& p) {
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 2; j < n; ++j) {
+            if (i == 0 && j == n - 1) {
+                continue;  // neighbours through the closing edge
+            }
+            if (segmentsCross(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+// Every turn the same way round the normal: the fan from any corner is inside the polygon.
+bool convex(std::span<const glm::vec3> corners, const glm::dvec3& normal) {
+    const std::size_t n = corners.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::dvec3 a = corners[i];
+        const glm::dvec3 b = corners[(i + 1) % n];
+        const glm::dvec3 c = corners[(i + 2) % n];
+        if (glm::dot(glm::cross(b - a, c - b), normal) < 0.0) {
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+std::vector<glm::uvec3> earClip(std::span<const glm::vec3> corners) {
+    const glm::dvec3 normal = newellNormal(corners);
+    if (!(glm::length(normal) > 0.0) || !std::isfinite(glm::length(normal))) {
+        return {};
+    }
+    const std::vector<glm::dvec2> points = inPlane(corners, normal);
+    if (!simple(points)) {
+        return {};
+    }
+    std::vector<unsigned> left(points.size());
+    for (std::size_t i = 0; i < left.size(); ++i) {
+        left[i] = static_cast<unsigned>(i);
+    }
+    std::vector<glm::uvec3> triangles;
+    triangles.reserve(points.size() - 2);
+    // A simple polygon of n > 3 corners always has an ear; each pass finds one or gives up
+    // (collinear corners can leave only flat "ears", which are clipped last).
+    while (left.size() > 3) {
+        const std::size_t n = left.size();
+        std::size_t ear = n;
+        for (std::size_t i = 0; i < n && ear == n; ++i) {
+            const glm::dvec2& a = points[left[(i + n - 1) % n]];
+            const glm::dvec2& b = points[left[i]];
+            const glm::dvec2& c = points[left[(i + 1) % n]];
+            if (cross(a, b, c) <= 0.0) {
+                continue;  // reflex or flat corner
+            }
+            bool empty = true;
+            for (std::size_t k = 0; k < n && empty; ++k) {
+                const unsigned other = left[k];
+                if (other != left[(i + n - 1) % n] && other != left[i] &&
+                    other != left[(i + 1) % n]) {
+                    empty = !insideTriangle(points[other], a, b, c);
+                }
+            }
+            if (empty) {
+                ear = i;
+            }
+        }
+        if (ear == n) {
+            ear = 0;  // only flat corners remain: clip any
+        }
+        triangles.emplace_back(left[(ear + n - 1) % n], left[ear], left[(ear + 1) % n]);
+        left.erase(left.begin() + static_cast<std::ptrdiff_t>(ear));
+    }
+    triangles.emplace_back(left[0], left[1], left[2]);
+    return triangles;
+}
+
+void triangulateConcavePolygons(std::span<const glm::vec3> positions,
+                                std::span<glm::uvec3> triangles,
+                                std::span<const FannedPolygon> polygons) {
+    std::vector<unsigned> indices;
+    std::vector<glm::vec3> corners;
+    for (const FannedPolygon& polygon : polygons) {
+        const std::span<glm::uvec3> fan =
+            triangles.subspan(static_cast<std::size_t>(polygon.firstTriangle), polygon.corners - 2);
+        indices.assign({fan[0].x, fan[0].y});
+        for (const glm::uvec3& t : fan) {
+            indices.push_back(t.z);
+        }
+        corners.clear();
+        for (unsigned index : indices) {
+            corners.push_back(positions[index]);
+        }
+        const glm::dvec3 normal = newellNormal(corners);
+        if (convex(corners, normal)) {
+            continue;
+        }
+        const std::vector<glm::uvec3> ears = earClip(corners);
+        if (ears.size() != fan.size()) {
+            continue;
+        }
+        for (std::size_t i = 0; i < ears.size(); ++i) {
+            fan[i] = {indices[ears[i].x], indices[ears[i].y], indices[ears[i].z]};
+        }
+    }
+}
+
+}  // namespace igstudio
