@@ -72,14 +72,24 @@ void TriangleSink::addPolygon(std::uint64_t face, std::span<const std::int64_t> 
     // A fan around the first corner: exact for the convex polygons files mostly contain; the
     // others are triangulated again once the positions are known.
     if (indices.size() > 3) {
-        stats_.polygons.push_back(
-            {written_ + overflow_.size(), static_cast<std::uint32_t>(indices.size())});
+        recordPolygon(indices.size());
     }
     const auto first = static_cast<std::uint32_t>(indices[0]);
     for (std::size_t i = 1; i + 1 < indices.size(); ++i) {
         push(face, glm::uvec3(first, static_cast<std::uint32_t>(indices[i]),
                               static_cast<std::uint32_t>(indices[i + 1])));
     }
+}
+
+void TriangleSink::recordPolygon(std::size_t corners) {
+    const std::uint64_t first = written_ + overflow_.size();
+    std::vector<FannedPolygon>& runs = stats_.polygons;
+    if (!runs.empty() && runs.back().corners == corners &&
+        runs.back().firstTriangle + runs.back().count * (corners - 2) == first) {
+        ++runs.back().count;
+        return;
+    }
+    runs.push_back({first, static_cast<std::uint32_t>(corners), 1});
 }
 
 void assembleTriangles(std::vector<glm::uvec3>& triangles, std::span<const TriangleSink> sinks) {

@@ -94,6 +94,7 @@ class TriangleSink {
         }
     }
     void dropOutOfRange(std::uint64_t face, std::int64_t index);
+    void recordPolygon(std::size_t corners);
 
     std::span<glm::uvec3> triangles_;
     std::size_t firstFace_;

@@ -4,9 +4,12 @@
 #include <cstddef>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
+#include <thread>
 
 namespace igstudio {
 namespace {
+
+constexpr std::uint64_t kPolygonsPerThread = std::uint64_t{1} << 19;
 
 // Newell's normal: twice the vector area, for any polygon, planar or not.
 glm::dvec3 newellNormal(std::span<const glm::vec3> corners) {
@@ -134,33 +137,75 @@ std::vector<glm::uvec3> earClip(std::span<const glm::vec3> corners) {
     return triangles;
 }
 
+namespace {
+
+// The fan (a, b, c), (a, c, d) of a quad is right when both triangles face the same way: b and d
+// lie on either side of the diagonal a-c. The fast path for quads, which most polygon files are.
+bool quadFanIsRight(std::span<const glm::vec3> positions, const glm::uvec3& first,
+                    const glm::uvec3& second) {
+    const glm::vec3 a = positions[first.x];
+    const glm::vec3 ac = positions[first.z] - a;
+    const glm::vec3 one = glm::cross(positions[first.y] - a, ac);
+    const glm::vec3 two = glm::cross(ac, positions[second.z] - a);
+    return glm::dot(one, two) > 0.0F;
+}
+
+void retriangulate(std::span<const glm::vec3> positions, std::span<glm::uvec3> fan,
+                   std::vector<unsigned>& indices, std::vector<glm::vec3>& corners) {
+    indices.assign({fan[0].x, fan[0].y});
+    for (const glm::uvec3& t : fan) {
+        indices.push_back(t.z);
+    }
+    corners.clear();
+    for (unsigned index : indices) {
+        corners.push_back(positions[index]);
+    }
+    if (convex(corners, newellNormal(corners))) {
+        return;
+    }
+    const std::vector<glm::uvec3> ears = earClip(corners);
+    if (ears.size() != fan.size()) {
+        return;
+    }
+    for (std::size_t i = 0; i < ears.size(); ++i) {
+        fan[i] = {indices[ears[i].x], indices[ears[i].y], indices[ears[i].z]};
+    }
+}
+
+}  // namespace
+
+void checkRun(std::span<const glm::vec3> positions, std::span<glm::uvec3> triangles,
+              const FannedPolygon& run) {
+    std::vector<unsigned> indices;
+    std::vector<glm::vec3> corners;
+    const std::size_t size = run.corners - 2;
+    auto at = static_cast<std::size_t>(run.firstTriangle);
+    for (std::uint64_t k = 0; k < run.count; ++k, at += size) {
+        if (size == 2 && quadFanIsRight(positions, triangles[at], triangles[at + 1])) {
+            continue;
+        }
+        retriangulate(positions, triangles.subspan(at, size), indices, corners);
+    }
+}
+
 void triangulateConcavePolygons(std::span<const glm::vec3> positions,
                                 std::span<glm::uvec3> triangles,
                                 std::span<const FannedPolygon> polygons) {
-    std::vector<unsigned> indices;
-    std::vector<glm::vec3> corners;
-    for (const FannedPolygon& polygon : polygons) {
-        const std::span<glm::uvec3> fan =
-            triangles.subspan(static_cast<std::size_t>(polygon.firstTriangle), polygon.corners - 2);
-        indices.assign({fan[0].x, fan[0].y});
-        for (const glm::uvec3& t : fan) {
-            indices.push_back(t.z);
-        }
-        corners.clear();
-        for (unsigned index : indices) {
-            corners.push_back(positions[index]);
-        }
-        const glm::dvec3 normal = newellNormal(corners);
-        if (convex(corners, normal)) {
+    for (const FannedPolygon& run : polygons) {
+        // A file of a million quads checks them on two threads: the pass reads the whole
+        // triangle array and the positions again, and would otherwise add to the load time.
+        if (run.count < kPolygonsPerThread) {
+            checkRun(positions, triangles, run);
             continue;
         }
-        const std::vector<glm::uvec3> ears = earClip(corners);
-        if (ears.size() != fan.size()) {
-            continue;
-        }
-        for (std::size_t i = 0; i < ears.size(); ++i) {
-            fan[i] = {indices[ears[i].x], indices[ears[i].y], indices[ears[i].z]};
-        }
+        FannedPolygon first = run;
+        first.count = run.count / 2;
+        FannedPolygon second = run;
+        second.count = run.count - first.count;
+        second.firstTriangle += first.count * (run.corners - 2);
+        std::thread helper([&] { checkRun(positions, triangles, second); });
+        checkRun(positions, triangles, first);
+        helper.join();
     }
 }
 

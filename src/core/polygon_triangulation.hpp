@@ -7,11 +7,14 @@
 
 namespace igstudio {
 
-// A polygon of a loaded file as the reader fanned it: its n - 2 triangles start at
-// `firstTriangle`, (c0, c1, c2), (c0, c2, c3), ... around its first corner.
+// A run of `count` polygons of `corners` corners each, one after the other in a loaded file,
+// as the reader fanned them: each one's corners - 2 triangles, (c0, c1, c2), (c0, c2, c3), ...
+// around its first corner, the first polygon's starting at `firstTriangle`. A file of quads is
+// one run, so the reader records it at almost no cost.
 struct FannedPolygon {
     std::uint64_t firstTriangle = 0;
     std::uint32_t corners = 0;
+    std::uint64_t count = 1;
 };
 
 // Re-triangulates the fanned polygons that are not convex by ear clipping in their own plane
