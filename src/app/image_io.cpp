@@ -2,7 +2,10 @@
 
 #include <QImage>
 #include <QImageReader>
+#include <algorithm>
+#include <climits>
 #include <cstring>
+#include <string>
 
 #include "core/load_error.hpp"
 
@@ -16,8 +19,23 @@ void saveImage(const RgbaImage& image, const std::string& file) {
     }
 }
 
-RgbaImage loadImage(const std::string& file) {
+RgbaImage loadImage(const std::string& file, int maxTextureSide) {
     QImageReader reader(QString::fromStdString(file));
+    const long long side = std::max(maxTextureSide, 1);
+    const long long limit = side * side * 4;
+    constexpr long long kMegabyte = 1 << 20;
+    const long long limitMegabytes = (limit + kMegabyte - 1) / kMegabyte;
+    reader.setAllocationLimit(static_cast<int>(std::min<long long>(limitMegabytes, INT_MAX)));
+    const QSize size = reader.size();
+    const long long bytes = static_cast<long long>(size.width()) * size.height() * 4;
+    if (size.isValid() && bytes > limit) {
+        throw LoadError(file + ": the image is " + std::to_string(size.width()) + " x " +
+                        std::to_string(size.height()) + " pixels: decoding it needs " +
+                        std::to_string((bytes + kMegabyte - 1) / kMegabyte) +
+                        " MB, more than the " + std::to_string(limitMegabytes) +
+                        " MB allowed for the GPU's maximum texture size of " +
+                        std::to_string(side) + " x " + std::to_string(side));
+    }
     QImage image = reader.read();
     if (image.isNull()) {
         throw LoadError(file + ": cannot read the image: " + reader.errorString().toStdString());

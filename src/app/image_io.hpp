@@ -9,7 +9,9 @@ namespace igstudio {
 // Writes a PNG (or any format Qt knows by the file's suffix). Throws LoadError on failure.
 void saveImage(const RgbaImage& image, const std::string& file);
 
-// Reads an image file into RGBA pixels. Throws LoadError naming the file and why.
-[[nodiscard]] RgbaImage loadImage(const std::string& file);
+// Reads an image file into RGBA pixels. Throws LoadError naming the file and why. Images up to
+// maxTextureSide x maxTextureSide RGBA pixels are read (Qt's own limit is 256 MB); a larger one is
+// refused naming that limit, before it is decoded.
+[[nodiscard]] RgbaImage loadImage(const std::string& file, int maxTextureSide);
 
 }  // namespace igstudio

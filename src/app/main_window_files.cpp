@@ -114,7 +114,7 @@ QString MainWindow::openProfile(const QString& file, const QString& axis, int si
 
 QString MainWindow::openTexture(const QString& file) {
     try {
-        view_->setTexture(loadImage(file.toStdString()));
+        view_->setTexture(loadImage(file.toStdString(), view_->maxTextureSize()));
         showMessage("texture " + file + " (F5-F7 show it)");
         rememberDirectory(file);
         return {};

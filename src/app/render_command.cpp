@@ -13,6 +13,7 @@
 #include "render/headless_context.hpp"
 #include "render/render_sync.hpp"
 #include "render/renderer.hpp"
+#include "render/texture.hpp"
 #include "scene/replay.hpp"
 
 namespace igstudio {
@@ -45,7 +46,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
         HeadlessContext context;
         Renderer renderer;
         if (options.textureFile) {
-            renderer.setTexture(loadImage(*options.textureFile));
+            renderer.setTexture(loadImage(*options.textureFile, maxTextureSize()));
         }
         Framebuffer target(Framebuffer::Kind::Colour, options.width, options.height);
         const PickFunction pick = [&](const Frame& frame, int x, int y) {

@@ -10,6 +10,7 @@
 #include "app/help_overlay.hpp"
 #include "app/qt_key_names.hpp"
 #include "render/renderer.hpp"
+#include "render/texture.hpp"
 #include "scene/key_table.hpp"
 #include "scene/replay.hpp"
 
@@ -52,6 +53,16 @@ void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handl
 void ViewerWidget::setTexture(const RgbaImage& image) {
     pendingTexture_ = image;
     update();
+}
+
+int ViewerWidget::maxTextureSize() {
+    if (context() == nullptr) {
+        return igstudio::maxTextureSize();  // its fallback: there is no context to ask yet
+    }
+    makeCurrent();
+    const int side = igstudio::maxTextureSize();
+    doneCurrent();
+    return side;
 }
 
 void ViewerWidget::apply(Action action) {

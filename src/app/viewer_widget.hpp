@@ -27,6 +27,8 @@ class ViewerWidget : public QOpenGLWidget {
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
     void setTexture(const RgbaImage& image);
+    // The largest texture side this widget's GL context takes (loadImage's size limit).
+    [[nodiscard]] int maxTextureSize();
     // Applies a scene action as its key would (menus and the panel use it).
     void apply(Action action);
     // The Viewer was changed from outside (the panel, a loaded file): redraw, restart or stop

@@ -8,6 +8,12 @@
 
 namespace igstudio {
 
+int maxTextureSize() {
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    return maxSize > 0 ? maxSize : 16384;
+}
+
 Texture::Texture(const RgbaImage& source) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);

@@ -22,6 +22,10 @@ class Texture {
     unsigned texture_ = 0;
 };
 
+// GL_MAX_TEXTURE_SIZE of the current context; 16384 (what OpenGL 4.1 and later guarantee)
+// when there is none yet.
+[[nodiscard]] int maxTextureSize();
+
 // The texture shown until the user gives one: an 8 x 8 checker of two warm greys.
 [[nodiscard]] RgbaImage checkerImage(int size = 256, int squares = 8);
 

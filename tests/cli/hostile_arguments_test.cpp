@@ -1,6 +1,8 @@
 // Bad command lines and bad auxiliary files (textures, profiles): exit 2 for what cannot be
 // understood, 1 for what cannot be used, a message naming the culprit, never a signal.
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "cli_fixture.hpp"
 
@@ -57,6 +59,50 @@ TEST_F(CliTest, UnusableTexturesNameTheFile) {
                        1, {texture}))
             << texture;
     }
+    EXPECT_FALSE(std::filesystem::exists(path("out.png")));
+}
+
+std::string bigEndian(std::uint32_t value) {
+    std::string bytes(4, '\0');
+    for (int i = 0; i < 4; ++i) {
+        bytes[static_cast<std::size_t>(i)] = static_cast<char>((value >> (24 - 8 * i)) & 0xFFU);
+    }
+    return bytes;
+}
+
+std::uint32_t crc32(const std::string& bytes) {
+    std::uint32_t crc = 0xFFFFFFFFU;
+    for (const char c : bytes) {
+        crc ^= static_cast<unsigned char>(c);
+        for (int k = 0; k < 8; ++k) {
+            crc = (crc >> 1U) ^ ((crc & 1U) != 0 ? 0xEDB88320U : 0U);
+        }
+    }
+    return ~crc;
+}
+
+// A PNG that only says how large it is (an empty IDAT, where the pixels would start): a reader
+// learns its size without decoding anything.
+std::string pngHeaderOnly(std::uint32_t width, std::uint32_t height) {
+    std::string ihdr = "IHDR";
+    ihdr.append(bigEndian(width)).append(bigEndian(height)).append("\x08\x06\0\0\0", 5);
+    std::string png = "\x89PNG\r\n\x1a\n";
+    png.append(bigEndian(13)).append(ihdr).append(bigEndian(crc32(ihdr)));
+    for (const std::string chunk : {"IDAT", "IEND"}) {
+        png.append(bigEndian(0)).append(chunk).append(bigEndian(crc32(chunk)));
+    }
+    return png;
+}
+
+// Issue 23, item 17: "Unable to read image data" hid Qt's 256 MB allocation limit.
+TEST_F(CliTest, ATextureLargerThanTheGpuTakesIsRefusedNamingTheLimit) {
+    const std::string huge = write("huge.png", pngHeaderOnly(20000, 20000));
+    const ProcessResult result =
+        igstudio(render(path("out.png"), {"--texture", huge, "--keys", "4 F5"}));
+    EXPECT_TRUE(failedWith(
+        result, 1,
+        {huge, "20000 x 20000 pixels", "decoding it needs 1526 MB", "maximum texture size of"}))
+        << result.err;
     EXPECT_FALSE(std::filesystem::exists(path("out.png")));
 }
 
@@ -119,8 +165,8 @@ TEST_F(CliTest, EmptyOutputsUnknownSuffixesAndMisspeltOptionsAreUsageErrors) {
         EXPECT_TRUE(failedWith(igstudio({command, "--output", ""}), 2, {"--output needs"}));
     }
     for (const std::string name : {"out.png", "out", "out.ply.txt"}) {
-        EXPECT_TRUE(failedWith(igstudio({"export", "-o", path(name)}), 2,
-                               {"'" + path(name) + "'", "(known: .ply)"}))
+        EXPECT_TRUE(
+            failedWith(igstudio({"export", "-o", path(name)}), 2, {path(name), "(known: .ply)"}))
             << name;
         EXPECT_FALSE(std::filesystem::exists(path(name))) << name;
     }

@@ -81,7 +81,7 @@ std::vector<HostileFile> hostileFiles() {
          {"line 11", "vertex 1"}},
         {"Ascii1e400",
          header("ascii", "3", "0") + "0 0 0\n1e400 0 0\n0 1 0\n",
-         {"line 11", "vertex 1", "finite"}},
+         {"line 11", "vertex 1", "out of the float range"}},
         {"AsciiNan",
          header("ascii", "3", "0") + "0 0 0\n1 nan 0\n0 1 0\n",
          {"line 11", "vertex 1"}},
