@@ -5,6 +5,7 @@
 
 #include "app/help_overlay.hpp"
 #include "app/image_io.hpp"
+#include "render/texture.hpp"
 #include "scene/replay.hpp"
 
 namespace igstudio {
@@ -13,7 +14,7 @@ HeadlessView::HeadlessView(const StateOptions& options)
     : target_(Framebuffer::Kind::Colour, options.width, options.height) {
     applyStateOptions(viewer_, options);
     if (options.textureFile) {
-        renderer_.setTexture(loadImage(*options.textureFile));
+        renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));
     }
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());

@@ -14,7 +14,9 @@ void saveImage(const RgbaImage& image, const std::string& file);
 // Any QImage as RGBA pixels, rows top-down.
 [[nodiscard]] RgbaImage toRgbaImage(const QImage& image);
 
-// Reads an image file into RGBA pixels. Throws LoadError naming the file and why.
-[[nodiscard]] RgbaImage loadImage(const std::string& file);
+// Reads an image file into RGBA pixels. Throws LoadError naming the file and why. Images up to
+// maxTextureSide x maxTextureSide RGBA pixels are read (Qt's own limit is 256 MB); a larger one is
+// refused naming that limit, before it is decoded.
+[[nodiscard]] RgbaImage loadImage(const std::string& file, int maxTextureSide);
 
 }  // namespace igstudio

@@ -147,6 +147,9 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             }
         } else if (arg == "-o" || arg == "--output") {
             options.output = value();
+            if (options.output->empty()) {
+                throw UsageError(arg + " needs a file name, not an empty string");
+            }
         } else if (allowFrames && arg == "--frames") {
             options.frames = parseInteger(value(), "--frames");
             if (*options.frames < 1 || *options.frames > 100000) {
@@ -207,6 +210,7 @@ void applyStateOptions(Viewer& viewer, const StateOptions& options) {
         viewer.setBackground(*options.background);
     }
     viewer.setTransparentBackground(options.transparentBackground);
+    viewer.setSolidSides(options.sides);
     if (options.plyFile) {
         LoadedModel model = loadModel(*options.plyFile);
         for (const std::string& warning : model.warnings) {

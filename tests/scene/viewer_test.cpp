@@ -7,6 +7,9 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/primitives.hpp"
 #include "scene/crane/crane.hpp"
@@ -61,7 +64,7 @@ TEST(InputEvents, ParsesEveryTokenKind) {
 }
 
 TEST(InputEvents, UnknownTokensAreErrorsThatNameThem) {
-    for (const char* bad : {"jump", "drag:1", "pan:1", "pan:x,2", "pick:-1,2", "wheel:x", "wait:-1",
+    for (const char* bad : {"jump", "drag:1", "pan:1", "pan:x,2", "pick:1;2", "wheel:x", "wait:-1",
                             "F99", "wait:nan"}) {
         try {
             (void)parseInputEvents(std::string("p ") + bad);
@@ -82,6 +85,25 @@ TEST(Viewer, DefaultStateIsObjectOneSolidFillPerspective) {
     EXPECT_EQ(viewer.camera().projection(), Projection::Perspective);
     EXPECT_FALSE(viewer.animating());
     EXPECT_TRUE(viewer.axesVisible());
+}
+
+// Issue 23: --sides was ignored for objects 3 to 5 (the sphere kept 482 vertices).
+TEST(Viewer, SolidSidesSetTheConeCylinderAndSphere) {
+    Viewer viewer;
+    auto vertices = [&viewer](int object) {
+        viewer.pressKey(std::to_string(object));
+        return viewer.currentObjectItems().at(0).mesh->vertexCount();
+    };
+    EXPECT_EQ(vertices(3), 32U + 2U);
+    EXPECT_EQ(vertices(4), 2U * 32U + 2U);
+    EXPECT_EQ(vertices(5), 15U * 32U + 2U);
+    viewer.setSolidSides(3);
+    EXPECT_EQ(vertices(3), 3U + 2U);       // base centre, a triangle, apex
+    EXPECT_EQ(vertices(4), 2U * 3U + 2U);  // two triangles and their centres
+    EXPECT_EQ(vertices(5), 3U + 2U);       // two rings: poles and the equator
+    viewer.setSolidSides(100000);
+    EXPECT_EQ(vertices(4), 2U * 100000U + 2U);
+    EXPECT_EQ(vertices(5), 19U * 100000U + 2U);  // rings limited to 2 million vertices
 }
 
 TEST(Viewer, ObjectKeysSelectObjectsAndLayersToggle) {
@@ -236,6 +258,23 @@ TEST(Replay, PicksWithoutAGpuReportNone) {
     std::ostringstream log;
     replayEvents(viewer, parseInputEvents("2 pick:10,10"), {}, log);
     EXPECT_EQ(log.str(), "pick: none\n");
+}
+
+TEST(Replay, PicksAtAnyPositionOutsideTheImagePickNothing) {
+    Viewer viewer;
+    viewer.setViewportSize(64, 48);
+    std::ostringstream log;
+    std::vector<std::pair<int, int>> asked;
+    const PickFunction pick = [&asked](const Frame&, int x, int y) -> std::optional<PickHit> {
+        asked.emplace_back(x, y);
+        return PickHit{0, 1};
+    };
+    replayEvents(viewer, parseInputEvents("pick:-1,-1 pick:0,47 pick:64,0 pick:-1e9,3 pick:63,0"),
+                 pick, log);
+    EXPECT_EQ(log.str(),
+              "pick: none\npick: object 0 triangle 1\npick: none\npick: none\npick: object 0 "
+              "triangle 1\n");
+    EXPECT_EQ(asked, (std::vector<std::pair<int, int>>{{0, 47}, {63, 0}}));
 }
 
 TEST(Replay, PicksReportTheObjectAndTheFlattenedTriangle) {

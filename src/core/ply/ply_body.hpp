@@ -42,6 +42,9 @@ struct PlyBodyContext {
     // The number the faces give the first vertex: 0, or 1 when a first read found the file
     // counting from 1 (numbersVerticesFromOne).
     std::uint32_t indexBase = 0;
+    // Set by a binary reader when the only bytes after the last element are one newline, which
+    // text tools add: a warning, not an error. Null: that newline is an error too.
+    bool* trailingNewline = nullptr;
 };
 
 // First touch of the vertex arrays, within the capacity already reserved.
