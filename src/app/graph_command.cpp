@@ -1,7 +1,8 @@
 #include "app/graph_command.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,12 +14,13 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string_view>
 #include <system_error>
 
+#include "core/atomic_file.hpp"
+#include "core/load_error.hpp"
 #include "core/primitives.hpp"
 #include "scene/crane.hpp"
 #include "scene/primitive_meshes.hpp"
@@ -122,70 +124,117 @@ Options parse(const std::vector<std::string>& args) {
     return {*output, *format};
 }
 
-// A file made with mkstemps and removed again unless it was renamed into place.
-class TempFile {
+// A pipe's two ends, closed when it goes out of scope.
+class Pipe {
   public:
-    // `purpose` names the file the caller is making, for the error message.
-    TempFile(const fs::path& directory, const std::string& stem, const std::string& suffix,
-             const std::string& purpose) {
-        std::string pattern = (directory / (stem + "XXXXXX" + suffix)).string();
-        const int fd = ::mkstemps(pattern.data(), static_cast<int>(suffix.size()));
-        if (fd < 0) {
-            throw GraphFailure{"cannot write " + purpose + ": " + std::strerror(errno)};
-        }
-        ::close(fd);
-        path_ = pattern;
-    }
-    TempFile(const TempFile&) = delete;
-    TempFile& operator=(const TempFile&) = delete;
-    ~TempFile() {
-        if (!path_.empty()) {
-            std::error_code ignored;
-            fs::remove(path_, ignored);
+    Pipe() {
+        if (::pipe2(ends_, O_CLOEXEC) != 0) {
+            throw GraphFailure{std::string("cannot make a pipe for Graphviz: ") +
+                               std::strerror(errno)};
         }
     }
+    ~Pipe() {
+        closeRead();
+        closeWrite();
+    }
+    Pipe(const Pipe&) = delete;
+    Pipe& operator=(const Pipe&) = delete;
 
-    [[nodiscard]] const std::string& path() const { return path_; }
-
-    // mkstemps makes the file private; a finished output gets the usual umask-based mode.
-    void renameTo(const std::string& destination) {
-        const mode_t mask = ::umask(0);
-        ::umask(mask);
-        ::chmod(path_.c_str(), 0666 & ~mask);
-        std::error_code error;
-        fs::rename(path_, destination, error);
-        if (error) {
-            throw GraphFailure{"cannot write " + destination + ": " + error.message()};
-        }
-        path_.clear();
-    }
+    [[nodiscard]] int read() const { return ends_[0]; }
+    [[nodiscard]] int write() const { return ends_[1]; }
+    void closeRead() { closeEnd(0); }
+    void closeWrite() { closeEnd(1); }
 
   private:
-    std::string path_;
+    void closeEnd(int which) {
+        if (ends_[which] >= 0) {
+            ::close(ends_[which]);
+            ends_[which] = -1;
+        }
+    }
+    int ends_[2] = {-1, -1};
 };
 
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream file(path, std::ios::binary | std::ios::trunc);
-    file << text;
-    file.close();
-    if (!file) {
-        throw GraphFailure{"cannot write " + path};
+// SIGPIPE ignored while it lives: a 'dot' that dies early makes write() fail with EPIPE
+// instead of killing igstudio.
+class IgnoredSigpipe {
+  public:
+    IgnoredSigpipe() {
+        struct sigaction ignore {};
+        ignore.sa_handler = SIG_IGN;
+        ::sigaction(SIGPIPE, &ignore, &previous_);
+    }
+    ~IgnoredSigpipe() { ::sigaction(SIGPIPE, &previous_, nullptr); }
+    IgnoredSigpipe(const IgnoredSigpipe&) = delete;
+    IgnoredSigpipe& operator=(const IgnoredSigpipe&) = delete;
+
+  private:
+    struct sigaction previous_ {};
+};
+
+void writeAll(int fd, const std::string& bytes) {
+    for (std::size_t done = 0; done < bytes.size();) {
+        const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (wrote < 0 && errno == EINTR) {
+            continue;
+        }
+        if (wrote < 0) {
+            return;  // dot stopped reading; its exit status says why
+        }
+        done += static_cast<std::size_t>(wrote);
     }
 }
 
-// Runs Graphviz without a shell: the file names travel as separate argv entries.
-void runDot(Format format, const std::string& input, const std::string& output) {
+std::string readAll(int fd) {
+    std::string bytes;
+    char block[65536];
+    for (;;) {
+        const ssize_t got = ::read(fd, block, sizeof(block));
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got <= 0) {
+            return bytes;
+        }
+        bytes.append(block, static_cast<std::size_t>(got));
+    }
+}
+
+// Runs Graphviz without a shell and without files of its own: the DOT text goes in on its
+// standard input and the drawing comes back on its standard output, so the only file written
+// is the destination, through writeFileAtomically.
+std::string runDot(Format format, const std::string& dotText, const std::string& output) {
     std::string program = "dot";
     std::string type = graphvizType(format);
-    std::string outputOption = "-o" + output;
-    std::string inputCopy = input;
-    char* argv[] = {program.data(), type.data(), outputOption.data(), inputCopy.data(), nullptr};
+    char* argv[] = {program.data(), type.data(), nullptr};
+    Pipe input;
+    Pipe drawing;
+    posix_spawn_file_actions_t actions;
+    ::posix_spawn_file_actions_init(&actions);
+    ::posix_spawn_file_actions_adddup2(&actions, input.read(), STDIN_FILENO);
+    ::posix_spawn_file_actions_adddup2(&actions, drawing.write(), STDOUT_FILENO);
+    posix_spawnattr_t attributes;
+    ::posix_spawnattr_init(&attributes);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGPIPE);
+    ::posix_spawnattr_setsigdefault(&attributes, &defaults);
+    ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+    const IgnoredSigpipe ignored;
     pid_t pid = 0;
-    const int spawned = ::posix_spawnp(&pid, "dot", nullptr, nullptr, argv, environ);
+    const int spawned = ::posix_spawnp(&pid, "dot", &actions, &attributes, argv, environ);
+    ::posix_spawn_file_actions_destroy(&actions);
+    ::posix_spawnattr_destroy(&attributes);
     if (spawned != 0) {
         throw GraphFailure{std::string("cannot run Graphviz 'dot' (is graphviz installed?): ") +
                            std::strerror(spawned)};
     }
+    input.closeRead();
+    drawing.closeWrite();
+    // dot reads the whole graph before it draws, so writing all of it first cannot deadlock.
+    writeAll(input.write(), dotText);
+    input.closeWrite();
+    std::string drawn = readAll(drawing.read());
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0) {
         if (errno != EINTR) {
@@ -199,6 +248,7 @@ void runDot(Format format, const std::string& input, const std::string& output) 
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         throw GraphFailure{"Graphviz 'dot' failed while making " + output};
     }
+    return drawn;
 }
 
 void writeGraph(const Options& options) {
@@ -211,27 +261,11 @@ void writeGraph(const Options& options) {
         }
         return;
     }
-    std::error_code error;
-    const fs::path destination = fs::absolute(options.output, error);
-    if (error) {
-        throw GraphFailure{"cannot write " + options.output + ": " + error.message()};
-    }
-    const fs::path directory = destination.parent_path();
-    std::string hidden(".");
-    hidden += destination.filename().string();
-    hidden += '.';
-    // Written next to the destination and renamed over it, so a failure never leaves a
-    // half-written file behind.
-    TempFile staged(directory, hidden, destination.extension().string(), options.output);
     if (options.format == Format::dot) {
-        writeText(staged.path(), dot);
-    } else {
-        TempFile source(fs::absolute(fs::temp_directory_path(error), error), "igstudio-graph-",
-                        ".dot", "a temporary file");
-        writeText(source.path(), dot);
-        runDot(options.format, source.path(), staged.path());
+        writeFileAtomically(options.output, dot);
+        return;
     }
-    staged.renameTo(destination.string());
+    writeFileAtomically(options.output, runDot(options.format, dot, options.output));
 }
 
 }  // namespace
@@ -251,6 +285,9 @@ int runGraphCommand(const std::vector<std::string>& args) {
         return 2;
     } catch (const GraphFailure& error) {
         std::cerr << "igstudio: " << error.message << "\n";
+        return 1;
+    } catch (const LoadError& error) {
+        std::cerr << "igstudio: " << error.what() << "\n";
         return 1;
     } catch (const std::exception& error) {
         std::cerr << "igstudio: graph: " << error.what() << "\n";

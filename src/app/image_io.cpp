@@ -1,19 +1,40 @@
 #include "app/image_io.hpp"
 
+#include <QBuffer>
+#include <QFileInfo>
 #include <QImage>
 #include <QImageReader>
+#include <QImageWriter>
 #include <cstring>
 
+#include "core/atomic_file.hpp"
 #include "core/load_error.hpp"
 
 namespace igstudio {
 
+void saveImage(const QImage& image, const std::string& file) {
+    const QByteArray format = QFileInfo(QString::fromStdString(file)).suffix().toLower().toLatin1();
+    if (!QImageWriter::supportedImageFormats().contains(format)) {
+        throw LoadError(file + ": cannot write: '." + format.toStdString() +
+                        "' is not an image format igstudio can write (use .png)");
+    }
+    // Encoded in memory, then written by the one atomic writer: QSaveFile was tried and
+    // committed a truncated PNG under a file size limit (QImageWriter misses the short write).
+    QByteArray encoded;
+    QBuffer buffer(&encoded);
+    buffer.open(QIODevice::WriteOnly);
+    QImageWriter writer(&buffer, format);
+    if (!writer.write(image)) {
+        throw LoadError(file + ": cannot write: " + writer.errorString().toStdString());
+    }
+    writeFileAtomically(
+        file, std::string_view(encoded.constData(), static_cast<std::size_t>(encoded.size())));
+}
+
 void saveImage(const RgbaImage& image, const std::string& file) {
     const QImage view(image.pixels.data(), image.width, image.height, image.width * 4,
                       QImage::Format_RGBA8888);
-    if (!view.save(QString::fromStdString(file))) {
-        throw LoadError(file + ": cannot write the image (check the folder and the suffix)");
-    }
+    saveImage(view, file);
 }
 
 RgbaImage loadImage(const std::string& file) {

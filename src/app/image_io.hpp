@@ -4,10 +4,15 @@
 
 #include "render/image.hpp"
 
+class QImage;
+
 namespace igstudio {
 
-// Writes a PNG (or any format Qt knows by the file's suffix). Throws LoadError on failure.
+// Writes a PNG (or any format Qt knows by the file's suffix) atomically: on failure the old
+// file is untouched and no temporary file is left. Throws LoadError "FILE: cannot write:
+// REASON".
 void saveImage(const RgbaImage& image, const std::string& file);
+void saveImage(const QImage& image, const std::string& file);
 
 // Reads an image file into RGBA pixels. Throws LoadError naming the file and why.
 [[nodiscard]] RgbaImage loadImage(const std::string& file);

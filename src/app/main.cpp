@@ -1,3 +1,4 @@
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ constexpr const char* kUsage =
 
 // The launcher (app_module.hpp): what needs neither Qt nor OpenGL runs here.
 int main(int argc, char** argv) {
+    // A file size limit (ulimit -f) then makes write() fail with EFBIG, which every writer
+    // reports as "FILE: cannot write: File too large", instead of killing the process.
+    std::signal(SIGXFSZ, SIG_IGN);
     const std::vector<std::string> args(argv + 1, argv + argc);
     const std::string command = args.empty() ? std::string() : args.front();
     if (command == "--help" || command == "-h" || command == "help") {

@@ -157,8 +157,10 @@ QString MainWindow::saveScreenshot(const QString& directory) {
     for (int copy = 2; QFileInfo::exists(file); ++copy) {
         file = QDir(folder).filePath(QString("igstudio-%1-%2.png").arg(stamp).arg(copy));
     }
-    if (!view_->grabFramebuffer().save(file, "PNG")) {
-        fail("cannot write the screenshot " + file);
+    try {
+        saveImage(view_->grabFramebuffer(), file.toStdString());
+    } catch (const LoadError& error) {
+        fail(QString::fromStdString(error.what()) + " (screenshot not saved; the scene is kept)");
         return {};
     }
     showMessage("screenshot saved to " + file);

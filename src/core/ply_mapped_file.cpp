@@ -8,8 +8,11 @@
 #include <cerrno>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "core/load_error.hpp"
+#include "core/mapping_guard.hpp"
+#include "core/ply_stream.hpp"
 
 namespace igstudio {
 namespace {
@@ -69,30 +72,33 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
         madvise(address, size_, MADV_WILLNEED);
         data_ = static_cast<const char*>(address);
         descriptor_ = fd.release();
+        name_ = file.string();
+        guard_ = std::make_unique<MappingGuard>(data_, size_);
         return;
     }
-    constexpr std::size_t kBlock = std::size_t{1} << 20;
-    for (;;) {
-        const std::size_t used = copy_.size();
-        copy_.resize(used + kBlock);
-        const ssize_t got = read(fd.get(), copy_.data() + used, kBlock);
-        if (got < 0) {
-            if (errno == EINTR) {
-                copy_.resize(used);
-                continue;
-            }
-            failSystem(file, "cannot read");
-        }
-        copy_.resize(used + static_cast<std::size_t>(got));
-        if (got == 0) {
-            break;
-        }
-    }
+    PlyStreamBytes stream = readPlyStream(fd.get(), file.string());
+    copy_ = std::move(stream.bytes);
+    warnings_ = std::move(stream.warnings);
     data_ = copy_.data();
     size_ = copy_.size();
 }
 
+void MappedFile::checkUnchanged() const {
+    if (descriptor_ < 0) {
+        return;
+    }
+    struct stat info {};
+    const bool shrank =
+        fstat(descriptor_, &info) == 0 && static_cast<std::size_t>(info.st_size) < size_;
+    if (shrank || guard_->faulted()) {
+        throw LoadError(name_ + ": the file changed while it was read (" + std::to_string(size_) +
+                        " bytes when opened, " + std::to_string(info.st_size) +
+                        " now); nothing was loaded, open it again");
+    }
+}
+
 MappedFile::~MappedFile() {
+    guard_.reset();
     if (descriptor_ >= 0) {
         munmap(const_cast<char*>(data_), size_);
         close(descriptor_);

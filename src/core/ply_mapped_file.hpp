@@ -2,13 +2,18 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace igstudio {
 
-// A whole file's bytes, memory-mapped when it is a regular file (no copy), read into memory
-// otherwise (pipes, /dev/stdin). Throws LoadError "FILE: cannot open: reason".
+class MappingGuard;
+
+// A PLY file's bytes, memory-mapped when it is a regular file (no copy); otherwise (pipes,
+// devices, /dev/stdin) read into memory as far as its header declares (readPlyStream).
+// Throws LoadError "FILE: cannot open: reason".
 class MappedFile {
   public:
     explicit MappedFile(const std::filesystem::path& file);
@@ -21,12 +26,20 @@ class MappedFile {
     [[nodiscard]] bool isMapping() const { return descriptor_ >= 0; }
     // The open file behind a mapping (for pread), or -1.
     [[nodiscard]] int descriptor() const { return descriptor_; }
+    // Notes on the input itself (a stream that went on after its last element).
+    [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
+    // Throws LoadError when the mapped file shrank since it was mapped (another program
+    // truncated or rewrote it): what was read from it cannot be trusted.
+    void checkUnchanged() const;
 
   private:
     const char* data_ = nullptr;
     std::size_t size_ = 0;
     int descriptor_ = -1;
     std::vector<char> copy_;
+    std::vector<std::string> warnings_;
+    std::string name_;
+    std::unique_ptr<MappingGuard> guard_;
 };
 
 }  // namespace igstudio

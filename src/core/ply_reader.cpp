@@ -59,6 +59,9 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
                         const PlyReadOptions& options, int fileDescriptor) {
     PlyReadResult result;
     result.header = parsePlyHeader(bytes, sourceName);
+    if (options.afterHeader) {
+        options.afterHeader();
+    }
     const PlyHeader& header = result.header;
     const PlyMeshLayout layout = planMeshLayout(header, sourceName, options.verticesOnly);
     const std::size_t lastElement =
@@ -99,7 +102,18 @@ PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& 
 
 PlyReadResult readPly(const std::filesystem::path& file, const PlyReadOptions& options) {
     const MappedFile mapped(file);
-    return readBytes(mapped.bytes(), file.string(), options, mapped.descriptor());
+    PlyReadResult result;
+    try {
+        result = readBytes(mapped.bytes(), file.string(), options, mapped.descriptor());
+    } catch (const LoadError&) {
+        // A body error on a file that shrank meanwhile is the change, not the file's content.
+        mapped.checkUnchanged();
+        throw;
+    }
+    mapped.checkUnchanged();
+    result.warnings.insert(result.warnings.begin(), mapped.warnings().begin(),
+                           mapped.warnings().end());
+    return result;
 }
 
 std::vector<glm::vec3> readPlyPoints(const std::filesystem::path& file) {

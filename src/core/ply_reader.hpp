@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <glm/vec3.hpp>
 #include <span>
 #include <string>
@@ -26,10 +27,15 @@ struct PlyReadOptions {
     unsigned threads = 0;
     // Ascii bodies shorter than this per thread are read by fewer threads.
     std::size_t minBytesPerThread = std::size_t{4} << 20;
+    // Runs between the header and the body; tests change the file there to check that a file
+    // changed while it loads fails with a message, never a signal.
+    std::function<void()> afterHeader;
 };
 
 // Throws LoadError with a message naming the file and where: "FILE: line N: ..." in the
 // header and ascii bodies, "FILE: byte N: ..." in binary bodies, plus element and index.
+// Regular files are mapped; anything else is read only as far as its header declares. A file
+// truncated while it is read gives "FILE: the file changed while it was read ...".
 PlyReadResult readPly(const std::filesystem::path& file, const PlyReadOptions& options = {});
 PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& sourceName,
                                 const PlyReadOptions& options = {});

@@ -1,17 +1,14 @@
 #include "core/ply_writer.hpp"
 
 #include <bit>
-#include <cerrno>
 #include <charconv>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 
-#include "core/load_error.hpp"
+#include "core/atomic_file.hpp"
 
 namespace igstudio {
 namespace {
@@ -19,8 +16,7 @@ namespace {
 // Collects output in a buffer that is either the result or flushed to a file when full.
 class ByteSink {
   public:
-    explicit ByteSink(std::FILE* file = nullptr, std::string path = {})
-        : file_(file), path_(std::move(path)) {}
+    explicit ByteSink(AtomicFileWriter* file = nullptr) : file_(file) {}
 
     void append(const char* data, std::size_t size) {
         buffer_.append(data, size);
@@ -32,9 +28,7 @@ class ByteSink {
 
     void flush() {
         if (file_ != nullptr && !buffer_.empty()) {
-            if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-                throw LoadError(path_ + ": cannot write: " + std::strerror(errno));
-            }
+            file_->write(buffer_.data(), buffer_.size());
             buffer_.clear();
         }
     }
@@ -43,8 +37,7 @@ class ByteSink {
 
   private:
     static constexpr std::size_t kFlushAt = std::size_t{1} << 20;
-    std::FILE* file_;
-    std::string path_;
+    AtomicFileWriter* file_;
     std::string buffer_;
 };
 
@@ -181,22 +174,11 @@ std::string writePlyToString(const Mesh& mesh, PlyFormat format) {
 }
 
 void writePly(const Mesh& mesh, const std::filesystem::path& file, PlyFormat format) {
-    const std::string path = file.string();
-    std::FILE* stream = std::fopen(path.c_str(), "wb");
-    if (stream == nullptr) {
-        throw LoadError(path + ": cannot create: " + std::strerror(errno));
-    }
-    ByteSink sink(stream, path);
-    try {
-        writeMesh(mesh, format, sink);
-        sink.flush();
-    } catch (...) {
-        std::fclose(stream);
-        throw;
-    }
-    if (std::fclose(stream) != 0) {
-        throw LoadError(path + ": cannot write: " + std::strerror(errno));
-    }
+    AtomicFileWriter writer(file);
+    ByteSink sink(&writer);
+    writeMesh(mesh, format, sink);
+    sink.flush();
+    writer.commit();
 }
 
 }  // namespace igstudio

@@ -1,6 +1,7 @@
 #include "process_runner.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -36,10 +37,58 @@ void appendOption(const char* variable, const std::string& options) {
     setenv(variable, value.c_str(), 1);
 }
 
+// A process that writes `prefix`, then `filler` until the reader goes away.
+pid_t startFeeder(const std::string& prefix, const std::string& filler, int& readEnd) {
+    int ends[2];
+    if (pipe(ends) != 0) {
+        throw std::runtime_error("pipe failed");
+    }
+    const pid_t feeder = fork();
+    if (feeder < 0) {
+        throw std::runtime_error("fork failed");
+    }
+    if (feeder == 0) {
+        close(ends[0]);
+        signal(SIGPIPE, SIG_DFL);
+        const auto writeAll = [&](const std::string& bytes) {
+            for (std::size_t done = 0; done < bytes.size();) {
+                const ssize_t wrote = write(ends[1], bytes.data() + done, bytes.size() - done);
+                if (wrote < 0) {
+                    _exit(0);
+                }
+                done += static_cast<std::size_t>(wrote);
+            }
+        };
+        writeAll(prefix);
+        while (!filler.empty()) {
+            writeAll(filler);
+        }
+        _exit(0);
+    }
+    close(ends[1]);
+    readEnd = ends[0];
+    return feeder;
+}
+
 [[noreturn]] void runChild(const std::string& program, const std::vector<std::string>& args,
-                           std::optional<long long> limit, int outFd, int errFd) {
+                           const ProcessOptions& options, int inFd, int outFd, int errFd) {
+    if (inFd >= 0) {
+        dup2(inFd, STDIN_FILENO);
+    }
     dup2(outFd, STDOUT_FILENO);
     dup2(errFd, STDERR_FILENO);
+    for (const auto& [name, value] : options.environment) {
+        setenv(name.c_str(), value.c_str(), 1);
+    }
+    if (options.fileSizeLimitBytes) {
+        const rlimit cap{static_cast<rlim_t>(*options.fileSizeLimitBytes),
+                         static_cast<rlim_t>(*options.fileSizeLimitBytes)};
+        setrlimit(RLIMIT_FSIZE, &cap);
+    }
+    if (options.asNobodyIfRoot && geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) {
+        _exit(kCannotDropRoot);
+    }
+    const std::optional<long long> limit = options.addressSpaceLimitBytes;
     const std::string exitCode = "exitcode=" + std::to_string(kSanitizerExitCode);
     appendOption("ASAN_OPTIONS", exitCode);
     appendOption("UBSAN_OPTIONS", exitCode + ":halt_on_error=1");
@@ -69,6 +118,13 @@ void appendOption(const char* variable, const std::string& options) {
 
 ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
                          std::optional<long long> addressSpaceLimitBytes) {
+    ProcessOptions options;
+    options.addressSpaceLimitBytes = addressSpaceLimitBytes;
+    return runProcess(program, args, options);
+}
+
+ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
+                         const ProcessOptions& options) {
     char outName[] = "/tmp/igstudio-cli-out-XXXXXX";
     char errName[] = "/tmp/igstudio-cli-err-XXXXXX";
     const int outFd = mkstemp(outName);
@@ -76,20 +132,31 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     if (outFd < 0 || errFd < 0) {
         throw std::runtime_error("cannot create the capture files");
     }
+    int inFd = -1;
+    const bool feeding = !options.stdinPrefix.empty() || !options.stdinFiller.empty();
+    const pid_t feeder =
+        feeding ? startFeeder(options.stdinPrefix, options.stdinFiller, inFd) : pid_t{-1};
     const pid_t child = fork();
     if (child < 0) {
         throw std::runtime_error("fork failed");
     }
     if (child == 0) {
-        runChild(program, args, addressSpaceLimitBytes, outFd, errFd);
+        runChild(program, args, options, inFd, outFd, errFd);
     }
     close(outFd);
     close(errFd);
+    if (inFd >= 0) {
+        close(inFd);
+    }
     int status = 0;
     while (waitpid(child, &status, 0) < 0) {
         if (errno != EINTR) {
             throw std::runtime_error("waitpid failed");
         }
+    }
+    if (feeder > 0) {
+        kill(feeder, SIGKILL);
+        waitpid(feeder, nullptr, 0);
     }
     ProcessResult result;
     result.exited = WIFEXITED(status);

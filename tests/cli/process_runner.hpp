@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace igstudio::cli {
@@ -24,6 +25,23 @@ struct ProcessResult {
                                        const std::vector<std::string>& args,
                                        std::optional<long long> addressSpaceLimitBytes = {});
 
+// More control over the child, for the fault tests.
+struct ProcessOptions {
+    std::optional<long long> addressSpaceLimitBytes;
+    std::optional<long long> fileSizeLimitBytes;  // RLIMIT_FSIZE
+    // The child's standard input: these bytes, then `stdinFiller` over and over until the
+    // child stops reading (an endless pipe), from a feeder process of its own.
+    std::string stdinPrefix;
+    std::string stdinFiller;
+    std::vector<std::pair<std::string, std::string>> environment;  // set in the child
+    bool asNobodyIfRoot = false;  // run as the user nobody when the tests run as root
+};
+[[nodiscard]] ProcessResult runProcess(const std::string& program,
+                                       const std::vector<std::string>& args,
+                                       const ProcessOptions& options);
+
 inline constexpr int kSanitizerExitCode = 86;
+// The child could not become the user nobody (asNobodyIfRoot).
+inline constexpr int kCannotDropRoot = 77;
 
 }  // namespace igstudio::cli
