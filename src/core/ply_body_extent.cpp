@@ -17,7 +17,7 @@ constexpr std::uint64_t kTypicalListItems = 255;
 // The longest ascii number worth writing ("-1.2345678901234567e-308" and blanks).
 constexpr std::uint64_t kAsciiValueBytes = 40;
 // Room for one long polygon or unusual spacing on top of the per-instance figures.
-constexpr std::uint64_t kMarginBytes = std::uint64_t{64} << 20;
+constexpr std::uint64_t kMarginBytes = std::uint64_t{16} << 20;
 
 std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b) {
     return a > std::numeric_limits<std::uint64_t>::max() - b
@@ -75,8 +75,11 @@ std::optional<std::size_t> PlyBodyExtent::scanAscii(std::span<const char> body) 
             instance_ = 0;
             continue;
         }
-        const void* lineEnd = std::memchr(body.data() + position_, '\n', body.size() - position_);
+        // A line longer than a block is searched once, not again from its start each time.
+        const std::size_t from = std::max(position_, searched_);
+        const void* lineEnd = std::memchr(body.data() + from, '\n', body.size() - from);
         if (lineEnd == nullptr) {
+            searched_ = body.size();
             return std::nullopt;
         }
         position_ = static_cast<std::size_t>(static_cast<const char*>(lineEnd) - body.data()) + 1;

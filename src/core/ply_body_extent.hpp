@@ -38,6 +38,7 @@ class PlyBodyExtent {
     std::size_t element_ = 0;
     std::uint64_t instance_ = 0;
     std::size_t position_ = 0;
+    std::size_t searched_ = 0;  // ascii: no line break before this offset after position_
     std::optional<std::size_t> end_;
 };
 

@@ -41,7 +41,7 @@ class FaultCliTest : public CliTest {
     }
 
     static ProcessResult igstudio(const std::vector<std::string>& args,
-                                  const ProcessOptions& options) {
+                                  const ProcessOptions& options = {}) {
         return runProcess(IGSTUDIO_BINARY, args, options);
     }
 
@@ -57,6 +57,7 @@ class FaultCliTest : public CliTest {
         EXPECT_EQ(result.err, "igstudio: " + target + ": cannot write: File too large\n");
         EXPECT_EQ(contents(target), old);
         EXPECT_EQ(entries(), std::vector<std::string>{name});
+        fs::remove(target);
     }
 };
 
@@ -76,7 +77,7 @@ TEST_F(FaultCliTest, GraphUnderASizeLimitKeepsTheOldGraph) {
 
 TEST_F(FaultCliTest, TheSameWritesSucceedWithoutTheLimit) {
     for (const char* name : {"model.ply", "shot.png", "crane.dot"}) {
-        write(name, "old");
+        static_cast<void>(write(name, "old"));
     }
     EXPECT_EQ(igstudio({"export", "-o", path("model.ply")}).exitCode, 0);
     EXPECT_EQ(igstudio({"render", "--size", "40x30", "-o", path("shot.png")}).exitCode, 0);
@@ -90,7 +91,7 @@ TEST_F(FaultCliTest, TheSameWritesSucceedWithoutTheLimit) {
 TEST_F(FaultCliTest, AReadOnlyFolderRefusesEveryWriteAndKeepsTheOldFiles) {
     // Root may write into a read-only folder, so as root the commands run as the user nobody.
     for (const char* name : {"model.ply", "shot.png", "crane.dot"}) {
-        write(name, "old");
+        static_cast<void>(write(name, "old"));
     }
     fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                               fs::perms::group_exec | fs::perms::others_read |

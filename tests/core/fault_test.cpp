@@ -283,7 +283,7 @@ TEST_F(FaultTest, ABodyThatNeverEndsFailsOnceItPassesWhatTheHeaderAllows) {
     } catch (const LoadError& error) {
         const std::string message = error.what();
         EXPECT_TRUE(message.starts_with(feeder.path() + ": byte ")) << message;
-        EXPECT_NE(message.find("the stream goes on past the 67109107 bytes its header allows "
+        EXPECT_NE(message.find("the stream goes on past the 16777458 bytes its header allows "
                                "for the body; stopped reading"),
                   std::string::npos)
             << message;
