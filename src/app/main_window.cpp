@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include "app/control_panel.hpp"
+#include "app/settings_check.hpp"
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
 #include "scene/status_text.hpp"
@@ -21,6 +22,7 @@
 namespace igstudio {
 
 MainWindow::MainWindow() {
+    const QString settingsProblem = setAsideUnreadableSettings();
     setWindowTitle("igstudio");
     setAcceptDrops(true);
     view_ = new ViewerWidget(viewer_, this);
@@ -54,6 +56,9 @@ MainWindow::MainWindow() {
     restoreGeometry(settings.value(settings_keys::kGeometry).toByteArray());
     restoreState(settings.value(settings_keys::kWindowState).toByteArray());
     refreshStatus();
+    if (!settingsProblem.isEmpty()) {
+        fail(settingsProblem);
+    }
     view_->setFocus();
 }
 

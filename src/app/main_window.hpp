@@ -26,6 +26,9 @@ class MainWindow : public QMainWindow {
 
     // Loads a PLY file as object 6 and, if `show`, shows it.
     QString openModel(const QString& file, bool show = true);
+    // The model opened last (remembered in the settings) as object 6, not shown. A file that
+    // is gone or no longer loads is said in the status line; object 6 then stays empty.
+    QString reopenLastModel();
     // Revolves a profile PLY about `axis` ("x", "y" or "z") with `sides` sides into object 6.
     QString openProfile(const QString& file, const QString& axis = "y", int sides = 32);
     // An image for the textured modes; on failure the current texture stays.

@@ -96,6 +96,17 @@ QString MainWindow::openModel(const QString& file, bool show) {
     }
 }
 
+QString MainWindow::reopenLastModel() {
+    const QString last = QSettings().value(settings_keys::kLastModel).toString();
+    if (last.isEmpty()) {
+        return {};
+    }
+    if (!QFileInfo::exists(last)) {
+        return fail(last + ": the model opened last is gone (object 6 stays empty)");
+    }
+    return openModel(last, false);
+}
+
 QString MainWindow::openProfile(const QString& file, const QString& axis, int sides) {
     try {
         LoadedModel model = loadProfile(file.toStdString(), axis.toStdString(), sides);

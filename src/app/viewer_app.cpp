@@ -1,16 +1,13 @@
 #include "app/viewer_app.hpp"
 
 #include <QApplication>
-#include <QFileInfo>
 #include <QIcon>
-#include <QSettings>
 #include <QSurfaceFormat>
 #include <cstdlib>
 #include <iostream>
 #include <string_view>
 
 #include "app/main_window.hpp"
-#include "app/settings_keys.hpp"
 
 namespace igstudio {
 
@@ -66,11 +63,7 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     if (!args.empty()) {
         window.openModel(QString::fromStdString(args.front()));
     } else {
-        // The last model opened becomes object 6 again, without being shown.
-        const QString last = QSettings().value(settings_keys::kLastModel).toString();
-        if (!last.isEmpty() && QFileInfo::exists(last)) {
-            window.openModel(last, false);
-        }
+        window.reopenLastModel();
     }
     window.show();
     return QApplication::exec();
