@@ -55,6 +55,9 @@ std::int64_t loadCount(const char* p, PlyScalarType type, PlyFormat format) {
 
 PlyBodyExtent::PlyBodyExtent(const PlyHeader& header) : header_(header), allowed_(kMarginBytes) {
     for (const PlyElement& element : header.elements) {
+        smallest_ = saturatingAdd(
+            smallest_,
+            saturatingMultiply(element.count, minimumInstanceBytes(element, header.format)));
         allowed_ = saturatingAdd(
             allowed_,
             saturatingMultiply(element.count, largestInstanceBytes(element, header.format)));

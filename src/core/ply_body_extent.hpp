@@ -26,6 +26,8 @@ class PlyBodyExtent {
     // (lists of up to 255 items, ascii numbers of up to 40 characters) plus a fixed margin.
     // A stream that goes on longer is not the file its header describes.
     [[nodiscard]] std::uint64_t allowedBytes() const { return allowed_; }
+    // The fewest bytes a body of this header can take (empty lists, one-digit numbers).
+    [[nodiscard]] std::uint64_t smallestBytes() const { return smallest_; }
 
   private:
     std::optional<std::size_t> scanAscii(std::span<const char> body);
@@ -35,6 +37,7 @@ class PlyBodyExtent {
 
     const PlyHeader& header_;
     std::uint64_t allowed_ = 0;
+    std::uint64_t smallest_ = 0;
     std::size_t element_ = 0;
     std::uint64_t instance_ = 0;
     std::size_t position_ = 0;

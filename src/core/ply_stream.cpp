@@ -1,5 +1,6 @@
 #include "core/ply_stream.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,33 +17,37 @@
 namespace igstudio {
 namespace {
 
-constexpr std::size_t kBlockBytes = std::size_t{64} << 10;
+// One read's most; a pipe delivers at most its buffer per read, which is enlarged to this.
+constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
 // Bigger than any header parsePlyHeader accepts (1 MB), so it is the parser that refuses it.
 constexpr std::size_t kHeaderLimit = (std::size_t{1} << 20) + kBlockBytes;
 // After the declared end, a stream may still deliver this much (trailing blank lines, a last
 // block) before it counts as going on.
-constexpr std::size_t kTrailingLook = kBlockBytes;
+constexpr std::uint64_t kMostReserved = std::uint64_t{512} << 20;
+constexpr std::size_t kTrailingLook = std::size_t{64} << 10;
 
 class BlockReader {
   public:
-    BlockReader(int fd, const std::string& source) : fd_(fd), source_(source) {}
+    BlockReader(int fd, const std::string& source) : fd_(fd), source_(source), block_(kBlockBytes) {
+        // A 64 KB pipe buffer costs a switch to the writer every 64 KB; with 1 MB a pipe
+        // streams about as fast as the reader parses. Not a pipe, or not allowed: no matter.
+        fcntl(fd_, F_SETPIPE_SZ, static_cast<int>(kBlockBytes));
+    }
 
-    // Appends up to one block; false at the end of the stream.
+    // Appends what one read returns (at most a block); false at the end of the stream. Read
+    // into a block of its own, so growing `bytes` never zeroes memory that a short read
+    // then does not fill.
     bool readBlock(std::vector<char>& bytes) {
-        const std::size_t used = bytes.size();
-        bytes.resize(used + kBlockBytes);
         for (;;) {
-            const ssize_t got = read(fd_, bytes.data() + used, kBlockBytes);
+            const ssize_t got = read(fd_, block_.data(), block_.size());
             if (got < 0 && errno == EINTR) {
                 continue;
             }
             if (got < 0) {
-                const int error = errno;
-                bytes.resize(used);
-                throw LoadError(source_ + ": byte " + std::to_string(used) +
-                                ": cannot read: " + std::strerror(error));
+                throw LoadError(source_ + ": byte " + std::to_string(bytes.size()) +
+                                ": cannot read: " + std::strerror(errno));
             }
-            bytes.resize(used + static_cast<std::size_t>(got));
+            bytes.insert(bytes.end(), block_.data(), block_.data() + got);
             ended_ = got == 0;
             return !ended_;
         }
@@ -52,6 +57,7 @@ class BlockReader {
   private:
     int fd_;
     const std::string& source_;
+    std::vector<char> block_;
     bool ended_ = false;
 };
 
@@ -100,6 +106,10 @@ PlyStreamBytes readPlyStream(int fd, const std::string& sourceName) {
     BlockReader reader(fd, sourceName);
     const PlyHeader header = readHeader(reader, bytes, sourceName);
     PlyBodyExtent extent(header);
+    // The smallest body the header allows, reserved once instead of grown by copies; capped,
+    // since the count is not trusted yet, and only address space until bytes arrive.
+    bytes.reserve(header.dataOffset + static_cast<std::size_t>(std::min<std::uint64_t>(
+                                          extent.smallestBytes(), kMostReserved)));
     const auto bodySpan = [&] { return std::span<const char>(bytes).subspan(header.dataOffset); };
     std::optional<std::size_t> bodyLength = extent.scan(bodySpan());
     while (!bodyLength && !reader.ended()) {
