@@ -10,8 +10,9 @@ namespace igstudio {
 // target's folder, which is flushed, synced and renamed over the target only by commit().
 // Until then the target stays byte for byte as it was; a writer destroyed without commit()
 // (an exception, a full disk, a size limit) removes its temporary file. Every failure throws
-// LoadError "TARGET: cannot write: REASON". Used by every writer in core; the Qt side uses
-// QSaveFile, which follows the same rule.
+// LoadError "TARGET: cannot write: REASON". A target that is a pipe or a device
+// (-o /dev/stdout) cannot be replaced and is written in place; a symbolic link is followed.
+// Every file igstudio writes goes through here (the PNGs too: Qt encodes them in memory).
 class AtomicFileWriter {
   public:
     explicit AtomicFileWriter(std::filesystem::path target);
