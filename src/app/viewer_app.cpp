@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "app/main_window.hpp"
+#include "app/settings_format.hpp"
 
 namespace igstudio {
 
@@ -58,6 +59,7 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     QApplication::setApplicationName("igstudio");
     QApplication::setOrganizationName("igstudio");
     QApplication::setApplicationVersion(IGSTUDIO_VERSION);
+    useSafeSettingsFormat();
     QApplication::setWindowIcon(QIcon::fromTheme("igstudio"));
     MainWindow window;
     if (!args.empty()) {

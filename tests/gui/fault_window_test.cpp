@@ -20,6 +20,7 @@
 
 #include "../common/differing_pixels.hpp"
 #include "app/main_window.hpp"
+#include "app/settings_format.hpp"
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
 
@@ -70,7 +71,7 @@ class FaultWindowTest : public QObject {
     // Where QSettings keeps the window's settings, found without a QSettings: Qt caches what
     // a QSettings read, and a file changed behind that cache is not judged again.
     static QString settingsFile() {
-        return qEnvironmentVariable("XDG_CONFIG_HOME") + "/igstudio/igstudio.conf";
+        return qEnvironmentVariable("XDG_CONFIG_HOME") + "/igstudio/igstudio.settings";
     }
 
     void openWindow() {
@@ -118,6 +119,27 @@ class FaultWindowTest : public QObject {
         QCOMPARE(QSettings().status(), QSettings::NoError);
         QVERIFY(QSettings().contains(settings_keys::kGeometry));
         QCOMPARE(contents(file + ".corrupt"), garbage);
+    }
+
+    void aSettingsSaveUnderASizeLimitKeepsTheOldSettings() {
+        openWindow();
+        window_->close();  // saves the geometry: a settings file to protect
+        const QString file = settingsFile();
+        const QByteArray old = contents(file);
+        QVERIFY(old.size() > 64);
+        QSettings settings;
+        settings.setValue(settings_keys::kLastDirectory, QString(4000, 'x'));
+        {
+            const FileSizeLimit full(1024);  // room for the lock file, not the values
+            settings.sync();
+        }
+        QCOMPARE(settings.status(), QSettings::AccessError);
+        QCOMPARE(contents(file), old);
+        // Only the settings file and QSettings' lock file: no temporary file is left.
+        QStringList left = QDir(QFileInfo(file).absolutePath())
+                               .entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+        left.removeAll("igstudio.settings.lock");
+        QCOMPARE(left, QStringList{"igstudio.settings"});
     }
 
     void aLastModelThatIsGoneIsSaid() {
@@ -218,6 +240,7 @@ int main(int argc, char** argv) {
     QApplication application(argc, argv);
     QApplication::setOrganizationName("igstudio");
     QApplication::setApplicationName("igstudio");
+    igstudio::useSafeSettingsFormat();
     igstudio::FaultWindowTest test;
     return QTest::qExec(&test, argc, argv);
 }

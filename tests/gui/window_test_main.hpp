@@ -5,6 +5,8 @@
 #include <QSurfaceFormat>
 #include <QTest>
 
+#include "app/settings_format.hpp"
+
 namespace igstudio {
 
 // main() of a window test: the core-profile format must be the default before QApplication.
@@ -24,6 +26,7 @@ int runWindowTest(int argc, char** argv, const char* applicationName = nullptr) 
         QApplication::setOrganizationName("igstudio-tests");
         QApplication::setApplicationName(applicationName);
     }
+    useSafeSettingsFormat();  // as the program does
     Test test;
     return QTest::qExec(&test, argc, argv);
 }
