@@ -1,6 +1,7 @@
 #include "app/settings_check.hpp"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QSettings>
 
 namespace igstudio {
@@ -15,7 +16,10 @@ QString setAsideUnreadableSettings() {
         status = settings.status();
         file = settings.fileName();
     }
-    if (status == QSettings::AccessError) {
+    // QSettings also says AccessError about files that do not exist yet (with no organisation
+    // name), so only a file that is there and cannot be read is worth a message.
+    if (status == QSettings::AccessError && QFileInfo::exists(file) &&
+        !QFileInfo(file).isReadable()) {
         return file + ": cannot read the settings; the window starts with its defaults";
     }
     if (status != QSettings::FormatError) {
