@@ -8,8 +8,11 @@ class QImage;
 
 namespace igstudio {
 
-// Writes a PNG (or any format Qt knows by the file's suffix). Throws LoadError on failure.
+// Writes a PNG (or any format Qt knows by the file's suffix) atomically: on failure the old
+// file is untouched and no temporary file is left. Throws LoadError "FILE: cannot write:
+// REASON".
 void saveImage(const RgbaImage& image, const std::string& file);
+void saveImage(const QImage& image, const std::string& file);
 
 // Any QImage as RGBA pixels, rows top-down.
 [[nodiscard]] RgbaImage toRgbaImage(const QImage& image);

@@ -98,6 +98,17 @@ QString MainWindow::openModel(const QString& file, bool show) {
     }
 }
 
+QString MainWindow::reopenLastModel() {
+    const QString last = QSettings().value(settings_keys::kLastModel).toString();
+    if (last.isEmpty()) {
+        return {};
+    }
+    if (!QFileInfo::exists(last)) {
+        return fail(last + ": the model opened last is gone (object 6 stays empty)");
+    }
+    return openModel(last, false);
+}
+
 QString MainWindow::openProfile(const QString& file, const QString& axis, int sides) {
     try {
         LoadedModel model = loadProfile(file.toStdString(), axis.toStdString(), sides);
@@ -159,8 +170,10 @@ QString MainWindow::saveScreenshot(const QString& directory) {
     for (int copy = 2; QFileInfo::exists(file); ++copy) {
         file = QDir(folder).filePath(QString("igstudio-%1-%2.png").arg(stamp).arg(copy));
     }
-    if (!view_->grabStillFrame().save(file, "PNG")) {
-        fail("cannot write the screenshot " + file);
+    try {
+        saveImage(view_->grabStillFrame(), file.toStdString());
+    } catch (const LoadError& error) {
+        fail(QString::fromStdString(error.what()) + " (screenshot not saved; the scene is kept)");
         return {};
     }
     showMessage("screenshot saved to " + file);

@@ -1,16 +1,14 @@
 #include "app/viewer_app.hpp"
 
 #include <QApplication>
-#include <QFileInfo>
 #include <QIcon>
-#include <QSettings>
 #include <QSurfaceFormat>
 #include <cstdlib>
 #include <iostream>
 #include <string_view>
 
 #include "app/main_window.hpp"
-#include "app/settings_keys.hpp"
+#include "app/settings_format.hpp"
 
 namespace igstudio {
 
@@ -61,16 +59,13 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     QApplication::setApplicationName("igstudio");
     QApplication::setOrganizationName("igstudio");
     QApplication::setApplicationVersion(IGSTUDIO_VERSION);
+    useSafeSettingsFormat();
     QApplication::setWindowIcon(QIcon::fromTheme("igstudio"));
     MainWindow window;
     if (!args.empty()) {
         window.openModel(QString::fromStdString(args.front()));
     } else {
-        // The last model opened becomes object 6 again, without being shown.
-        const QString last = QSettings().value(settings_keys::kLastModel).toString();
-        if (!last.isEmpty() && QFileInfo::exists(last)) {
-            window.openModel(last, false);
-        }
+        window.reopenLastModel();
     }
     window.show();
     return QApplication::exec();
