@@ -8,6 +8,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev
   libglm-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libgtest-dev libbenchmark-dev libfast-float-dev libstb-dev
+  libtinyobjloader-dev libtinygltf-dev
   graphviz xvfb xauth xdotool imagemagick python3
   clang libclang-rt-14-dev
 )

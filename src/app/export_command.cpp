@@ -7,7 +7,7 @@
 #include "app/state_options.hpp"
 #include "app/usage_error.hpp"
 #include "core/load_error.hpp"
-#include "core/ply_writer.hpp"
+#include "core/mesh_writers.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
@@ -19,9 +19,9 @@ namespace igstudio {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: igstudio export [STATE] -o OUT.ply [--ascii]\n"
-    "Writes the current object's mesh (world space; the hierarchical model flattened) as PLY,\n"
-    "binary little endian unless --ascii.\n";
+    "usage: igstudio export [STATE] -o OUT.ply|OUT.obj|OUT.stl [--ascii]\n"
+    "Writes the current object's mesh (world space; the hierarchical model flattened) in the\n"
+    "format the suffix names: PLY (binary little endian unless --ascii), OBJ, or binary STL.\n";
 
 // Picks need the GPU: an off-screen context is made only when the events contain one.
 class LazyPicker {
@@ -57,20 +57,19 @@ class LazyPicker {
 
 int runExportCommand(const std::vector<std::string>& args) {
     StateOptions options;
-    if (const auto done =
-            parseCommandOptions(args, false, true, kUsage, "export needs -o OUT.ply", options)) {
+    if (const auto done = parseCommandOptions(
+            args, false, true, kUsage, "export needs -o OUT.ply, OUT.obj or OUT.stl", options)) {
         return *done;
     }
     try {
         Viewer viewer;
-        applyStateOptions(viewer, options);
+        static_cast<void>(applyStateOptions(viewer, options));
         LazyPicker picker(options);
         replayEvents(
             viewer, options.events,
             [&picker](const Frame& frame, int x, int y) { return picker(frame, x, y); }, std::cout);
         const Mesh mesh = flattenItems(viewer.currentObjectItems());
-        writePly(mesh, *options.output,
-                 options.ascii ? PlyFormat::Ascii : PlyFormat::BinaryLittleEndian);
+        writeMeshFile(mesh, *options.output, options.ascii);
         return 0;
     } catch (const std::exception& error) {
         const std::string text = error.what();

@@ -9,15 +9,15 @@
 
 #include "core/load_error.hpp"
 #include "core/mesh.hpp"
-#include "core/ply_reader.hpp"
+#include "core/model_reader.hpp"
 
 namespace igstudio {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: igstudio info FILE.ply\n"
-    "Describes a PLY file (format, elements, properties, counts, bounding box) and times\n"
-    "its loading.\n";
+    "usage: igstudio info FILE\n"
+    "Describes a model file (PLY, OBJ, STL, OFF, glTF: format, counts, bounding box; a PLY's\n"
+    "elements and properties) and times its loading.\n";
 
 std::string shortest(float value) {
     char text[32];
@@ -33,12 +33,22 @@ void appendLine(std::string& out, const Pieces&... pieces) {
     out += '\n';
 }
 
-void printReport(const std::string& file, const PlyReadResult& result, double seconds,
+// The `format:` line: the PLY encoding, else ascii or binary_little_endian (every binary
+// format igstudio reads besides PLY is little endian).
+std::string encodingName(const ModelReadResult& result) {
+    if (result.plyHeader) {
+        return formatName(result.plyHeader->format);
+    }
+    return result.binary ? "binary_little_endian" : "ascii";
+}
+
+void printReport(const std::string& file, const ModelReadResult& result, double seconds,
                  std::uintmax_t bytes) {
     const Mesh& mesh = result.mesh;
     std::string out;
     appendLine(out, "file: ", file);
-    appendLine(out, "format: ", formatName(result.header.format));
+    appendLine(out, "type: ", modelFormatName(result.format));
+    appendLine(out, "format: ", encodingName(result));
     appendLine(out, "vertices: ", std::to_string(mesh.vertexCount()));
     appendLine(out, "faces: ", std::to_string(result.faceCount));
     appendLine(out, "triangles: ", std::to_string(mesh.triangleCount()));
@@ -54,13 +64,21 @@ void printReport(const std::string& file, const PlyReadResult& result, double se
     appendLine(out, "normals: ", mesh.hasNormals() ? "yes" : "no");
     appendLine(out, "colors: ", mesh.hasColors() ? "yes" : "no");
     appendLine(out, "texcoords: ", mesh.hasTexcoords() ? "yes" : "no");
-    for (const std::string& comment : result.header.comments) {
+    if (result.textureFile) {
+        appendLine(out, "texture: ", result.textureFile->string());
+    } else if (result.textureImage) {
+        appendLine(out, "texture: embedded ", std::to_string(result.textureImage->width), "x",
+                   std::to_string(result.textureImage->height));
+    }
+    const PlyHeader noHeader;
+    const PlyHeader& header = result.plyHeader ? *result.plyHeader : noHeader;
+    for (const std::string& comment : header.comments) {
         appendLine(out, "comment ", comment);
     }
-    for (const std::string& info : result.header.objInfo) {
+    for (const std::string& info : header.objInfo) {
         appendLine(out, "obj_info ", info);
     }
-    for (const PlyElement& element : result.header.elements) {
+    for (const PlyElement& element : header.elements) {
         appendLine(out, "element ", element.name, " ", std::to_string(element.count));
         for (const PlyProperty& property : element.properties) {
             if (property.isList) {
@@ -87,13 +105,13 @@ int runInfoCommand(const std::vector<std::string>& args) {
         return 0;
     }
     if (args.size() != 1 || (args[0].size() > 1 && args[0][0] == '-')) {
-        std::cerr << "igstudio: info takes exactly one PLY file\n" << kUsage;
+        std::cerr << "igstudio: info takes exactly one model file\n" << kUsage;
         return 2;
     }
     const std::string& file = args[0];
     try {
         const auto start = std::chrono::steady_clock::now();
-        const PlyReadResult result = readPly(file);
+        const ModelReadResult result = loadModel(file);
         const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
         for (const std::string& warning : result.warnings) {
             std::cerr << "igstudio: warning: " << warning << "\n";

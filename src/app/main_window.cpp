@@ -85,7 +85,7 @@ void MainWindow::buildFileMenu() {
     add("openProfile", "Open &profile...", &MainWindow::chooseProfile);
     add("openTexture", "Open &texture...", &MainWindow::chooseTexture);
     file->addSeparator();
-    add("exportPly", "&Export PLY...", &MainWindow::chooseExport);
+    add("exportPly", "&Export (PLY, OBJ, STL)...", &MainWindow::chooseExport);
     add("saveScreenshot", "Save &screenshot", [this] {
         saveScreenshot();
     })->setShortcut(QKeySequence(Qt::Key_F12));

@@ -30,10 +30,11 @@ class MainWindow : public QMainWindow {
     QString openProfile(const QString& file, const QString& axis = "y", int sides = 32);
     // An image for the textured modes; on failure the current texture stays.
     QString openTexture(const QString& file);
-    // A dropped file: a .ply becomes object 6, an image the texture; anything else is refused
-    // with a message.
+    // A dropped file: a model (.ply .obj .stl .off .gltf .glb) becomes object 6, an image the
+    // texture; anything else is refused with a message.
     QString openDroppedFile(const QString& file);
-    // Writes the current object (world space, the hierarchical model flattened) as binary PLY.
+    // Writes the current object (world space, the hierarchical model flattened) in the format
+    // the suffix names: binary PLY, OBJ or binary STL.
     QString exportPly(const QString& file);
     // Saves the 3D view as a PNG with a timestamped name in `directory` (default: the current
     // directory if writable, else the Pictures folder). Returns the file written, or empty.

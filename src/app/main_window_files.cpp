@@ -19,7 +19,7 @@
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
 #include "core/load_error.hpp"
-#include "core/ply_writer.hpp"
+#include "core/mesh_writers.hpp"
 #include "scene/flatten.hpp"
 
 namespace igstudio {
@@ -27,9 +27,15 @@ namespace igstudio {
 namespace {
 
 constexpr const char* kPlyFilter = "PLY files (*.ply)";
+constexpr const char* kModelFilter =
+    "Models (*.ply *.obj *.stl *.off *.gltf *.glb);;PLY (*.ply);;OBJ (*.obj);;STL (*.stl);;"
+    "OFF (*.off);;glTF (*.gltf *.glb);;All files (*)";
+constexpr const char* kExportFilter = "PLY (*.ply);;OBJ (*.obj);;STL, binary (*.stl)";
 
-bool isPly(const QString& file) {
-    return QFileInfo(file).suffix().compare("ply", Qt::CaseInsensitive) == 0;
+// By suffix: a dropped file is not read before the drop is accepted.
+bool isModel(const QString& file) {
+    static const QStringList suffixes{"ply", "obj", "stl", "off", "gltf", "glb"};
+    return suffixes.contains(QFileInfo(file).suffix().toLower());
 }
 
 bool isImage(const QString& file) {
@@ -45,7 +51,7 @@ QStringList openableFiles(const QMimeData* data) {
     }
     for (const QUrl& url : data->urls()) {
         const QString file = url.toLocalFile();
-        if (!file.isEmpty() && (isPly(file) || isImage(file))) {
+        if (!file.isEmpty() && (isModel(file) || isImage(file))) {
             files.append(file);
         }
     }
@@ -78,10 +84,12 @@ void MainWindow::rememberDirectory(const QString& file) {
 
 QString MainWindow::openModel(const QString& file, bool show) {
     try {
-        LoadedModel model = loadModel(file.toStdString());
-        const QString name = QString::fromStdString(model.name);
+        LoadedModel model = loadViewerModel(file.toStdString());
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
+        if (model.texture) {
+            view_->setTexture(*model.texture);
+        }
         if (show) {
             viewer_.apply(Action::ShowLoadedModel);
         }
@@ -124,19 +132,19 @@ QString MainWindow::openTexture(const QString& file) {
 }
 
 QString MainWindow::openDroppedFile(const QString& file) {
-    if (isPly(file)) {
+    if (isModel(file)) {
         return openModel(file);
     }
     if (isImage(file)) {
         return openTexture(file);
     }
-    return fail(file + ": not a PLY model (.ply) or an image igstudio can read");
+    return fail(file +
+                ": not a model (.ply .obj .stl .off .gltf .glb) or an image igstudio can read");
 }
 
 QString MainWindow::exportPly(const QString& file) {
     try {
-        writePly(flattenItems(viewer_.currentObjectItems()), file.toStdString(),
-                 PlyFormat::BinaryLittleEndian);
+        writeMeshFile(flattenItems(viewer_.currentObjectItems()), file.toStdString(), false);
         showMessage("exported " + QString::fromStdString(viewer_.objectName()) + " to " + file);
         rememberDirectory(file);
         return {};
@@ -167,7 +175,7 @@ QString MainWindow::saveScreenshot(const QString& directory) {
 
 void MainWindow::chooseModel() {
     const QString file =
-        QFileDialog::getOpenFileName(this, "Open a PLY model", lastDirectory(), kPlyFilter);
+        QFileDialog::getOpenFileName(this, "Open a model", lastDirectory(), kModelFilter);
     if (!file.isEmpty()) {
         openModel(file);
     }
@@ -195,8 +203,8 @@ void MainWindow::chooseTexture() {
 void MainWindow::chooseExport() {
     const QString suggested =
         QDir(lastDirectory()).filePath(QString::fromStdString(viewer_.objectName()) + ".ply");
-    const QString file = QFileDialog::getSaveFileName(this, "Export the current object as PLY",
-                                                      suggested, kPlyFilter);
+    const QString file = QFileDialog::getSaveFileName(
+        this, "Export the current object (PLY, OBJ or STL by suffix)", suggested, kExportFilter);
     if (!file.isEmpty()) {
         exportPly(file);
     }

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 
+#include "app/image_io.hpp"
 #include "core/load_error.hpp"
+#include "core/model_reader.hpp"
 #include "core/normals.hpp"
 #include "core/ply_reader.hpp"
 #include "core/revolution.hpp"
@@ -17,13 +19,23 @@ std::string displayName(const std::string& file) {
 
 }  // namespace
 
-LoadedModel loadModel(const std::string& file) {
-    PlyReadResult result = readPly(file);
+LoadedModel loadViewerModel(const std::string& file) {
+    ModelReadResult result = loadModel(file);
     ensureVertexNormals(result.mesh);
     LoadedModel model;
     model.name = displayName(file);
     model.warnings = std::move(result.warnings);
     model.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
+    if (result.textureImage) {
+        model.texture = RgbaImage{result.textureImage->width, result.textureImage->height,
+                                  std::move(result.textureImage->rgba)};
+    } else if (result.textureFile) {
+        try {
+            model.texture = loadImage(result.textureFile->string());
+        } catch (const LoadError& error) {
+            model.warnings.push_back(error.what());
+        }
+    }
     return model;
 }
 

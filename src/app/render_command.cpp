@@ -41,11 +41,14 @@ int runRenderCommand(const std::vector<std::string>& args) {
     }
     try {
         Viewer viewer;
-        applyStateOptions(viewer, options);
+        const std::optional<RgbaImage> modelTexture = applyStateOptions(viewer, options);
         HeadlessContext context;
         Renderer renderer;
+        // --texture wins over the texture the model file names.
         if (options.textureFile) {
             renderer.setTexture(loadImage(*options.textureFile));
+        } else if (modelTexture) {
+            renderer.setTexture(*modelTexture);
         }
         Framebuffer target(Framebuffer::Kind::Colour, options.width, options.height);
         const PickFunction pick = [&](const Frame& frame, int x, int y) {

@@ -63,8 +63,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             parseSize(value(), options);
         } else if (arg == "--no-axes") {
             options.axes = false;
-        } else if (arg == "--ply") {
-            options.plyFile = value();
+        } else if (arg == "--model" || arg == "--ply") {
+            options.modelFile = value();
         } else if (arg == "--profile") {
             options.profileFile = value();
         } else if (arg == "--axis") {
@@ -100,8 +100,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             throw UsageError("unknown option '" + arg + "'");
         }
     }
-    if (options.plyFile && options.profileFile) {
-        throw UsageError("--ply and --profile both set object 6: give one of them");
+    if (options.modelFile && options.profileFile) {
+        throw UsageError("--model (--ply) and --profile both set object 6: give one of them");
     }
     return options;
 }
@@ -129,7 +129,8 @@ std::string stateOptionsHelp() {
     return "STATE options:\n"
            "  --size WxH          frame size (default 800x600)\n"
            "  --no-axes           draw without the axes\n"
-           "  --ply FILE          mesh for object 6\n"
+           "  --model FILE        mesh for object 6: PLY, OBJ (+ .mtl), STL, OFF, glTF\n"
+           "                      (.gltf/.glb); --ply FILE is the same\n"
            "  --profile FILE      a profile PLY revolved into object 6\n"
            "  --axis x|y|z        axis of revolution (default y)\n"
            "  --sides N           sides of solids of revolution (default 32)\n"
@@ -138,21 +139,24 @@ std::string stateOptionsHelp() {
            "                      Left PgUp + -), drag:DX,DY, wheel:N, pick:X,Y, wait:S\n";
 }
 
-void applyStateOptions(Viewer& viewer, const StateOptions& options) {
+std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options) {
     viewer.setAxesVisible(options.axes);
     viewer.setViewportSize(options.width, options.height);
-    if (options.plyFile) {
-        LoadedModel model = loadModel(*options.plyFile);
+    std::optional<RgbaImage> texture;
+    if (options.modelFile) {
+        LoadedModel model = loadViewerModel(*options.modelFile);
         for (const std::string& warning : model.warnings) {
             std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
         }
         viewer.setLoadedModel(std::move(model.mesh), std::move(model.name));
+        texture = std::move(model.texture);
     }
     if (options.profileFile) {
         LoadedModel model = loadProfile(*options.profileFile, options.axis, options.sides);
         viewer.setLoadedModel(std::move(model.mesh), std::move(model.name),
                               std::move(model.texturedMesh));
     }
+    return texture;
 }
 
 }  // namespace igstudio

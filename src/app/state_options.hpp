@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "render/image.hpp"
 #include "scene/input_event.hpp"
 #include "scene/viewer.hpp"
 
@@ -14,7 +15,7 @@ struct StateOptions {
     int width = 800;
     int height = 600;
     bool axes = true;
-    std::optional<std::string> plyFile;
+    std::optional<std::string> modelFile;  // --model, or its alias --ply
     std::optional<std::string> profileFile;
     std::string axis = "y";
     int sides = 32;
@@ -43,7 +44,9 @@ struct StateOptions {
 [[nodiscard]] std::string stateOptionsHelp();
 
 // Puts the viewer in the state the options describe, before any --keys are replayed: object 6's
-// model or profile, axes. Throws LoadError for files that cannot be used.
-void applyStateOptions(Viewer& viewer, const StateOptions& options);
+// model or profile, axes. Returns the texture the model file brings (an OBJ's map_Kd, a glTF's
+// base colour), if any. Throws LoadError for files that cannot be used.
+[[nodiscard]] std::optional<RgbaImage> applyStateOptions(Viewer& viewer,
+                                                         const StateOptions& options);
 
 }  // namespace igstudio

@@ -46,7 +46,7 @@ bool displayAvailable() {
 
 int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     if (args.size() > 1 || (!args.empty() && args.front().starts_with("-"))) {
-        std::cerr << "igstudio: usage: igstudio [FILE.ply] (see igstudio --help)\n";
+        std::cerr << "igstudio: usage: igstudio [MODEL] (see igstudio --help)\n";
         return 2;
     }
     if (!displayAvailable()) {

@@ -4,3 +4,7 @@ add_library(igstudio_core STATIC ${IGSTUDIO_CORE_SOURCES})
 target_include_directories(igstudio_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(igstudio_core PUBLIC GLM_FORCE_XYZW_ONLY)
 target_link_libraries(igstudio_core PUBLIC glm::glm)
+# OBJ and glTF through the Debian libraries (libtinyobjloader-dev, libtinygltf-dev).
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(igstudio_core PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)

@@ -50,7 +50,7 @@ std::vector<HostileFile> hostileFiles() {
     nulHeader += "b\n" + header("ascii", "3", "1").substr(20);
     return {
         {"Empty", "", {"line 1", "it is empty"}},
-        {"NotPly", "solid cube\n  facet normal 0 0 1\n", {"line 1", "not a PLY file"}},
+        {"NotPly", "hello cube\n  facet normal 0 0 1\n", {"line 1", "not a PLY file"}},
         {"PngRenamed", "\x89PNG\r\n\x1a\n" + std::string(64, '\x01'), {"line 1", "not a PLY file"}},
         {"JpegRenamed",
          fileContents(IGSTUDIO_DATA_MODELS "/textures/UV.jpg"),

@@ -60,7 +60,7 @@ TEST(InfoCommand, UsageErrorsAndHelp) {
     EXPECT_EQ(runInfo({"--frobnicate"}).status, 2);
     const CommandRun help = runInfo({"--help"});
     EXPECT_EQ(help.status, 0);
-    EXPECT_EQ(help.out.rfind("usage: igstudio info FILE.ply\n", 0), 0U);
+    EXPECT_EQ(help.out.rfind("usage: igstudio info FILE\n", 0), 0U);
 }
 
 TEST(InfoCommand, WarningsGoToStandardError) {

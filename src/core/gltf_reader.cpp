@@ -1,0 +1,574 @@
+#include "core/gltf_reader.hpp"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <sstream>
+
+#include "core/load_error.hpp"
+
+namespace igstudio {
+namespace {
+
+constexpr int kMaxNodeDepth = 256;
+
+std::string where(const char* array, std::size_t index) {
+    return std::string(array) + "[" + std::to_string(index) + "]";
+}
+
+class GltfFlattener {
+  public:
+    GltfFlattener(const tinygltf::Model& model, std::string source, ModelReadResult& result)
+        : model_(model), source_(std::move(source)), result_(result) {}
+
+    void flatten() {
+        if (model_.scenes.empty()) {
+            // No scene: every mesh, untransformed.
+            for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
+                addMesh(static_cast<int>(m), glm::mat4(1.0F));
+            }
+        } else {
+            const int scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+            if (static_cast<std::size_t>(scene) >= model_.scenes.size()) {
+                fail("scene", "names scene " + std::to_string(scene) + " of " +
+                                  std::to_string(model_.scenes.size()));
+            }
+            for (const int node : model_.scenes[static_cast<std::size_t>(scene)].nodes) {
+                addNode(node, glm::mat4(1.0F), 0);
+            }
+        }
+        finish();
+    }
+
+  private:
+    struct Part {
+        std::vector<glm::vec3> positions, normals;
+        std::vector<glm::vec2> texcoords;
+        std::vector<glm::vec4> colors;
+        std::vector<glm::uvec3> triangles;
+    };
+
+    [[noreturn]] void fail(const std::string& object, const std::string& message) const {
+        throw LoadError(source_ + ": " + object + ": " + message);
+    }
+
+    static glm::mat4 localTransform(const tinygltf::Node& node) {
+        if (node.matrix.size() == 16) {
+            glm::mat4 matrix;
+            for (int i = 0; i < 16; ++i) {
+                glm::value_ptr(matrix)[i] =
+                    static_cast<float>(node.matrix[static_cast<std::size_t>(i)]);
+            }
+            return matrix;
+        }
+        glm::mat4 matrix(1.0F);
+        if (node.translation.size() == 3) {
+            matrix[3] = glm::vec4(static_cast<float>(node.translation[0]),
+                                  static_cast<float>(node.translation[1]),
+                                  static_cast<float>(node.translation[2]), 1.0F);
+        }
+        if (node.rotation.size() == 4) {
+            const glm::quat q(
+                static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
+            matrix = matrix * glm::mat4_cast(glm::normalize(q));
+        }
+        if (node.scale.size() == 3) {
+            matrix = matrix * glm::mat4(glm::vec4(static_cast<float>(node.scale[0]), 0, 0, 0),
+                                        glm::vec4(0, static_cast<float>(node.scale[1]), 0, 0),
+                                        glm::vec4(0, 0, static_cast<float>(node.scale[2]), 0),
+                                        glm::vec4(0, 0, 0, 1));
+        }
+        return matrix;
+    }
+
+    void addNode(int index, const glm::mat4& parent, int depth) {
+        if (index < 0 || static_cast<std::size_t>(index) >= model_.nodes.size()) {
+            fail("nodes", "node " + std::to_string(index) + " does not exist (there are " +
+                              std::to_string(model_.nodes.size()) + ")");
+        }
+        if (depth > kMaxNodeDepth) {
+            fail(where("nodes", static_cast<std::size_t>(index)),
+                 "the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) +
+                     " levels (a cycle?)");
+        }
+        const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(index)];
+        const glm::mat4 transform = parent * localTransform(node);
+        if (node.mesh >= 0) {
+            addMesh(node.mesh, transform);
+        }
+        for (const int child : node.children) {
+            addNode(child, transform, depth + 1);
+        }
+    }
+
+    // An accessor's elements as floats (normalised integers mapped to [0, 1] or [-1, 1]).
+    std::vector<float> readFloats(int accessorIndex, int type, const std::string& what) const {
+        const tinygltf::Accessor& accessor = checkedAccessor(accessorIndex, what);
+        const std::string name = where("accessors", static_cast<std::size_t>(accessorIndex));
+        if (accessor.type != type &&
+            !(type == TINYGLTF_TYPE_VEC4 && accessor.type == TINYGLTF_TYPE_VEC3)) {
+            fail(name, what + " has the wrong element type");
+        }
+        const int components =
+            tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+        std::vector<float> values(accessor.count * static_cast<std::size_t>(components));
+        forEachComponent(accessor, name, [&](std::size_t i, const unsigned char* data) {
+            float value = 0.0F;
+            switch (accessor.componentType) {
+                case TINYGLTF_COMPONENT_TYPE_FLOAT:
+                    std::memcpy(&value, data, 4);
+                    break;
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                    value = static_cast<float>(*data) / 255.0F;
+                    break;
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                    std::uint16_t v = 0;
+                    std::memcpy(&v, data, 2);
+                    value = static_cast<float>(v) / 65535.0F;
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_BYTE:
+                    value = std::max(static_cast<float>(static_cast<signed char>(*data)) / 127.0F,
+                                     -1.0F);
+                    break;
+                case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                    std::int16_t v = 0;
+                    std::memcpy(&v, data, 2);
+                    value = std::max(static_cast<float>(v) / 32767.0F, -1.0F);
+                    break;
+                }
+                default:
+                    fail(name, what + " has a component type igstudio does not read");
+            }
+            if (!std::isfinite(value)) {
+                fail(name, what + " element " +
+                               std::to_string(i / static_cast<std::size_t>(components)) +
+                               " is not finite");
+            }
+            values[i] = value;
+        });
+        if (type == TINYGLTF_TYPE_VEC4 && accessor.type == TINYGLTF_TYPE_VEC3) {
+            std::vector<float> rgba;
+            rgba.reserve(accessor.count * 4);
+            for (std::size_t i = 0; i < accessor.count; ++i) {
+                rgba.insert(rgba.end(), values.begin() + static_cast<std::ptrdiff_t>(i * 3),
+                            values.begin() + static_cast<std::ptrdiff_t>(i * 3 + 3));
+                rgba.push_back(1.0F);
+            }
+            return rgba;
+        }
+        return values;
+    }
+
+    std::vector<std::uint32_t> readIndices(int accessorIndex) const {
+        const tinygltf::Accessor& accessor = checkedAccessor(accessorIndex, "indices");
+        const std::string name = where("accessors", static_cast<std::size_t>(accessorIndex));
+        if (accessor.type != TINYGLTF_TYPE_SCALAR) {
+            fail(name, "indices must be scalars");
+        }
+        std::vector<std::uint32_t> indices(accessor.count);
+        forEachComponent(accessor, name, [&](std::size_t i, const unsigned char* data) {
+            switch (accessor.componentType) {
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                    indices[i] = *data;
+                    break;
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                    std::uint16_t v = 0;
+                    std::memcpy(&v, data, 2);
+                    indices[i] = v;
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+                    std::memcpy(&indices[i], data, 4);
+                    break;
+                default:
+                    fail(name, "indices must be unsigned bytes, shorts or ints");
+            }
+        });
+        return indices;
+    }
+
+    const tinygltf::Accessor& checkedAccessor(int index, const std::string& what) const {
+        if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size()) {
+            fail("accessors",
+                 what + " names accessor " + std::to_string(index) + ", which does not exist");
+        }
+        return model_.accessors[static_cast<std::size_t>(index)];
+    }
+
+    // Calls visit(component number, its bytes) for every component, after checking that the
+    // accessor's bytes lie inside its buffer view and buffer.
+    template <class Visit>
+    void forEachComponent(const tinygltf::Accessor& accessor, const std::string& name,
+                          Visit visit) const {
+        if (accessor.sparse.isSparse) {
+            fail(name, "sparse accessors are not supported");
+        }
+        const int componentBytes =
+            tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
+        const int components =
+            tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+        if (componentBytes <= 0 || components <= 0) {
+            fail(name, "unknown component or element type");
+        }
+        if (accessor.count == 0) {
+            return;
+        }
+        if (accessor.bufferView < 0 ||
+            static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size()) {
+            fail(name, "names buffer view " + std::to_string(accessor.bufferView) +
+                           ", which does not exist");
+        }
+        const tinygltf::BufferView& view =
+            model_.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
+        if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size()) {
+            fail(where("bufferViews", static_cast<std::size_t>(accessor.bufferView)),
+                 "names buffer " + std::to_string(view.buffer) + ", which does not exist");
+        }
+        const std::vector<unsigned char>& buffer =
+            model_.buffers[static_cast<std::size_t>(view.buffer)].data;
+        const std::size_t elementBytes =
+            static_cast<std::size_t>(componentBytes) * static_cast<std::size_t>(components);
+        const std::size_t stride = view.byteStride == 0 ? elementBytes : view.byteStride;
+        // Only read after the checks before it passed, so it cannot overflow.
+        const auto span = [&] {
+            return static_cast<std::uint64_t>(stride) * (accessor.count - 1) + elementBytes;
+        };
+        if (stride < elementBytes || stride > buffer.size() || accessor.count > buffer.size() ||
+            view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset ||
+            accessor.byteOffset > view.byteLength ||
+            span() > view.byteLength - accessor.byteOffset) {
+            fail(name, std::to_string(accessor.count) + " elements of " +
+                           std::to_string(elementBytes) + " bytes from byte " +
+                           std::to_string(view.byteOffset + accessor.byteOffset) +
+                           " do not fit in buffer view " + std::to_string(accessor.bufferView) +
+                           " (" + std::to_string(view.byteLength) + " bytes) of a " +
+                           std::to_string(buffer.size()) + "-byte buffer");
+        }
+        const unsigned char* base = buffer.data() + view.byteOffset + accessor.byteOffset;
+        for (std::size_t e = 0; e < accessor.count; ++e) {
+            for (int c = 0; c < components; ++c) {
+                visit(e * static_cast<std::size_t>(components) + static_cast<std::size_t>(c),
+                      base + e * stride + static_cast<std::size_t>(c * componentBytes));
+            }
+        }
+    }
+
+    template <class Vec>
+    static std::vector<Vec> toVectors(const std::vector<float>& values) {
+        constexpr int n = Vec::length();
+        std::vector<Vec> out(values.size() / n);
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            for (int c = 0; c < n; ++c) {
+                out[i][c] = values[i * n + static_cast<std::size_t>(c)];
+            }
+        }
+        return out;
+    }
+
+    const tinygltf::Image* baseColorImage(const tinygltf::Material& material) const {
+        const int texture = material.pbrMetallicRoughness.baseColorTexture.index;
+        if (texture < 0 || static_cast<std::size_t>(texture) >= model_.textures.size()) {
+            return nullptr;
+        }
+        const int source = model_.textures[static_cast<std::size_t>(texture)].source;
+        if (source < 0 || static_cast<std::size_t>(source) >= model_.images.size()) {
+            return nullptr;
+        }
+        const tinygltf::Image& image = model_.images[static_cast<std::size_t>(source)];
+        if (image.width <= 0 || image.height <= 0 || image.bits != 8 || image.component < 1 ||
+            image.component > 4 ||
+            image.image.size() != static_cast<std::size_t>(image.width) *
+                                      static_cast<std::size_t>(image.height) *
+                                      static_cast<std::size_t>(image.component)) {
+            return nullptr;
+        }
+        return &image;
+    }
+
+    void takeTexture(const tinygltf::Image& image) {
+        ModelImage out;
+        out.width = image.width;
+        out.height = image.height;
+        const std::size_t pixels = image.image.size() / static_cast<std::size_t>(image.component);
+        out.rgba.resize(pixels * 4);
+        for (std::size_t p = 0; p < pixels; ++p) {
+            const unsigned char* in =
+                image.image.data() + p * static_cast<std::size_t>(image.component);
+            std::uint8_t* px = out.rgba.data() + p * 4;
+            switch (image.component) {
+                case 1:
+                    px[0] = px[1] = px[2] = in[0];
+                    px[3] = 255;
+                    break;
+                case 2:
+                    px[0] = px[1] = px[2] = in[0];
+                    px[3] = in[1];
+                    break;
+                default:
+                    px[0] = in[0];
+                    px[1] = in[1];
+                    px[2] = in[2];
+                    px[3] = image.component == 4 ? in[3] : 255;
+            }
+        }
+        result_.textureImage = std::move(out);
+    }
+
+    void addMesh(int meshIndex, const glm::mat4& transform) {
+        if (meshIndex < 0 || static_cast<std::size_t>(meshIndex) >= model_.meshes.size()) {
+            fail("nodes",
+                 "a node names mesh " + std::to_string(meshIndex) + ", which does not exist");
+        }
+        const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(meshIndex)];
+        const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(transform));
+        const bool mirrored = glm::determinant(glm::mat3(transform)) < 0.0F;
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            const tinygltf::Primitive& primitive = mesh.primitives[p];
+            const std::string name =
+                where("meshes", static_cast<std::size_t>(meshIndex)) + "." + where("primitives", p);
+            const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+                ++skippedPrimitives_;
+                continue;
+            }
+            const auto attribute = [&](const char* key) {
+                const auto found = primitive.attributes.find(key);
+                return found == primitive.attributes.end() ? -1 : found->second;
+            };
+            if (attribute("POSITION") < 0) {
+                fail(name, "has no POSITION attribute");
+            }
+            Part part;
+            part.positions = toVectors<glm::vec3>(
+                readFloats(attribute("POSITION"), TINYGLTF_TYPE_VEC3, "POSITION"));
+            const std::size_t count = part.positions.size();
+            const auto sameCount = [&](const auto& values, const char* what) {
+                if (values.size() != count) {
+                    fail(name, std::string(what) + " has " + std::to_string(values.size()) +
+                                   " elements, POSITION " + std::to_string(count));
+                }
+            };
+            if (attribute("NORMAL") >= 0) {
+                part.normals = toVectors<glm::vec3>(
+                    readFloats(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, "NORMAL"));
+                sameCount(part.normals, "NORMAL");
+            }
+            if (attribute("TEXCOORD_0") >= 0) {
+                part.texcoords = toVectors<glm::vec2>(
+                    readFloats(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2, "TEXCOORD_0"));
+                sameCount(part.texcoords, "TEXCOORD_0");
+                // glTF's v runs down the image, igstudio's (OpenGL's) up.
+                for (glm::vec2& uv : part.texcoords) {
+                    uv.y = 1.0F - uv.y;
+                }
+            }
+            if (attribute("COLOR_0") >= 0) {
+                part.colors = toVectors<glm::vec4>(
+                    readFloats(attribute("COLOR_0"), TINYGLTF_TYPE_VEC4, "COLOR_0"));
+                sameCount(part.colors, "COLOR_0");
+            }
+            bool textured = false;
+            if (primitive.material >= 0 &&
+                static_cast<std::size_t>(primitive.material) < model_.materials.size()) {
+                const tinygltf::Material& material =
+                    model_.materials[static_cast<std::size_t>(primitive.material)];
+                const tinygltf::Image* image = baseColorImage(material);
+                textured = image != nullptr && !part.texcoords.empty();
+                if (textured && !result_.textureImage) {
+                    takeTexture(*image);
+                }
+                const std::vector<double>& factor = material.pbrMetallicRoughness.baseColorFactor;
+                const glm::vec4 color = factor.size() == 4
+                                            ? glm::vec4(factor[0], factor[1], factor[2], factor[3])
+                                            : glm::vec4(1.0F);
+                if (part.colors.empty() && !textured && color != glm::vec4(1.0F)) {
+                    part.colors.assign(count, color);
+                }
+            }
+            std::vector<std::uint32_t> indices;
+            if (primitive.indices >= 0) {
+                indices = readIndices(primitive.indices);
+            } else {
+                indices.resize(count);
+                for (std::size_t i = 0; i < count; ++i) {
+                    indices[i] = static_cast<std::uint32_t>(i);
+                }
+            }
+            addTriangles(part, indices, mode, name);
+            for (glm::vec3& position : part.positions) {
+                position = glm::vec3(transform * glm::vec4(position, 1.0F));
+            }
+            for (glm::vec3& normal : part.normals) {
+                normal = normalMatrix * normal;
+                const float length = glm::length(normal);
+                normal = length > 0.0F && std::isfinite(length) ? normal / length : normal;
+            }
+            if (mirrored) {
+                for (glm::uvec3& triangle : part.triangles) {
+                    std::swap(triangle.y, triangle.z);
+                }
+            }
+            parts_.push_back(std::move(part));
+        }
+    }
+
+    void addTriangles(Part& part, const std::vector<std::uint32_t>& indices, int mode,
+                      const std::string& name) {
+        const std::size_t count = part.positions.size();
+        const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+            if (a >= count || b >= count || c >= count) {
+                if (droppedTriangles_++ == 0) {
+                    firstDropped_ = name;
+                    firstDroppedIndex_ = std::max({a, b, c});
+                    firstDroppedCount_ = count;
+                }
+                return;
+            }
+            part.triangles.emplace_back(a, b, c);
+        };
+        if (mode == TINYGLTF_MODE_TRIANGLES) {
+            for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+                add(indices[i], indices[i + 1], indices[i + 2]);
+            }
+        } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            for (std::size_t i = 0; i + 2 < indices.size(); ++i) {
+                if (i % 2 == 0) {
+                    add(indices[i], indices[i + 1], indices[i + 2]);
+                } else {
+                    add(indices[i + 1], indices[i], indices[i + 2]);
+                }
+            }
+        } else {
+            for (std::size_t i = 1; i + 1 < indices.size(); ++i) {
+                add(indices[0], indices[i], indices[i + 1]);
+            }
+        }
+        faces_ += mode == TINYGLTF_MODE_TRIANGLES ? indices.size() / 3
+                                                  : (indices.size() >= 3 ? indices.size() - 2 : 0);
+    }
+
+    // Merges the parts: an optional array is kept when any part has it, filled where another
+    // lacks it (normals only when every part has them; the rest are computed).
+    void finish() {
+        bool normals = !parts_.empty();
+        bool texcoords = false;
+        bool colors = false;
+        for (const Part& part : parts_) {
+            normals = normals && !part.normals.empty();
+            texcoords = texcoords || !part.texcoords.empty();
+            colors = colors || !part.colors.empty();
+        }
+        Mesh& mesh = result_.mesh;
+        for (const Part& part : parts_) {
+            const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+            if (mesh.positions.size() + part.positions.size() > 0xFFFFFFFFULL) {
+                fail("meshes", "more than 2^32 vertices in all");
+            }
+            mesh.positions.insert(mesh.positions.end(), part.positions.begin(),
+                                  part.positions.end());
+            if (normals) {
+                mesh.normals.insert(mesh.normals.end(), part.normals.begin(), part.normals.end());
+            }
+            if (texcoords) {
+                if (part.texcoords.empty()) {
+                    mesh.texcoords.resize(mesh.positions.size(), glm::vec2(0.0F));
+                } else {
+                    mesh.texcoords.insert(mesh.texcoords.end(), part.texcoords.begin(),
+                                          part.texcoords.end());
+                }
+            }
+            if (colors) {
+                if (part.colors.empty()) {
+                    mesh.colors.resize(mesh.positions.size(), glm::vec4(1.0F));
+                } else {
+                    mesh.colors.insert(mesh.colors.end(), part.colors.begin(), part.colors.end());
+                }
+            }
+            for (const glm::uvec3& triangle : part.triangles) {
+                mesh.triangles.push_back(triangle + glm::uvec3(base));
+            }
+        }
+        result_.faceCount = faces_;
+        if (droppedTriangles_ > 0) {
+            result_.warnings.push_back(source_ + ": dropped " + std::to_string(droppedTriangles_) +
+                                       (droppedTriangles_ == 1 ? " triangle" : " triangles") +
+                                       " referencing a vertex out of range; the first is in " +
+                                       firstDropped_ + " with vertex index " +
+                                       std::to_string(firstDroppedIndex_) + " (it has " +
+                                       std::to_string(firstDroppedCount_) + " vertices)");
+        }
+        if (skippedPrimitives_ > 0) {
+            result_.warnings.push_back(source_ + ": skipped " + std::to_string(skippedPrimitives_) +
+                                       " primitives of points or lines (igstudio draws triangles)");
+        }
+    }
+
+    const tinygltf::Model& model_;
+    std::string source_;
+    ModelReadResult& result_;
+    std::vector<Part> parts_;
+    std::uint64_t faces_ = 0;
+    std::uint64_t droppedTriangles_ = 0;
+    std::string firstDropped_;
+    std::uint32_t firstDroppedIndex_ = 0;
+    std::size_t firstDroppedCount_ = 0;
+    std::uint64_t skippedPrimitives_ = 0;
+};
+
+std::string firstLine(const std::string& text) {
+    std::string line = text.substr(0, text.find('\n'));
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) {
+        line.pop_back();
+    }
+    return line;
+}
+
+}  // namespace
+
+bool isGlb(std::span<const char> bytes) {
+    return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+}
+
+ModelReadResult readGltf(std::span<const char> bytes, const std::string& source) {
+    if (bytes.size() > 0xFFFFFFFFULL) {
+        throw LoadError(source + ": larger than the 4 GB a glTF file can be");
+    }
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string error;
+    std::string warning;
+    const std::filesystem::path folder = std::filesystem::path(source).parent_path();
+    const std::string baseDir = folder.empty() ? std::string(".") : folder.string();
+    const bool binary = isGlb(bytes);
+    const bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                             reinterpret_cast<const unsigned char*>(bytes.data()),
+                                             static_cast<unsigned int>(bytes.size()), baseDir)
+               : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                            static_cast<unsigned int>(bytes.size()), baseDir);
+    if (!ok) {
+        // tinygltf's JSON errors carry the parser's position ("at line 3, column 7").
+        throw LoadError(source + ": " + (binary ? "GLB: " : "JSON: ") +
+                        (error.empty() ? std::string("cannot be read as glTF") : firstLine(error)));
+    }
+    ModelReadResult result;
+    result.format = ModelFormat::Gltf;
+    result.binary = binary;
+    if (!warning.empty()) {
+        result.warnings.push_back(source + ": " + firstLine(warning));
+    }
+    GltfFlattener(model, source, result).flatten();
+    return result;
+}
+
+}  // namespace igstudio

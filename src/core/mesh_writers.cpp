@@ -1,0 +1,159 @@
+#include "core/mesh_writers.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "core/load_error.hpp"
+#include "core/normals.hpp"
+#include "core/ply_writer.hpp"
+
+namespace igstudio {
+namespace {
+
+void checkValid(const Mesh& mesh) {
+    const std::string problem = describeInvalidMesh(mesh);
+    if (!problem.empty()) {
+        throw std::invalid_argument("cannot write an invalid mesh: " + problem);
+    }
+}
+
+// Shortest text that reads back as the same float.
+void put(std::string& line, float value) {
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof(text), value);
+    line += ' ';
+    line.append(text, result.ptr);
+}
+
+void putLittleEndian(std::ostream& out, std::uint32_t value) {
+    const char bytes[4] = {
+        static_cast<char>(value & 0xFFU), static_cast<char>((value >> 8U) & 0xFFU),
+        static_cast<char>((value >> 16U) & 0xFFU), static_cast<char>((value >> 24U) & 0xFFU)};
+    out.write(bytes, 4);
+}
+
+void putLittleEndian(std::ostream& out, float value) {
+    putLittleEndian(out, std::bit_cast<std::uint32_t>(value));
+}
+
+}  // namespace
+
+void writeObj(const Mesh& mesh, std::ostream& out) {
+    checkValid(mesh);
+    out << "# written by igstudio\n";
+    std::string line;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        line.clear();
+        line.append("v");
+        for (int c = 0; c < 3; ++c) {
+            put(line, mesh.positions[i][c]);
+        }
+        if (mesh.hasColors()) {
+            for (int c = 0; c < 3; ++c) {
+                put(line, mesh.colors[i][c]);
+            }
+        }
+        line += '\n';
+        out << line;
+    }
+    for (const glm::vec2& uv : mesh.texcoords) {
+        line.clear();
+        line.append("vt");
+        put(line, uv.x);
+        put(line, uv.y);
+        line += '\n';
+        out << line;
+    }
+    for (const glm::vec3& normal : mesh.normals) {
+        line.clear();
+        line.append("vn");
+        for (int c = 0; c < 3; ++c) {
+            put(line, normal[c]);
+        }
+        line += '\n';
+        out << line;
+    }
+    for (const glm::uvec3& triangle : mesh.triangles) {
+        line.clear();
+        line.append("f");
+        for (int c = 0; c < 3; ++c) {
+            const std::string index = std::to_string(std::uint64_t{triangle[c]} + 1);
+            line += ' ';
+            line += index;
+            if (mesh.hasTexcoords() || mesh.hasNormals()) {
+                line += '/';
+                if (mesh.hasTexcoords()) {
+                    line += index;
+                }
+                if (mesh.hasNormals()) {
+                    line += '/';
+                    line += index;
+                }
+            }
+        }
+        line += '\n';
+        out << line;
+    }
+}
+
+void writeStl(const Mesh& mesh, std::ostream& out) {
+    checkValid(mesh);
+    if (mesh.triangles.size() > 0xFFFFFFFFULL) {
+        throw std::invalid_argument("a binary STL holds at most 2^32 - 1 triangles");
+    }
+    char header[80] = {};
+    const char title[] = "binary STL written by igstudio";
+    std::memcpy(header, title, sizeof(title) - 1);
+    out.write(header, sizeof(header));
+    putLittleEndian(out, static_cast<std::uint32_t>(mesh.triangles.size()));
+    const std::vector<glm::vec3> normals = faceNormals(mesh);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        for (int c = 0; c < 3; ++c) {
+            putLittleEndian(out, normals[t][c]);
+        }
+        for (int corner = 0; corner < 3; ++corner) {
+            const glm::vec3& position = mesh.positions[mesh.triangles[t][corner]];
+            for (int c = 0; c < 3; ++c) {
+                putLittleEndian(out, position[c]);
+            }
+        }
+        out.write("\0\0", 2);
+    }
+}
+
+void writeFileThrough(const std::filesystem::path& file,
+                      const std::function<void(std::ostream&)>& write) {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    if (!out) {
+        throw LoadError(file.string() + ": cannot create: " + std::strerror(errno));
+    }
+    write(out);
+    out.close();
+    if (!out) {
+        throw LoadError(file.string() + ": cannot write: " + std::strerror(errno));
+    }
+}
+
+void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asciiPly) {
+    std::string suffix = file.extension().string();
+    std::transform(suffix.begin(), suffix.end(), suffix.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (suffix == ".ply") {
+        writePly(mesh, file, asciiPly ? PlyFormat::Ascii : PlyFormat::BinaryLittleEndian);
+    } else if (suffix == ".obj") {
+        writeFileThrough(file, [&](std::ostream& out) { writeObj(mesh, out); });
+    } else if (suffix == ".stl") {
+        writeFileThrough(file, [&](std::ostream& out) { writeStl(mesh, out); });
+    } else {
+        throw LoadError(file.string() + ": cannot export to '" + suffix +
+                        "': the suffix must be .ply, .obj or .stl");
+    }
+}
+
+}  // namespace igstudio

@@ -1,0 +1,146 @@
+#include "core/model_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <string_view>
+
+#include "core/gltf_reader.hpp"
+#include "core/load_error.hpp"
+#include "core/obj_reader.hpp"
+#include "core/off_reader.hpp"
+#include "core/ply_mapped_file.hpp"
+#include "core/ply_reader.hpp"
+#include "core/stl_reader.hpp"
+
+namespace igstudio {
+namespace {
+
+std::string lowerSuffix(const std::string& name) {
+    std::string suffix = std::filesystem::path(name).extension().string();
+    std::transform(suffix.begin(), suffix.end(), suffix.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return suffix;
+}
+
+std::string_view afterSpace(std::span<const char> bytes) {
+    std::size_t i = 0;
+    while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i])) != 0) {
+        ++i;
+    }
+    return {bytes.data() + i, bytes.size() - i};
+}
+
+bool startsWithPly(std::span<const char> bytes) {
+    const std::string_view text(bytes.data(), bytes.size());
+    return text.starts_with("ply\n") || text.starts_with("ply\r") || text == "ply";
+}
+
+}  // namespace
+
+const char* modelFormatName(ModelFormat format) {
+    switch (format) {
+        case ModelFormat::Ply:
+            return "PLY";
+        case ModelFormat::Obj:
+            return "OBJ";
+        case ModelFormat::Stl:
+            return "STL";
+        case ModelFormat::Off:
+            return "OFF";
+        case ModelFormat::Gltf:
+            return "glTF";
+    }
+    return "?";
+}
+
+ModelFormat detectModelFormat(std::span<const char> bytes, const std::string& suffixHint,
+                              const std::string& sourceName) {
+    const std::string suffix = lowerSuffix(suffixHint);
+    // Magic numbers and sizes first: they cannot be mistaken.
+    if (startsWithPly(bytes)) {
+        return ModelFormat::Ply;
+    }
+    if (isGlb(bytes)) {
+        return ModelFormat::Gltf;
+    }
+    // A binary STL has no magic number: its size decides, unless the suffix names another format.
+    const bool otherSuffix = suffix == ".ply" || suffix == ".obj" || suffix == ".off" ||
+                             suffix == ".gltf" || suffix == ".glb";
+    if (hasBinaryStlSize(bytes) && !otherSuffix) {
+        return ModelFormat::Stl;
+    }
+    const std::string_view text = afterSpace(bytes);
+    if (text.starts_with("{")) {
+        return ModelFormat::Gltf;
+    }
+    if (text.starts_with("solid") || suffix == ".stl") {
+        return ModelFormat::Stl;
+    }
+    if (looksLikeOff(bytes)) {
+        return ModelFormat::Off;
+    }
+    if (suffix == ".obj" || looksLikeObj(bytes)) {
+        return ModelFormat::Obj;
+    }
+    if (suffix == ".ply") {
+        return ModelFormat::Ply;  // the PLY reader says what is wrong with its first line
+    }
+    if (suffix == ".off") {
+        return ModelFormat::Off;
+    }
+    if (suffix == ".gltf" || suffix == ".glb") {
+        return ModelFormat::Gltf;
+    }
+    throw LoadError(sourceName +
+                    ": not a model file igstudio reads: neither PLY, OBJ, STL, OFF nor glTF by "
+                    "its content" +
+                    (suffix.empty() ? std::string() : " or its suffix '" + suffix + "'"));
+}
+
+namespace {
+
+ModelReadResult fromPly(PlyReadResult ply) {
+    ModelReadResult result;
+    result.mesh = std::move(ply.mesh);
+    result.binary = ply.header.format != PlyFormat::Ascii;
+    result.faceCount = ply.faceCount;
+    result.warnings = std::move(ply.warnings);
+    result.plyHeader = std::move(ply.header);
+    return result;
+}
+
+ModelReadResult readBytes(std::span<const char> bytes, const std::string& source) {
+    switch (detectModelFormat(bytes, source, source)) {
+        case ModelFormat::Ply:
+            return fromPly(readPlyFromMemory(bytes, source));
+        case ModelFormat::Obj:
+            return readObj(bytes, source);
+        case ModelFormat::Stl:
+            return readStl(bytes, source);
+        case ModelFormat::Off:
+            return readOff(bytes, source);
+        case ModelFormat::Gltf:
+            return readGltf(bytes, source);
+    }
+    throw LoadError(source + ": unknown format");
+}
+
+}  // namespace
+
+ModelReadResult loadModelFromMemory(std::span<const char> bytes, const std::string& sourceName) {
+    return readBytes(bytes, sourceName);
+}
+
+ModelReadResult loadModel(const std::filesystem::path& file) {
+    const std::string source = file.string();
+    {
+        const MappedFile mapped(file);
+        if (!startsWithPly(mapped.bytes())) {
+            return readBytes(mapped.bytes(), source);
+        }
+    }
+    // PLY reads its file itself: threads and block reads from the open file.
+    return fromPly(readPly(file));
+}
+
+}  // namespace igstudio

@@ -1,0 +1,248 @@
+#include "core/obj_reader.hpp"
+
+#include <tiny_obj_loader.h>
+
+#include <cmath>
+#include <sstream>
+#include <string_view>
+#include <unordered_map>
+
+#include "core/load_error.hpp"
+#include "core/span_stream.hpp"
+#include "core/text_scanner.hpp"
+
+namespace igstudio {
+namespace {
+
+// One output vertex per distinct (position, texcoord, normal, colour source) corner.
+struct CornerKey {
+    int position, texcoord, normal, material;
+    bool operator==(const CornerKey& other) const = default;
+};
+struct CornerHash {
+    std::size_t operator()(const CornerKey& key) const {
+        std::uint64_t hash = static_cast<std::uint32_t>(key.position);
+        for (const int part : {key.texcoord, key.normal, key.material}) {
+            hash = hash * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint32_t>(part);
+        }
+        return static_cast<std::size_t>(hash ^ (hash >> 31));
+    }
+};
+
+// tinyobjloader says "... (line 12.)"; igstudio says "FILE: line 12: ...".
+std::string locatedMessage(const std::string& source, const std::string& text) {
+    std::string first = text.substr(0, text.find('\n'));
+    const std::size_t at = first.rfind("line ");
+    if (at != std::string::npos) {
+        std::size_t end = at + 5;
+        while (end < first.size() && first[end] >= '0' && first[end] <= '9') {
+            ++end;
+        }
+        if (end > at + 5) {
+            return source + ": " + first.substr(at, end - at) + ": " + first;
+        }
+    }
+    return source + ": " + first;
+}
+
+std::filesystem::path materialFolder(const std::string& source) {
+    const std::filesystem::path parent = std::filesystem::path(source).parent_path();
+    return parent.empty() ? std::filesystem::path(".") : parent;
+}
+
+struct ObjData {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warnings;
+};
+
+ObjData parse(std::span<const char> bytes, const std::string& source) {
+    ObjData data;
+    std::string error;
+    SpanStream stream(bytes);
+    tinyobj::MaterialFileReader materials(materialFolder(source).string() + "/");
+    // Polygons are split here, not by tinyobjloader, so that faces with bad indices can be
+    // dropped before any of their corners is looked up.
+    const bool ok = tinyobj::LoadObj(&data.attrib, &data.shapes, &data.materials, &data.warnings,
+                                     &error, &stream, &materials, false, false);
+    if (!ok || !error.empty()) {
+        throw LoadError(locatedMessage(source, error.empty() ? "cannot be read as OBJ" : error));
+    }
+    return data;
+}
+
+bool inRange(int index, std::size_t count) {
+    return index >= 0 && static_cast<std::size_t>(index) < count;
+}
+
+}  // namespace
+
+bool looksLikeObj(std::span<const char> bytes) {
+    TextScanner scanner(bytes.first(std::min<std::size_t>(bytes.size(), 4096)), "", true);
+    const std::string_view word = scanner.next();
+    for (const std::string_view keyword :
+         {"v", "vt", "vn", "vp", "f", "o", "g", "s", "l", "p", "mtllib", "usemtl"}) {
+        if (word == keyword) {
+            return true;
+        }
+    }
+    return false;
+}
+
+ModelReadResult readObj(std::span<const char> bytes, const std::string& source) {
+    const ObjData data = parse(bytes, source);
+    const tinyobj::attrib_t& attrib = data.attrib;
+    const std::size_t positionCount = attrib.vertices.size() / 3;
+    const std::size_t normalCount = attrib.normals.size() / 3;
+    const std::size_t texcoordCount = attrib.texcoords.size() / 2;
+    const bool vertexColors =
+        !attrib.colors.empty() && attrib.colors.size() == attrib.vertices.size();
+    for (std::size_t i = 0; i < attrib.vertices.size(); ++i) {
+        if (!std::isfinite(attrib.vertices[i])) {
+            throw LoadError(source + ": vertex " + std::to_string(i / 3) +
+                            " (the 'v' lines counted from 0) has a coordinate that is not finite");
+        }
+    }
+
+    ModelReadResult result;
+    result.format = ModelFormat::Obj;
+    const std::filesystem::path folder = materialFolder(source);
+    for (const tinyobj::material_t& material : data.materials) {
+        if (!material.diffuse_texname.empty()) {
+            const std::filesystem::path image = folder / material.diffuse_texname;
+            if (std::filesystem::exists(image)) {
+                result.textureFile = image;
+            } else {
+                result.warnings.push_back(source + ": the texture " + image.string() +
+                                          " (map_Kd of material '" + material.name +
+                                          "') does not exist");
+            }
+            break;
+        }
+    }
+    const auto hasImage = [&](int material) {
+        return inRange(material, data.materials.size()) &&
+               !data.materials[static_cast<std::size_t>(material)].diffuse_texname.empty();
+    };
+
+    // Which optional arrays the mesh gets: those every kept corner can fill.
+    bool allNormals = true;
+    bool anyTexcoords = false;
+    bool kdColors = false;
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        for (const tinyobj::index_t& index : shape.mesh.indices) {
+            allNormals = allNormals && inRange(index.normal_index, normalCount);
+            anyTexcoords = anyTexcoords || inRange(index.texcoord_index, texcoordCount);
+        }
+        for (const int material : shape.mesh.material_ids) {
+            kdColors =
+                kdColors || (inRange(material, data.materials.size()) && !hasImage(material));
+        }
+    }
+
+    Mesh& mesh = result.mesh;
+    std::unordered_map<CornerKey, std::uint32_t, CornerHash> vertices;
+    std::uint64_t outOfRange = 0;
+    std::uint64_t firstFace = 0;
+    std::int64_t firstIndex = 0;
+    std::uint64_t degenerate = 0;
+    std::uint64_t firstDegenerate = 0;
+    std::uint64_t face = 0;
+    std::vector<std::uint32_t> corners;
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        std::size_t next = 0;
+        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f, ++face) {
+            const std::size_t size = shape.mesh.num_face_vertices[f];
+            const int material =
+                f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
+            corners.clear();
+            bool keep = true;
+            for (std::size_t k = 0; k < size; ++k) {
+                const tinyobj::index_t& index = shape.mesh.indices[next + k];
+                if (!inRange(index.vertex_index, positionCount) ||
+                    (index.normal_index >= 0 && !inRange(index.normal_index, normalCount)) ||
+                    (index.texcoord_index >= 0 && !inRange(index.texcoord_index, texcoordCount))) {
+                    if (keep && outOfRange++ == 0) {
+                        firstFace = face;
+                        firstIndex = index.vertex_index;
+                    }
+                    keep = false;
+                    break;
+                }
+                const CornerKey key{index.vertex_index, anyTexcoords ? index.texcoord_index : -1,
+                                    allNormals ? index.normal_index : -1, kdColors ? material : -1};
+                const auto [entry, inserted] =
+                    vertices.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+                if (inserted) {
+                    const auto p = static_cast<std::size_t>(key.position) * 3;
+                    mesh.positions.emplace_back(attrib.vertices[p], attrib.vertices[p + 1],
+                                                attrib.vertices[p + 2]);
+                    if (allNormals) {
+                        const auto n = static_cast<std::size_t>(key.normal) * 3;
+                        mesh.normals.emplace_back(attrib.normals[n], attrib.normals[n + 1],
+                                                  attrib.normals[n + 2]);
+                    }
+                    if (anyTexcoords) {
+                        const auto t = static_cast<std::size_t>(key.texcoord) * 2;
+                        mesh.texcoords.push_back(
+                            key.texcoord < 0
+                                ? glm::vec2(0.0F)
+                                : glm::vec2(attrib.texcoords[t], attrib.texcoords[t + 1]));
+                    }
+                    if (vertexColors) {
+                        mesh.colors.emplace_back(attrib.colors[p], attrib.colors[p + 1],
+                                                 attrib.colors[p + 2], 1.0F);
+                    } else if (kdColors) {
+                        glm::vec4 color{1.0F};
+                        if (inRange(material, data.materials.size()) && !hasImage(material)) {
+                            const float* kd =
+                                data.materials[static_cast<std::size_t>(material)].diffuse;
+                            color = glm::vec4(kd[0], kd[1], kd[2], 1.0F);
+                        }
+                        mesh.colors.push_back(color);
+                    }
+                }
+                corners.push_back(entry->second);
+            }
+            next += size;
+            if (!keep) {
+                continue;
+            }
+            if (size < 3) {
+                if (degenerate++ == 0) {
+                    firstDegenerate = face;
+                }
+                continue;
+            }
+            for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
+                mesh.triangles.emplace_back(corners[0], corners[k], corners[k + 1]);
+            }
+        }
+    }
+    result.faceCount = face;
+    if (outOfRange > 0) {
+        result.warnings.push_back(source + ": dropped " + std::to_string(outOfRange) +
+                                  (outOfRange == 1 ? " face" : " faces") +
+                                  " referencing a vertex out of range; the first is face " +
+                                  std::to_string(firstFace) + " with vertex index " +
+                                  std::to_string(firstIndex) + " (counted from 0; the file has " +
+                                  std::to_string(positionCount) + " vertices)");
+    }
+    if (degenerate > 0) {
+        result.warnings.push_back(source + ": dropped " + std::to_string(degenerate) +
+                                  (degenerate == 1 ? " face" : " faces") +
+                                  " with fewer than 3 vertices; the first is face " +
+                                  std::to_string(firstDegenerate));
+    }
+    std::istringstream lines(data.warnings);
+    for (std::string line; std::getline(lines, line);) {
+        if (!line.empty() && line.find("out of bounds") == std::string::npos &&
+            line.find("Degenerated face") == std::string::npos) {
+            result.warnings.push_back(source + ": " + line);
+        }
+    }
+    return result;
+}
+
+}  // namespace igstudio
