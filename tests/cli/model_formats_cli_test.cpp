@@ -1,0 +1,131 @@
+// The model formats as a user meets them: --model with each format, the texture an OBJ names,
+// export by suffix, and bad files of each format (exit 1, a located message).
+#include <QImage>
+
+#include "../common/differing_pixels.hpp"
+#include "cli_fixture.hpp"
+
+namespace igstudio::cli {
+namespace {
+
+const std::string kFormats = IGSTUDIO_DATA_MODELS "/formats";
+const std::string kAnt = IGSTUDIO_DATA_MODELS "/meshes/ant.ply";
+
+class ModelFormatsCli : public CliTest {
+  protected:
+    // Renders object 6 from `model` after `keys`; the picture, or a null image on failure.
+    QImage render(const std::string& model, const std::string& keys,
+                  const std::vector<std::string>& extra = {}) {
+        const std::string out = path("frame" + std::to_string(++frames_) + ".png");
+        std::vector<std::string> args{"render", "--model", model, "--size", "160x120",
+                                      "--keys", keys,      "-o",  out};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const ProcessResult result = igstudio(args);
+        EXPECT_EQ(result.exitCode, 0) << result.err;
+        return QImage(QString::fromStdString(out));
+    }
+    int frames_ = 0;
+};
+
+TEST_F(ModelFormatsCli, EverySampleDrawsExactlyLikeThePly) {
+    const QImage ply = render(kAnt, "6");
+    ASSERT_FALSE(ply.isNull());
+    // Not an empty frame: another model looks different.
+    const QImage other = render(IGSTUDIO_DATA_MODELS "/meshes/icosahedron_ascii.ply", "6");
+    EXPECT_GT(test::differingPixels(ply, other), 100);
+    for (const char* name : {"ant.obj", "ant.stl", "ant.off", "ant.gltf", "ant.glb"}) {
+        EXPECT_EQ(test::differingPixels(ply, render(kFormats + "/" + name, "6")), 0) << name;
+    }
+}
+
+TEST_F(ModelFormatsCli, PlyIsAnAliasOfModel) {
+    const std::string out = path("alias.png");
+    const ProcessResult result = igstudio(
+        {"render", "--ply", kFormats + "/ant.stl", "--size", "160x120", "--keys", "6", "-o", out});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(test::differingPixels(QImage(QString::fromStdString(out)), render(kAnt, "6")), 0);
+}
+
+TEST_F(ModelFormatsCli, AnObjShowsItsMapKdTextureInTheTexturedModes) {
+    const std::string cube = kFormats + "/chess_cube.obj";
+    const QImage own = render(cube, "6 F5");
+    const QImage chess =
+        render(cube, "6 F5", {"--texture", IGSTUDIO_DATA_MODELS "/textures/chess.jpg"});
+    const QImage uv = render(cube, "6 F5", {"--texture", IGSTUDIO_DATA_MODELS "/textures/UV.jpg"});
+    EXPECT_EQ(test::differingPixels(own, chess), 0);
+    EXPECT_GT(test::differingPixels(own, uv), 500);  // --texture wins over map_Kd
+}
+
+TEST_F(ModelFormatsCli, KdColoursShowInTheFilledMode) {
+    const QImage cube = render(kFormats + "/kd_cube.obj", "6 drag:40,30", {"--no-axes"});
+    bool red = false;
+    bool blue = false;
+    for (int y = 0; y < cube.height(); ++y) {
+        for (int x = 0; x < cube.width(); ++x) {
+            const QColor c = cube.pixelColor(x, y);
+            red = red || (c.red() > 150 && c.green() < 60 && c.blue() < 60);
+            blue = blue || (c.blue() > 150 && c.red() < 60 && c.green() < 90);
+        }
+    }
+    EXPECT_TRUE(red);
+    EXPECT_TRUE(blue);
+}
+
+TEST_F(ModelFormatsCli, ExportWritesTheFormatItsSuffixNames) {
+    for (const char* suffix : {"obj", "stl", "ply"}) {
+        const std::string out = path(std::string("ant.") + suffix);
+        const ProcessResult exported =
+            igstudio({"export", "--model", kAnt, "--keys", "6", "-o", out});
+        ASSERT_EQ(exported.exitCode, 0) << exported.err;
+        const ProcessResult info = igstudio({"info", out});
+        ASSERT_EQ(info.exitCode, 0) << info.err;
+        EXPECT_NE(info.out.find("vertices: 486\n"), std::string::npos) << suffix << info.out;
+        EXPECT_NE(info.out.find("triangles: 912\n"), std::string::npos) << suffix;
+    }
+    const ProcessResult info = igstudio({"info", path("ant.stl")});
+    EXPECT_NE(info.out.find("type: STL\nformat: binary_little_endian\n"), std::string::npos);
+    const ProcessResult bad = igstudio({"export", "--model", kAnt, "-o", path("ant.fbx")});
+    EXPECT_TRUE(failedWith(bad, 1, {"ant.fbx", ".ply, .obj or .stl"}));
+}
+
+TEST_F(ModelFormatsCli, BadFilesExitOneNamingTheLineByteOrJsonPosition) {
+    struct Bad {
+        const char* name;
+        std::string bytes;
+        std::vector<std::string> needles;
+    };
+    const std::vector<Bad> files = {
+        {"cut.stl",
+         std::string(80, 'x') + std::string("\x02\0\0\0", 4) + std::string(60, '\0'),
+         {"byte 134", "ends inside triangle 1"}},
+        {"ascii.stl", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n", {"line 5"}},
+        {"zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", {"line 4"}},
+        {"count.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", {"line 5", "expected a vertex coordinate"}},
+        {"json.gltf", "{\"asset\": {\"version\": \"2.0\"},\n  \"scenes\": [}", {"JSON", "line 2"}},
+        {"nothing.xyz", "hello", {"not a model file"}},
+    };
+    for (const Bad& bad : files) {
+        const std::string file = write(bad.name, bad.bytes);
+        std::vector<std::string> needles = bad.needles;
+        needles.push_back(file);
+        EXPECT_TRUE(failedWith(igstudio({"info", file}), 1, needles)) << bad.name;
+        EXPECT_TRUE(
+            failedWith(igstudio({"render", "--model", file, "-o", path("bad.png")}), 1, needles))
+            << bad.name;
+    }
+}
+
+TEST_F(ModelFormatsCli, OutOfRangeFacesAreDroppedWithOneWarning) {
+    const std::string file =
+        write("drop.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\nf 1 8 3\n");
+    const ProcessResult result =
+        igstudio({"render", "--model", file, "--keys", "6", "-o", path("drop.png")});
+    EXPECT_EQ(result.exitCode, 0);
+    EXPECT_EQ(result.err, "igstudio: warning: " + file +
+                              ": dropped 2 faces referencing a vertex out of range; the first "
+                              "is face 1 with vertex index 8 (counted from 0; the file has 3 "
+                              "vertices)\n");
+}
+
+}  // namespace
+}  // namespace igstudio::cli
