@@ -1,4 +1,5 @@
-# Desktop integration: a menu entry that opens .ply files, the PLY file type, and the icon,
+# Desktop integration: a menu entry that opens model files (PLY, OBJ, STL, OFF, glTF), the PLY
+# and OFF file types (shared-mime-info has the others), and the icon,
 # installed where freedesktop.org desktops look for them.
 include(GNUInstallDirs)
 install(FILES igstudio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

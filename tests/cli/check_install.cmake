@@ -14,7 +14,8 @@ foreach(file bin/igstudio lib/igstudio/igstudio-app.so share/applications/igstud
   endif()
 endforeach()
 file(READ "${prefix}/share/applications/igstudio.desktop" entry)
-foreach(line "Exec=igstudio %f" "Icon=igstudio" "MimeType=model/x-ply;application/x-ply;")
+foreach(line "Exec=igstudio %f" "Icon=igstudio" "MimeType=model/x-ply;application/x-ply;model/obj;"
+             "model/stl;" "model/x-off;" "model/gltf+json;model/gltf-binary;")
   string(FIND "${entry}" "${line}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the desktop entry lacks ${line}")
