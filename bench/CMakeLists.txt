@@ -36,3 +36,10 @@ if(NOT IGSTUDIO_CORE_ONLY)
   add_executable(window_startup window_startup.cpp)
   target_link_libraries(window_startup PRIVATE igstudio_app)
 endif()
+
+# Each model format's load speed against its library used the ordinary way (docs/performance.md).
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+add_executable(model_formats_bench model_formats_bench.cpp)
+target_link_libraries(model_formats_bench PRIVATE igstudio_bench_meshes benchmark::benchmark
+                                                  tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)

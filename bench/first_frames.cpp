@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     igstudio::Viewer viewer;
     viewer.setViewportSize(kWidth, kHeight);
     if (!ply.empty()) {
-        igstudio::LoadedModel model = igstudio::loadModel(ply);
+        igstudio::LoadedModel model = igstudio::loadViewerModel(ply);
         viewer.setLoadedModel(model.mesh, model.name);
         viewer.pressKey("6");
     }

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     }
     try {
         const long long before = statusBytes("VmRSS");
-        const igstudio::LoadedModel model = igstudio::loadModel(file);
+        const igstudio::LoadedModel model = igstudio::loadViewerModel(file);
         const long long peak = statusBytes("VmHWM");
         const igstudio::Mesh& mesh = *model.mesh;
         const long long arrays = bytesOf(mesh.positions) + bytesOf(mesh.normals) +

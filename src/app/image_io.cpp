@@ -35,4 +35,18 @@ RgbaImage loadImage(const std::string& file) {
     return result;
 }
 
+std::optional<RgbaImage> readModelTexture(LoadedModel& model) {
+    if (model.texture) {
+        return std::move(model.texture);
+    }
+    if (model.textureFile) {
+        try {
+            return loadImage(*model.textureFile);
+        } catch (const LoadError& error) {
+            model.warnings.push_back(std::string(error.what()) + " (the model's texture)");
+        }
+    }
+    return std::nullopt;
+}
+
 }  // namespace igstudio

@@ -85,11 +85,11 @@ void MainWindow::rememberDirectory(const QString& file) {
 QString MainWindow::openModel(const QString& file, bool show) {
     try {
         LoadedModel model = loadViewerModel(file.toStdString());
+        if (const std::optional<RgbaImage> texture = readModelTexture(model)) {
+            view_->setTexture(*texture);
+        }
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
-        if (model.texture) {
-            view_->setTexture(*model.texture);
-        }
         if (show) {
             viewer_.apply(Action::ShowLoadedModel);
         }

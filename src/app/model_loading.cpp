@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include "app/image_io.hpp"
 #include "core/load_error.hpp"
 #include "core/model_reader.hpp"
 #include "core/normals.hpp"
@@ -30,11 +29,7 @@ LoadedModel loadViewerModel(const std::string& file) {
         model.texture = RgbaImage{result.textureImage->width, result.textureImage->height,
                                   std::move(result.textureImage->rgba)};
     } else if (result.textureFile) {
-        try {
-            model.texture = loadImage(result.textureFile->string());
-        } catch (const LoadError& error) {
-            model.warnings.push_back(error.what());
-        }
+        model.textureFile = result.textureFile->string();
     }
     return model;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,12 +16,13 @@ struct LoadedModel {
     std::shared_ptr<const Mesh> texturedMesh;  // for the textured modes; null: use `mesh`
     std::string name;                          // shown in the status line
     std::vector<std::string> warnings;         // e.g. dropped faces
-    std::optional<RgbaImage> texture;          // the texture the file brings (OBJ map_Kd, glTF)
+    std::optional<RgbaImage> texture;          // the texture a glTF file carries, decoded
+    std::optional<std::string> textureFile;    // the image an OBJ's map_Kd names (read with Qt)
 };
 
 // A model for object 6 in any format core's loadModel reads (PLY, OBJ, STL, OFF, glTF), with
-// the texture it names. Throws LoadError with a located message; a texture that cannot be
-// read is a warning.
+// the texture it carries or names (see readModelTexture). Throws LoadError with a located
+// message.
 [[nodiscard]] LoadedModel loadViewerModel(const std::string& file);
 // A profile PLY revolved about `axis` ("x", "y" or "z") with `sides` sides. Throws LoadError.
 [[nodiscard]] LoadedModel loadProfile(const std::string& file, const std::string& axis, int sides);

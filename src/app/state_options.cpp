@@ -6,6 +6,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "app/image_io.hpp"
 #include "app/model_loading.hpp"
 #include "app/usage_error.hpp"
 
@@ -145,11 +146,11 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     std::optional<RgbaImage> texture;
     if (options.modelFile) {
         LoadedModel model = loadViewerModel(*options.modelFile);
+        texture = readModelTexture(model);
         for (const std::string& warning : model.warnings) {
             std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
         }
         viewer.setLoadedModel(std::move(model.mesh), std::move(model.name));
-        texture = std::move(model.texture);
     }
     if (options.profileFile) {
         LoadedModel model = loadProfile(*options.profileFile, options.axis, options.sides);

@@ -109,17 +109,11 @@ class GltfFlattener {
         }
     }
 
-    // An accessor's elements as floats (normalised integers mapped to [0, 1] or [-1, 1]).
-    std::vector<float> readFloats(int accessorIndex, int type, const std::string& what) const {
-        const tinygltf::Accessor& accessor = checkedAccessor(accessorIndex, what);
-        const std::string name = where("accessors", static_cast<std::size_t>(accessorIndex));
-        if (accessor.type != type &&
-            !(type == TINYGLTF_TYPE_VEC4 && accessor.type == TINYGLTF_TYPE_VEC3)) {
-            fail(name, what + " has the wrong element type");
-        }
+    // Normalised integer components to floats.
+    void convertComponents(const tinygltf::Accessor& accessor, const std::string& name,
+                           const std::string& what, std::vector<float>& values) const {
         const int components =
             tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
-        std::vector<float> values(accessor.count * static_cast<std::size_t>(components));
         forEachComponent(accessor, name, [&](std::size_t i, const unsigned char* data) {
             float value = 0.0F;
             switch (accessor.componentType) {
@@ -155,6 +149,31 @@ class GltfFlattener {
             }
             values[i] = value;
         });
+    }
+
+    // An accessor's elements as floats (normalised integers mapped to [0, 1] or [-1, 1]).
+    std::vector<float> readFloats(int accessorIndex, int type, const std::string& what) const {
+        const tinygltf::Accessor& accessor = checkedAccessor(accessorIndex, what);
+        const std::string name = where("accessors", static_cast<std::size_t>(accessorIndex));
+        if (accessor.type != type &&
+            !(type == TINYGLTF_TYPE_VEC4 && accessor.type == TINYGLTF_TYPE_VEC3)) {
+            fail(name, what + " has the wrong element type");
+        }
+        const int components =
+            tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+        std::vector<float> values(accessor.count * static_cast<std::size_t>(components));
+        if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+            copyElements(accessor, name, values);
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                if (!std::isfinite(values[i])) {
+                    fail(name, what + " element " +
+                                   std::to_string(i / static_cast<std::size_t>(components)) +
+                                   " is not finite");
+                }
+            }
+        } else {
+            convertComponents(accessor, name, what, values);
+        }
         if (type == TINYGLTF_TYPE_VEC4 && accessor.type == TINYGLTF_TYPE_VEC3) {
             std::vector<float> rgba;
             rgba.reserve(accessor.count * 4);
@@ -175,6 +194,10 @@ class GltfFlattener {
             fail(name, "indices must be scalars");
         }
         std::vector<std::uint32_t> indices(accessor.count);
+        if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+            copyElements(accessor, name, indices);
+            return indices;
+        }
         forEachComponent(accessor, name, [&](std::size_t i, const unsigned char* data) {
             switch (accessor.componentType) {
                 case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
@@ -204,11 +227,40 @@ class GltfFlattener {
         return model_.accessors[static_cast<std::size_t>(index)];
     }
 
-    // Calls visit(component number, its bytes) for every component, after checking that the
-    // accessor's bytes lie inside its buffer view and buffer.
+    // Where an accessor's elements are, once checked to lie inside its view and buffer.
+    struct Located {
+        const unsigned char* base = nullptr;
+        std::size_t stride = 0;
+        std::size_t elementBytes = 0;
+        int components = 0;
+        int componentBytes = 0;
+    };
+
+    // Calls visit(component number, its bytes) for every component.
     template <class Visit>
     void forEachComponent(const tinygltf::Accessor& accessor, const std::string& name,
                           Visit visit) const {
+        const Located at = locate(accessor, name);
+        for (std::size_t e = 0; e < accessor.count; ++e) {
+            for (int c = 0; c < at.components; ++c) {
+                visit(e * static_cast<std::size_t>(at.components) + static_cast<std::size_t>(c),
+                      at.base + e * at.stride + static_cast<std::size_t>(c * at.componentBytes));
+            }
+        }
+    }
+
+    // Copies whole elements whose bytes are already the output's (floats, 32-bit indices).
+    template <class T>
+    void copyElements(const tinygltf::Accessor& accessor, const std::string& name,
+                      std::vector<T>& out) const {
+        const Located at = locate(accessor, name);
+        for (std::size_t e = 0; e < accessor.count; ++e) {
+            std::memcpy(out.data() + e * static_cast<std::size_t>(at.components),
+                        at.base + e * at.stride, at.elementBytes);
+        }
+    }
+
+    Located locate(const tinygltf::Accessor& accessor, const std::string& name) const {
         if (accessor.sparse.isSparse) {
             fail(name, "sparse accessors are not supported");
         }
@@ -219,8 +271,11 @@ class GltfFlattener {
         if (componentBytes <= 0 || components <= 0) {
             fail(name, "unknown component or element type");
         }
+        Located at;
+        at.components = components;
+        at.componentBytes = componentBytes;
         if (accessor.count == 0) {
-            return;
+            return at;
         }
         if (accessor.bufferView < 0 ||
             static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size()) {
@@ -253,24 +308,18 @@ class GltfFlattener {
                            " (" + std::to_string(view.byteLength) + " bytes) of a " +
                            std::to_string(buffer.size()) + "-byte buffer");
         }
-        const unsigned char* base = buffer.data() + view.byteOffset + accessor.byteOffset;
-        for (std::size_t e = 0; e < accessor.count; ++e) {
-            for (int c = 0; c < components; ++c) {
-                visit(e * static_cast<std::size_t>(components) + static_cast<std::size_t>(c),
-                      base + e * stride + static_cast<std::size_t>(c * componentBytes));
-            }
-        }
+        at.base = buffer.data() + view.byteOffset + accessor.byteOffset;
+        at.stride = stride;
+        at.elementBytes = elementBytes;
+        return at;
     }
 
     template <class Vec>
     static std::vector<Vec> toVectors(const std::vector<float>& values) {
         constexpr int n = Vec::length();
+        static_assert(sizeof(Vec) == n * sizeof(float));
         std::vector<Vec> out(values.size() / n);
-        for (std::size_t i = 0; i < out.size(); ++i) {
-            for (int c = 0; c < n; ++c) {
-                out[i][c] = values[i * n + static_cast<std::size_t>(c)];
-            }
-        }
+        std::memcpy(out.data(), values.data(), out.size() * sizeof(Vec));
         return out;
     }
 
@@ -405,13 +454,8 @@ class GltfFlattener {
                 }
             }
             addTriangles(part, indices, mode, name);
-            for (glm::vec3& position : part.positions) {
-                position = glm::vec3(transform * glm::vec4(position, 1.0F));
-            }
-            for (glm::vec3& normal : part.normals) {
-                normal = normalMatrix * normal;
-                const float length = glm::length(normal);
-                normal = length > 0.0F && std::isfinite(length) ? normal / length : normal;
+            if (transform != glm::mat4(1.0F)) {
+                transformPart(part, transform, normalMatrix);
             }
             if (mirrored) {
                 for (glm::uvec3& triangle : part.triangles) {
@@ -419,6 +463,18 @@ class GltfFlattener {
                 }
             }
             parts_.push_back(std::move(part));
+        }
+    }
+
+    static void transformPart(Part& part, const glm::mat4& transform,
+                              const glm::mat3& normalMatrix) {
+        for (glm::vec3& position : part.positions) {
+            position = glm::vec3(transform * glm::vec4(position, 1.0F));
+        }
+        for (glm::vec3& normal : part.normals) {
+            normal = normalMatrix * normal;
+            const float length = glm::length(normal);
+            normal = length > 0.0F && std::isfinite(length) ? normal / length : normal;
         }
     }
 
@@ -469,6 +525,16 @@ class GltfFlattener {
             colors = colors || !part.colors.empty();
         }
         Mesh& mesh = result_.mesh;
+        if (parts_.size() == 1) {
+            // One primitive, the common case: its arrays become the mesh's.
+            Part& part = parts_.front();
+            mesh.positions = std::move(part.positions);
+            mesh.normals = std::move(part.normals);
+            mesh.texcoords = std::move(part.texcoords);
+            mesh.colors = std::move(part.colors);
+            mesh.triangles = std::move(part.triangles);
+            parts_.clear();
+        }
         for (const Part& part : parts_) {
             const auto base = static_cast<std::uint32_t>(mesh.positions.size());
             if (mesh.positions.size() + part.positions.size() > 0xFFFFFFFFULL) {

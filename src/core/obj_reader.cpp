@@ -142,7 +142,36 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
     }
 
     Mesh& mesh = result.mesh;
+    // Most positions are used with one texcoord/normal/material: the first output vertex of
+    // each position is found by array; only the other combinations go through the hash map
+    // (a hash map for all made loading twice as slow as tinyobjloader's own parse).
+    constexpr std::uint32_t kNone = 0xFFFFFFFFU;
+    std::vector<std::uint32_t> firstVertex(positionCount, kNone);
+    std::vector<CornerKey> keys;
     std::unordered_map<CornerKey, std::uint32_t, CornerHash> vertices;
+    const auto vertexFor = [&](const CornerKey& key) -> std::pair<std::uint32_t, bool> {
+        const auto next = static_cast<std::uint32_t>(mesh.positions.size());
+        std::uint32_t& first = firstVertex[static_cast<std::size_t>(key.position)];
+        if (first == kNone) {
+            first = next;
+            keys.push_back(key);
+            return {next, true};
+        }
+        if (keys[first] == key) {
+            return {first, false};
+        }
+        const auto [entry, inserted] = vertices.try_emplace(key, next);
+        if (inserted) {
+            keys.push_back(key);
+        }
+        return {entry->second, inserted};
+    };
+    std::size_t cornerCount = 0;
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        cornerCount += shape.mesh.indices.size();
+    }
+    mesh.positions.reserve(positionCount);
+    mesh.triangles.reserve(cornerCount / 3 + 1);
     std::uint64_t outOfRange = 0;
     std::uint64_t firstFace = 0;
     std::int64_t firstIndex = 0;
@@ -172,8 +201,7 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
                 }
                 const CornerKey key{index.vertex_index, anyTexcoords ? index.texcoord_index : -1,
                                     allNormals ? index.normal_index : -1, kdColors ? material : -1};
-                const auto [entry, inserted] =
-                    vertices.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+                const auto [vertex, inserted] = vertexFor(key);
                 if (inserted) {
                     const auto p = static_cast<std::size_t>(key.position) * 3;
                     mesh.positions.emplace_back(attrib.vertices[p], attrib.vertices[p + 1],
@@ -203,7 +231,7 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
                         mesh.colors.push_back(color);
                     }
                 }
-                corners.push_back(entry->second);
+                corners.push_back(vertex);
             }
             next += size;
             if (!keep) {

@@ -2,28 +2,28 @@
 
 #include <cstdint>
 #include <glm/vec3.hpp>
-#include <unordered_map>
 #include <vector>
 
 namespace igstudio {
 
 // Gives one index per distinct position (exact float equality; -0 and +0 are one position),
-// appending new positions to `positions`. For formats that repeat every corner (STL).
+// appending new positions to `positions`. For formats that repeat every corner (STL). An
+// open-addressing table of indices into `positions`: std::unordered_map, one node per
+// position, made a binary STL load 20x slower than the PLY path.
 class PositionWelder {
   public:
-    explicit PositionWelder(std::vector<glm::vec3>& positions) : positions_(positions) {}
+    // `expectedCorners`: how many positions index() will see, to size the table once.
+    PositionWelder(std::vector<glm::vec3>& positions, std::size_t expectedCorners);
     std::uint32_t index(const glm::vec3& position);
 
   private:
-    struct Key {
-        float x, y, z;
-        bool operator==(const Key& other) const = default;
-    };
-    struct KeyHash {
-        std::size_t operator()(const Key& key) const;
-    };
+    void grow();
+    [[nodiscard]] std::size_t slotOf(const glm::vec3& position) const;
+
+    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFU;
     std::vector<glm::vec3>& positions_;
-    std::unordered_map<Key, std::uint32_t, KeyHash> indices_;
+    std::vector<std::uint32_t> table_;
+    std::size_t mask_ = 0;
 };
 
 }  // namespace igstudio

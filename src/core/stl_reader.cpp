@@ -67,7 +67,7 @@ ModelReadResult readBinary(std::span<const char> bytes, const std::string& sourc
     Mesh& mesh = result.mesh;
     mesh.triangles.reserve(count);
     mesh.positions.reserve(count / 2 + 3);
-    PositionWelder welder(mesh.positions);
+    PositionWelder welder(mesh.positions, std::size_t{count} * 3);
     for (std::uint32_t t = 0; t < count; ++t) {
         // Each record: normal (ignored), three corners, a 2-byte attribute.
         const std::size_t record = kHeaderBytes + std::size_t{t} * kTriangleBytes;
@@ -108,7 +108,8 @@ ModelReadResult readAscii(std::span<const char> bytes, const std::string& source
     ModelReadResult result;
     result.format = ModelFormat::Stl;
     Mesh& mesh = result.mesh;
-    PositionWelder welder(mesh.positions);
+    // An ascii facet takes at least 60 bytes.
+    PositionWelder welder(mesh.positions, bytes.size() / 20);
     TextScanner scanner(bytes, source, false);
     expectWord(scanner, "solid");
     skipRestOfLine(scanner);  // the solid's name, if any
