@@ -7,6 +7,7 @@ PLY original. Run from anywhere: python3 scripts/make-format-samples.py
 import base64
 import json
 import struct
+import zlib
 from pathlib import Path
 
 MODELS = Path(__file__).resolve().parent.parent / "data" / "models"
@@ -152,6 +153,53 @@ def write_cube_obj(path, material_lines, use_lines):
     (path.with_suffix(".mtl")).write_text(material_lines)
 
 
+def write_png(path, width, height, pixel):
+    """An RGB PNG; pixel(x, y) gives (r, g, b), rows from the top."""
+    rows = b"".join(b"\0" + bytes(c for x in range(width) for c in pixel(x, y))
+                    for y in range(height))
+
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" +
+                     chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
+                     chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b""))
+
+
+def write_textured_quad_gltf(path, image):
+    """A unit quad in the XY plane facing +Z, its base colour texture the image beside it."""
+    positions = struct.pack("<12f", -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0)
+    uvs = struct.pack("<8f", 0, 1, 1, 1, 1, 0, 0, 0)  # glTF's v runs down the image
+    indices = struct.pack("<6H", 0, 1, 2, 0, 2, 3)
+    blob = positions + uvs + indices
+    document = {
+        "asset": {"version": "2.0", "generator": "igstudio scripts/make-format-samples.py"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                    "indices": 2, "material": 0}]}],
+        "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+        "textures": [{"source": 0}],
+        "images": [{"uri": image}],
+        "buffers": [{"byteLength": len(blob), "uri": "data:application/octet-stream;base64," +
+                     base64.b64encode(blob).decode()}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 48},
+            {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+            {"buffer": 0, "byteOffset": 80, "byteLength": 12},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+             "min": [-1, -1, 0], "max": [1, 1, 0]},
+            {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+            {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"},
+        ],
+    }
+    path.write_text(json.dumps(document, indent=1) + "\n")
+
+
 def main():
     OUT.mkdir(exist_ok=True)
     ant = read_ascii_ply(MODELS / "meshes" / "ant.ply")
@@ -170,6 +218,11 @@ def main():
     write_cube_obj(OUT / "kd_cube.obj",
                    "newmtl red\nKd 0.8 0.1 0.1\n\nnewmtl blue\nKd 0.1 0.2 0.9\n",
                    ["usemtl red\n", "", "", "usemtl blue\n", "", ""])
+    # Red in the top-left quarter, so a flipped texture shows.
+    write_png(OUT / "quarters.png", 8, 8,
+              lambda x, y: (220, 30, 30) if x < 4 and y < 4 else
+              (30, 30, 220) if x >= 4 and y >= 4 else (240, 240, 240))
+    write_textured_quad_gltf(OUT / "quarters_quad.gltf", "quarters.png")
 
 
 if __name__ == "__main__":

@@ -56,6 +56,17 @@ TEST_F(ModelFormatsCli, AnObjShowsItsMapKdTextureInTheTexturedModes) {
     EXPECT_GT(test::differingPixels(own, uv), 500);  // --texture wins over map_Kd
 }
 
+TEST_F(ModelFormatsCli, AGltfShowsItsBaseColourTexture) {
+    const std::string quad = kFormats + "/quarters_quad.gltf";
+    const QImage own = render(quad, "6 F5", {"--no-axes"});
+    const QImage given =
+        render(quad, "6 F5", {"--no-axes", "--texture", kFormats + "/quarters.png"});
+    const QImage plain =
+        render(quad, "6 F5", {"--no-axes", "--texture", IGSTUDIO_DATA_MODELS "/textures/UV.jpg"});
+    EXPECT_EQ(test::differingPixels(own, given), 0);
+    EXPECT_GT(test::differingPixels(own, plain), 500);
+}
+
 TEST_F(ModelFormatsCli, KdColoursShowInTheFilledMode) {
     const QImage cube = render(kFormats + "/kd_cube.obj", "6 drag:40,30", {"--no-axes"});
     bool red = false;

@@ -302,6 +302,22 @@ TEST_F(ScratchFolder, GltfErrorsNameTheJsonPositionOrTheObject) {
                   "buffer view 0 (12 bytes) of a 12-byte buffer");
 }
 
+TEST(Gltf, TheBaseColourTextureIsDecodedAndVRunsUp) {
+    const ModelReadResult result = loadModel(kFormats + "/quarters_quad.gltf");
+    ASSERT_TRUE(result.textureImage.has_value());
+    EXPECT_EQ(result.textureImage->width, 8);
+    EXPECT_EQ(result.textureImage->height, 8);
+    ASSERT_EQ(result.textureImage->rgba.size(), 8U * 8 * 4);
+    // Top-left pixel red, bottom-right blue, rows from the top.
+    EXPECT_EQ(std::vector<std::uint8_t>(result.textureImage->rgba.begin(),
+                                        result.textureImage->rgba.begin() + 4),
+              (std::vector<std::uint8_t>{220, 30, 30, 255}));
+    EXPECT_EQ(result.textureImage->rgba[(7 * 8 + 7) * 4 + 2], 220);
+    ASSERT_EQ(result.mesh.texcoords.size(), 4U);
+    EXPECT_EQ(result.mesh.texcoords[0], glm::vec2(0, 0));  // glTF (0, 1): the image's bottom
+    EXPECT_EQ(result.mesh.texcoords[2], glm::vec2(1, 1));
+}
+
 // The same course mesh (ant.ply) in every format: the same triangles, corner for corner.
 class SameMeshAsPly : public ::testing::TestWithParam<const char*> {};
 
