@@ -121,8 +121,12 @@ void tinyobjloaderBench(benchmark::State& state) {
         std::vector<tinyobj::material_t> materials;
         std::string warn;
         std::string err;
-        benchmark::DoNotOptimize(tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err,
-                                                  file.c_str(), nullptr, true));
+        if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, file.c_str(), nullptr,
+                              true)) {
+            state.SkipWithError(("tinyobjloader: " + err).c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(attrib.vertices.data());
     }
     setCounters(state, file);
 }
@@ -139,8 +143,13 @@ void tinygltfBench(benchmark::State& state) {
         tinygltf::Model model;
         std::string err;
         std::string warn;
-        benchmark::DoNotOptimize(binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file)
-                                        : loader.LoadASCIIFromFile(&model, &err, &warn, file));
+        const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file)
+                               : loader.LoadASCIIFromFile(&model, &err, &warn, file);
+        if (!ok || model.buffers.empty()) {
+            state.SkipWithError(("tinygltf: " + err).c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(model.buffers.front().data.data());
     }
     setCounters(state, file);
 }

@@ -38,6 +38,7 @@ run_json() {
 
 run_json geometry_bench
 run_json ply_bench
+run_json model_formats_bench
 run_json render_bench
 
 echo "== peak memory of a 4M-triangle binary PLY load (a process of its own)"

@@ -163,7 +163,7 @@ class GltfFlattener {
             tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
         std::vector<float> values(accessor.count * static_cast<std::size_t>(components));
         if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-            copyElements(accessor, name, values);
+            copyElements(accessor, name, values.data());
             for (std::size_t i = 0; i < values.size(); ++i) {
                 if (!std::isfinite(values[i])) {
                     fail(name, what + " element " +
@@ -195,7 +195,7 @@ class GltfFlattener {
         }
         std::vector<std::uint32_t> indices(accessor.count);
         if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-            copyElements(accessor, name, indices);
+            copyElements(accessor, name, indices.data());
             return indices;
         }
         forEachComponent(accessor, name, [&](std::size_t i, const unsigned char* data) {
@@ -250,14 +250,34 @@ class GltfFlattener {
     }
 
     // Copies whole elements whose bytes are already the output's (floats, 32-bit indices).
-    template <class T>
     void copyElements(const tinygltf::Accessor& accessor, const std::string& name,
-                      std::vector<T>& out) const {
+                      void* out) const {
         const Located at = locate(accessor, name);
+        auto* bytes = static_cast<unsigned char*>(out);
         for (std::size_t e = 0; e < accessor.count; ++e) {
-            std::memcpy(out.data() + e * static_cast<std::size_t>(at.components),
-                        at.base + e * at.stride, at.elementBytes);
+            std::memcpy(bytes + e * at.elementBytes, at.base + e * at.stride, at.elementBytes);
         }
+    }
+
+    // An attribute as glm vectors: float accessors are copied straight into them (no float
+    // array in between: fresh memory costs here, see MACHINE-NOTES), others converted.
+    template <class Vec>
+    std::vector<Vec> readVectors(int accessorIndex, int type, const std::string& what) const {
+        const tinygltf::Accessor& accessor = checkedAccessor(accessorIndex, what);
+        if (accessor.type != type || accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
+            return toVectors<Vec>(readFloats(accessorIndex, type, what));
+        }
+        const std::string name = where("accessors", static_cast<std::size_t>(accessorIndex));
+        std::vector<Vec> out(accessor.count);
+        copyElements(accessor, name, out.data());
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            for (int c = 0; c < Vec::length(); ++c) {
+                if (!std::isfinite(out[i][c])) {
+                    fail(name, what + " element " + std::to_string(i) + " is not finite");
+                }
+            }
+        }
+        return out;
     }
 
     Located locate(const tinygltf::Accessor& accessor, const std::string& name) const {
@@ -398,8 +418,8 @@ class GltfFlattener {
                 fail(name, "has no POSITION attribute");
             }
             Part part;
-            part.positions = toVectors<glm::vec3>(
-                readFloats(attribute("POSITION"), TINYGLTF_TYPE_VEC3, "POSITION"));
+            part.positions =
+                readVectors<glm::vec3>(attribute("POSITION"), TINYGLTF_TYPE_VEC3, "POSITION");
             const std::size_t count = part.positions.size();
             const auto sameCount = [&](const auto& values, const char* what) {
                 if (values.size() != count) {
@@ -408,13 +428,13 @@ class GltfFlattener {
                 }
             };
             if (attribute("NORMAL") >= 0) {
-                part.normals = toVectors<glm::vec3>(
-                    readFloats(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, "NORMAL"));
+                part.normals =
+                    readVectors<glm::vec3>(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, "NORMAL");
                 sameCount(part.normals, "NORMAL");
             }
             if (attribute("TEXCOORD_0") >= 0) {
-                part.texcoords = toVectors<glm::vec2>(
-                    readFloats(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2, "TEXCOORD_0"));
+                part.texcoords = readVectors<glm::vec2>(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2,
+                                                        "TEXCOORD_0");
                 sameCount(part.texcoords, "TEXCOORD_0");
                 // glTF's v runs down the image, igstudio's (OpenGL's) up.
                 for (glm::vec2& uv : part.texcoords) {
@@ -422,8 +442,8 @@ class GltfFlattener {
                 }
             }
             if (attribute("COLOR_0") >= 0) {
-                part.colors = toVectors<glm::vec4>(
-                    readFloats(attribute("COLOR_0"), TINYGLTF_TYPE_VEC4, "COLOR_0"));
+                part.colors =
+                    readVectors<glm::vec4>(attribute("COLOR_0"), TINYGLTF_TYPE_VEC4, "COLOR_0");
                 sameCount(part.colors, "COLOR_0");
             }
             bool textured = false;
@@ -481,6 +501,8 @@ class GltfFlattener {
     void addTriangles(Part& part, const std::vector<std::uint32_t>& indices, int mode,
                       const std::string& name) {
         const std::size_t count = part.positions.size();
+        part.triangles.reserve(mode == TINYGLTF_MODE_TRIANGLES ? indices.size() / 3
+                                                               : indices.size());
         const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
             if (a >= count || b >= count || c >= count) {
                 if (droppedTriangles_++ == 0) {
