@@ -275,6 +275,22 @@ class WindowFeaturesTest : public QObject {
                  QDir::cleanPath(kModels + "/meshes"));
     }
 
+    void droppingAnStlOrATexturedObjLoadsObject6() {
+        QTest::keyClick(view(), Qt::Key_2);
+        QVERIFY(dropFiles(window_.get(), {kModels + "/formats/icosahedron_ascii.stl"}));
+        QCOMPARE(viewer().object(), 6);
+        QCOMPARE(viewer().currentTriangleCount(), std::size_t{20});
+        // The OBJ's map_Kd becomes the texture: F5 shows it as --texture would.
+        QTest::keyClick(view(), Qt::Key_F5);
+        const QImage plain = frame();
+        QVERIFY(dropFiles(window_.get(), {kModels + "/formats/chess_cube.obj"}));
+        QCOMPARE(viewer().currentTriangleCount(), std::size_t{12});
+        const QImage textured = frame();
+        QCOMPARE(window_->openTexture(kModels + "/textures/chess.jpg"), QString());
+        QCOMPARE(test::differingPixels(textured, frame()), 0);
+        QVERIFY(test::differingPixels(plain, textured) > 1000);
+    }
+
     void droppingAnImageSetsTheTexture() {
         QTest::keyClick(view(), Qt::Key_8);
         QTest::keyClick(view(), Qt::Key_F5);
