@@ -105,9 +105,8 @@ void readVertices(TextScanner& scanner, std::size_t count, const OffKind& kind, 
 
 bool looksLikeOff(std::span<const char> bytes) {
     TextScanner scanner(bytes.first(std::min<std::size_t>(bytes.size(), 4096)), "", true);
-    std::string_view word = scanner.next();
-    // Some writers put the counts on the keyword's line: "OFF 8 6 0".
-    return parseKeyword(word).has_value();
+    // Only the first word: some writers put the counts on its line ("OFF 8 6 0").
+    return parseKeyword(scanner.next()).has_value();
 }
 
 ModelReadResult readOff(std::span<const char> bytes, const std::string& source) {

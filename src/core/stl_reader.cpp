@@ -1,6 +1,5 @@
 #include "core/stl_reader.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string_view>
