@@ -285,6 +285,36 @@ TEST_F(ScratchFolder, GltfNodeTransformsAreAppliedAndMirrorsKeepTheWinding) {
     EXPECT_EQ(result.mesh.triangles[1], glm::uvec3(3, 5, 4));  // mirrored: winding swapped
 }
 
+TEST_F(ScratchFolder, GltfNormalsAndNormalisedByteColoursFollowTheNodeRotation) {
+    // Positions (1,0,0) (0,1,0) (0,0,0); normals x, z, z; COLOR_0 as normalised bytes, VEC3 with
+    // a 4-byte stride; the node turns it 90 degrees about z.
+    const std::string file = write(
+        "c.gltf",
+        R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],)"
+        R"("nodes":[{"mesh":0,"rotation":[0,0,0.70710678,0.70710678]}],)"
+        R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"COLOR_0":2}}]}],)"
+        R"("buffers":[{"byteLength":84,"uri":"data:application/octet-stream;base64,)"
+        R"(AACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAAAAAAIA/)"
+        R"(AAAAAAAAAAAAAIA//wAAAAD/AAAAAP8A"}],)"
+        R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},)"
+        R"({"buffer":0,"byteOffset":36,"byteLength":36},)"
+        R"({"buffer":0,"byteOffset":72,"byteLength":12,"byteStride":4}],)"
+        R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},)"
+        R"({"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"},)"
+        R"({"bufferView":2,"componentType":5121,"normalized":true,"count":3,"type":"VEC3"}]})");
+    const ModelReadResult result = loadModel(file);
+    ASSERT_EQ(result.mesh.vertexCount(), 3U);
+    ASSERT_EQ(result.mesh.triangleCount(), 1U);  // no indices: 0 1 2
+    EXPECT_NEAR(result.mesh.positions[0].x, 0.0F, 1e-6F);
+    EXPECT_NEAR(result.mesh.positions[0].y, 1.0F, 1e-6F);
+    ASSERT_TRUE(result.mesh.hasNormals());
+    EXPECT_NEAR(result.mesh.normals[0].y, 1.0F, 1e-6F);
+    EXPECT_NEAR(result.mesh.normals[1].z, 1.0F, 1e-6F);
+    ASSERT_TRUE(result.mesh.hasColors());
+    EXPECT_EQ(result.mesh.colors[0], glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(result.mesh.colors[2], glm::vec4(0, 0, 1, 1));
+}
+
 TEST_F(ScratchFolder, GltfErrorsNameTheJsonPositionOrTheObject) {
     const std::string broken =
         write("b.gltf", "{\"asset\": {\"version\": \"2.0\"},\n \"scenes\": [");
