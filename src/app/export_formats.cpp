@@ -7,7 +7,7 @@
 namespace igstudio {
 
 std::span<const std::string_view> exportSuffixes() {
-    static constexpr std::array<std::string_view, 1> kSuffixes = {".ply"};
+    static constexpr std::array<std::string_view, 3> kSuffixes = {".ply", ".obj", ".stl"};
     return kSuffixes;
 }
 

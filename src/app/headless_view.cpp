@@ -12,9 +12,12 @@ namespace igstudio {
 
 HeadlessView::HeadlessView(const StateOptions& options)
     : target_(Framebuffer::Kind::Colour, options.width, options.height) {
-    applyStateOptions(viewer_, options);
+    const std::optional<RgbaImage> modelTexture = applyStateOptions(viewer_, options);
+    // --texture wins over the texture the model file names.
     if (options.textureFile) {
         renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));
+    } else if (modelTexture) {
+        renderer_.setTexture(*modelTexture);
     }
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());

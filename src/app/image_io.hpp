@@ -1,7 +1,9 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "app/model_loading.hpp"
 #include "render/image.hpp"
 
 class QImage;
@@ -21,5 +23,9 @@ void saveImage(const QImage& image, const std::string& file);
 // maxTextureSide x maxTextureSide RGBA pixels are read (Qt's own limit is 256 MB); a larger one is
 // refused naming that limit, before it is decoded.
 [[nodiscard]] RgbaImage loadImage(const std::string& file, int maxTextureSide);
+
+// The texture `model` brings: the decoded one, or its texture file read; a file that cannot be
+// read adds a warning to the model and gives none.
+[[nodiscard]] std::optional<RgbaImage> readModelTexture(LoadedModel& model);
 
 }  // namespace igstudio

@@ -21,6 +21,7 @@
 #include "app/viewer_widget.hpp"
 #include "app/window_recorder.hpp"
 #include "core/load_error.hpp"
+#include "core/mesh_writers.hpp"
 #include "core/ply/ply_writer.hpp"
 #include "scene/flatten.hpp"
 
@@ -29,9 +30,15 @@ namespace igstudio {
 namespace {
 
 constexpr const char* kPlyFilter = "PLY files (*.ply)";
+constexpr const char* kModelFilter =
+    "Models (*.ply *.obj *.stl *.off *.gltf *.glb);;PLY (*.ply);;OBJ (*.obj);;STL (*.stl);;"
+    "OFF (*.off);;glTF (*.gltf *.glb);;All files (*)";
+constexpr const char* kExportFilter = "PLY (*.ply);;OBJ (*.obj);;STL, binary (*.stl)";
 
-bool isPly(const QString& file) {
-    return QFileInfo(file).suffix().compare("ply", Qt::CaseInsensitive) == 0;
+// By suffix: a dropped file is not read before the drop is accepted.
+bool isModel(const QString& file) {
+    static const QStringList suffixes{"ply", "obj", "stl", "off", "gltf", "glb"};
+    return suffixes.contains(QFileInfo(file).suffix().toLower());
 }
 
 // By content, as the texture reader decides: a WEBP named .jpeg is an image.
@@ -47,7 +54,7 @@ QStringList openableFiles(const QMimeData* data) {
     }
     for (const QUrl& url : data->urls()) {
         const QString file = url.toLocalFile();
-        if (!file.isEmpty() && (isPly(file) || isImage(file))) {
+        if (!file.isEmpty() && (isModel(file) || isImage(file))) {
             files.append(file);
         }
     }
@@ -80,8 +87,10 @@ void MainWindow::rememberDirectory(const QString& file) {
 
 QString MainWindow::openModel(const QString& file, bool show) {
     try {
-        LoadedModel model = loadModel(file.toStdString());
-        const QString name = QString::fromStdString(model.name);
+        LoadedModel model = loadViewerModel(file.toStdString());
+        if (const std::optional<RgbaImage> texture = readModelTexture(model)) {
+            view_->setTexture(*texture);
+        }
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
         if (show) {
@@ -137,19 +146,19 @@ QString MainWindow::openTexture(const QString& file) {
 }
 
 QString MainWindow::openDroppedFile(const QString& file) {
-    if (isPly(file)) {
+    if (isModel(file)) {
         return openModel(file);
     }
     if (isImage(file)) {
         return openTexture(file);
     }
-    return fail(file + ": not a PLY model (.ply) or an image igstudio can read");
+    return fail(file +
+                ": not a model (.ply .obj .stl .off .gltf .glb) or an image igstudio can read");
 }
 
 QString MainWindow::exportPly(const QString& file) {
     try {
-        writePly(flattenItems(viewer_.currentObjectItems()), file.toStdString(),
-                 PlyFormat::BinaryLittleEndian);
+        writeMeshFile(flattenItems(viewer_.currentObjectItems()), file.toStdString(), false);
         showMessage("exported " + QString::fromStdString(viewer_.objectName()) + " to " + file);
         rememberDirectory(file);
         return {};
@@ -227,7 +236,7 @@ void MainWindow::chooseBackground() {
 
 void MainWindow::chooseModel() {
     const QString file =
-        QFileDialog::getOpenFileName(this, "Open a PLY model", lastDirectory(), kPlyFilter);
+        QFileDialog::getOpenFileName(this, "Open a model", lastDirectory(), kModelFilter);
     if (!file.isEmpty()) {
         openModel(file);
     }
@@ -255,8 +264,8 @@ void MainWindow::chooseTexture() {
 void MainWindow::chooseExport() {
     const QString suggested =
         QDir(lastDirectory()).filePath(QString::fromStdString(viewer_.objectName()) + ".ply");
-    const QString file = QFileDialog::getSaveFileName(this, "Export the current object as PLY",
-                                                      suggested, kPlyFilter);
+    const QString file = QFileDialog::getSaveFileName(
+        this, "Export the current object (PLY, OBJ or STL by suffix)", suggested, kExportFilter);
     if (!file.isEmpty()) {
         exportPly(file);
     }

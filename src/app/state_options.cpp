@@ -6,6 +6,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "app/image_io.hpp"
 #include "app/model_loading.hpp"
 #include "app/usage_error.hpp"
 
@@ -121,8 +122,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             options.transparentBackground = true;
         } else if (arg == "--no-axes") {
             options.axes = false;
-        } else if (arg == "--ply") {
-            options.plyFile = value();
+        } else if (arg == "--model" || arg == "--ply") {
+            options.modelFile = value();
         } else if (arg == "--profile") {
             options.profileFile = value();
         } else if (arg == "--axis") {
@@ -161,8 +162,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             throw UsageError("unknown option '" + arg + "'");
         }
     }
-    if (options.plyFile && options.profileFile) {
-        throw UsageError("--ply and --profile both set object 6: give one of them");
+    if (options.modelFile && options.profileFile) {
+        throw UsageError("--model (--ply) and --profile both set object 6: give one of them");
     }
     return options;
 }
@@ -193,7 +194,8 @@ std::string stateOptionsHelp() {
            "  --background-color C  #RRGGBB or R,G,B in 0..1 (default #EDEDE8)\n"
            "  --no-background     a transparent background (PNG output)\n"
            "  --no-axes           draw without the axes\n"
-           "  --ply FILE          mesh for object 6\n"
+           "  --model FILE        mesh for object 6: PLY, OBJ (+ .mtl), STL, OFF, glTF\n"
+           "                      (.gltf/.glb); --ply FILE is the same\n"
            "  --profile FILE      a profile PLY revolved into object 6\n"
            "  --axis x|y|z        axis of revolution (default y)\n"
            "  --sides N           sides of solids of revolution (default 32)\n"
@@ -203,7 +205,7 @@ std::string stateOptionsHelp() {
            "                      pick:X,Y, wait:S\n";
 }
 
-void applyStateOptions(Viewer& viewer, const StateOptions& options) {
+std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options) {
     viewer.setAxesVisible(options.axes);
     viewer.setViewportSize(options.width, options.height);
     if (options.background) {
@@ -211,8 +213,10 @@ void applyStateOptions(Viewer& viewer, const StateOptions& options) {
     }
     viewer.setTransparentBackground(options.transparentBackground);
     viewer.setSolidSides(options.sides);
-    if (options.plyFile) {
-        LoadedModel model = loadModel(*options.plyFile);
+    std::optional<RgbaImage> texture;
+    if (options.modelFile) {
+        LoadedModel model = loadViewerModel(*options.modelFile);
+        texture = readModelTexture(model);
         for (const std::string& warning : model.warnings) {
             std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
         }
@@ -223,6 +227,7 @@ void applyStateOptions(Viewer& viewer, const StateOptions& options) {
         viewer.setLoadedModel(std::move(model.mesh), std::move(model.name),
                               std::move(model.texturedMesh));
     }
+    return texture;
 }
 
 }  // namespace igstudio

@@ -4,6 +4,11 @@ file(GLOB IGSTUDIO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(igstudio_core STATIC ${IGSTUDIO_CORE_SOURCES})
 target_include_directories(igstudio_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(igstudio_core PUBLIC GLM_FORCE_XYZW_ONLY)
-# meshoptimizer makes the stand-ins of big meshes (stand_in.cpp).
+target_link_libraries(igstudio_core PUBLIC glm::glm)
+# meshoptimizer makes the stand-ins of big meshes (stand_in.cpp); OBJ and glTF are read through
+# the Debian libraries (libtinyobjloader-dev, libtinygltf-dev).
 find_package(meshoptimizer REQUIRED)
-target_link_libraries(igstudio_core PUBLIC glm::glm PRIVATE meshoptimizer::meshoptimizer)
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(igstudio_core PRIVATE meshoptimizer::meshoptimizer tinyobjloader::tinyobjloader
+                                            TinyGLTF::TinyGLTF)
