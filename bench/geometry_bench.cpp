@@ -8,7 +8,7 @@
 
 #include "bench_meshes.hpp"
 #include "core/normals.hpp"
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 #include "core/topology.hpp"
 
 namespace igstudio {

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "bench_meshes.hpp"
-#include "core/mesh_writers.hpp"
-#include "core/model_reader.hpp"
+#include "core/formats/mesh_writers.hpp"
+#include "core/formats/model_reader.hpp"
 #include "core/ply/ply_writer.hpp"
 
 namespace igstudio {

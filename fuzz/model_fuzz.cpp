@@ -8,7 +8,7 @@
 #include <span>
 #include <string>
 
-#include "core/model_reader.hpp"
+#include "core/formats/model_reader.hpp"
 #include "fuzz_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

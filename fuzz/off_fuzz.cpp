@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <span>
 
-#include "core/off_reader.hpp"
+#include "core/formats/off_reader.hpp"
 #include "fuzz_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

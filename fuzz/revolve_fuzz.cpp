@@ -12,7 +12,7 @@
 
 #include "core/load_error.hpp"
 #include "core/normals.hpp"
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 #include "core/topology.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <span>
 #include <sstream>
 
-#include "core/mesh_writers.hpp"
-#include "core/stl_reader.hpp"
+#include "core/formats/mesh_writers.hpp"
+#include "core/formats/stl_reader.hpp"
 #include "fuzz_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

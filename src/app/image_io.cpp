@@ -80,13 +80,13 @@ RgbaImage toRgbaImage(const QImage& image) {
     return result;
 }
 
-std::optional<RgbaImage> readModelTexture(LoadedModel& model) {
+std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide) {
     if (model.texture) {
         return std::move(model.texture);
     }
     if (model.textureFile) {
         try {
-            return loadImage(*model.textureFile);
+            return loadImage(*model.textureFile, maxTextureSide);
         } catch (const LoadError& error) {
             model.warnings.push_back(std::string(error.what()) + " (the model's texture)");
         }

@@ -26,6 +26,6 @@ void saveImage(const QImage& image, const std::string& file);
 
 // The texture `model` brings: the decoded one, or its texture file read; a file that cannot be
 // read adds a warning to the model and gives none.
-[[nodiscard]] std::optional<RgbaImage> readModelTexture(LoadedModel& model);
+[[nodiscard]] std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide);
 
 }  // namespace igstudio

@@ -7,9 +7,9 @@
 #include <iostream>
 #include <string>
 
+#include "core/formats/model_reader.hpp"
 #include "core/load_error.hpp"
 #include "core/mesh.hpp"
-#include "core/model_reader.hpp"
 #include "core/ply/ply_reader.hpp"
 
 namespace igstudio {

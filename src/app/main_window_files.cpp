@@ -20,8 +20,8 @@
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
 #include "app/window_recorder.hpp"
+#include "core/formats/mesh_writers.hpp"
 #include "core/load_error.hpp"
-#include "core/mesh_writers.hpp"
 #include "core/ply/ply_writer.hpp"
 #include "scene/flatten.hpp"
 
@@ -88,7 +88,8 @@ void MainWindow::rememberDirectory(const QString& file) {
 QString MainWindow::openModel(const QString& file, bool show) {
     try {
         LoadedModel model = loadViewerModel(file.toStdString());
-        if (const std::optional<RgbaImage> texture = readModelTexture(model)) {
+        if (const std::optional<RgbaImage> texture =
+                readModelTexture(model, view_->maxTextureSize())) {
             view_->setTexture(*texture);
         }
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),

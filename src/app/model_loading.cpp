@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
+#include "core/formats/model_reader.hpp"
 #include "core/load_error.hpp"
-#include "core/model_reader.hpp"
 #include "core/normals.hpp"
 #include "core/ply/ply_reader.hpp"
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 
 namespace igstudio {
 

@@ -9,6 +9,7 @@
 #include "app/image_io.hpp"
 #include "app/model_loading.hpp"
 #include "app/usage_error.hpp"
+#include "render/texture.hpp"
 
 namespace igstudio {
 
@@ -216,7 +217,8 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     std::optional<RgbaImage> texture;
     if (options.modelFile) {
         LoadedModel model = loadViewerModel(*options.modelFile);
-        texture = readModelTexture(model);
+        // Without a GL context (export) this is the usual limit, 16384.
+        texture = readModelTexture(model, maxTextureSize());
         for (const std::string& warning : model.warnings) {
             std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
         }

@@ -1,6 +1,7 @@
-# core: meshes, primitives, revolution, normals, PLY I/O. Plain C++: no Qt, no GL.
+# core: meshes, primitives, revolution, normals, model file I/O. Plain C++: no Qt, no GL.
 file(GLOB IGSTUDIO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/ply/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/ply/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/formats/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/revolution/*.cpp)
 add_library(igstudio_core STATIC ${IGSTUDIO_CORE_SOURCES})
 target_include_directories(igstudio_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(igstudio_core PUBLIC GLM_FORCE_XYZW_ONLY)

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "core/normals.hpp"
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 
 namespace igstudio {
 namespace {

@@ -166,7 +166,7 @@ TEST_F(CliTest, EmptyOutputsUnknownSuffixesAndMisspeltOptionsAreUsageErrors) {
     }
     for (const std::string name : {"out.png", "out", "out.ply.txt"}) {
         EXPECT_TRUE(
-            failedWith(igstudio({"export", "-o", path(name)}), 2, {path(name), "(known: .ply)"}))
+            failedWith(igstudio({"export", "-o", path(name)}), 2, {path(name), "(known: .ply, .obj, .stl)"}))
             << name;
         EXPECT_FALSE(std::filesystem::exists(path(name))) << name;
     }

@@ -96,7 +96,7 @@ TEST_F(ModelFormatsCli, ExportWritesTheFormatItsSuffixNames) {
     const ProcessResult info = igstudio({"info", path("ant.stl")});
     EXPECT_NE(info.out.find("type: STL\nformat: binary_little_endian\n"), std::string::npos);
     const ProcessResult bad = igstudio({"export", "--model", kAnt, "-o", path("ant.fbx")});
-    EXPECT_TRUE(failedWith(bad, 1, {"ant.fbx", ".ply, .obj or .stl"}));
+    EXPECT_TRUE(failedWith(bad, 2, {"ant.fbx", "(known: .ply, .obj, .stl)"}));
 }
 
 TEST_F(ModelFormatsCli, BadFilesExitOneNamingTheLineByteOrJsonPosition) {

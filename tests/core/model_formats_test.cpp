@@ -9,12 +9,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/formats/mesh_writers.hpp"
+#include "core/formats/model_reader.hpp"
+#include "core/formats/obj_reader.hpp"
+#include "core/formats/off_reader.hpp"
+#include "core/formats/stl_reader.hpp"
 #include "core/load_error.hpp"
-#include "core/mesh_writers.hpp"
-#include "core/model_reader.hpp"
-#include "core/obj_reader.hpp"
-#include "core/off_reader.hpp"
-#include "core/stl_reader.hpp"
 
 namespace igstudio {
 namespace {

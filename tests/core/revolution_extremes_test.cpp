@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/load_error.hpp"
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 
 namespace igstudio {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "core/load_error.hpp"
 #include "core/ply/ply_reader.hpp"
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 #include "solid_checks.hpp"
 
 namespace igstudio {

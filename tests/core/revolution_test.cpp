@@ -1,4 +1,4 @@
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 
 #include <gtest/gtest.h>
 

@@ -160,9 +160,9 @@ class FaultWindowTest : public QObject {
         QCOMPARE(window_->openModel(model), QString());
         QTest::keyClick(window_->view(), Qt::Key_6);
         const QImage before = frame();
-        put(model, "solid cube\n");  // rewritten by another program since
+        put(model, "solid cube\n");  // rewritten by another program since: an STL cut short
         const QString message = window_->reopenLastModel();
-        QCOMPARE(message, model + ": line 1: not a PLY file: the first line must be 'ply'");
+        QCOMPARE(message, model + ": line 2: the file ends before 'endsolid'");
         QCOMPARE(window_->message(), message);
         QCOMPARE(test::differingPixels(before, frame()), 0);
     }

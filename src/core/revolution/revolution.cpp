@@ -1,4 +1,4 @@
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/load_error.hpp"
-#include "core/revolution_profile.hpp"
+#include "core/revolution/revolution_profile.hpp"
 
 namespace igstudio {
 namespace {

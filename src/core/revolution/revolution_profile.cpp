@@ -1,4 +1,4 @@
-#include "core/revolution_profile.hpp"
+#include "core/revolution/revolution_profile.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "core/load_error.hpp"
-#include "core/revolution_crossing.hpp"
+#include "core/revolution/revolution_crossing.hpp"
 
 namespace igstudio {
 

@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "core/revolution_profile.hpp"
+#include "core/revolution/revolution_profile.hpp"
 
 namespace igstudio {
 

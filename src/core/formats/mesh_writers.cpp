@@ -1,4 +1,4 @@
-#include "core/mesh_writers.hpp"
+#include "core/formats/mesh_writers.hpp"
 
 #include <algorithm>
 #include <bit>

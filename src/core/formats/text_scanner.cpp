@@ -1,4 +1,4 @@
-#include "core/text_scanner.hpp"
+#include "core/formats/text_scanner.hpp"
 
 #include <charconv>
 #include <cmath>

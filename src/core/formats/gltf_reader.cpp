@@ -1,4 +1,4 @@
-#include "core/gltf_reader.hpp"
+#include "core/formats/gltf_reader.hpp"
 
 #include <tiny_gltf.h>
 

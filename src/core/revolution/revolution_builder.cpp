@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "core/load_error.hpp"
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 
 namespace igstudio {
 namespace {

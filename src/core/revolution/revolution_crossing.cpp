@@ -1,4 +1,4 @@
-#include "core/revolution_crossing.hpp"
+#include "core/revolution/revolution_crossing.hpp"
 
 #include <algorithm>
 #include <cmath>

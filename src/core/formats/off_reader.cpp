@@ -1,10 +1,10 @@
-#include "core/off_reader.hpp"
+#include "core/formats/off_reader.hpp"
 
 #include <algorithm>
 #include <optional>
 #include <string_view>
 
-#include "core/text_scanner.hpp"
+#include "core/formats/text_scanner.hpp"
 
 namespace igstudio {
 namespace {

@@ -1,16 +1,16 @@
-#include "core/model_reader.hpp"
+#include "core/formats/model_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <string_view>
 
-#include "core/gltf_reader.hpp"
+#include "core/formats/gltf_reader.hpp"
+#include "core/formats/obj_reader.hpp"
+#include "core/formats/off_reader.hpp"
+#include "core/formats/stl_reader.hpp"
 #include "core/load_error.hpp"
-#include "core/obj_reader.hpp"
-#include "core/off_reader.hpp"
 #include "core/ply/ply_mapped_file.hpp"
 #include "core/ply/ply_reader.hpp"
-#include "core/stl_reader.hpp"
 
 namespace igstudio {
 namespace {
@@ -137,6 +137,14 @@ ModelReadResult loadModel(const std::filesystem::path& file) {
         const MappedFile mapped(file);
         if (!startsWithPly(mapped.bytes())) {
             return readBytes(mapped.bytes(), source);
+        }
+        if (!mapped.isMapping()) {
+            // A pipe or a device: already read, as far as its header declares, and it cannot
+            // be read again.
+            PlyReadResult ply = readPlyFromMemory(mapped.bytes(), source);
+            ply.warnings.insert(ply.warnings.begin(), mapped.warnings().begin(),
+                                mapped.warnings().end());
+            return fromPly(std::move(ply));
         }
     }
     // PLY reads its file itself: threads and block reads from the open file.

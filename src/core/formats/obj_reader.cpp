@@ -1,4 +1,4 @@
-#include "core/obj_reader.hpp"
+#include "core/formats/obj_reader.hpp"
 
 #include <tiny_obj_loader.h>
 
@@ -8,9 +8,9 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "core/formats/span_stream.hpp"
+#include "core/formats/text_scanner.hpp"
 #include "core/load_error.hpp"
-#include "core/span_stream.hpp"
-#include "core/text_scanner.hpp"
 
 namespace igstudio {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/revolution.hpp"
+#include "core/revolution/revolution.hpp"
 
 namespace igstudio {
 

@@ -1,11 +1,11 @@
-#include "core/stl_reader.hpp"
+#include "core/formats/stl_reader.hpp"
 
 #include <cmath>
 #include <cstring>
 #include <string_view>
 
-#include "core/position_welder.hpp"
-#include "core/text_scanner.hpp"
+#include "core/formats/position_welder.hpp"
+#include "core/formats/text_scanner.hpp"
 
 namespace igstudio {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/position_welder.hpp"
+#include "core/formats/position_welder.hpp"
 
 #include <algorithm>
 #include <bit>

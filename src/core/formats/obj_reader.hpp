@@ -4,7 +4,7 @@
 #include <span>
 #include <string>
 
-#include "core/model_reader.hpp"
+#include "core/formats/model_reader.hpp"
 
 namespace igstudio {
 
