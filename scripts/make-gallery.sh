@@ -30,17 +30,29 @@ picture p1-tetrahedron-lines "1 f l p"
 picture p2-sphere-wireframe "5 l F4"
 picture p2-cone-cylinder-lit "4 F3 Up Up"
 picture p2-ply-beethoven "6 F4" --ply "$models/meshes/beethoven.ply"
+picture p2-point-cloud "6" --model "$models/clouds/frog_points.ply"
+picture p2-obj-textured "6 F5 Up Left" --model "$models/formats/chess_cube.obj"
 picture p2-revolved-pawn "6 l F4" --profile "$models/profiles/peon.ply" --sides 24
-picture p3-crane "7 F4 q q q q q q s s s s z z z z PgUp PgUp PgUp PgUp PgUp Up"
+picture p3-crane "7 F4 q q q q q q s s s s z z z z Up"
 picture p4-flat-shading "5 F3"
 picture p4-gouraud-shading "5 F4"
 picture p4-material "3 F4 m Up"
 picture p4-phong "5 F8 m m"
 picture p4-textured-board "8 F5 Up Up" --texture "$models/textures/chess.jpg"
 picture p4-textured-sphere "5 F7" --texture "$models/textures/UV.jpg"
+picture p4-vertex-colours "6 F4 Up Left" --model "$models/formats/kd_cube.obj"
+picture p4-transparent-background "5 F7" --no-axes --no-background --texture "$models/textures/UV.jpg"
 picture p5-parallel-projection "2 v Left Up"
 picture p5-array-pick "2 9 pick:320,240 Left"
-picture viewer-help-overlay "7 F4 PgUp PgUp PgUp h"
+picture p5-panned "6 F4 pan:150,40" --model "$models/meshes/cow.ply"
+picture viewer-help-overlay "7 F4 h"
+
+# A turntable of the working crane, as a looping GIF (igstudio record, encoded by ffmpeg).
+if command -v ffmpeg >/dev/null; then
+  "$binary" record --size 400x300 --seconds 4 --fps 10 --turntable --keys "7 a F4" \
+    -o "$out/p3-crane-turntable.gif" >/dev/null
+  echo "$out/p3-crane-turntable.gif"
+fi
 
 # The whole window (panel, status line), when a virtual X server and its tools are there. It
 # starts with fresh settings, so nothing the user opened before shows up.
@@ -55,7 +67,7 @@ window_picture() {
       sleep 0.1
     done
     xdotool windowsize --sync "$window" 1180 800 windowmove --sync "$window" 0 0
-    xdotool key --window "$window" 7 F4 q q q q s s s z z Prior Prior Prior Prior Up 2>/dev/null
+    xdotool key --window "$window" 7 F4 q q q q s s s z z Up 2>/dev/null
     sleep 1
     import -window root "$2"
     kill $app' _ "$binary" "$out/viewer-window.png"
