@@ -4,11 +4,11 @@
 #include <iostream>
 #include <memory>
 
+#include "app/command_failure.hpp"
 #include "app/export_formats.hpp"
 #include "app/state_options.hpp"
 #include "app/usage_error.hpp"
 #include "core/formats/mesh_writers.hpp"
-#include "core/load_error.hpp"
 #include "core/ply/ply_writer.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
@@ -67,7 +67,7 @@ int runExportCommand(const std::vector<std::string>& args) {
         std::cerr << "igstudio: " << unknownExportSuffixMessage(*options.output) << "\n" << kUsage;
         return 2;
     }
-    try {
+    return exitStatusOf([&] {
         Viewer viewer;
         static_cast<void>(applyStateOptions(viewer, options));
         LazyPicker picker(options);
@@ -77,11 +77,7 @@ int runExportCommand(const std::vector<std::string>& args) {
         const Mesh mesh = flattenItems(viewer.currentObjectItems());
         writeMeshFile(mesh, *options.output, options.ascii);
         return 0;
-    } catch (const std::exception& error) {
-        const std::string text = error.what();
-        std::cerr << (text.starts_with("igstudio:") ? "" : "igstudio: ") << text << "\n";
-        return 1;
-    }
+    });
 }
 
 }  // namespace igstudio

@@ -33,6 +33,12 @@ void HeadlessView::draw(const Frame& frame) {
     renderer_.render(frame, target_.width(), target_.height(), target_.id());
 }
 
+void HeadlessView::reportGlErrors() {
+    for (const std::string& error : renderer_.takeErrors()) {
+        std::cerr << "igstudio: " << error << "\n";
+    }
+}
+
 RgbaImage HeadlessView::read() const {
     RgbaImage image = target_.readColour();
     if (viewer_.transparentBackground()) {

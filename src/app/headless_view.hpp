@@ -24,8 +24,8 @@ class HeadlessView {
     // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
     // background is transparent.
     [[nodiscard]] RgbaImage read() const;
-    // GL errors the renderer met, as messages.
-    [[nodiscard]] std::vector<std::string> takeErrors() { return renderer_.takeErrors(); }
+    // Prints the GL errors the renderer met on stderr, one `igstudio:` line each.
+    void reportGlErrors();
 
   private:
     Viewer viewer_;

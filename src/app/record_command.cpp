@@ -8,11 +8,11 @@
 #include <iostream>
 #include <optional>
 
+#include "app/command_failure.hpp"
 #include "app/headless_view.hpp"
 #include "app/state_options.hpp"
 #include "app/usage_error.hpp"
 #include "app/video_encoder.hpp"
-#include "core/load_error.hpp"
 
 namespace igstudio {
 
@@ -131,7 +131,7 @@ int runRecordCommand(const std::vector<std::string>& args) {
         std::cerr << "igstudio: " << usageError << "\n" << kUsage;
         return 2;
     }
-    try {
+    return exitStatusOf([&] {
         HeadlessView view(options);
         Viewer& viewer = view.viewer();
         const int frames = std::max(1, static_cast<int>(frameCount));
@@ -150,18 +150,9 @@ int runRecordCommand(const std::vector<std::string>& args) {
             progress.frameDone(k + 1);
         }
         encoder.finish();
-        for (const std::string& error : view.takeErrors()) {
-            std::cerr << "igstudio: " << error << "\n";
-        }
+        view.reportGlErrors();
         return 0;
-    } catch (const LoadError& error) {
-        std::cerr << "igstudio: " << error.what() << "\n";
-        return 1;
-    } catch (const std::exception& error) {
-        const std::string text = error.what();
-        std::cerr << (text.starts_with("igstudio:") ? "" : "igstudio: ") << text << "\n";
-        return 1;
-    }
+    });
 }
 
 }  // namespace igstudio

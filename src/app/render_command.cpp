@@ -4,10 +4,10 @@
 #include <chrono>
 #include <iostream>
 
+#include "app/command_failure.hpp"
 #include "app/headless_view.hpp"
 #include "app/image_io.hpp"
 #include "app/state_options.hpp"
-#include "core/load_error.hpp"
 #include "render/render_sync.hpp"
 
 namespace igstudio {
@@ -34,7 +34,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
             parseCommandOptions(args, true, false, kUsage, "render needs -o OUT.png", options)) {
         return *done;
     }
-    try {
+    return exitStatusOf([&] {
         HeadlessView view(options);
         const Frame frame = view.viewer().buildFrame();
         const int count = options.frames.value_or(1);
@@ -47,22 +47,13 @@ int runRenderCommand(const std::vector<std::string>& args) {
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count());
         }
-        for (const std::string& error : view.takeErrors()) {
-            std::cerr << "igstudio: " << error << "\n";
-        }
+        view.reportGlErrors();
         saveImage(view.read(), *options.output);
         if (options.frames) {
             printFrameTimes(times);
         }
         return 0;
-    } catch (const LoadError& error) {
-        std::cerr << "igstudio: " << error.what() << "\n";
-        return 1;
-    } catch (const std::exception& error) {
-        const std::string text = error.what();
-        std::cerr << (text.starts_with("igstudio:") ? "" : "igstudio: ") << text << "\n";
-        return 1;
-    }
+    });
 }
 
 }  // namespace igstudio
