@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "core/load_error.hpp"
 #include "core/ply/ply_reader.hpp"
@@ -24,6 +25,11 @@ std::string errorOf(const std::string& text) {
 const std::string kXyz =
     "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
     "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+
+// The warnings of a file that loads.
+std::vector<std::string> warningsOf(const std::string& text) {
+    return readPlyFromMemory({text.data(), text.size()}, "bad.ply").warnings;
+}
 
 std::string binaryXyz(std::size_t vertices, std::size_t faces) {
     return "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(vertices) +
@@ -194,9 +200,17 @@ TEST(PlyErrors, AsciiTruncatedAndTrailingData) {
     EXPECT_EQ(errorOf(kXyz + "0 0 0\n"),
               "bad.ply: line 11: vertex 1: unexpected end of file: 1 more line of element "
               "vertex expected (line 3 declares 2 vertex, more than the file can hold)");
-    EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 1 1\n3 0 1 0\n\n  \n3 0 1 0\n"),
-              "bad.ply: line 15: trailing data after the last element: '3'");
-    EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 1 1\n3 0 1 0\n\n\r\n  \n"), "loaded");
+    // Issue 18: lines after the last element are not read; they start on line 13.
+    const std::string body = kXyz + "0 0 0\n1 1 1\n3 0 1 0\n";
+    EXPECT_EQ(warningsOf(body + "\n  \n3 0 1 0\n"),
+              std::vector<std::string>{"bad.ply: byte " + std::to_string(body.size()) +
+                                       " (line 13): 12 bytes after the last element the header "
+                                       "declares were not read"});
+    EXPECT_EQ(warningsOf(body + std::string(1, '\0')),
+              std::vector<std::string>{"bad.ply: byte " + std::to_string(body.size()) +
+                                       " (line 13): 1 byte after the last element the header "
+                                       "declares was not read"});
+    EXPECT_TRUE(warningsOf(body + "\n\r\n  \n").empty());  // blank lines are no data
     EXPECT_EQ(errorOf(kXyz + "0 0 0\n1 1 1\n-1 0 1 0\n"),
               "bad.ply: line 12: face 0: value '-1' is out of range for uint8 "
               "(property vertex_indices)");
@@ -250,15 +264,18 @@ TEST(PlyErrors, BinaryTruncatedListsAndTrailingData) {
     std::string triangle = "\x03";
     triangle += std::string(12, '\0');
     EXPECT_EQ(errorOf(header + vertices + triangle), "loaded");
-    EXPECT_EQ(errorOf(header + vertices + triangle + "abc"),
-              "bad.ply: byte " + std::to_string(body + 37) +
-                  ": 3 bytes of trailing data after the last element");
-    EXPECT_EQ(errorOf(header + vertices + triangle + "\n\n"),
-              "bad.ply: byte " + std::to_string(body + 37) +
-                  ": 2 bytes of trailing data after the last element");
-    EXPECT_EQ(errorOf(header + vertices + triangle + " "),
-              "bad.ply: byte " + std::to_string(body + 37) +
-                  ": 1 bytes of trailing data after the last element");
+    // Issue 18: bytes after the last element are not read, and said so once.
+    const std::string model = header + vertices + triangle;
+    const std::string notRead = " after the last element the header declares ";
+    EXPECT_EQ(warningsOf(model + "abc"),
+              std::vector<std::string>{"bad.ply: byte " + std::to_string(body + 37) + ": 3 bytes" +
+                                       notRead + "were not read"});
+    EXPECT_EQ(warningsOf(model + "\n\n"),
+              std::vector<std::string>{"bad.ply: byte " + std::to_string(body + 37) + ": 2 bytes" +
+                                       notRead + "were not read"});
+    EXPECT_EQ(warningsOf(model + " "),
+              std::vector<std::string>{"bad.ply: byte " + std::to_string(body + 37) + ": 1 byte" +
+                                       notRead + "was not read"});
     std::string negative =
         "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
         "property float x\nproperty float y\nproperty float z\n"

@@ -30,25 +30,12 @@
 #include "core/ply/ply_reader.hpp"
 #include "core/ply/ply_writer.hpp"
 #include "ply_test_file.hpp"
+#include "temporary_file.hpp"
 
 namespace igstudio {
 namespace {
 
-class TemporaryFile {
-  public:
-    explicit TemporaryFile(const std::string& bytes)
-        : path_(std::filesystem::temp_directory_path() /
-                ("igstudio_mapped_read_" + std::to_string(getpid()) + ".ply")) {
-        std::ofstream(path_, std::ios::binary) << bytes;
-    }
-    ~TemporaryFile() { std::filesystem::remove(path_); }
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-    [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
-  private:
-    std::filesystem::path path_;
-};
+using test::TemporaryFile;
 
 // `size` bytes that differ from page to page and within each page, so that a byte read from
 // the wrong place shows.

@@ -319,8 +319,12 @@ TEST(PlyThreads, BinaryPointSetsReadTheSameOnAnyThreads) {
         const PlyReadResult read = loadWith(noFaces, threads);
         EXPECT_EQ(read.mesh.vertexCount(), 3000U);
         EXPECT_EQ(read.mesh.triangleCount(), 0U);
-        EXPECT_NE(errorWith(noFaces + "abc", threads).find("3 bytes of trailing data"),
-                  std::string::npos);
+        const PlyReadResult trailing = loadWith(noFaces + "abc", threads);
+        EXPECT_EQ(trailing.mesh.positions, read.mesh.positions);
+        EXPECT_EQ(trailing.warnings,
+                  std::vector<std::string>{"big.ply: byte " + std::to_string(noFaces.size()) +
+                                           ": 3 bytes after the last element the header "
+                                           "declares were not read"});
     }
 }
 
@@ -341,9 +345,20 @@ TEST(PlyThreads, BinaryPolygonsOnTheirOwnThreadReportTheFirstErrorInTheFile) {
     const std::string facesOnly = errorWith(truncated, 1);
     EXPECT_NE(facesOnly.find("face 4999"), std::string::npos) << facesOnly;
     EXPECT_EQ(errorWith(truncated, 2), facesOnly);
-    const std::string trailing = good + "x";
-    EXPECT_EQ(errorWith(trailing, 2), errorWith(trailing, 1));
-    EXPECT_NE(errorWith(trailing, 2).find("1 bytes of trailing data"), std::string::npos);
+    // Bytes after the last face are no error, but still after a vertex's.
+    const std::string trailing = both + "x";
+    EXPECT_EQ(errorWith(trailing, 1), errorWith(both, 1));
+    EXPECT_EQ(errorWith(trailing, 2), errorWith(both, 1));
+    const std::string goodThenX = good + "x";
+    const PlyReadResult whole = loadWith(good, 1);
+    for (unsigned threads : {1U, 2U}) {
+        const PlyReadResult read = loadWith(goodThenX, threads);
+        EXPECT_EQ(read.mesh.triangles, whole.mesh.triangles);
+        ASSERT_EQ(read.warnings.size(), whole.warnings.size() + 1);
+        EXPECT_EQ(read.warnings[0], "big.ply: byte " + std::to_string(good.size()) +
+                                        ": 1 byte after the last element the header declares "
+                                        "was not read");
+    }
 }
 
 }  // namespace

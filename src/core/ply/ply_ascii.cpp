@@ -72,6 +72,31 @@ AsciiSplit chooseSplit(std::size_t bodyBytes, unsigned requested, std::size_t mi
     return {threads, threads == 1 ? 1 : std::min(bySize, chunks)};
 }
 
+// What one chunk saw after the last element.
+struct ChunkTrailing {
+    std::optional<std::size_t> begin;  // offset into the chunk
+    bool text = false;
+};
+
+// Lines after the last element that are not all blank: where they start, for the warning.
+void noteTrailingBytes(const PlyBodyContext& context, const std::vector<const char*>& bounds,
+                       const std::vector<ChunkTrailing>& chunks, std::uint64_t linesToRead) {
+    const bool text = std::any_of(chunks.begin(), chunks.end(),
+                                  [](const ChunkTrailing& chunk) { return chunk.text; });
+    if (!text || context.trailing == nullptr) {
+        return;
+    }
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+        if (chunks[k].begin) {
+            const auto offset =
+                static_cast<std::size_t>(bounds[k] - context.bytes.data()) + *chunks[k].begin;
+            *context.trailing =
+                PlyTrailingBytes{offset, context.header.headerLines + linesToRead + 1};
+            return;
+        }
+    }
+}
+
 }  // namespace
 
 FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& threading) {
@@ -139,6 +164,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
     const std::uint64_t faceEnd = face == kNoIndex ? 0 : firstLines[face + 1];
     std::vector<std::optional<TriangleSink>> sinks(chunks);
     std::vector<std::exception_ptr> errors(chunks);
+    std::vector<ChunkTrailing> trailing(chunks);
     auto job = [&](std::size_t k, std::size_t worker) {
         const auto size = static_cast<std::size_t>(bounds[k + 1] - bounds[k]);
         const char* begin = nullptr;
@@ -166,6 +192,7 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
             AsciiChunk chunk(context, firstLines, linesToRead, begin, begin + size, firstLine,
                              k + 1 == chunks, !copyChunks, *sinks[k]);
             chunk.parse();
+            trailing[k] = {chunk.trailingBegin(), chunk.hasTrailingText()};
         } catch (...) {
             errors[k] = std::current_exception();
         }
@@ -177,6 +204,8 @@ FaceDropStats readAsciiBody(const PlyBodyContext& context, const PlyThreading& t
             std::rethrow_exception(error);
         }
     }
+
+    noteTrailingBytes(context, bounds, trailing, linesToRead);
 
     std::vector<TriangleSink> finished;
     finished.reserve(chunks);

@@ -44,6 +44,7 @@ AsciiChunk::AsciiChunk(const PlyBodyContext& context,
     : context_(context),
       elementFirstLines_(elementFirstLines),
       linesToRead_(linesToRead),
+      begin_(begin),
       p_(begin),
       end_(end),
       line_(firstLine),
@@ -293,16 +294,16 @@ void AsciiChunk::finishLine() {
     ++p_;
 }
 
+// The lines after the last element are not the model's: they are only looked at for a byte
+// that is not blank, up to the first one, never parsed.
 void AsciiChunk::checkTrailing() {
-    std::uint64_t extraLines = 0;
+    if (line_ == linesToRead_) {
+        trailingBegin_ = static_cast<std::size_t>(p_ - begin_);
+    }
     for (; p_ < end_; ++p_) {
-        if (*p_ == '\n') {
-            ++extraLines;
-        } else if (!isLineBlank(*p_)) {
-            line_ += extraLines;
-            element_ = context_.header.elements.size();
-            fail(*p_ == '\0' ? std::string("NUL byte after the last element")
-                             : "trailing data after the last element: " + quoteToken(p_, end_));
+        if (*p_ != '\n' && !isLineBlank(*p_)) {
+            trailingText_ = true;
+            return;
         }
     }
 }

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -14,7 +15,8 @@ namespace igstudio {
 // Parses a run of whole lines of an ascii body. `firstLine` is the body line (0-based) the run
 // starts at, which with the header's counts tells which element each line belongs to.
 // `elementFirstLines` has one entry per element plus the total; lines from `linesToRead` on
-// must be blank. The run that ends the file also reports missing lines. `inMapping`: the run's
+// are not parsed: the run only notes where they start and whether any of them is not blank.
+// The run that ends the file also reports missing lines. `inMapping`: the run's
 // bytes are those of the context's mapping, whose pages may be given back as it goes.
 class AsciiChunk {
   public:
@@ -23,6 +25,14 @@ class AsciiChunk {
                std::uint64_t firstLine, bool endsFile, bool inMapping, TriangleSink& sink);
 
     void parse();
+
+    // Where the lines after the last element start, as an offset into the run, when this run
+    // reached the end of the last element; nullopt otherwise. A run that ends right at it
+    // and the run after, which starts there, both give the same byte of the file.
+    [[nodiscard]] std::optional<std::size_t> trailingBegin() const { return trailingBegin_; }
+    // Whether the run holds a byte after the last element that is not blank (a space, tab,
+    // carriage return or line break); blank lines there are fine and not reported.
+    [[nodiscard]] bool hasTrailingText() const { return trailingText_; }
 
   private:
     void parseLine();
@@ -61,6 +71,7 @@ class AsciiChunk {
     const PlyBodyContext& context_;
     std::span<const std::uint64_t> elementFirstLines_;
     std::uint64_t linesToRead_;
+    const char* begin_;
     const char* p_;
     const char* end_;
     std::uint64_t line_;  // body line being parsed
@@ -74,6 +85,8 @@ class AsciiChunk {
     std::uint64_t instance_ = 0;
     std::size_t values_ = 0;  // values read so far on this line
     std::vector<std::int64_t> polygon_;
+    std::optional<std::size_t> trailingBegin_;
+    bool trailingText_ = false;
 };
 
 }  // namespace igstudio

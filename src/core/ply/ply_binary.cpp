@@ -63,8 +63,8 @@ class BinaryReader {
         readElements(0, element, context_.header.dataOffset, std::nullopt);
     }
 
-    // Reads `element` and all after it, `element` starting at byte `begin`, and checks that
-    // nothing follows them. Tells `filledBytes`, if given, how far into the triangle array
+    // Reads `element` and all after it, `element` starting at byte `begin`, and notes where
+    // any bytes after them start. Tells `filledBytes`, if given, how far into the triangle array
     // it has written.
     void readFrom(std::size_t element, std::size_t begin,
                   std::atomic<std::size_t>* filledBytes = nullptr) {
@@ -123,13 +123,9 @@ class BinaryReader {
                 skipElement();
             }
         }
-        const bool oneNewline = size_ - position_ == 1 && context_.bytes[position_] == '\n';
-        if (last == elements.size() && oneNewline && context_.trailingNewline != nullptr) {
-            *context_.trailingNewline = true;
-        } else if (last == elements.size() && position_ != size_) {
-            element_ = elements.size();
-            fail(position_, std::to_string(size_ - position_) +
-                                " bytes of trailing data after the last element");
+        // What follows the last element is not the model's: never read, only reported.
+        if (last == elements.size() && position_ != size_ && context_.trailing != nullptr) {
+            *context_.trailing = PlyTrailingBytes{position_, 0};
         }
     }
 

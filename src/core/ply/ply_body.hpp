@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ namespace igstudio {
 struct PlyThreading {
     unsigned threads = 0;  // 0: as many as the machine has
     std::size_t minBytesPerThread = std::size_t{4} << 20;
+};
+
+// Where the bytes after the last element start: the file's byte, and for ascii its line
+// (1-based, in the file); 0 for binary bodies, which have no lines.
+struct PlyTrailingBytes {
+    std::size_t offset = 0;
+    std::uint64_t line = 0;
 };
 
 // What a body reader needs: the whole file, what the header said, where values go. The mesh
@@ -42,9 +50,9 @@ struct PlyBodyContext {
     // The number the faces give the first vertex: 0, or 1 when a first read found the file
     // counting from 1 (numbersVerticesFromOne).
     std::uint32_t indexBase = 0;
-    // Set by a binary reader when the only bytes after the last element are one newline, which
-    // text tools add: a warning, not an error. Null: that newline is an error too.
-    bool* trailingNewline = nullptr;
+    // Set by the body reader when bytes follow the last element the header declares (ascii:
+    // not only blank lines): they are not read, and readBytes warns about them once.
+    std::optional<PlyTrailingBytes>* trailing = nullptr;
 };
 
 // First touch of the vertex arrays, within the capacity already reserved.

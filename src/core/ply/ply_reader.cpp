@@ -1,5 +1,9 @@
 #include "core/ply/ply_reader.hpp"
 
+#include <optional>
+#include <span>
+#include <string>
+
 #include "core/load_error.hpp"
 #include "core/ply/ply_ascii.hpp"
 #include "core/ply/ply_binary.hpp"
@@ -39,6 +43,24 @@ std::string shortageNote(const PlyHeader& header, std::size_t element) {
            ", more than the file can hold)";
 }
 
+// Bytes after the last element are not read: one warning that says where they start and how
+// many there are. Most often a text tool's newline, or a face more than the header counts.
+std::string trailingWarning(std::span<const char> bytes, const std::string& source,
+                            const PlyTrailingBytes& trailing) {
+    const std::size_t ignored = bytes.size() - trailing.offset;
+    if (trailing.line == 0 && ignored == 1 && bytes[trailing.offset] == '\n') {
+        return source + ": ignored one newline after the binary body (byte " +
+               std::to_string(trailing.offset) + "); a binary PLY file ends with its last element";
+    }
+    std::string where = source + ": byte " + std::to_string(trailing.offset);
+    if (trailing.line != 0) {
+        where += " (line " + std::to_string(trailing.line) + ")";
+    }
+    return where + ": " + std::to_string(ignored) + (ignored == 1 ? " byte" : " bytes") +
+           " after the last element the header declares " + (ignored == 1 ? "was" : "were") +
+           " not read";
+}
+
 FaceDropStats readBody(const PlyBodyContext& context, const PlyReadOptions& options,
                        const PlyCapacity& capacity) {
     const bool ascii = context.header.format == PlyFormat::Ascii;
@@ -76,12 +98,12 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
             : static_cast<std::size_t>(capacity.instances[layout.faceElement]);
     reserveMesh(layout, vertexSlots, triangleSlots, options.verticesOnly, result.mesh);
 
-    bool trailingNewline = false;
+    std::optional<PlyTrailingBytes> trailing;
     const PlyBodyContext context{
         bytes,          header,        layout,
         sourceName,     result.mesh,   PlyMeshTarget(result.mesh, layout, vertexSlots),
         vertexSlots,    triangleSlots, options.verticesOnly,
-        fileDescriptor, indexBase,     &trailingNewline};
+        fileDescriptor, indexBase,     &trailing};
     const FaceDropStats dropped = readBody(context, options, capacity);
     if (indexBase == 0 && numbersVerticesFromOne(dropped, result.mesh.triangles)) {
         // Rare enough (a few course files) that reading the body again costs nothing that
@@ -102,10 +124,8 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
         result.warnings.push_back(sourceName +
                                   ": skipped a UTF-8 byte order mark before 'ply' (bytes 0-2)");
     }
-    if (trailingNewline) {
-        result.warnings.push_back(
-            sourceName + ": ignored one newline after the binary body (byte " +
-            std::to_string(bytes.size() - 1) + "); a binary PLY file ends with its last element");
+    if (trailing) {
+        result.warnings.push_back(trailingWarning(bytes, sourceName, *trailing));
     }
 
     if (layout.faceElement != kNoIndex) {
