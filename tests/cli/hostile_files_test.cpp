@@ -205,6 +205,33 @@ TEST_F(CliTest, FacesPastTheVerticesAreDroppedWithALocatedWarning) {
     }
 }
 
+// Issue 18: bytes after the last element (here a face the header does not count, then
+// binary garbage) are not read; the model loads as declared, with one located warning.
+TEST_F(CliTest, BytesAfterTheLastElementAreOneWarning) {
+    struct Case {
+        std::string model;
+        std::string after;
+        std::string line;  // where the bytes after start, for ascii
+    };
+    const std::vector<Case> cases = {
+        {header("ascii", "3", "1") + kTriangle + "3 0 1 2\n", "3 2 1 0\n", " (line 14)"},
+        {header("binary_little_endian", "3", "1") + kBinaryTriangle + "\x03" +
+             bytesOf<int>({0, 1, 2}),
+         std::string("\0\xff\n\x03", 4), ""},
+    };
+    for (const Case& c : cases) {
+        const std::string file = write("trailing.ply", c.model + c.after);
+        const ProcessResult result = igstudio({"info", file});
+        EXPECT_TRUE(result.exited && result.exitCode == 0) << result.err;
+        EXPECT_NE(result.out.find("triangles: 1\n"), std::string::npos) << result.out;
+        EXPECT_EQ(result.err, "igstudio: warning: " + file + ": byte " +
+                                  std::to_string(c.model.size()) + c.line + ": " +
+                                  std::to_string(c.after.size()) +
+                                  " bytes after the last element the header declares were not "
+                                  "read\n");
+    }
+}
+
 // Files that are not files: each command names the path and says why.
 TEST_F(CliTest, MissingFileAndDirectory) {
     const std::string missing = path("missing.ply");

@@ -247,6 +247,28 @@ TEST_F(FaultTest, AFinitePipeReadsLikeTheFile) {
     }
 }
 
+// A pipe that ends soon after the model is judged like the file: bytes after the last
+// element are not read, and said so once.
+TEST_F(FaultTest, AFinitePipeWithBytesAfterTheModelWarnsLikeTheFile) {
+    for (PlyFormat format : {PlyFormat::Ascii, PlyFormat::BinaryLittleEndian}) {
+        const Mesh grid = makeWavyGrid(20);
+        const std::string file = writePlyToString(grid, format);
+        const Feeder feeder(file + "3 0 1 2\n", "");
+        const PlyReadResult result = readPly(feeder.path());
+        EXPECT_EQ(result.mesh.positions, grid.positions);
+        EXPECT_EQ(result.mesh.triangles, grid.triangles);
+        const std::string line =
+            format == PlyFormat::Ascii
+                ? " (line " + std::to_string(std::count(file.begin(), file.end(), '\n') + 1) + ")"
+                : "";
+        EXPECT_EQ(result.warnings,
+                  std::vector<std::string>{feeder.path() + ": byte " + std::to_string(file.size()) +
+                                           line +
+                                           ": 8 bytes after the last element the header "
+                                           "declares were not read"});
+    }
+}
+
 TEST_F(FaultTest, AValidPlyFollowedByEndlessBytesLoadsWithOneWarning) {
     for (PlyFormat format : {PlyFormat::Ascii, PlyFormat::BinaryLittleEndian}) {
         const Mesh grid = makeWavyGrid(20);
