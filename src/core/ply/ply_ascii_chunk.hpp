@@ -16,8 +16,8 @@ namespace igstudio {
 // starts at, which with the header's counts tells which element each line belongs to.
 // `elementFirstLines` has one entry per element plus the total; lines from `linesToRead` on
 // are not parsed: the run only notes where they start and whether any of them is not blank.
-// The run that ends the file also reports missing lines. `inMapping`: the run's
-// bytes are those of the context's mapping, whose pages may be given back as it goes.
+// The run that ends the file also reports missing lines. `inMapping`: the run's bytes are
+// those of the context's mapping, whose pages may be given back as it goes.
 class AsciiChunk {
   public:
     AsciiChunk(const PlyBodyContext& context, std::span<const std::uint64_t> elementFirstLines,

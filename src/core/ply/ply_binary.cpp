@@ -64,8 +64,8 @@ class BinaryReader {
     }
 
     // Reads `element` and all after it, `element` starting at byte `begin`, and notes where
-    // any bytes after them start. Tells `filledBytes`, if given, how far into the triangle array
-    // it has written.
+    // any bytes after them start. Tells `filledBytes`, if given, how far into the triangle
+    // array it has written.
     void readFrom(std::size_t element, std::size_t begin,
                   std::atomic<std::size_t>* filledBytes = nullptr) {
         filledBytes_ = filledBytes;

@@ -34,8 +34,9 @@ struct PlyReadOptions {
 
 // Throws LoadError with a message naming the file and where: "FILE: line N: ..." in the
 // header and ascii bodies, "FILE: byte N: ..." in binary bodies, plus element and index.
-// Regular files are mapped; anything else is read only as far as its header declares. A file
-// truncated while it is read gives "FILE: the file changed while it was read ...".
+// Regular files are mapped; anything else is read only as far as its header declares. Bytes
+// after the last element are never read, only named in one warning. A file truncated while
+// it is read gives "FILE: the file changed while it was read ...".
 PlyReadResult readPly(const std::filesystem::path& file, const PlyReadOptions& options = {});
 PlyReadResult readPlyFromMemory(std::span<const char> bytes, const std::string& sourceName,
                                 const PlyReadOptions& options = {});
