@@ -119,6 +119,13 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             parseResolution(value(), options);
         } else if (arg == "--background-color") {
             options.background = parseColour(value(), arg);
+        } else if (arg == "--up") {
+            const std::string& text = value();
+            const std::optional<UpAxis> up = parseUpAxis(text);
+            if (!up) {
+                throw UsageError("--up takes +X, -X, +Y, -Y, +Z or -Z, not '" + text + "'");
+            }
+            options.up = *up;
         } else if (arg == "--no-background") {
             options.transparentBackground = true;
         } else if (arg == "--no-axes") {
@@ -195,6 +202,7 @@ std::string stateOptionsHelp() {
            "  --background-color C  #RRGGBB or R,G,B in 0..1 (default #EDEDE8)\n"
            "  --no-background     a transparent background (PNG output)\n"
            "  --no-axes           draw without the axes\n"
+           "  --up +X|-X|+Y|-Y|+Z|-Z  the models' up axis, turned to point up (default +Y)\n"
            "  --model FILE        mesh for object 6: PLY, OBJ (+ .mtl), STL, OFF, glTF\n"
            "                      (.gltf/.glb); --ply FILE is the same\n"
            "  --profile FILE      a profile PLY revolved into object 6\n"
@@ -214,6 +222,7 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     }
     viewer.setTransparentBackground(options.transparentBackground);
     viewer.setSolidSides(options.sides);
+    viewer.setUpAxis(options.up);
     std::optional<RgbaImage> texture;
     if (options.modelFile) {
         LoadedModel model = loadViewerModel(*options.modelFile);

@@ -22,6 +22,7 @@ struct StateOptions {
     int sides = 32;
     std::optional<std::string> textureFile;
     std::optional<glm::vec3> background;
+    UpAxis up = UpAxis::PlusY;
     bool transparentBackground = false;
     std::optional<int> frames;
     std::vector<InputEvent> events;

@@ -142,7 +142,32 @@ void Viewer::showPointsOfACloud() {
 
 Bounds Viewer::framingBounds() const {
     // The crane is framed by the box of all its poses, so animating it never moves the camera.
-    return object_ == 7 ? objects_->crane.envelope() : currentObjectBounds();
+    if (object_ != 7) {
+        return currentObjectBounds();
+    }
+    const Bounds envelope = objects_->crane.envelope();
+    if (envelope.empty) {
+        return envelope;
+    }
+    // The turn is a signed permutation of the axes, so the turned box's corners bound it exactly.
+    const glm::mat4 turn = upAxisRotation(upAxis_);
+    Bounds bounds;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) != 0 ? envelope.max.x : envelope.min.x,
+                          (corner & 2) != 0 ? envelope.max.y : envelope.min.y,
+                          (corner & 4) != 0 ? envelope.max.z : envelope.min.z);
+        bounds.extend(glm::vec3(turn * glm::vec4(p, 1.0F)));
+    }
+    return bounds;
+}
+
+void Viewer::setUpAxis(UpAxis axis) {
+    if (axis == upAxis_) {
+        return;
+    }
+    upAxis_ = axis;
+    selection_.reset();
+    refit();
 }
 
 float Viewer::arrayStep() const {
@@ -178,7 +203,9 @@ void Viewer::reframe() {
         bounds.max += glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
     }
     const glm::dvec3 centre = glm::dvec3(bounds.min) * 0.5 + glm::dvec3(bounds.max) * 0.5;
-    const Bounds single = framingBounds();
+    // The envelope's cylinder stands along the crane's own tower; it is turned with the crane.
+    const Bounds envelope = objects_->crane.envelope();
+    const glm::dmat4 turn(upAxisRotation(upAxis_));
     // The copies at the array's corners: the outline of n x n translated copies is the outline
     // of those four, so their points frame the whole array.
     std::vector<glm::dvec3> offsets{glm::dvec3(0.0)};
@@ -192,7 +219,9 @@ void Viewer::reframe() {
     const PointVisitor points = [&](const std::function<void(const glm::dvec3&)>& visit) {
         for (const glm::dvec3& offset : offsets) {
             if (object_ == 7) {
-                visitCraneEnvelope(single, offset, visit);
+                visitCraneEnvelope(envelope, glm::dvec3(0.0), [&](const glm::dvec3& point) {
+                    visit(glm::dvec3(turn * glm::dvec4(point, 1.0)) + offset);
+                });
                 continue;
             }
             // Every vertex: a sphere fills the view as a sphere, not as the box around it.
@@ -244,15 +273,18 @@ void Viewer::reframe() {
 }
 
 std::vector<DrawItem> Viewer::currentObjectItems() const {
+    const glm::mat4 turn = upAxisRotation(upAxis_);
     std::vector<DrawItem> items;
     if (object_ == 7) {
         objects_->crane.appendDrawItems(items);
         for (DrawItem& part : items) {
             part.litInOwnColour = true;
+            part.model = turn * part.model;
         }
         return items;
     }
     DrawItem item;
+    item.model = turn;
     const auto index = static_cast<std::size_t>(object_);
     item.mesh = isTextured(style_) ? objects_->texturedMeshes[index] : objects_->meshes[index];
     item.colour = kObjectColour;

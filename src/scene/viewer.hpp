@@ -11,6 +11,7 @@
 #include "scene/camera.hpp"
 #include "scene/frame.hpp"
 #include "scene/input_event.hpp"
+#include "scene/up_axis.hpp"
 
 namespace igstudio {
 
@@ -69,6 +70,10 @@ class Viewer {
     void setBackground(const glm::vec3& colour) { background_ = colour; }
     [[nodiscard]] bool transparentBackground() const { return transparentBackground_; }
     void setTransparentBackground(bool transparent) { transparentBackground_ = transparent; }
+    // Which axis of the models points up: every object is shown turned so that it points along
+    // +Y, and framed anew. It stays when another model is loaded.
+    [[nodiscard]] UpAxis upAxis() const { return upAxis_; }
+    void setUpAxis(UpAxis axis);
     // Turns the camera about the up axis (a turntable's step), keeping its target and distance.
     void turnCamera(double yawDegrees);
     [[nodiscard]] bool animating() const { return animating_; }
@@ -98,7 +103,7 @@ class Viewer {
     // The hierarchical model (object 7) with its degrees of freedom.
     [[nodiscard]] const Crane& crane() const;
 
-    // The current object's items in object space (one copy, no array), for export and counts.
+    // The current object's items turned to the up axis (one copy, no array), for export and counts.
     [[nodiscard]] std::vector<DrawItem> currentObjectItems() const;
 
   private:
@@ -126,6 +131,7 @@ class Viewer {
     bool axes_ = true;
     glm::vec3 background_{0.93F, 0.93F, 0.91F};
     bool transparentBackground_ = false;
+    UpAxis upAxis_ = UpAxis::PlusY;
     bool animating_ = false;
     bool help_ = false;
     bool arrayMode_ = false;
