@@ -1,6 +1,7 @@
 #include "app/main_window.hpp"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDialog>
@@ -125,6 +126,7 @@ void MainWindow::buildViewMenu() {
     QAction* background = viewMenu->addAction("&Background colour...");
     background->setObjectName("backgroundColour");
     connect(background, &QAction::triggered, this, &MainWindow::chooseBackground);
+    buildUpAxisMenu(*viewMenu);
     QAction* reset = viewMenu->addAction("&Reset view\tHome");
     reset->setObjectName("resetView");
     reset->setToolTip("The camera as showing the object left it (Home)");
@@ -141,6 +143,28 @@ void MainWindow::buildViewMenu() {
             view_->apply(Action::ToggleHelp);
         }
     });
+}
+
+void MainWindow::buildUpAxisMenu(QMenu& viewMenu) {
+    // The choice lives in the viewer, so it holds for every model opened while the program runs;
+    // it is not a setting: the next model of another session may come from another modeller.
+    QMenu* upMenu = viewMenu.addMenu("&Up axis");
+    upMenu->setObjectName("upAxisMenu");
+    auto* group = new QActionGroup(upMenu);
+    group->setExclusive(true);
+    for (const UpAxis axis : kUpAxes) {
+        const QString name = QString::fromUtf8(upAxisName(axis).data(),
+                                               static_cast<qsizetype>(upAxisName(axis).size()));
+        QAction* item = upMenu->addAction(name);
+        item->setObjectName("up" + name);
+        item->setCheckable(true);
+        item->setChecked(viewer_.upAxis() == axis);
+        group->addAction(item);
+        connect(item, &QAction::triggered, this, [this, axis] {
+            viewer_.setUpAxis(axis);
+            view_->sceneChanged();
+        });
+    }
 }
 
 void MainWindow::buildHelpMenu() {

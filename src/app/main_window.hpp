@@ -7,6 +7,7 @@
 
 class QAction;
 class QDialog;
+class QMenu;
 
 namespace igstudio {
 
@@ -65,6 +66,8 @@ class MainWindow : public QMainWindow {
     void buildMenus();
     void buildFileMenu();
     void buildViewMenu();
+    // View > Up axis: six checkable items, one per UpAxis.
+    void buildUpAxisMenu(QMenu& viewMenu);
     void buildHelpMenu();
     void refreshStatus();
     void chooseModel();
