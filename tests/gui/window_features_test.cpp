@@ -345,6 +345,34 @@ class WindowFeaturesTest : public QObject {
         QCOMPARE(viewer().object(), 2);
     }
 
+    void upAxisItemsTurnTheViewAndStayForTheSession() {
+        QCOMPARE(window_->openModel(kModels + "/meshes/icosahedron_ascii.ply"), QString());
+        QVERIFY(child<QAction>("up+Y")->isChecked());
+        const QImage upright = frame();
+        child<QAction>("up+Z")->trigger();
+        QCOMPARE(viewer().upAxis(), UpAxis::PlusZ);
+        QVERIFY(child<QAction>("up+Z")->isChecked());
+        QVERIFY(!child<QAction>("up+Y")->isChecked());
+        QVERIFY(test::differingPixels(upright, frame(), 24) > 200);
+        // Another model keeps the choice, and is shown turned by it.
+        QCOMPARE(window_->openModel(kModels + "/meshes/airplane.ply"), QString());
+        QCOMPARE(viewer().upAxis(), UpAxis::PlusZ);
+        QVERIFY(child<QAction>("up+Z")->isChecked());
+        const QImage turned = frame();
+        child<QAction>("up+Y")->trigger();
+        QCOMPARE(viewer().upAxis(), UpAxis::PlusY);
+        QVERIFY(test::differingPixels(turned, frame(), 24) > 200);
+        for (const char* name : {"up+X", "up-X", "up-Y", "up+Z", "up-Z"}) {
+            child<QAction>(name)->trigger();
+            QCOMPARE(viewer().upAxis(), *parseUpAxis(std::string_view(name).substr(2)));
+            QVERIFY(!child<QAction>("up+Y")->isChecked());
+        }
+        // Kept while the program runs, not across runs: a new window starts with +Y.
+        window_->close();
+        MainWindow again;
+        QCOMPARE(again.viewer().upAxis(), UpAxis::PlusY);
+    }
+
     void settingsRememberGeometryAndLastModel() {
         window_->resize(700, 500);
         const QSize size = window_->size();
