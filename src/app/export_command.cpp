@@ -22,8 +22,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: igstudio export [STATE] -o OUT.ply|OUT.obj|OUT.stl [--ascii]\n"
-    "Writes the current object's mesh (world space; the hierarchical model flattened) in the\n"
-    "format the suffix names: PLY (binary little endian unless --ascii), OBJ, or binary STL.\n";
+    "Writes the current object's mesh (world space, turned by --up as shown; the hierarchical\n"
+    "model flattened) in the format the suffix names: PLY (binary little endian unless\n"
+    "--ascii), OBJ, or binary STL.\n";
 
 // Picks need the GPU: an off-screen context is made only when the events contain one.
 class LazyPicker {
