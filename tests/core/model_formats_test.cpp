@@ -233,6 +233,26 @@ TEST_F(ScratchFolder, ObjErrorsNameTheLine) {
     EXPECT_EQ(errorOf([&] { return loadModel(file); }).rfind(file + ": line 4: ", 0), 0U);
 }
 
+// Found by model_fuzz: tinyobjloader reads a value past the float range as infinity.
+TEST_F(ScratchFolder, ObjValuesOutOfTheFloatRangeAreRefused) {
+    struct Case {
+        const char* text;
+        const char* what;
+    };
+    for (const Case& c :
+         {Case{"v 0 0 0\nv 1 0 1e39\nv 0 1 0\nf 1 2 3\n", "vertex 1 (the 'v' lines"},
+          Case{"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1e39 0\nf 1/1 2/2 3/1\n",
+               "texture coordinate 1 (the 'vt' lines"},
+          Case{"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 -1e39\nf 1//1 2//1 3//1\n",
+               "normal 0 (the 'vn' lines"}}) {
+        SCOPED_TRACE(c.text);
+        const std::string file = write("big.obj", c.text);
+        const std::string message = errorOf([&] { return loadModel(file); });
+        EXPECT_EQ(message.rfind(file + ": " + c.what, 0), 0U) << message;
+        EXPECT_NE(message.find("out of the float range"), std::string::npos) << message;
+    }
+}
+
 TEST(Obj, MapKdIsTheTextureFoundBesideTheObj) {
     const ModelReadResult result = loadModel(kFormats + "/chess_cube.obj");
     EXPECT_EQ(result.mesh.triangleCount(), 12U);

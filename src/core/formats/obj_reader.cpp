@@ -99,12 +99,21 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
     const std::size_t texcoordCount = attrib.texcoords.size() / 2;
     const bool vertexColors =
         !attrib.colors.empty() && attrib.colors.size() == attrib.vertices.size();
-    for (std::size_t i = 0; i < attrib.vertices.size(); ++i) {
-        if (!std::isfinite(attrib.vertices[i])) {
-            throw LoadError(source + ": vertex " + std::to_string(i / 3) +
-                            " (the 'v' lines counted from 0) has a coordinate that is not finite");
+    // tinyobjloader reads "1e39" as infinity: every value that reaches the mesh must be finite.
+    const auto requireFinite = [&source](const std::vector<tinyobj::real_t>& values,
+                                         std::size_t stride, const char* what, const char* lines) {
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (!std::isfinite(values[i])) {
+                throw LoadError(source + ": " + what + " " + std::to_string(i / stride) +
+                                " (the '" + lines + "' lines counted from 0) has a value that " +
+                                "is not finite or is out of the float range");
+            }
         }
-    }
+    };
+    requireFinite(attrib.vertices, 3, "vertex", "v");
+    requireFinite(attrib.normals, 3, "normal", "vn");
+    requireFinite(attrib.texcoords, 2, "texture coordinate", "vt");
+    requireFinite(attrib.colors, 3, "vertex colour", "v");
 
     ModelReadResult result;
     result.format = ModelFormat::Obj;
@@ -227,7 +236,11 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
                         if (inRange(material, data.materials.size()) && !hasImage(material)) {
                             const float* kd =
                                 data.materials[static_cast<std::size_t>(material)].diffuse;
-                            color = glm::vec4(kd[0], kd[1], kd[2], 1.0F);
+                            // An .mtl's Kd is taken within 0..1, and not at all if not finite.
+                            const auto unit = [](float value) {
+                                return std::isfinite(value) ? std::clamp(value, 0.0F, 1.0F) : 1.0F;
+                            };
+                            color = glm::vec4(unit(kd[0]), unit(kd[1]), unit(kd[2]), 1.0F);
                         }
                         mesh.colors.push_back(color);
                     }
