@@ -1,10 +1,8 @@
 // libFuzzer target for the PLY reader (scripts/fuzz-ply.sh builds and runs it). Any input
 // must either load into a valid mesh or fail with a LoadError; and the result must not
 // depend on how many threads read it. Anything else aborts.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <span>
 #include <string>
@@ -12,6 +10,7 @@
 #include "core/load_error.hpp"
 #include "core/ply/ply_reader.hpp"
 #include "core/ply/ply_writer.hpp"
+#include "fuzz_checks.hpp"
 
 namespace {
 
@@ -19,6 +18,8 @@ using igstudio::LoadError;
 using igstudio::Mesh;
 using igstudio::PlyReadOptions;
 using igstudio::PlyReadResult;
+using igstudio::fuzz::allFinite;
+using igstudio::fuzz::check;
 
 struct Outcome {
     bool loaded = false;
@@ -51,27 +52,6 @@ bool sameMesh(const Mesh& a, const Mesh& b) {
     return sameBits(a.positions, b.positions) && sameBits(a.triangles, b.triangles) &&
            sameBits(a.normals, b.normals) && sameBits(a.colors, b.colors) &&
            sameBits(a.texcoords, b.texcoords);
-}
-
-bool allFinite(const Mesh& mesh) {
-    auto finite = [](const auto& values) {
-        for (const auto& v : values) {
-            for (int c = 0; c < v.length(); ++c) {
-                if (!std::isfinite(v[c])) {
-                    return false;
-                }
-            }
-        }
-        return true;
-    };
-    return finite(mesh.positions) && finite(mesh.normals) && finite(mesh.colors) &&
-           finite(mesh.texcoords);
-}
-
-void check(bool condition) {
-    if (!condition) {
-        std::abort();
-    }
 }
 
 }  // namespace
