@@ -43,3 +43,8 @@ find_package(TinyGLTF REQUIRED)
 add_executable(model_formats_bench model_formats_bench.cpp)
 target_link_libraries(model_formats_bench PRIVATE igstudio_bench_meshes benchmark::benchmark
                                                   tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+if(NOT IGSTUDIO_CORE_ONLY)
+  # Where the time to a model's first picture goes, phase by phase.
+  add_executable(first_picture first_picture.cpp)
+  target_link_libraries(first_picture PRIVATE igstudio_app)
+endif()

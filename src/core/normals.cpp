@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/ply/ply_memory.hpp"
+#include "core/ply/ply_parallel.hpp"
 
 namespace igstudio {
 namespace {
@@ -51,16 +52,12 @@ glm::vec3 unitFaceNormal(const Mesh& mesh, const glm::uvec3& t) {
     return glm::vec3(glm::normalize(wide / largest));
 }
 
-// The mean of the first `count` triangles' normals at each vertex, normalised; normalOf(i) gives
-// triangle i's. Dividing by the number of triangles (the seed's mean) does not change the
-// direction, but it makes "the mean vanishes" a test independent of the vertex's valence.
+// Triangles [first, last)'s normals (normalOf(i) gives triangle i's) added into the sums of
+// their vertices, and each vertex's count of them.
 template <class NormalOf>
-std::vector<glm::vec3> meanNormals(const Mesh& mesh, std::size_t count, NormalOf&& normalOf) {
-    std::vector<glm::vec3> sums;
-    resizeWithHugePages(sums, mesh.positions.size(), glm::vec3(0.0F));
-    std::vector<unsigned> valence;
-    resizeWithHugePages(valence, mesh.positions.size(), 0U);
-    for (std::size_t i = 0; i < count; ++i) {
+void accumulate(const Mesh& mesh, std::size_t first, std::size_t last, const NormalOf& normalOf,
+                std::vector<glm::vec3>& sums, std::vector<unsigned>& valence) {
+    for (std::size_t i = first; i < last; ++i) {
         const glm::uvec3& t = mesh.triangles[i];
         const glm::vec3 normal = normalOf(i);
         sums[t.x] += normal;
@@ -70,10 +67,54 @@ std::vector<glm::vec3> meanNormals(const Mesh& mesh, std::size_t count, NormalOf
         ++valence[t.y];
         ++valence[t.z];
     }
-    for (std::size_t v = 0; v < sums.size(); ++v) {
-        const glm::vec3 mean = valence[v] > 0 ? sums[v] / static_cast<float>(valence[v]) : sums[v];
-        sums[v] = glm::length(mean) > 1e-6F ? glm::normalize(mean) : kFallbackNormal;
+}
+
+glm::vec3 meanDirection(const glm::vec3& sum, unsigned valence) {
+    const glm::vec3 mean = valence > 0 ? sum / static_cast<float>(valence) : sum;
+    return glm::length(mean) > 1e-6F ? glm::normalize(mean) : kFallbackNormal;
+}
+
+// Below this many triangles a second thread costs more than it saves.
+constexpr std::size_t kTrianglesPerThread = 200'000;
+
+// The mean of the first `count` triangles' normals at each vertex, normalised; normalOf(i) gives
+// triangle i's. Dividing by the number of triangles (the seed's mean) does not change the
+// direction, but it makes "the mean vanishes" a test independent of the vertex's valence.
+// A big mesh is done on two threads, each adding half of the triangles into sums of its own
+// (the halves share vertices, so one array would race), then each finishing half the vertices.
+template <class NormalOf>
+std::vector<glm::vec3> meanNormals(const Mesh& mesh, std::size_t count, NormalOf&& normalOf) {
+    const std::size_t vertices = mesh.positions.size();
+    std::vector<glm::vec3> sums;
+    resizeWithHugePages(sums, vertices, glm::vec3(0.0F));
+    std::vector<unsigned> valence;
+    resizeWithHugePages(valence, vertices, 0U);
+    if (count < 2 * kTrianglesPerThread) {
+        accumulate(mesh, 0, count, normalOf, sums, valence);
+        for (std::size_t v = 0; v < vertices; ++v) {
+            sums[v] = meanDirection(sums[v], valence[v]);
+        }
+        return sums;
     }
+    std::vector<glm::vec3> secondSums;
+    std::vector<unsigned> secondValence;
+    const std::size_t half = count / 2;
+    runInParallel(2, [&](std::size_t part) {
+        if (part == 0) {
+            accumulate(mesh, 0, half, normalOf, sums, valence);
+            return;
+        }
+        resizeWithHugePages(secondSums, vertices, glm::vec3(0.0F));
+        resizeWithHugePages(secondValence, vertices, 0U);
+        accumulate(mesh, half, count, normalOf, secondSums, secondValence);
+    });
+    runInParallel(2, [&](std::size_t part) {
+        const std::size_t first = part == 0 ? 0 : vertices / 2;
+        const std::size_t last = part == 0 ? vertices / 2 : vertices;
+        for (std::size_t v = first; v < last; ++v) {
+            sums[v] = meanDirection(sums[v] + secondSums[v], valence[v] + secondValence[v]);
+        }
+    });
     return sums;
 }
 
@@ -81,10 +122,11 @@ std::vector<glm::vec3> meanNormals(const Mesh& mesh, std::size_t count, NormalOf
 
 std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
     // Big meshes: fresh memory is slow to touch here without huge pages (see ply_memory.hpp).
+    // Reserved, not resized: every element is written once, so zeroing them first is waste.
     std::vector<glm::vec3> normals;
-    resizeWithHugePages(normals, mesh.triangles.size());
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        normals[i] = unitFaceNormal(mesh, mesh.triangles[i]);
+    reserveWithHugePages(normals, mesh.triangles.size());
+    for (const glm::uvec3& triangle : mesh.triangles) {
+        normals.push_back(unitFaceNormal(mesh, triangle));
     }
     return normals;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <glm/geometric.hpp>
+#include <memory>
 #include <utility>
 
 #include "core/ply/ply_memory.hpp"
@@ -17,7 +18,10 @@ namespace {
 // 2^31 triangles would need 24 GB of indices, so the shift cannot overflow in practice.
 struct HalfEdgeGroups {
     std::vector<std::uint32_t> start;  // group of vertex v: entries [start[v], start[v + 1])
-    std::vector<std::uint64_t> entries;
+    // Every entry is written once by the grouping: left uninitialised until then, since zeroing
+    // the biggest array of the pass first cost as much as filling it.
+    std::unique_ptr<std::uint64_t[]> entries;
+    std::size_t entryCount = 0;
 
     [[nodiscard]] static std::uint32_t other(std::uint64_t entry) {
         return static_cast<std::uint32_t>(entry >> 32U);
@@ -66,7 +70,9 @@ void forEachEdge(const Mesh& mesh, Degenerate degenerate, Visit&& visit) {
     }
 }
 
-HalfEdgeGroups groupHalfEdges(const Mesh& mesh, Degenerate degenerate) {
+// None when `stop` was requested before the grouping was done.
+std::optional<HalfEdgeGroups> groupHalfEdges(const Mesh& mesh, Degenerate degenerate,
+                                             const std::stop_token& stop = {}) {
     HalfEdgeGroups groups;
     resizeWithHugePages(groups.start, mesh.positions.size() + 1);
     forEachEdge(mesh, degenerate, [&](std::uint32_t a, std::uint32_t b, std::uint32_t) {
@@ -75,19 +81,25 @@ HalfEdgeGroups groupHalfEdges(const Mesh& mesh, Degenerate degenerate) {
     for (std::size_t v = 1; v < groups.start.size(); ++v) {
         groups.start[v] += groups.start[v - 1];
     }
+    if (stop.stop_requested()) {
+        return std::nullopt;
+    }
+    groups.entryCount = groups.start.back();
+    groups.entries = std::make_unique_for_overwrite<std::uint64_t[]>(groups.entryCount);
     // Fresh memory is slow to touch here (see ply_memory.hpp) and this is the biggest array.
-    resizeWithHugePages(groups.entries, groups.start.back());
-    std::vector<std::uint32_t> next;
-    resizeWithHugePages(next, groups.start.size() - 1);
-    std::copy(groups.start.begin(), groups.start.end() - 1, next.begin());
+    adviseHugePages(groups.entries.get(), groups.entryCount * sizeof(std::uint64_t));
+    std::vector<std::uint32_t> next(groups.start.begin(), groups.start.end() - 1);
     forEachEdge(mesh, degenerate, [&](std::uint32_t a, std::uint32_t b, std::uint32_t t) {
         const std::uint64_t forward = a < b ? 1U : 0U;
         groups.entries[next[std::min(a, b)]++] =
             (std::uint64_t{std::max(a, b)} << 32U) | (std::uint64_t{t} << 1U) | forward;
     });
+    if (stop.stop_requested()) {
+        return std::nullopt;
+    }
     for (std::size_t v = 0; v + 1 < groups.start.size(); ++v) {
-        sortGroup(groups.entries.data() + groups.start[v],
-                  groups.entries.data() + groups.start[v + 1]);
+        sortGroup(groups.entries.get() + groups.start[v],
+                  groups.entries.get() + groups.start[v + 1]);
     }
     return groups;
 }
@@ -113,9 +125,9 @@ void forEachUndirectedEdge(const HalfEdgeGroups& groups, Visit&& visit) {
 }  // namespace
 
 std::vector<glm::uvec2> uniqueEdges(const Mesh& mesh) {
-    const HalfEdgeGroups groups = groupHalfEdges(mesh, Degenerate::KeepTheirEdges);
+    const HalfEdgeGroups groups = *groupHalfEdges(mesh, Degenerate::KeepTheirEdges);
     std::vector<glm::uvec2> edges;
-    edges.reserve(groups.entries.size() / 2 + 1);
+    edges.reserve(groups.entryCount / 2 + 1);
     forEachUndirectedEdge(groups, [&](std::uint32_t a, std::uint32_t b, std::uint32_t,
                                       std::uint32_t) { edges.emplace_back(a, b); });
     return edges;
@@ -123,7 +135,7 @@ std::vector<glm::uvec2> uniqueEdges(const Mesh& mesh) {
 
 std::vector<std::uint8_t> chessColouring(const Mesh& mesh) {
     const std::size_t count = mesh.triangles.size();
-    const HalfEdgeGroups groups = groupHalfEdges(mesh, Degenerate::KeepTheirEdges);
+    const HalfEdgeGroups groups = *groupHalfEdges(mesh, Degenerate::KeepTheirEdges);
 
     // Compressed adjacency: consecutive triangles around an edge are neighbours.
     std::vector<std::uint32_t> offset;
@@ -182,18 +194,33 @@ std::vector<std::uint8_t> chessColouring(const Mesh& mesh) {
 }
 
 bool isClosedAndConsistentlyOriented(const Mesh& mesh) {
-    const HalfEdgeGroups groups = groupHalfEdges(mesh, Degenerate::Skip);
-    if (groups.entries.empty()) {
+    return *isClosedAndConsistentlyOriented(mesh, std::stop_token());
+}
+
+std::optional<bool> isClosedAndConsistentlyOriented(const Mesh& mesh, const std::stop_token& stop) {
+    const std::optional<HalfEdgeGroups> groups = groupHalfEdges(mesh, Degenerate::Skip, stop);
+    if (!groups) {
+        return std::nullopt;
+    }
+    if (groups->entryCount == 0) {
         return false;
     }
     bool closed = true;
     forEachUndirectedEdge(
-        groups, [&](std::uint32_t, std::uint32_t, std::uint32_t first, std::uint32_t last) {
+        *groups, [&](std::uint32_t, std::uint32_t, std::uint32_t first, std::uint32_t last) {
             closed = closed && last - first == 2 &&
-                     HalfEdgeGroups::forward(groups.entries[first]) !=
-                         HalfEdgeGroups::forward(groups.entries[first + 1]);
+                     HalfEdgeGroups::forward(groups->entries[first]) !=
+                         HalfEdgeGroups::forward(groups->entries[first + 1]);
         });
     return closed;
+}
+
+std::optional<bool> isClosedAndFacingOutward(const Mesh& mesh, const std::stop_token& stop) {
+    const std::optional<bool> closed = isClosedAndConsistentlyOriented(mesh, stop);
+    if (!closed || stop.stop_requested()) {
+        return std::nullopt;
+    }
+    return *closed && signedVolume(mesh) > 0.0;
 }
 
 double signedVolume(const Mesh& mesh) {

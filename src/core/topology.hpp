@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <glm/vec2.hpp>
+#include <optional>
+#include <stop_token>
 #include <vector>
 
 #include "core/mesh.hpp"
@@ -23,6 +25,14 @@ namespace igstudio {
 // reverse (b, a) by exactly one other. Such a mesh shows only one side of its triangles from
 // outside, which is what makes back-face culling safe. False for a mesh without triangles.
 [[nodiscard]] bool isClosedAndConsistentlyOriented(const Mesh& mesh);
+// The same, for a worker thread: none when `stop` is requested before the answer is known.
+[[nodiscard]] std::optional<bool> isClosedAndConsistentlyOriented(const Mesh& mesh,
+                                                                  const std::stop_token& stop);
+
+// Whether back faces of `mesh` can be culled: closed, consistently oriented, and facing outward
+// (positive volume). None when `stop` is requested first.
+[[nodiscard]] std::optional<bool> isClosedAndFacingOutward(const Mesh& mesh,
+                                                           const std::stop_token& stop);
 
 // The volume enclosed by a closed mesh, positive when its triangles face outward
 // (counter-clockwise seen from outside), negative when it is inside out.

@@ -55,14 +55,19 @@ void bindBufferTexture(unsigned texture, int unit) {
 
 }  // namespace
 
-GpuMesh::GpuMesh(const Mesh& mesh)
-    : vertexCount_(mesh.positions.size()),
-      triangleCount_(mesh.triangles.size()),
-      hasColours_(mesh.hasColors()),
-      hasTexcoords_(mesh.hasTexcoords()),
-      cullsBackFaces_(isClosedAndConsistentlyOriented(mesh) && signedVolume(mesh) > 0.0),
-      chunks_(triangleChunks(mesh, kTrianglesPerChunk)),
-      bounds_(computeBounds(mesh)) {
+GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared)
+    : vertexCount_(shared->positions.size()),
+      triangleCount_(shared->triangles.size()),
+      hasColours_(shared->hasColors()),
+      hasTexcoords_(shared->hasTexcoords()) {
+    if (shared->triangles.empty()) {
+        culling_ = false;
+    } else {
+        cullingTest_ = BackgroundTask<bool>([shared](const std::stop_token& stop) {
+            return isClosedAndFacingOutward(*shared, stop);
+        });
+    }
+    const Mesh& mesh = *shared;
     glGenVertexArrays(1, &trianglesVao_);
     glBindVertexArray(trianglesVao_);
     positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);
@@ -96,6 +101,33 @@ GpuMesh::~GpuMesh() {
     glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
     const GLuint arrays[] = {trianglesVao_, edgesVao_};
     glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
+}
+
+bool GpuMesh::cullsBackFaces() {
+    if (!culling_) {
+        culling_ = cullingTest_.wait().value_or(false);
+    }
+    return *culling_;
+}
+
+const std::vector<TriangleChunk>& GpuMesh::pickChunks(const Mesh& mesh) {
+    if (!chunks_) {
+        chunks_ = triangleChunks(mesh, kTrianglesPerChunk);
+    }
+    return *chunks_;
+}
+
+const Bounds& GpuMesh::bounds(const Mesh& mesh) {
+    if (!bounds_) {
+        bounds_ = computeBounds(mesh);
+    }
+    return *bounds_;
+}
+
+MeshDerivedData GpuMesh::derivedData() const {
+    return MeshDerivedData{
+        edgesBuilt_,         chessClasses_.texture != 0, faceNormals_.texture != 0,
+        chunks_.has_value(), bounds_.has_value(),        culling_};
 }
 
 void GpuMesh::bindTriangles() const {

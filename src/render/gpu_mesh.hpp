@@ -2,21 +2,42 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <vector>
 
+#include "core/background_task.hpp"
 #include "core/mesh.hpp"
 #include "core/triangle_chunks.hpp"
 
 namespace igstudio {
 
+// What of a mesh's derived data has been built so far (each is built once, when first needed).
+struct MeshDerivedData {
+    bool edges = false;
+    bool chessColours = false;
+    bool faceNormals = false;
+    bool pickChunks = false;
+    bool bounds = false;
+    // Whether back faces are culled; none until a draw or pick has taken the test's answer.
+    std::optional<bool> culling;
+};
+
 // One mesh on the GPU, uploaded once: a vertex array for the triangles and one for the unique
 // edges (GL_LINES), the points drawn from the same vertex buffer, and per-triangle data (face
 // normals, chess colours) in buffer textures read with gl_PrimitiveID, so no vertex is duplicated.
-// Edges and per-triangle data are built the first time a frame needs them. Whether back faces
-// may be culled is decided once, at upload: only for closed, consistently oriented meshes
-// whose triangles face outward (an open mesh like the chess board shows both sides).
-// The boxes of runs of triangles are kept too, so that the pick pass draws only the runs that
-// can reach its pixel.
+// A first frame needs only positions, normals and triangles (and colours, texture
+// coordinates); the rest is derived when first needed, so a big model's first picture waits for
+// little else:
+// - edges and per-triangle data the first time a frame needs them;
+// - the boxes of runs of triangles (the pick pass draws only the runs that can reach its pixel)
+//   on the first pick;
+// - whether back faces may be culled (only for closed, consistently oriented meshes whose
+//   triangles face outward: an open mesh like the chess board shows both sides) on a worker
+//   thread that starts before the upload and runs while the buffers are copied; the first draw
+//   takes its answer. Waiting for it there, rather than drawing both sides until it answers,
+//   keeps every frame of a mesh alike: an unculled frame resolves a few silhouette pixels
+//   differently, and a one-frame `igstudio render` would disagree with the window's later frames.
 class GpuMesh {
   public:
     // A run of a sphere's or a grid's index order is a strip of the surface: the shorter the
@@ -25,7 +46,8 @@ class GpuMesh {
     // thousand triangles; at 4096 it drew a third of the mesh (docs/performance.md).
     static constexpr std::uint32_t kTrianglesPerChunk = 64;
 
-    explicit GpuMesh(const Mesh& mesh);
+    // Uploads `mesh`; the closedness test keeps a reference to it while it runs.
+    explicit GpuMesh(const std::shared_ptr<const Mesh>& mesh);
     ~GpuMesh();
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
@@ -45,11 +67,14 @@ class GpuMesh {
     [[nodiscard]] bool hasColours() const { return hasColours_; }
     [[nodiscard]] bool hasTexcoords() const { return hasTexcoords_; }
     [[nodiscard]] std::size_t triangleCount() const { return triangleCount_; }
-    [[nodiscard]] bool cullsBackFaces() const { return cullsBackFaces_; }
-    [[nodiscard]] const std::vector<TriangleChunk>& chunks() const { return chunks_; }
+    // Whether back faces may be culled; the first call waits for the closedness test.
+    [[nodiscard]] bool cullsBackFaces();
+    // The runs of kTrianglesPerChunk triangles with their boxes, for the pick pass.
+    [[nodiscard]] const std::vector<TriangleChunk>& pickChunks(const Mesh& mesh);
     [[nodiscard]] std::size_t vertexCount() const { return vertexCount_; }
     // The box of the vertices, object space (a point cloud's point size is drawn from it).
-    [[nodiscard]] const Bounds& bounds() const { return bounds_; }
+    [[nodiscard]] const Bounds& bounds(const Mesh& mesh);
+    [[nodiscard]] MeshDerivedData derivedData() const;
 
   private:
     struct BufferTexture {
@@ -73,9 +98,10 @@ class GpuMesh {
     bool edgesBuilt_ = false;
     bool hasColours_ = false;
     bool hasTexcoords_ = false;
-    bool cullsBackFaces_ = false;
-    std::vector<TriangleChunk> chunks_;
-    Bounds bounds_;
+    std::optional<bool> culling_;
+    BackgroundTask<bool> cullingTest_;
+    std::optional<std::vector<TriangleChunk>> chunks_;
+    std::optional<Bounds> bounds_;
 };
 
 }  // namespace igstudio

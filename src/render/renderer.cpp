@@ -37,7 +37,7 @@ struct AxesVertex {
 // Back faces of a closed mesh facing outward are always hidden behind its front faces, so they
 // are not drawn: about half the triangles of such a mesh never reach the rasteriser. A model
 // matrix that mirrors turns the triangles' counter-clockwise order into clockwise.
-void cullBackFacesIfClosed(const GpuMesh& gpu, const glm::mat4& model) {
+void cullBackFacesIfClosed(GpuMesh& gpu, const glm::mat4& model) {
     if (!gpu.cullsBackFaces()) {
         glDisable(GL_CULL_FACE);
         return;
@@ -143,7 +143,7 @@ struct Renderer::State {
         CachedMesh& entry = meshes[mesh.get()];
         // A pointer can be reused by a new Mesh after the old one died: the owner tells.
         if (!entry.gpu || entry.owner.expired() || entry.owner.lock() != mesh) {
-            entry.gpu = std::make_unique<GpuMesh>(*mesh);
+            entry.gpu = std::make_unique<GpuMesh>(mesh);
             entry.owner = mesh;
         }
         return *entry.gpu;
@@ -240,8 +240,9 @@ struct Renderer::State {
             cloudProgram.set("uUseVertexColour", gpu.hasColours());
             cloudProgram.set("uDiffuse",
                              !lit || item.litInOwnColour ? item.colour : frame.material.diffuse);
-            cloudProgram.set("uPointSize", cloudPointSize(gpu.bounds(), viewProjection * item.model,
-                                                          width, height, gpu.vertexCount()));
+            cloudProgram.set("uPointSize",
+                             cloudPointSize(gpu.bounds(*item.mesh), viewProjection * item.model,
+                                            width, height, gpu.vertexCount()));
             gpu.drawPoints();
         }
         checkErrors(2);
@@ -335,6 +336,14 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     glBindVertexArray(0);
 }
 
+std::optional<MeshDerivedData> Renderer::derivedDataOf(const Mesh& mesh) const {
+    const auto found = state_->meshes.find(&mesh);
+    if (found == state_->meshes.end() || found->second.owner.expired()) {
+        return std::nullopt;
+    }
+    return found->second.gpu->derivedData();
+}
+
 std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height, int x, int y,
                                       unsigned restoreFramebuffer) {
     State& s = *state_;
@@ -364,7 +373,7 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         // The narrowed projection leaves nearly every triangle outside the clip volume, but
         // llvmpipe would still shade all their vertices: runs whose box misses it are not drawn.
         const std::vector<TriangleRange> ranges =
-            rangesInClipVolume(gpu.chunks(), pickViewProjection * item.model);
+            rangesInClipVolume(gpu.pickChunks(*item.mesh), pickViewProjection * item.model);
         if (ranges.empty()) {
             continue;
         }

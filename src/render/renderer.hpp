@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "render/gpu_mesh.hpp"
 #include "render/image.hpp"
 #include "scene/frame.hpp"
 #include "scene/viewer.hpp"
@@ -38,6 +39,10 @@ class Renderer {
     // one image pixel per framebuffer pixel). Uploaded once per call.
     void setOverlay(const RgbaImage& image);
     [[nodiscard]] bool hasOverlay() const;
+
+    // What has been derived so far from a mesh the renderer holds; none for a mesh it has not
+    // uploaded. Derived data arrives when first needed (see GpuMesh).
+    [[nodiscard]] std::optional<MeshDerivedData> derivedDataOf(const Mesh& mesh) const;
 
     // GL errors seen since the last call, each naming the pass it followed.
     [[nodiscard]] std::vector<std::string> takeErrors();

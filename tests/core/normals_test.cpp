@@ -142,5 +142,26 @@ TEST(VertexNormals, WithoutTheFaceNormalArrayTheyAreTheSame) {
     }
 }
 
+TEST(VertexNormals, ABigMeshDoneOnTwoThreadsIsTheMeanOfItsFaces) {
+    // Over the size at which the triangles are split between two threads; a sphere's vertex
+    // normals at the seam and poles gather triangles from both halves.
+    const Mesh sphere = makeSphere(800, 400);
+    ASSERT_GT(sphere.triangleCount(), 500'000U);
+    const std::vector<glm::vec3> faces = faceNormals(sphere);
+    std::vector<glm::dvec3> sums(sphere.vertexCount(), glm::dvec3(0.0));
+    for (std::size_t i = 0; i < sphere.triangleCount(); ++i) {
+        for (int corner = 0; corner < 3; ++corner) {
+            sums[sphere.triangles[i][corner]] += glm::dvec3(faces[i]);
+        }
+    }
+    const std::vector<glm::vec3> normals = vertexNormals(sphere);
+    ASSERT_EQ(normals.size(), sphere.vertexCount());
+    for (std::size_t v = 0; v < normals.size(); ++v) {
+        const glm::vec3 expected(glm::normalize(sums[v]));
+        ASSERT_LT(glm::length(normals[v] - expected), 1e-5F) << "vertex " << v;
+    }
+    EXPECT_EQ(vertexNormals(sphere, faces).size(), normals.size());
+}
+
 }  // namespace
 }  // namespace igstudio

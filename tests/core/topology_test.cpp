@@ -65,6 +65,26 @@ TEST(Closedness, DegenerateTrianglesAreIgnored) {
     EXPECT_TRUE(isClosedAndConsistentlyOriented(cube));
 }
 
+TEST(Closedness, AskedToStopItGivesNoAnswer) {
+    std::stop_source source;
+    source.request_stop();
+    EXPECT_FALSE(isClosedAndConsistentlyOriented(makeCube(), source.get_token()).has_value());
+    EXPECT_FALSE(isClosedAndFacingOutward(makeCube(), source.get_token()).has_value());
+}
+
+TEST(Closedness, FacingOutwardIsClosedWithAPositiveVolume) {
+    const std::stop_token never;
+    EXPECT_EQ(isClosedAndFacingOutward(makeCube(), never), std::optional<bool>(true));
+    EXPECT_EQ(isClosedAndFacingOutward(makeChessBoard(), never), std::optional<bool>(false));
+    Mesh insideOut = makeCube();
+    for (glm::uvec3& t : insideOut.triangles) {
+        std::swap(t.y, t.z);
+    }
+    EXPECT_EQ(isClosedAndConsistentlyOriented(insideOut, never), std::optional<bool>(true));
+    EXPECT_EQ(isClosedAndFacingOutward(insideOut, never), std::optional<bool>(false));
+    EXPECT_EQ(isClosedAndFacingOutward(Mesh{}, never), std::optional<bool>(false));
+}
+
 TEST(SignedVolume, CubeAndTetrahedronExactlyAndInsideOutNegative) {
     EXPECT_DOUBLE_EQ(signedVolume(makeCube()), 8.0);
     // Four corners of [-1, 1]^3: the cube minus four corner tetrahedra of 8/6 each.

@@ -33,21 +33,30 @@ Frame frameOf(const std::string& keys) {
     return viewer.buildFrame();
 }
 
+// Whether a GpuMesh of `mesh` culls: the answer of the closedness test that ran on a worker
+// thread while the mesh was uploaded.
+bool culls(Mesh mesh) {
+    GpuMesh gpu(std::make_shared<const Mesh>(std::move(mesh)));
+    const bool culled = gpu.cullsBackFaces();
+    EXPECT_EQ(gpu.derivedData().culling, std::optional<bool>(culled));
+    return culled;
+}
+
 TEST_F(Culling, OnlyClosedMeshesFacingOutwardAreCulled) {
-    EXPECT_TRUE(GpuMesh(makeCube()).cullsBackFaces());
-    EXPECT_TRUE(GpuMesh(makeTetrahedron()).cullsBackFaces());
-    EXPECT_TRUE(GpuMesh(makeSphere()).cullsBackFaces());
-    EXPECT_TRUE(GpuMesh(makeCone()).cullsBackFaces());
-    EXPECT_FALSE(GpuMesh(makeChessBoard()).cullsBackFaces());
-    EXPECT_FALSE(GpuMesh(makeTexturedSphere()).cullsBackFaces());
+    EXPECT_TRUE(culls(makeCube()));
+    EXPECT_TRUE(culls(makeTetrahedron()));
+    EXPECT_TRUE(culls(makeSphere()));
+    EXPECT_TRUE(culls(makeCone()));
+    EXPECT_FALSE(culls(makeChessBoard()));
+    EXPECT_FALSE(culls(makeTexturedSphere()));
     Mesh holed = makeCube();
     holed.triangles.pop_back();
-    EXPECT_FALSE(GpuMesh(holed).cullsBackFaces());
+    EXPECT_FALSE(culls(holed));
     Mesh insideOut = makeCube();
     for (glm::uvec3& t : insideOut.triangles) {
         std::swap(t.y, t.z);
     }
-    EXPECT_FALSE(GpuMesh(insideOut).cullsBackFaces());
+    EXPECT_FALSE(culls(insideOut));
 }
 
 TEST_F(Culling, TheChessBoardSeenFromBehindIsStillDrawn) {
@@ -87,6 +96,8 @@ TEST_F(Culling, FrontFacesAreKeptUnderAMirroringModelMatrix) {
     const Frame cube = frameOf("2");
     ASSERT_EQ(cube.items.size(), 1U);
     const Mesh& mesh = *cube.items[0].mesh;
+    drawFrame(*renderer_, cube);
+    ASSERT_EQ(renderer_->derivedDataOf(mesh)->culling, std::optional<bool>(true));
     expectCentreTriangleFacesTheEye(*renderer_, cube, mesh);
     for (const glm::vec3& mirror :
          {glm::vec3(-1, 1, 1), glm::vec3(1, -1, 1), glm::vec3(1, 1, -1)}) {

@@ -1,0 +1,108 @@
+// Data derived from a mesh arrives when it is first needed (issue: open to first picture): the
+// first frame waits only for the upload and the closedness test that runs beside it. These
+// tests check that each piece is absent until a frame or a pick asks for it, and right when it
+// arrives.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <memory>
+
+#include "core/solids.hpp"
+#include "render_fixture.hpp"
+
+namespace igstudio {
+namespace {
+
+using DerivedData = RenderTest;
+
+constexpr int kWidth = 240;
+constexpr int kHeight = 180;
+
+void show(Viewer& viewer, const std::string& keys) {
+    viewer.setViewportSize(kWidth, kHeight);
+    replayEvents(viewer, parseInputEvents(keys), nullptr, std::cout);
+}
+
+const Mesh& shownMesh(const Viewer& viewer) {
+    return *viewer.buildFrame().items.at(0).mesh;
+}
+
+TEST_F(DerivedData, AGouraudFrameDerivesNothingBeyondTheUpload) {
+    Viewer viewer;
+    show(viewer, "5 F4");
+    const auto mesh = viewer.buildFrame().items.at(0).mesh;
+    ASSERT_FALSE(renderer_->derivedDataOf(*mesh).has_value());
+    draw(viewer);
+    const std::optional<MeshDerivedData> data = renderer_->derivedDataOf(*mesh);
+    ASSERT_TRUE(data.has_value());
+    EXPECT_FALSE(data->edges);
+    EXPECT_FALSE(data->chessColours);
+    EXPECT_FALSE(data->faceNormals);
+    EXPECT_FALSE(data->pickChunks);
+    EXPECT_FALSE(data->bounds);
+    EXPECT_EQ(data->culling, std::optional<bool>(true));
+}
+
+TEST_F(DerivedData, EachModeDerivesOnlyWhatItDraws) {
+    Viewer viewer;
+    show(viewer, "4 F2");
+    draw(viewer);
+    const Mesh& mesh = shownMesh(viewer);
+    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->chessColours);
+    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->faceNormals);
+    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->edges);
+    viewer.pressKey("F3");
+    draw(viewer);
+    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->faceNormals);
+    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->edges);
+    viewer.pressKey("l");
+    draw(viewer);
+    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->edges);
+    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->pickChunks);
+}
+
+TEST_F(DerivedData, PickChunksArriveWithTheFirstPickAndPickAsBefore) {
+    Viewer viewer;
+    show(viewer, "5");
+    draw(viewer);
+    const Mesh& mesh = shownMesh(viewer);
+    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->pickChunks);
+    // The pick replay reports the triangle under the centre; the same pixel on a second pick
+    // (chunks now kept) reports the same one.
+    const std::string first = replay(viewer, "pick:120,90");
+    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->pickChunks);
+    EXPECT_NE(first.find("triangle"), std::string::npos) << first;
+    EXPECT_EQ(replay(viewer, "pick:120,90"), first);
+}
+
+TEST_F(DerivedData, AnOpenMeshIsNeverCulled) {
+    Viewer viewer;
+    show(viewer, "8");
+    draw(viewer);
+    EXPECT_EQ(renderer_->derivedDataOf(shownMesh(viewer))->culling, std::optional<bool>(false));
+}
+
+TEST_F(DerivedData, ThePointsOfACloudDeriveItsBoxOnly) {
+    Mesh cloud;
+    cloud.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    Viewer viewer;
+    viewer.setLoadedModel(std::make_shared<const Mesh>(std::move(cloud)), "cloud");
+    show(viewer, "6");
+    draw(viewer);
+    const std::optional<MeshDerivedData> data = renderer_->derivedDataOf(shownMesh(viewer));
+    ASSERT_TRUE(data.has_value());
+    EXPECT_TRUE(data->bounds);
+    EXPECT_EQ(data->culling, std::optional<bool>(false));
+    EXPECT_FALSE(data->edges);
+}
+
+TEST_F(DerivedData, AMeshDroppedWhileItsClosednessTestRunsStopsIt) {
+    // Big enough that its test is still running when the upload is over.
+    const auto big = std::make_shared<const Mesh>(makeSphere(700, 350));
+    { const GpuMesh gpu(big); }
+    // The stopped test gave its reference to the mesh back.
+    EXPECT_EQ(big.use_count(), 1);
+}
+
+}  // namespace
+}  // namespace igstudio
