@@ -87,8 +87,8 @@ void label(benchmark::State& state, int mesh, int mode, const char* suffix = "")
 // state.
 class FloorLoop {
   public:
-    FloorLoop(const Mesh& mesh, const Frame& frame)
-        : mesh_(mesh),
+    FloorLoop(const std::shared_ptr<const Mesh>& mesh, const Frame& frame)
+        : mesh_(*mesh),
           gpu_(mesh),
           meshProgram_(
               meshPrograms_.forStyle(frame.style, gpu_.hasTexcoords(), gpu_.cullsBackFaces())) {
@@ -101,8 +101,8 @@ class FloorLoop {
         meshProgram_.set("uDiffuse", frame.material.diffuse);
         meshProgram_.set("uSelectedTriangle", -1);
         meshProgram_.set("uHighlighted", false);
-        gpu_.bindChessClasses(mesh, kChessUnit);
-        gpu_.bindFaceNormals(mesh, kFaceNormalUnit);
+        gpu_.bindChessClasses(*mesh, kChessUnit);
+        gpu_.bindFaceNormals(*mesh, kFaceNormalUnit);
         lineProgram_.use();
         lineProgram_.set("uViewProjection", frame.projection * frame.view);
         lineProgram_.set("uModel", item.model);
@@ -113,7 +113,7 @@ class FloorLoop {
     }
 
     // What igstudio decides for this mesh (closed and facing outward).
-    [[nodiscard]] bool culls() const { return gpu_.cullsBackFaces(); }
+    [[nodiscard]] bool culls() { return gpu_.cullsBackFaces(); }
 
     void draw(bool cull) {
         glEnable(GL_DEPTH_TEST);
@@ -179,7 +179,7 @@ void frameAgainstFloor(benchmark::State& state) {
     const int mesh = static_cast<int>(state.range(0));
     const int mode = static_cast<int>(state.range(1));
     const Frame frame = frameFor(b.meshes[mesh], kModes[mode]);
-    FloorLoop loop(*b.meshes[mesh], frame);
+    FloorLoop loop(b.meshes[mesh], frame);
     // The floor draws single-sampled: so does igstudio here (antialiasedAgainstAliased says
     // what the samples cost).
     b.renderer.setAntialiasing(false);
