@@ -1,7 +1,8 @@
 # app: the Qt window, widgets and the command line. Thin: events go to the scene's Viewer.
 set(CMAKE_AUTOMOC ON)
 set(IGSTUDIO_LAUNCHER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
-                              ${CMAKE_CURRENT_SOURCE_DIR}/app_module.cpp)
+                              ${CMAKE_CURRENT_SOURCE_DIR}/app_module.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/huge_page_malloc.cpp)
 file(GLOB IGSTUDIO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM IGSTUDIO_APP_SOURCES ${IGSTUDIO_LAUNCHER_SOURCES}
      ${CMAKE_CURRENT_SOURCE_DIR}/module_entry.cpp)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/app_module.hpp"
+#include "app/huge_page_malloc.hpp"
 #include "app/info_command.hpp"
 
 namespace {
@@ -51,5 +52,7 @@ int main(int argc, char** argv) {
     if (command == "info") {
         return igstudio::runInfoCommand(std::vector<std::string>(args.begin() + 1, args.end()));
     }
+    // The commands that draw: before the module (Qt, Mesa) is loaded.
+    igstudio::restartWithHugePageMalloc(argv);
     return igstudio::runAppModule(argc, argv);
 }

@@ -2,6 +2,7 @@
 // or OpenGL; every other command loads the igstudio-app module (src/app/app_module.hpp).
 #include <filesystem>
 
+#include "app/huge_page_malloc.hpp"
 #include "cli_fixture.hpp"
 
 namespace igstudio::cli {
@@ -43,6 +44,45 @@ TEST_F(CliTest, WithoutItsModuleInfoStillWorksAndOtherCommandsSaySo) {
                                {"cannot load its viewer and rendering module", "igstudio-app.so"}));
     }
     EXPECT_FALSE(std::filesystem::exists(path("out.png")));
+}
+
+// How many times the program was started in one process: the dynamic loader says so each time.
+int programStarts(const std::vector<std::string>& environment,
+                  const std::vector<std::string>& args) {
+    std::vector<std::string> command = environment;
+    command.emplace_back("LD_DEBUG=libs");
+    command.emplace_back(IGSTUDIO_BINARY);
+    command.insert(command.end(), args.begin(), args.end());
+    const std::string log = runProcess("/usr/bin/env", command).err;
+    int starts = 0;
+    for (std::size_t at = log.find("transferring control:"); at != std::string::npos;
+         at = log.find("transferring control:", at + 1)) {
+        ++starts;
+    }
+    return starts;
+}
+
+TEST_F(CliTest, TheDrawingCommandsRestartOnceWithHugePageMalloc) {
+    const std::vector<std::string> render = {"render", "-o", path("out.png")};
+    EXPECT_EQ(programStarts({}, render), 2);
+    EXPECT_TRUE(std::filesystem::exists(path("out.png")));
+    // Other tunables are kept, and the restarted process does not restart again.
+    EXPECT_EQ(programStarts({"GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824"}, render), 2);
+    // The user's own choice stands.
+    EXPECT_EQ(programStarts({"GLIBC_TUNABLES=glibc.malloc.hugetlb=0"}, render), 1);
+    const std::string file = write("triangle.ply", kTriangle);
+    EXPECT_EQ(programStarts({}, {"info", file}), 1);
+    EXPECT_EQ(programStarts({}, {"--version"}), 1);
+}
+
+TEST(HugePageMalloc, TheTunableIsAddedToWhatIsThere) {
+    EXPECT_EQ(tunablesWithHugePageMalloc(nullptr),
+              std::optional<std::string>("glibc.malloc.hugetlb=1"));
+    EXPECT_EQ(tunablesWithHugePageMalloc(""), std::optional<std::string>("glibc.malloc.hugetlb=1"));
+    EXPECT_EQ(tunablesWithHugePageMalloc("glibc.malloc.trim_threshold=5"),
+              std::optional<std::string>("glibc.malloc.trim_threshold=5:glibc.malloc.hugetlb=1"));
+    EXPECT_EQ(tunablesWithHugePageMalloc("glibc.malloc.hugetlb=0"), std::nullopt);
+    EXPECT_EQ(tunablesWithHugePageMalloc("a=1:glibc.malloc.hugetlb=2"), std::nullopt);
 }
 
 }  // namespace
