@@ -44,11 +44,28 @@ class Extremes {
                 glm::dot(offset, axes_.back)};
     }
 
+    // Calls use(local point) for every point the visitor gives.
+    template <class Use>
+    void forEachLocal(const PointVisitor& points, const Use& use) const {
+        points([&](const PointBatch& batch) {
+            // Most models are shown unturned: the identity gives each point back exactly.
+            if (batch.model == glm::dmat4(1.0)) {
+                for (const glm::vec3& position : batch.positions) {
+                    use(local(glm::dvec3(position) + batch.offset));
+                }
+                return;
+            }
+            for (const glm::vec3& position : batch.positions) {
+                use(local(glm::dvec3(batch.model * glm::dvec4(glm::dvec3(position), 1.0)) +
+                          batch.offset));
+            }
+        });
+    }
+
     std::vector<Bin> bins(const PointVisitor& points) {
         double nearest = -kInfinity;
         double farthest = kInfinity;
-        points([&](const glm::dvec3& point) {
-            const glm::dvec3 p = local(point);
+        forEachLocal(points, [&](const glm::dvec3& p) {
             if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
                 nearest = std::max(nearest, p.z);
                 farthest = std::min(farthest, p.z);
@@ -64,8 +81,7 @@ class Extremes {
             bins[static_cast<std::size_t>(i)].depth =
                 i + 1 == kBins ? nearest : farthest + width * (i + 1);
         }
-        points([&](const glm::dvec3& point) {
-            const glm::dvec3 p = local(point);
+        forEachLocal(points, [&](const glm::dvec3& p) {
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
                 return;
             }
@@ -210,8 +226,7 @@ double framedFill(const PointVisitor& points, const Framed& framed, const ViewAx
     glm::dvec2 high(-kInfinity);
     glm::dvec2 lowParallel(kInfinity);
     glm::dvec2 highParallel(-kInfinity);
-    points([&](const glm::dvec3& point) {
-        const glm::dvec3 p = extremes.local(point);
+    extremes.forEachLocal(points, [&](const glm::dvec3& p) {
         const glm::dvec2 seen = glm::dvec2(p) / (framed.distance - p.z);
         low = glm::min(low, seen);
         high = glm::max(high, seen);

@@ -1,15 +1,25 @@
 #pragma once
 
 #include <functional>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
+#include <span>
 
 #include "scene/camera.hpp"
 
 namespace igstudio {
 
-// Calls its argument once for every point of what is framed (vertices in world space).
-using PointVisitor = std::function<void(const std::function<void(const glm::dvec3&)>&)>;
+// A run of points to frame: each at model * position + offset in world space (in double).
+struct PointBatch {
+    std::span<const glm::vec3> positions;
+    glm::dmat4 model{1.0};
+    glm::dvec3 offset{0.0};
+};
+
+// Calls its argument once for every batch of points of what is framed. Batches, not points: a
+// call per point cost more than the arithmetic on a model of millions of vertices.
+using PointVisitor = std::function<void(const std::function<void(const PointBatch&)>&)>;
 
 struct Framed {
     glm::dvec3 target;

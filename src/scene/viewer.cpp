@@ -36,22 +36,22 @@ constexpr double kCranePoseFill = 0.86;
 const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
 
 // The crane's envelope of poses is a cylinder about the tower (slewing turns the jib all the
-// way round) that `box` holds. Visits polygons around its top and bottom circles that contain
-// them, moved by `offset`: the framing is as tight as the cylinder and does not change as the
-// crane moves.
-void visitCraneEnvelope(const Bounds& box, const glm::dvec3& offset,
-                        const std::function<void(const glm::dvec3&)>& visit) {
+// way round) that `box` holds: polygons around its top and bottom circles that contain them. The
+// framing is as tight as the cylinder and does not change as the crane moves.
+std::vector<glm::vec3> craneEnvelopePoints(const Bounds& box) {
     constexpr int kSides = 64;
     const double radius =
         0.5 * static_cast<double>(box.max.x - box.min.x) / std::cos(std::numbers::pi / kSides);
-    const glm::dvec3 axis = glm::dvec3(box.min) * 0.5 + glm::dvec3(box.max) * 0.5 + offset;
+    const glm::dvec3 axis = glm::dvec3(box.min) * 0.5 + glm::dvec3(box.max) * 0.5;
+    std::vector<glm::vec3> points;
     for (int side = 0; side < kSides; ++side) {
         const double angle = 2.0 * std::numbers::pi * side / kSides;
-        const double x = axis.x + radius * std::cos(angle);
-        const double z = axis.z + radius * std::sin(angle);
-        visit({x, static_cast<double>(box.min.y) + offset.y, z});
-        visit({x, static_cast<double>(box.max.y) + offset.y, z});
+        const auto x = static_cast<float>(axis.x + radius * std::cos(angle));
+        const auto z = static_cast<float>(axis.z + radius * std::sin(angle));
+        points.emplace_back(x, box.min.y, z);
+        points.emplace_back(x, box.max.y, z);
     }
+    return points;
 }
 
 }  // namespace
@@ -216,22 +216,17 @@ void Viewer::reframe() {
             offsets.emplace_back(arrayOffset(static_cast<std::uint32_t>(copy)));
         }
     }
-    const PointVisitor points = [&](const std::function<void(const glm::dvec3&)>& visit) {
+    const std::vector<glm::vec3> envelopePoints = craneEnvelopePoints(envelope);
+    const PointVisitor points = [&](const std::function<void(const PointBatch&)>& visit) {
         for (const glm::dvec3& offset : offsets) {
             if (object_ == 7) {
-                visitCraneEnvelope(envelope, glm::dvec3(0.0), [&](const glm::dvec3& point) {
-                    visit(glm::dvec3(turn * glm::dvec4(point, 1.0)) + offset);
-                });
+                visit(PointBatch{envelopePoints, turn, offset});
                 continue;
             }
             // Every vertex: a sphere fills the view as a sphere, not as the box around it.
             for (const DrawItem& item : currentObjectItems()) {
-                if (!item.mesh) {
-                    continue;
-                }
-                const glm::dmat4 model(item.model);
-                for (const glm::vec3& position : item.mesh->positions) {
-                    visit(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)) + offset);
+                if (item.mesh) {
+                    visit(PointBatch{item.mesh->positions, glm::dmat4(item.model), offset});
                 }
             }
         }
@@ -246,15 +241,11 @@ void Viewer::reframe() {
         points, centre, axes, aspect,
         object_ == 7 ? FramingGoal{kCraneEnvelopeFill, kCraneEnvelopeReach} : FramingGoal{});
     if (framed && object_ == 7) {
-        const PointVisitor pose = [&](const std::function<void(const glm::dvec3&)>& visit) {
+        const PointVisitor pose = [&](const std::function<void(const PointBatch&)>& visit) {
             for (const glm::dvec3& offset : offsets) {
                 for (const DrawItem& item : currentObjectItems()) {
-                    if (!item.mesh) {
-                        continue;
-                    }
-                    const glm::dmat4 model(item.model);
-                    for (const glm::vec3& position : item.mesh->positions) {
-                        visit(glm::dvec3(model * glm::dvec4(glm::dvec3(position), 1.0)) + offset);
+                    if (item.mesh) {
+                        visit(PointBatch{item.mesh->positions, glm::dmat4(item.model), offset});
                     }
                 }
             }
