@@ -1,7 +1,9 @@
-// The window's startup on the default scene: from main() to the end of the first paint, then
-// the interval between the next frames when redrawing as fast as possible (each includes Qt's
-// composition of the widget, so it is what a user sees). Needs a display (run under xvfb-run).
-//   window_startup [--keep-freed-memory] [--frames N]
+// The window's startup on the default scene, or on a model (--model FILE, opened as
+// `igstudio FILE` opens it, and shown in --keys, default F4): from main() to the end of the
+// first paint, then the interval between the next frames when redrawing as fast as possible
+// (each includes Qt's composition of the widget, so it is what a user sees). Needs a display
+// (run under xvfb-run).
+//   window_startup [--keep-freed-memory] [--frames N] [--model FILE [--keys "F4"]]
 // --keep-freed-memory: see first_frames.cpp.
 #include <malloc.h>
 #include <sys/resource.h>
@@ -20,6 +22,8 @@
 int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     int frames = 10;
+    QString model;
+    QString keys = "F4";
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--keep-freed-memory") {
@@ -27,8 +31,14 @@ int main(int argc, char** argv) {
             mallopt(M_TRIM_THRESHOLD, 1 << 30);
         } else if (arg == "--frames" && i + 1 < argc) {
             frames = std::stoi(argv[++i]);
+        } else if (arg == "--model" && i + 1 < argc) {
+            model = QString::fromLocal8Bit(argv[++i]);
+        } else if (arg == "--keys" && i + 1 < argc) {
+            keys = QString::fromLocal8Bit(argv[++i]);
         } else {
-            std::fprintf(stderr, "usage: window_startup [--keep-freed-memory] [--frames N]\n");
+            std::fprintf(stderr,
+                         "usage: window_startup [--keep-freed-memory] [--frames N] "
+                         "[--model FILE [--keys \"F4\"]]\n");
             return 2;
         }
     }
@@ -41,8 +51,18 @@ int main(int argc, char** argv) {
     QApplication application(qtArgc, argv);
     igstudio::MainWindow window;
     window.resize(1024, 768);
-    window.show();
     igstudio::ViewerWidget& view = *window.view();
+    if (!model.isEmpty()) {
+        const QString failure = window.openModel(model);
+        if (!failure.isEmpty()) {
+            std::fprintf(stderr, "window_startup: %s\n", failure.toLocal8Bit().constData());
+            return 1;
+        }
+        for (const QString& key : keys.split(' ', Qt::SkipEmptyParts)) {
+            window.viewer().pressKey(key.toStdString());
+        }
+    }
+    window.show();
     const auto pageFaults = [] {
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
