@@ -5,6 +5,7 @@
 
 #include "app/help_overlay.hpp"
 #include "app/image_io.hpp"
+#include "app/inspection_box.hpp"
 #include "render/texture.hpp"
 #include "scene/replay.hpp"
 
@@ -29,6 +30,13 @@ void HeadlessView::draw(const Frame& frame) {
     if (frame.helpOverlay && !overlayShown_) {
         renderer_.setOverlay(drawHelpOverlayHeadless(target_.width(), target_.height()));
         overlayShown_ = true;
+    }
+    const std::optional<InspectedPixel>& inspected = viewer_.inspectedPixel();
+    if (frame.inspectionBox && inspected && inspected != boxShown_) {
+        const InspectionBox box = drawInspectionBoxHeadless(
+            inspected->line, inspected->x, inspected->y, target_.width(), target_.height());
+        renderer_.setInspectionBox(box.image, box.left, box.top);
+        boxShown_ = inspected;
     }
     renderer_.render(frame, target_.width(), target_.height(), target_.id());
 }

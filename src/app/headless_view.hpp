@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ class HeadlessView {
     explicit HeadlessView(const StateOptions& options);
 
     [[nodiscard]] Viewer& viewer() { return viewer_; }
-    // Draws `frame` (built from the viewer) with the help overlay when it is on.
+    // Draws `frame` (built from the viewer) with the help overlay and the inspect-a-pixel box
+    // when they are on.
     void draw(const Frame& frame);
     // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
     // background is transparent.
@@ -33,6 +35,7 @@ class HeadlessView {
     Renderer renderer_;
     Framebuffer target_;
     bool overlayShown_ = false;
+    std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
 };
 
 // Divides colour by alpha where alpha is partial: the renderer's transparent clear leaves

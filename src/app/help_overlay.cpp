@@ -2,14 +2,13 @@
 
 #include <QFont>
 #include <QFontMetrics>
-#include <QGuiApplication>
 #include <QImage>
 #include <QPainter>
 #include <QStringList>
 #include <algorithm>
 #include <cstring>
-#include <memory>
 
+#include "app/offscreen_gui.hpp"
 #include "scene/status_text.hpp"
 
 namespace igstudio {
@@ -152,25 +151,8 @@ RgbaImage drawHelpOverlay(int width, int height, double pixelRatio) {
 }
 
 RgbaImage drawHelpOverlayHeadless(int width, int height) {
-    if (QGuiApplication::instance() != nullptr) {
-        return drawHelpOverlay(width, height);
-    }
-    // Qt keeps references to argc and argv for the application's whole life.
-    int argc = 3;
-    char name[] = "igstudio";
-    char option[] = "-platform";
-    char platform[] = "offscreen";
-    char* argv[] = {name, option, platform, nullptr};
-    // The platform's notes (e.g. about XDG_RUNTIME_DIR) are not the user's business: `render`
-    // prints nothing but its own messages.
-    const QtMessageHandler previous =
-        qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString&) {});
     RgbaImage image;
-    {
-        const auto application = std::make_unique<QGuiApplication>(argc, argv);
-        image = drawHelpOverlay(width, height);
-    }
-    qInstallMessageHandler(previous);
+    withGuiApplication([&] { image = drawHelpOverlay(width, height); });
     return image;
 }
 

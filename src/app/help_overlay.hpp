@@ -10,8 +10,7 @@ namespace igstudio {
 // pixels. `pixelRatio` scales the text for HiDPI screens. Needs a QGuiApplication (fonts).
 [[nodiscard]] RgbaImage drawHelpOverlay(int width, int height, double pixelRatio = 1.0);
 
-// The same without a running Qt application: makes a short-lived QGuiApplication on Qt's
-// "offscreen" platform (fonts work there; it needs no display), for `igstudio render`.
+// The same without a running Qt application (withGuiApplication), for `igstudio render`.
 [[nodiscard]] RgbaImage drawHelpOverlayHeadless(int width, int height);
 
 }  // namespace igstudio

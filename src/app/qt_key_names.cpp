@@ -38,6 +38,8 @@ std::string keyNameOf(const QKeyEvent& event) {
             return "PgDown";
         case Qt::Key_Home:
             return "Home";
+        case Qt::Key_Escape:
+            return "Escape";
         case Qt::Key_Plus:
         case Qt::Key_Equal:  // the unshifted '+' key on most layouts
             return "+";

@@ -5,9 +5,11 @@
 #include <QOpenGLContext>
 #include <QWheelEvent>
 #include <chrono>
+#include <iostream>
 #include <sstream>
 
 #include "app/help_overlay.hpp"
+#include "app/inspection_box.hpp"
 #include "app/qt_key_names.hpp"
 #include "render/renderer.hpp"
 #include "render/texture.hpp"
@@ -104,6 +106,7 @@ void ViewerWidget::initializeGL() {
             Qt::UniqueConnection);
     renderer_ = std::make_unique<Renderer>();
     overlaySize_ = QSize();
+    boxShown_.reset();
 }
 
 void ViewerWidget::paintGL() {
@@ -122,6 +125,13 @@ void ViewerWidget::paintGL() {
     if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {
         renderer_->setOverlay(drawHelpOverlay(width, height, ratio));
         overlaySize_ = QSize(width, height);
+    }
+    const std::optional<InspectedPixel>& inspected = viewer_.inspectedPixel();
+    if (inspected && inspected != boxShown_) {
+        const InspectionBox box =
+            drawInspectionBox(inspected->line, inspected->x, inspected->y, width, height, ratio);
+        renderer_->setInspectionBox(box.image, box.left, box.top);
+        boxShown_ = inspected;
     }
     lastFrameAntialiased_ = viewStill();
     renderer_->setAntialiasing(lastFrameAntialiased_);
@@ -200,7 +210,11 @@ void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
         dragFrom_.reset();
         update();  // still now: the anti-aliased frame
     } else if (event->button() == Qt::RightButton) {
-        pickAt(event->position().toPoint());
+        if ((event->modifiers() & Qt::ControlModifier) != 0) {
+            inspectAt(event->position().toPoint());
+        } else {
+            pickAt(event->position().toPoint());
+        }
     }
 }
 
@@ -215,21 +229,35 @@ void ViewerWidget::wheelEvent(QWheelEvent* event) {
 }
 
 void ViewerWidget::pickAt(const QPoint& position) {
-    if (!renderer_) {
-        return;
+    if (renderer_) {
+        emit pickReported(replayAt(InputEvent::Kind::Pick, position));
+        changed();
     }
+}
+
+void ViewerWidget::inspectAt(const QPoint& position) {
+    if (renderer_) {
+        const QString line = replayAt(InputEvent::Kind::Inspect, position);
+        // The seed's equation is printed for the student, as `render --keys inspect:X,Y` does.
+        std::cout << line.toStdString() << std::endl;
+        emit inspectReported(line);
+        changed();
+    }
+}
+
+QString ViewerWidget::replayAt(InputEvent::Kind kind, const QPoint& position) {
     const qreal ratio = devicePixelRatioF();
     const int width = static_cast<int>(this->width() * ratio);
     const int height = static_cast<int>(this->height() * ratio);
     viewer_.setViewportSize(width, height);
-    InputEvent pick;
-    pick.kind = InputEvent::Kind::Pick;
-    pick.x = position.x() * ratio;
-    pick.y = position.y() * ratio;
+    InputEvent event;
+    event.kind = kind;
+    event.x = position.x() * ratio;
+    event.y = position.y() * ratio;
     makeCurrent();
     std::ostringstream line;
     handleEvent(
-        viewer_, pick,
+        viewer_, event,
         [&](const Frame& frame, int x, int y) {
             return renderer_->pick(frame, width, height, x, y, defaultFramebufferObject());
         },
@@ -239,8 +267,7 @@ void ViewerWidget::pickAt(const QPoint& position) {
     if (!text.empty() && text.back() == '\n') {
         text.pop_back();
     }
-    emit pickReported(QString::fromStdString(text));
-    changed();
+    return QString::fromStdString(text);
 }
 
 }  // namespace igstudio

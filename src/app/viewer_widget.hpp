@@ -37,6 +37,9 @@ class ViewerWidget : public QOpenGLWidget {
     void sceneChanged();
     // Right-button release at a widget pixel (logical coordinates): the pick.
     void pickAt(const QPoint& position);
+    // Ctrl + right-button release there: inspect the pixel (scene/pixel_inspection.hpp). The
+    // line goes to stdout, to inspectReported and into a box over the view.
+    void inspectAt(const QPoint& position);
     // Frames drawn so far (for tests and the status line).
     [[nodiscard]] int framesDrawn() const { return framesDrawn_; }
     [[nodiscard]] double lastFrameMilliseconds() const { return lastFrameMilliseconds_; }
@@ -56,6 +59,7 @@ class ViewerWidget : public QOpenGLWidget {
   signals:
     void stateChanged();
     void pickReported(const QString& line);
+    void inspectReported(const QString& line);
 
   protected:
     void initializeGL() override;
@@ -67,6 +71,8 @@ class ViewerWidget : public QOpenGLWidget {
     void wheelEvent(QWheelEvent* event) override;
 
   private:
+    // Replays one pick or inspect event at a widget pixel, as `--keys` would; returns its line.
+    QString replayAt(InputEvent::Kind kind, const QPoint& position);
     void releaseGl();
     void updateAnimationTimer();
     void changed();
@@ -75,7 +81,8 @@ class ViewerWidget : public QOpenGLWidget {
     Viewer& viewer_;
     std::unique_ptr<Renderer> renderer_;
     std::optional<RgbaImage> pendingTexture_;
-    QSize overlaySize_;  // of the help overlay image the renderer holds
+    QSize overlaySize_;                       // of the help overlay image the renderer holds
+    std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
     std::function<void(Action)> applicationActions_;
     QTimer animationTimer_;
     QElapsedTimer clock_;

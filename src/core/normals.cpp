@@ -89,6 +89,10 @@ std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
     return normals;
 }
 
+glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle) {
+    return unitFaceNormal(mesh, mesh.triangles[triangle]);
+}
+
 std::vector<glm::vec3> vertexNormals(const Mesh& mesh, std::span<const glm::vec3> faceNormals) {
     return meanNormals(mesh, std::min(mesh.triangles.size(), faceNormals.size()),
                        [&](std::size_t i) { return faceNormals[i]; });

@@ -13,6 +13,8 @@ namespace igstudio {
 // extreme the cross product is not finite) gets the zero vector, never NaN, so it adds
 // nothing to its vertices' normals.
 [[nodiscard]] std::vector<glm::vec3> faceNormals(const Mesh& mesh);
+// The same for one triangle (faceNormals(mesh)[triangle] without the whole array).
+[[nodiscard]] glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle);
 
 // One unit normal per vertex: the normalised mean of the normals of the triangles that use it
 // (seed 4.2.1). Where that mean vanishes (a vertex no triangle uses, only degenerate ones, or

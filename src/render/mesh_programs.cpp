@@ -10,23 +10,6 @@ namespace igstudio {
 
 namespace {
 
-const glm::vec3 kChessColours[2] = {{0.12F, 0.12F, 0.14F}, {0.94F, 0.80F, 0.38F}};
-
-FillStyle drawnStyle(FillStyle style, bool hasTexcoords) {
-    if (hasTexcoords) {
-        return style;
-    }
-    switch (style) {
-        case FillStyle::TextureUnlit:
-        case FillStyle::TextureGouraudLit:
-            return FillStyle::GouraudLit;
-        case FillStyle::TextureFlatLit:
-            return FillStyle::FlatLit;
-        default:
-            return style;
-    }
-}
-
 // The defines of mesh.vert and mesh.frag that make `style`'s program.
 std::vector<std::string_view> definesOf(FillStyle style) {
     switch (style) {
@@ -84,8 +67,8 @@ void setFrameUniforms(ShaderProgram& program, const Frame& frame) {
     program.set("uChessClasses", kChessUnit);
     program.set("uFaceNormals", kFaceNormalUnit);
     program.set("uTexture", kTextureUnit);
-    program.set("uChessColours[0]", kChessColours[0]);
-    program.set("uChessColours[1]", kChessColours[1]);
+    program.set("uChessColours[0]", chessColours()[0]);
+    program.set("uChessColours[1]", chessColours()[1]);
     const LightTerms terms = lightTerms(frame.lights, frame.material);
     program.set("uLightCount", terms.count);
     for (std::size_t i = 0; i < terms.lights.size(); ++i) {

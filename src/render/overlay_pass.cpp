@@ -24,6 +24,11 @@ void OverlayPass::setImage(const RgbaImage& image) {
     imageHeight_ = image.height;
 }
 
+void OverlayPass::setPosition(int left, int top) {
+    left_ = left;
+    top_ = top;
+}
+
 void OverlayPass::draw(int width, int height) {
     if (!texture_) {
         return;
@@ -35,7 +40,8 @@ void OverlayPass::draw(int width, int height) {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     program_.use();
     program_.set("uOverlay", kOverlayUnit);
-    program_.set("uBottom", height - imageHeight_);
+    program_.set("uBottom", height - top_ - imageHeight_);
+    program_.set("uLeft", left_);
     texture_->bind(kOverlayUnit);
     glBindVertexArray(vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -8,8 +8,9 @@
 
 namespace igstudio {
 
-// Draws a 2D image (the help overlay) over the finished frame, one image pixel per framebuffer
-// pixel from the top-left corner, alpha-blended. Needs a current context for its whole life.
+// Draws a 2D image (the help overlay, the inspect-a-pixel box) over the finished frame, one image
+// pixel per framebuffer pixel, its top-left corner at a pixel (the frame's top-left corner
+// unless moved), alpha-blended. Needs a current context for its whole life.
 class OverlayPass {
   public:
     OverlayPass();
@@ -19,6 +20,8 @@ class OverlayPass {
 
     void setImage(const RgbaImage& image);
     [[nodiscard]] bool hasImage() const { return texture_.has_value(); }
+    // Where the image's top-left corner goes: pixels from the frame's left and top edges.
+    void setPosition(int left, int top);
     // Draws over what is bound; `height` is the framebuffer's, to put the image at the top.
     void draw(int width, int height);
 
@@ -26,6 +29,8 @@ class OverlayPass {
     ShaderProgram program_{"overlay.vert", "overlay.frag", {}};
     std::optional<Texture> texture_;
     int imageHeight_ = 0;
+    int left_ = 0;
+    int top_ = 0;
     unsigned vao_ = 0;
 };
 

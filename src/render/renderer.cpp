@@ -96,6 +96,7 @@ struct Renderer::State {
     std::unique_ptr<Framebuffer> multisampled;
     bool antialiasing = true;
     OverlayPass overlay;
+    OverlayPass inspectionBox;
     std::vector<std::string> errors;
 
     State() {
@@ -332,6 +333,10 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
         s.overlay.draw(width, height);
         s.checkErrors(5);
     }
+    if (frame.inspectionBox) {
+        s.inspectionBox.draw(width, height);
+        s.checkErrors(5);
+    }
     glBindVertexArray(0);
 }
 
@@ -399,6 +404,11 @@ bool Renderer::antialiasing() const {
 
 void Renderer::setOverlay(const RgbaImage& image) {
     state_->overlay.setImage(image);
+}
+
+void Renderer::setInspectionBox(const RgbaImage& image, int left, int top) {
+    state_->inspectionBox.setImage(image);
+    state_->inspectionBox.setPosition(left, top);
 }
 
 bool Renderer::hasOverlay() const {

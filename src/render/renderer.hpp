@@ -38,6 +38,9 @@ class Renderer {
     // one image pixel per framebuffer pixel). Uploaded once per call.
     void setOverlay(const RgbaImage& image);
     [[nodiscard]] bool hasOverlay() const;
+    // The inspect-a-pixel box drawn over frames whose inspectionBox is on, its top-left corner
+    // `left`, `top` pixels from the frame's top-left corner (over the help overlay).
+    void setInspectionBox(const RgbaImage& image, int left, int top);
 
     // GL errors seen since the last call, each naming the pass it followed.
     [[nodiscard]] std::vector<std::string> takeErrors();

@@ -55,6 +55,7 @@ enum class Action {
     ToggleHelp,
     SaveScreenshot,
     OpenModel,
+    HideInspection,
 };
 
 }  // namespace igstudio

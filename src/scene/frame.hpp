@@ -35,6 +35,28 @@ enum class FillStyle {
            style == FillStyle::PhongLit;
 }
 
+// The style a mesh is drawn in: the textured styles light a mesh without texture coordinates
+// with the material instead (Gouraud for the unlit texture).
+[[nodiscard]] constexpr FillStyle drawnStyle(FillStyle style, bool hasTexcoords) {
+    if (hasTexcoords) {
+        return style;
+    }
+    switch (style) {
+        case FillStyle::TextureUnlit:
+        case FillStyle::TextureGouraudLit:
+            return FillStyle::GouraudLit;
+        case FillStyle::TextureFlatLit:
+            return FillStyle::FlatLit;
+        default:
+            return style;
+    }
+}
+
+// The two colours of the chess style, by chessColouring's class (core/topology.hpp).
+[[nodiscard]] inline std::array<glm::vec3, 2> chessColours() {
+    return {glm::vec3(0.12F, 0.12F, 0.14F), glm::vec3(0.94F, 0.80F, 0.38F)};
+}
+
 struct Layers {
     bool points = false;
     bool lines = false;
@@ -67,6 +89,8 @@ struct Frame {
     std::optional<Selection> selection;
     // The help overlay is drawn over the view (the renderer is given its image separately).
     bool helpOverlay = false;
+    // So is the inspect-a-pixel box (Viewer::inspectedPixel), where the renderer was given it.
+    bool inspectionBox = false;
 };
 
 }  // namespace igstudio

@@ -15,8 +15,8 @@ namespace {
 
 // Keys on a keyboard that the viewer receives but does not bind: replay ignores them just as the
 // window does. Anything else that is not an event is a typo and is reported.
-constexpr std::array<std::string_view, 11> kKnownUnboundKeys = {
-    "End", "Escape", "Space", "Tab", "Return", "Enter", "Backspace", "Delete", "F9", "F10", "F11"};
+constexpr std::array<std::string_view, 10> kKnownUnboundKeys = {
+    "End", "Space", "Tab", "Return", "Enter", "Backspace", "Delete", "F9", "F10", "F11"};
 
 bool parseNumber(std::string_view text, double& value) {
     if (text.empty()) {
@@ -64,6 +64,9 @@ InputEvent parseToken(std::string_view token) {
         } else if (name == "pick") {
             event.kind = InputEvent::Kind::Pick;
             // Any position: one outside the image picks nothing, as a click outside would.
+            ok = parsePair(value, event.x, event.y);
+        } else if (name == "inspect") {
+            event.kind = InputEvent::Kind::Inspect;
             ok = parsePair(value, event.x, event.y);
         } else if (name == "wheel") {
             event.kind = InputEvent::Kind::Wheel;

@@ -66,6 +66,8 @@ constexpr std::array kBindings = {
     KeyBinding{"h", Action::ToggleHelp, "help overlay on/off", kViewer},
     KeyBinding{"F12", Action::SaveScreenshot, "save a screenshot (PNG)", kViewer},
     KeyBinding{"Ctrl+O", Action::OpenModel, "open a PLY model", kViewer},
+    KeyBinding{"Escape", Action::HideInspection,
+               "hide the inspect-a-pixel box (Ctrl + right click)", kViewer},
 };
 
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {

@@ -3,7 +3,34 @@
 #include <cmath>
 #include <string>
 
+#include "scene/pixel_inspection.hpp"
+
 namespace igstudio {
+
+namespace {
+
+bool insideViewport(const Viewer& viewer, const InputEvent& event) {
+    return event.x >= 0.0 && event.y >= 0.0 && event.x < viewer.viewportWidth() &&
+           event.y < viewer.viewportHeight();
+}
+
+// Inspect a pixel: the pick pass finds the triangle, the reflection model the rest.
+void inspect(Viewer& viewer, const InputEvent& event, const PickFunction& pick, std::ostream& log) {
+    const Frame frame = viewer.buildFrame();
+    std::optional<PickHit> hit;
+    const bool inside = insideViewport(viewer, event);
+    const int x = inside ? static_cast<int>(std::floor(event.x)) : 0;
+    const int y = inside ? static_cast<int>(std::floor(event.y)) : 0;
+    if (pick && inside) {
+        hit = pick(frame, x, y);
+    }
+    std::string line = describeInspection(
+        inspectPixel(frame, hit, x, y, viewer.viewportWidth(), viewer.viewportHeight()));
+    log << line << '\n';
+    viewer.setInspectedPixel({x, y, std::move(line)});
+}
+
+}  // namespace
 
 std::string describeSelection(const std::optional<Selection>& selection) {
     if (!selection) {
@@ -28,15 +55,16 @@ void handleEvent(Viewer& viewer, const InputEvent& event, const PickFunction& pi
         case InputEvent::Kind::Wheel:
             viewer.wheel(event.amount);
             break;
+        case InputEvent::Kind::Inspect:
+            inspect(viewer, event, pick, pickLog);
+            break;
         case InputEvent::Kind::Wait:
             viewer.advanceTime(event.amount);
             break;
         case InputEvent::Kind::Pick: {
             const Frame frame = viewer.buildFrame();
             std::optional<PickHit> hit;
-            const bool inside = event.x >= 0.0 && event.y >= 0.0 &&
-                                event.x < viewer.viewportWidth() &&
-                                event.y < viewer.viewportHeight();
+            const bool inside = insideViewport(viewer, event);
             if (pick && inside) {
                 hit = pick(frame, static_cast<int>(std::floor(event.x)),
                            static_cast<int>(std::floor(event.y)));

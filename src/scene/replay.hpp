@@ -14,7 +14,8 @@ namespace igstudio {
 using PickFunction = std::function<std::optional<PickHit>(const Frame&, int x, int y)>;
 
 // Replays events in order exactly as the window handles them. Each pick prints its line
-// ("pick: object I triangle T" or "pick: none") to `pickLog`.
+// ("pick: object I triangle T" or "pick: none") to `pickLog`, each inspection its "inspect:"
+// line (scene/pixel_inspection.hpp).
 void replayEvents(Viewer& viewer, const std::vector<InputEvent>& events, const PickFunction& pick,
                   std::ostream& pickLog);
 

@@ -525,6 +525,9 @@ void Viewer::apply(Action action) {
         case Action::Dof3Slower:
             objects_->crane.dof(2).speedDown();
             break;
+        case Action::HideInspection:
+            inspected_.reset();
+            break;
         case Action::SaveScreenshot:
         case Action::OpenModel:
             break;
@@ -566,9 +569,11 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
     if (!hit || hit->item >= pickedFrame.items.size()) {
         // The camera keeps its target: deselecting should not move the view.
         selection_.reset();
+        inspected_.reset();
         return;
     }
     const DrawItem& item = pickedFrame.items[hit->item];
+    inspected_.reset();
     selection_ = Selection{item.pickObject, item.firstTriangle + hit->triangle};
     if (arrayMode_ && arraySize_ > 1) {
         // Orbit around the picked object from now on (P5.5).
@@ -621,6 +626,7 @@ Frame Viewer::buildFrame() const {
     frame.style = style_;
     frame.selection = selection_;
     frame.helpOverlay = help_;
+    frame.inspectionBox = inspected_.has_value();
 
     const std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh.hpp"
@@ -21,6 +22,15 @@ class Crane;
 struct PickHit {
     std::uint32_t item = 0;
     std::uint32_t triangle = 0;
+};
+
+// Inspect a pixel (Ctrl + right click, `inspect:X,Y`): the line an inspection printed and the
+// pixel it was asked for (origin top-left).
+struct InspectedPixel {
+    int x = 0;
+    int y = 0;
+    std::string line;
+    friend bool operator==(const InspectedPixel&, const InspectedPixel&) = default;
 };
 
 // The whole interactive state of the viewer and the rules that change it. The window and the
@@ -53,6 +63,10 @@ class Viewer {
     void wheel(double notches);
     void advanceTime(double seconds);
     void applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame);
+    // The last inspection, shown in a box over the view until the next inspection, a pick or
+    // Escape; a pick clears it.
+    void setInspectedPixel(InspectedPixel inspected) { inspected_ = std::move(inspected); }
+    [[nodiscard]] const std::optional<InspectedPixel>& inspectedPixel() const { return inspected_; }
     void setViewportSize(int width, int height);
     // Sets the hierarchical model's DOF `index` (0-based) to a value or speed, kept within its
     // limits as the keys keep it (see Dof). An index out of range throws std::out_of_range.
@@ -146,6 +160,7 @@ class Viewer {
     double lightAngle_ = 0.0;
     Camera camera_;
     std::optional<Selection> selection_;
+    std::optional<InspectedPixel> inspected_;
     int viewportWidth_ = 800;
     int viewportHeight_ = 600;
 };

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <memory>
+#include <regex>
 #include <string>
 
 #include "../common/differing_pixels.hpp"
@@ -84,6 +85,38 @@ TEST_F(Cli, RenderShowsTheHelpOverlayOnlyAfterH) {
     }
     EXPECT_GT(light, 200);
     EXPECT_GT(dark, 20000);
+}
+
+// Inspect a pixel: `inspect:X,Y` prints the seed's equation there, and the PNG shows the box
+// beside the pixel until Escape.
+TEST_F(Cli, InspectPrintsTheEquationAndTheRenderShowsTheBox) {
+    const std::string state = "render --size 640x480 --keys ";
+    const Result run =
+        igstudio(state + "\"5 F8 inspect:2,2 inspect:320,240\" -o " + file("inspected.png"));
+    EXPECT_EQ(run.status, 0) << run.output;
+    const std::regex lines(
+        "inspect: none\n"
+        "inspect: object 0 triangle [0-9]+ point -?[0-9.]+ -?[0-9.]+ -?[0-9.]+ "
+        "normal -?[0-9.]+ -?[0-9.]+ -?[0-9.]+ phong "
+        "light0 ambient [0-9.,]+ diffuse [0-9.,]+ specular [0-9.,]+ "
+        "light1 ambient [0-9.,]+ diffuse [0-9.,]+ specular [0-9.,]+ "
+        "total [01][.][0-9]{3},[01][.][0-9]{3},[01][.][0-9]{3}\n");
+    EXPECT_TRUE(std::regex_match(run.output, lines)) << run.output;
+
+    const QImage plain = render("5 F8", "plain.png");
+    const QImage inspected(QString::fromStdString(file("inspected.png")));
+    const QImage hidden = render("5 F8 inspect:320,240 Escape", "hidden.png");
+    ASSERT_EQ(inspected.size(), plain.size());
+    // The box starts 12 pixels right of and below the pixel, which keeps its colour.
+    EXPECT_EQ(inspected.pixel(320, 240), plain.pixel(320, 240));
+    int changed = 0;
+    for (int y = 254; y < 284; ++y) {
+        for (int x = 334; x < 394; ++x) {
+            changed += inspected.pixel(x, y) != plain.pixel(x, y) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(changed, 30 * 60 / 2);
+    EXPECT_EQ(igstudio::test::differingPixels(plain, hidden), 0);
 }
 
 TEST_F(Cli, RenderWithAMissingTextureExitsOneNamingTheFile) {

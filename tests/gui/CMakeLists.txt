@@ -11,14 +11,15 @@ function(igstudio_gui_test name)
 endfunction()
 
 # window_features_test.cpp, mouse_camera_test.cpp, lighting_window_test.cpp,
-# viewer_robustness_test.cpp and fault_window_test.cpp have their own main(); every other
-# file is part of gui_tests.
+# viewer_robustness_test.cpp, fault_window_test.cpp and inspect_window_test.cpp have their own
+# main(); every other file is part of gui_tests.
 file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mouse_camera_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/lighting_window_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/viewer_robustness_test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/fault_window_test.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/fault_window_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/inspect_window_test.cpp)
 igstudio_gui_test(gui_tests ${IGSTUDIO_GUI_TEST_SOURCES})
 igstudio_gui_test(window_features_tests window_features_test.cpp)
 igstudio_gui_test(lighting_window_tests lighting_window_test.cpp)
@@ -28,6 +29,8 @@ set_tests_properties(viewer_robustness_tests PROPERTIES TIMEOUT 900)
 # Faults: corrupt settings (under a private XDG_CONFIG_HOME), a lost last model, full and
 # read-only folders.
 igstudio_gui_test(fault_window_tests fault_window_test.cpp)
+# Inspect a pixel: Ctrl + right click, its line, the box and Escape.
+igstudio_gui_test(inspect_window_tests inspect_window_test.cpp)
 
 # HiDPI: the same window at a device pixel ratio of 2 (pixels, picking and the overlay).
 add_test(NAME window_features_tests_hidpi

@@ -1,0 +1,306 @@
+#include "scene/pixel_inspection.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include "core/normals.hpp"
+#include "core/topology.hpp"
+
+namespace igstudio {
+
+namespace {
+
+struct Ray {
+    glm::dvec3 origin{0.0};
+    glm::dvec3 direction{0.0};
+};
+
+// The ray through the centre of pixel (x, y), origin top-left, from the near to the far plane:
+// the pixel's centre is where the rasterizer (and the pick pass) samples it.
+Ray rayThroughPixel(const Frame& frame, double x, double y, int width, int height) {
+    const glm::dmat4 toWorld = glm::inverse(glm::dmat4(frame.projection) * glm::dmat4(frame.view));
+    const double ndcX = 2.0 * (std::floor(x) + 0.5) / width - 1.0;
+    const double ndcY = 1.0 - 2.0 * (std::floor(y) + 0.5) / height;
+    auto unproject = [&](double depth) {
+        const glm::dvec4 point = toWorld * glm::dvec4(ndcX, ndcY, depth, 1.0);
+        return glm::dvec3(point) / point.w;
+    };
+    const glm::dvec3 near = unproject(-1.0);
+    return {near, unproject(1.0) - near};
+}
+
+// Möller-Trumbore, without rejecting points just outside the triangle: the pick pass found it
+// at this pixel, so only rounding can put the point outside. Barycentric weights of v0, v1, v2.
+std::optional<glm::dvec3> intersect(const Ray& ray, const glm::dvec3 (&v)[3]) {
+    const glm::dvec3 edge1 = v[1] - v[0];
+    const glm::dvec3 edge2 = v[2] - v[0];
+    const glm::dvec3 p = glm::cross(ray.direction, edge2);
+    const double determinant = glm::dot(edge1, p);
+    if (determinant == 0.0 || !std::isfinite(determinant)) {
+        return std::nullopt;
+    }
+    const glm::dvec3 s = ray.origin - v[0];
+    const double u = glm::dot(s, p) / determinant;
+    const glm::dvec3 q = glm::cross(s, edge1);
+    const double w = glm::dot(ray.direction, q) / determinant;
+    return glm::dvec3(1.0 - u - w, u, w);
+}
+
+// gl_FrontFacing for the triangle: counter-clockwise on screen, except that a closed mesh drawn
+// with a mirroring model matrix has its winding turned by the renderer (see renderer.cpp) and
+// shows only its front faces.
+bool frontFacing(const Mesh& mesh, const glm::mat4& model, const Ray& ray,
+                 const glm::dvec3 (&v)[3]) {
+    const bool mirrored = glm::determinant(glm::mat3(model)) < 0.0F;
+    if (mirrored && isClosedAndConsistentlyOriented(mesh) && signedVolume(mesh) > 0.0) {
+        return true;
+    }
+    return glm::dot(glm::cross(v[1] - v[0], v[2] - v[0]), ray.direction) < 0.0;
+}
+
+template <class T>
+T interpolate(const glm::dvec3& weights, const T (&values)[3]) {
+    T sum = values[0] * static_cast<float>(weights[0]);
+    sum += values[1] * static_cast<float>(weights[1]);
+    sum += values[2] * static_cast<float>(weights[2]);
+    return sum;
+}
+
+std::array<LightContribution, 2> interpolateTerms(
+    const glm::dvec3& weights, const std::array<LightContribution, 2> (&terms)[3]) {
+    std::array<LightContribution, 2> result{};
+    for (std::size_t light = 0; light < result.size(); ++light) {
+        for (int c = 0; c < 3; ++c) {
+            const auto weight = static_cast<float>(weights[c]);
+            result[light].ambient += weight * terms[c][light].ambient;
+            result[light].diffuse += weight * terms[c][light].diffuse;
+            result[light].specular += weight * terms[c][light].specular;
+        }
+    }
+    return result;
+}
+
+// What the vertex stage gives the three corners of triangle `t` of `item`.
+struct Corners {
+    glm::vec3 world[3];
+    glm::vec3 normal[3];   // world space, turned towards the viewer on a back face
+    glm::vec3 diffuse[3];  // Kd
+    glm::vec3 colour[3];   // the unlit solid style's colour
+    glm::vec2 texcoord[3];
+};
+
+Corners cornersOf(const Frame& frame, const DrawItem& item, std::size_t t, bool back,
+                  bool textured) {
+    const Mesh& mesh = *item.mesh;
+    const glm::mat3 normalMatrix = glm::mat3(glm::transpose(glm::inverse(item.model)));
+    // The renderer uploads computed normals for a mesh without them (gpu_mesh.cpp).
+    const std::vector<glm::vec3> computed =
+        mesh.hasNormals() ? std::vector<glm::vec3>() : vertexNormals(mesh);
+    const std::vector<glm::vec3>& normals = mesh.hasNormals() ? mesh.normals : computed;
+    // Kd: the vertex colours, else white where a texture modulates, else the item's.
+    const glm::vec3 itemDiffuse = textured              ? glm::vec3(1.0F)
+                                  : item.litInOwnColour ? item.colour
+                                                        : frame.material.diffuse;
+    Corners corners{};
+    for (int c = 0; c < 3; ++c) {
+        const unsigned index = mesh.triangles[t][c];
+        corners.world[c] = glm::vec3(item.model * glm::vec4(mesh.positions[index], 1.0F));
+        const glm::vec3 normal = normalMatrix * normals[index];
+        corners.normal[c] = back ? -normal : normal;
+        corners.diffuse[c] = mesh.hasColors() ? glm::vec3(mesh.colors[index]) : itemDiffuse;
+        corners.colour[c] = mesh.hasColors() ? glm::vec3(mesh.colors[index]) : item.colour;
+        corners.texcoord[c] = mesh.hasTexcoords() ? mesh.texcoords[index] : glm::vec2(0.0F);
+    }
+    return corners;
+}
+
+// The style's colour and terms at the point (everything but the geometry).
+void shadeInspection(const Frame& frame, const DrawItem& item, std::size_t t,
+                     Inspection& inspection) {
+    const Mesh& mesh = *item.mesh;
+    const FillStyle style = drawnStyle(frame.style, mesh.hasTexcoords());
+    const bool textured = isTextured(style);
+    const Corners corners = cornersOf(frame, item, t, inspection.backFace, textured);
+    const glm::dvec3& weights = inspection.barycentric;
+    if (textured) {
+        inspection.texcoord = interpolate(weights, corners.texcoord);
+    }
+    for (std::size_t light = 0; light < frame.lights.size(); ++light) {
+        inspection.lightOn[light] = frame.lights[light].enabled;
+    }
+    auto termsAt = [&](const glm::vec3& position, const glm::vec3& normal,
+                       const glm::vec3& diffuse) {
+        return lightContributions(position, normal, diffuse, frame.material, frame.lights,
+                                  frame.eye);
+    };
+    switch (style) {
+        case FillStyle::FlatLit:
+        case FillStyle::TextureFlatLit: {
+            inspection.shading = InspectedShading::Flat;
+            const glm::vec3 face =
+                glm::mat3(glm::transpose(glm::inverse(item.model))) * faceNormal(mesh, t);
+            inspection.normal = glm::normalize(inspection.backFace ? -face : face);
+            inspection.lights = termsAt(corners.world[2], inspection.normal, corners.diffuse[2]);
+            inspection.total = sumClamped(inspection.lights);
+            return;
+        }
+        case FillStyle::GouraudLit:
+        case FillStyle::TextureGouraudLit: {
+            inspection.shading = InspectedShading::Gouraud;
+            std::array<LightContribution, 2> terms[3];
+            glm::vec3 totals[3];
+            for (int c = 0; c < 3; ++c) {
+                terms[c] = termsAt(corners.world[c], corners.normal[c], corners.diffuse[c]);
+                totals[c] = sumClamped(terms[c]);
+            }
+            inspection.normal = glm::normalize(interpolate(weights, corners.normal));
+            inspection.lights = interpolateTerms(weights, terms);
+            inspection.total = interpolate(weights, totals);
+            return;
+        }
+        case FillStyle::PhongLit: {
+            inspection.shading = InspectedShading::Phong;
+            const glm::vec3 normal = interpolate(weights, corners.normal);
+            inspection.normal = glm::normalize(normal);
+            inspection.lights = termsAt(interpolate(weights, corners.world), normal,
+                                        interpolate(weights, corners.diffuse));
+            inspection.total = sumClamped(inspection.lights);
+            return;
+        }
+        case FillStyle::Solid:
+            inspection.total = interpolate(weights, corners.colour);
+            break;
+        case FillStyle::Chess:
+            inspection.total = chessColours()[chessColouring(mesh)[t] & 1U];
+            break;
+        case FillStyle::TextureUnlit:
+            inspection.total = glm::vec3(1.0F);
+            break;
+    }
+    inspection.shading = InspectedShading::Unlit;
+    inspection.lightOn = {};
+    inspection.normal = glm::normalize(interpolate(weights, corners.normal));
+}
+
+// The selection's colours, as mesh.frag draws them over the style's.
+std::optional<glm::vec3> shownColour(const Frame& frame, const DrawItem& item,
+                                     const Inspection& inspection) {
+    if (!frame.selection || frame.selection->object != item.pickObject) {
+        return std::nullopt;
+    }
+    if (frame.selection->triangle == inspection.triangle) {
+        return glm::vec3(1.0F, 1.0F, 0.0F);
+    }
+    const bool array =
+        frame.items.size() > 1 && frame.items.front().pickObject != frame.items.back().pickObject;
+    if (!array) {
+        return std::nullopt;
+    }
+    return glm::mix(inspection.total, glm::vec3(1.0F, 0.55F, 0.1F), 0.35F);
+}
+
+std::string number(double value) {
+    char text[32];
+    // Rounding noise around zero would print as "-0.0000".
+    std::snprintf(text, sizeof(text), "%.4f", std::abs(value) < 5e-5 ? 0.0 : value);
+    return text;
+}
+
+std::string colour(const glm::vec3& value) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.3f,%.3f,%.3f", static_cast<double>(value.x),
+                  static_cast<double>(value.y), static_cast<double>(value.z));
+    return text;
+}
+
+const char* shadingWord(InspectedShading shading) {
+    switch (shading) {
+        case InspectedShading::Flat:
+            return "flat";
+        case InspectedShading::Gouraud:
+            return "gouraud-interpolated";
+        case InspectedShading::Phong:
+            return "phong";
+        case InspectedShading::Unlit:
+            return "unlit";
+    }
+    return "unlit";
+}
+
+}  // namespace
+
+std::optional<Inspection> inspectPixel(const Frame& frame, const std::optional<PickHit>& hit,
+                                       double x, double y, int width, int height) {
+    if (!hit || hit->item >= frame.items.size() || width <= 0 || height <= 0) {
+        return std::nullopt;
+    }
+    const DrawItem& item = frame.items[hit->item];
+    if (!item.mesh || hit->triangle >= item.mesh->triangleCount()) {
+        return std::nullopt;
+    }
+    const Mesh& mesh = *item.mesh;
+    const std::size_t t = hit->triangle;
+    const glm::dmat4 model(item.model);
+    glm::dvec3 corners[3];
+    for (int c = 0; c < 3; ++c) {
+        corners[c] =
+            glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[mesh.triangles[t][c]]), 1.0));
+    }
+    const Ray ray = rayThroughPixel(frame, x, y, width, height);
+    const std::optional<glm::dvec3> weights = intersect(ray, corners);
+    if (!weights) {
+        return std::nullopt;
+    }
+    Inspection inspection;
+    inspection.object = item.pickObject;
+    inspection.triangle = item.firstTriangle + hit->triangle;
+    inspection.barycentric = *weights;
+    inspection.point =
+        (*weights)[0] * corners[0] + (*weights)[1] * corners[1] + (*weights)[2] * corners[2];
+    inspection.backFace = !frontFacing(mesh, item.model, ray, corners);
+    shadeInspection(frame, item, t, inspection);
+    inspection.shown = shownColour(frame, item, inspection);
+    return inspection;
+}
+
+std::string describeInspection(const std::optional<Inspection>& inspection) {
+    if (!inspection) {
+        return "inspect: none";
+    }
+    const Inspection& i = *inspection;
+    std::string line = "inspect: object " + std::to_string(i.object) + " triangle " +
+                       std::to_string(i.triangle) + " point " + number(i.point.x) + " " +
+                       number(i.point.y) + " " + number(i.point.z) + " normal " +
+                       number(i.normal.x) + " " + number(i.normal.y) + " " + number(i.normal.z);
+    if (i.backFace) {
+        line += " back-face";
+    }
+    line += std::string(" ") + shadingWord(i.shading);
+    if (i.shading != InspectedShading::Unlit) {
+        for (std::size_t light = 0; light < i.lights.size(); ++light) {
+            line += " light" + std::to_string(light);
+            if (!i.lightOn[light]) {
+                line += " off";
+                continue;
+            }
+            line += " ambient " + colour(i.lights[light].ambient) + " diffuse " +
+                    colour(i.lights[light].diffuse) + " specular " +
+                    colour(i.lights[light].specular);
+        }
+    }
+    line += " total " + colour(i.total);
+    if (i.texcoord) {
+        line += " times-texel-at " + number(i.texcoord->x) + "," + number(i.texcoord->y);
+    }
+    if (i.shown) {
+        line += " shown " + colour(*i.shown) + " (selection)";
+    }
+    return line;
+}
+
+}  // namespace igstudio

@@ -1,0 +1,103 @@
+// Inspect a pixel in the real window: Ctrl + right click, the line it reports, the status line
+// and the box drawn beside the pixel until Escape.
+#include <QImage>
+#include <QSignalSpy>
+#include <QTest>
+
+#include "app/main_window.hpp"
+#include "app/viewer_widget.hpp"
+#include "window_test_main.hpp"
+
+namespace igstudio {
+
+class InspectWindowTest : public QObject {
+    Q_OBJECT
+
+  private:
+    std::unique_ptr<MainWindow> window_;
+
+    ViewerWidget* view() { return window_->view(); }
+    Viewer& viewer() { return window_->viewer(); }
+
+    QImage frame() { return view()->grabStillFrame().convertToFormat(QImage::Format_RGBA8888); }
+
+    // Pixels that differ between two frames of the same size, within a rectangle.
+    static int differing(const QImage& a, const QImage& b, const QRect& area) {
+        int count = 0;
+        for (int y = area.top(); y <= area.bottom(); ++y) {
+            for (int x = area.left(); x <= area.right(); ++x) {
+                count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+            }
+        }
+        return count;
+    }
+
+  private slots:
+    void init() {
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(640, 520);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+
+    void cleanup() {
+        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
+        window_.reset();
+    }
+
+    void ctrlRightClickInspectsAndEscapeHidesTheBox() {
+        QTest::keyClick(view(), Qt::Key_5);
+        QTest::keyClick(view(), Qt::Key_F8);
+        const QImage before = frame();
+        const qreal ratio = view()->devicePixelRatioF();
+        const QPoint centre(view()->width() / 2, view()->height() / 2);
+        QSignalSpy reported(view(), &ViewerWidget::inspectReported);
+        QTest::mouseClick(view(), Qt::RightButton, Qt::ControlModifier, centre);
+        QCOMPARE(reported.count(), 1);
+        const QString line = reported.front().front().toString();
+        QVERIFY2(line.startsWith("inspect: object 0 triangle "), qPrintable(line));
+        QVERIFY2(line.contains(" phong light0 ambient "), qPrintable(line));
+        QVERIFY2(line.contains(" light1 ambient "), qPrintable(line));
+        QVERIFY2(line.contains(" total "), qPrintable(line));
+        QCOMPARE(window_->message(), line);
+        // Inspecting is not picking: nothing is selected.
+        QVERIFY(!viewer().selection().has_value());
+
+        // The box sits below and to the right of the pixel and leaves the pixel itself alone.
+        const QImage boxed = frame();
+        const QPoint pixel(static_cast<int>(centre.x() * ratio),
+                           static_cast<int>(centre.y() * ratio));
+        const QRect besidePixel(
+            pixel + QPoint(static_cast<int>(14 * ratio), static_cast<int>(14 * ratio)),
+            QSize(static_cast<int>(60 * ratio), static_cast<int>(40 * ratio)));
+        QVERIFY(differing(before, boxed, besidePixel) >
+                besidePixel.width() * besidePixel.height() / 2);
+        QCOMPARE(boxed.pixel(pixel), before.pixel(pixel));
+
+        QTest::keyClick(view(), Qt::Key_Escape);
+        QVERIFY(!viewer().inspectedPixel().has_value());
+        QVERIFY(frame() == before);
+    }
+
+    void aMissSaysNoneAndAPickHidesTheBox() {
+        QTest::keyClick(view(), Qt::Key_5);
+        const QImage before = frame();
+        QSignalSpy reported(view(), &ViewerWidget::inspectReported);
+        QTest::mouseClick(view(), Qt::RightButton, Qt::ControlModifier, QPoint(2, 2));
+        QCOMPARE(reported.count(), 1);
+        QCOMPARE(reported.front().front().toString(), QString("inspect: none"));
+        QVERIFY(frame() != before);  // the box says so
+        // A right click off the model picks nothing, and the box goes.
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, QPoint(2, 2));
+        QVERIFY(!viewer().inspectedPixel().has_value());
+        QVERIFY(frame() == before);
+    }
+};
+
+}  // namespace igstudio
+
+int main(int argc, char** argv) {
+    return igstudio::runWindowTest<igstudio::InspectWindowTest>(argc, argv);
+}
+
+#include "inspect_window_test.moc"
