@@ -105,7 +105,10 @@ TEST_F(Cli, InspectPrintsTheEquationAndTheRenderShowsTheBox) {
 
     const QImage plain = render("5 F8", "plain.png");
     const QImage inspected(QString::fromStdString(file("inspected.png")));
-    const QImage hidden = render("5 F8 inspect:320,240 Escape", "hidden.png");
+    const Result hiding =
+        igstudio(state + "\"5 F8 inspect:320,240 Escape\" -o " + file("hidden.png"));
+    EXPECT_EQ(hiding.status, 0) << hiding.output;
+    const QImage hidden(QString::fromStdString(file("hidden.png")));
     ASSERT_EQ(inspected.size(), plain.size());
     // The box starts 12 pixels right of and below the pixel, which keeps its colour.
     EXPECT_EQ(inspected.pixel(320, 240), plain.pixel(320, 240));

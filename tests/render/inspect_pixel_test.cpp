@@ -20,6 +20,8 @@ constexpr int kWidth = 800;
 constexpr int kHeight = 600;
 constexpr int kGridStep = 17;       // between the candidate pixels
 constexpr int kPixelsPerCase = 12;  // checked per style and object
+// A prime: steps through the grid in a scattered order.
+constexpr long long kScatter = 7919;  // a prime: visits the grid in a scattered order
 constexpr int kToleranceOf255 = 2;
 
 std::shared_ptr<const Mesh> realModel(const std::string& name) {
@@ -50,59 +52,66 @@ class InspectPixelTest : public RenderTest {
             return renderer_->pick(frame, kWidth, kHeight, x, y, target.id());
         };
         Outcome outcome;
-        for (int y = kGridStep / 2; y < kHeight - 1 && outcome.checked < kPixelsPerCase;
-             y += kGridStep) {
-            for (int x = kGridStep / 2; x < kWidth - 1 && outcome.checked < kPixelsPerCase;
-                 x += kGridStep) {
-                const std::optional<PickHit> hit = pickAt(x, y);
-                bool inside = hit.has_value();
-                for (int dy = -1; dy <= 1 && inside; ++dy) {
-                    for (int dx = -1; dx <= 1 && inside; ++dx) {
-                        inside = sameHit(hit, pickAt(x + dx, y + dy));
-                    }
+        // The grid's points in a scattered order, so the pixels checked spread over the model.
+        const int columns = (kWidth - 2) / kGridStep;
+        const int rows = (kHeight - 2) / kGridStep;
+        const int points = columns * rows;
+        for (int k = 0; k < points && outcome.checked < kPixelsPerCase; ++k) {
+            const int index = static_cast<int>((k * kScatter) % points);
+            const int x = 1 + (index % columns) * kGridStep + kGridStep / 2;
+            const int y = 1 + (index / columns) * kGridStep + kGridStep / 2;
+            const std::optional<PickHit> hit = pickAt(x, y);
+            bool inside = hit.has_value();
+            for (int dy = -1; dy <= 1 && inside; ++dy) {
+                for (int dx = -1; dx <= 1 && inside; ++dx) {
+                    inside = sameHit(hit, pickAt(x + dx, y + dy));
                 }
-                if (!inside) {
-                    continue;
-                }
-                const std::optional<Inspection> inspection =
-                    inspectPixel(frame, hit, x, y, kWidth, kHeight);
-                if (!inspection) {
-                    outcome.mismatches +=
-                        "no inspection at " + std::to_string(x) + "," + std::to_string(y) + "\n";
-                    continue;
-                }
-                ++outcome.checked;
-                outcome.backFaces += inspection->backFace ? 1 : 0;
-                EXPECT_EQ(inspection->shading, expectedShading);
-                const std::uint8_t* pixel = image.at(x, y);
-                for (int c = 0; c < 3; ++c) {
-                    const float want = inspection->total[c] * 255.0F;
-                    if (std::abs(static_cast<float>(pixel[c]) - want) > kToleranceOf255) {
-                        std::ostringstream text;
-                        text << "pixel " << x << "," << y << " is " << int(pixel[0]) << " "
-                             << int(pixel[1]) << " " << int(pixel[2]) << "; "
-                             << describeInspection(inspection) << "\n";
-                        outcome.mismatches += text.str();
-                        break;
-                    }
+            }
+            if (!inside) {
+                continue;
+            }
+            const std::optional<Inspection> inspection =
+                inspectPixel(frame, hit, x, y, kWidth, kHeight);
+            if (!inspection) {
+                outcome.mismatches +=
+                    "no inspection at " + std::to_string(x) + "," + std::to_string(y) + "\n";
+                continue;
+            }
+            ++outcome.checked;
+            outcome.backFaces += inspection->backFace ? 1 : 0;
+            EXPECT_EQ(inspection->shading, expectedShading);
+            const std::uint8_t* pixel = image.at(x, y);
+            for (int c = 0; c < 3; ++c) {
+                const float want = inspection->total[c] * 255.0F;
+                if (std::abs(static_cast<float>(pixel[c]) - want) > kToleranceOf255) {
+                    std::ostringstream text;
+                    text << "pixel " << x << "," << y << " is " << int(pixel[0]) << " "
+                         << int(pixel[1]) << " " << int(pixel[2]) << "; "
+                         << describeInspection(inspection) << "\n";
+                    outcome.mismatches += text.str();
+                    break;
                 }
             }
         }
         return outcome;
     }
 
-    static void expectTotalsMatch(Viewer& viewer, const std::string& what) {
+    // Checks F3, F4 and F8; returns how many of the pixels checked showed a back face.
+    static int expectTotalsMatch(Viewer& viewer, const std::string& what) {
+        int backFaces = 0;
         const std::pair<const char*, InspectedShading> styles[] = {
             {"F3", InspectedShading::Flat},
             {"F4", InspectedShading::Gouraud},
             {"F8", InspectedShading::Phong},
         };
         for (const auto& [key, shading] : styles) {
-            ASSERT_TRUE(viewer.pressKey(key));
+            EXPECT_TRUE(viewer.pressKey(key));
             const Outcome outcome = compare(viewer, shading);
             EXPECT_EQ(outcome.checked, kPixelsPerCase) << what << " " << key;
             EXPECT_EQ(outcome.mismatches, "") << what << " " << key;
+            backFaces += outcome.backFaces;
         }
+        return backFaces;
     }
 
     static Viewer& prepared(Viewer& viewer) {
@@ -141,6 +150,14 @@ TEST_F(InspectPixelTest, TheTotalIsThePixelOnBeethoven) {
     prepared(viewer).pressKey("6");
     viewer.wheel(3.0);
     expectTotalsMatch(viewer, "beethoven");
+}
+
+// The board is open: seen from behind, the shaders light its back faces with the flipped normal.
+TEST_F(InspectPixelTest, TheTotalIsThePixelOnTheBackOfTheChessBoard) {
+    Viewer viewer;
+    prepared(viewer).pressKey("8");
+    viewer.turnCamera(180.0);
+    EXPECT_EQ(expectTotalsMatch(viewer, "chess board from behind"), 3 * kPixelsPerCase);
 }
 
 }  // namespace
