@@ -29,8 +29,11 @@ set_tests_properties(viewer_robustness_tests PROPERTIES TIMEOUT 900)
 # Faults: corrupt settings (under a private XDG_CONFIG_HOME), a lost last model, full and
 # read-only folders.
 igstudio_gui_test(fault_window_tests fault_window_test.cpp)
-# Inspect a pixel: Ctrl + right click, its line, the box and Escape.
+# Inspect a pixel: Ctrl + right click, its line, the box and Escape; again at a pixel ratio of 2.
 igstudio_gui_test(inspect_window_tests inspect_window_test.cpp)
+add_test(NAME inspect_window_tests_hidpi COMMAND inspect_window_tests)
+set_tests_properties(inspect_window_tests_hidpi PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "QT_SCALE_FACTOR=2")
 
 # HiDPI: the same window at a device pixel ratio of 2 (pixels, picking and the overlay).
 add_test(NAME window_features_tests_hidpi

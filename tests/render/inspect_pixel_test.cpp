@@ -152,6 +152,13 @@ TEST_F(InspectPixelTest, TheTotalIsThePixelOnBeethoven) {
     expectTotalsMatch(viewer, "beethoven");
 }
 
+// Parts lit in their own colour, each through its own model matrix (scaled, turned).
+TEST_F(InspectPixelTest, TheTotalIsThePixelOnTheCrane) {
+    Viewer viewer;
+    prepared(viewer).pressKey("7");
+    expectTotalsMatch(viewer, "crane");
+}
+
 // The board is open: seen from behind, the shaders light its back faces with the flipped normal.
 TEST_F(InspectPixelTest, TheTotalIsThePixelOnTheBackOfTheChessBoard) {
     Viewer viewer;
