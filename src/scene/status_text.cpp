@@ -84,7 +84,8 @@ std::string helpText() {
              << binding.help << "\n";
     }
     text << "\n  drag    turn the camera\n  Shift+drag, middle drag  pan\n  wheel   closer / "
-            "farther\n  right click  pick a triangle\n";
+            "farther\n  right click  pick a triangle\n  Ctrl+right click  inspect the pixel "
+            "(the lighting equation)\n";
     return text.str();
 }
 

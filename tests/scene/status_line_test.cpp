@@ -71,6 +71,7 @@ TEST(StatusText, HelpNamesTheMouseGesturesPanIncluded) {
     EXPECT_NE(help.find("drag    turn the camera"), std::string::npos) << help;
     EXPECT_NE(help.find("Shift+drag, middle drag  pan"), std::string::npos) << help;
     EXPECT_NE(help.find("right click  pick a triangle"), std::string::npos) << help;
+    EXPECT_NE(help.find("Ctrl+right click  inspect the pixel"), std::string::npos) << help;
 }
 
 TEST(ViewerDofs, SettersKeepTheDofWithinItsLimits) {
