@@ -1,8 +1,8 @@
 // Off-screen frame times at 1024x768 on 1M-triangle meshes (a closed sphere and an open grid),
 // per layer and fill style, against the floor: a minimal loop in the same benchmark that draws
 // the same buffers with the same shaders and nothing else, frame for frame in turn with
-// igstudio's. Also the pick latency against a fill frame, and the first frame of a fresh
-// renderer (upload plus the per-mesh data built on first use).
+// igstudio's. Also the pick latency against a fill frame, inspecting a pixel, and the first
+// frame of a fresh renderer (upload plus the per-mesh data built on first use).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <functional>
 #include <glm/matrix.hpp>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@
 #include "render/render_sync.hpp"
 #include "render/renderer.hpp"
 #include "render/shader_program.hpp"
+#include "scene/pixel_inspection.hpp"
 #include "scene/viewer.hpp"
 
 namespace igstudio {
@@ -325,6 +327,36 @@ void pickAgainstFill(benchmark::State& state) {
     state.SetLabel(std::string(kMeshNames[mesh]) + (hit ? ", centre pixel hit" : ", missed"));
 }
 
+// Inspect a pixel at the centre: the pick pass it starts with, then the equation worked out on
+// the CPU (scene/pixel_inspection.hpp), in Phong lighting and in the chess style (which colours
+// the whole mesh to know one triangle's colour).
+void inspectAfterPick(benchmark::State& state) {
+    Bench& b = bench();
+    const int mesh = static_cast<int>(state.range(0));
+    const Mode mode = state.range(1) == 0 ? Mode{"phong", "F8"} : Mode{"chess", "F2"};
+    const Frame frame = frameFor(b.meshes[mesh], mode);
+    std::optional<PickHit> hit;
+    std::optional<Inspection> inspection;
+    const auto pick = [&] {
+        hit = b.renderer.pick(frame, kWidth, kHeight, kWidth / 2, kHeight / 2, b.target.id());
+    };
+    const auto inspect = [&] {
+        inspection = inspectPixel(frame, hit, kWidth / 2, kHeight / 2, kWidth, kHeight);
+    };
+    timeMs(pick);
+    double best[2] = {1e300, 1e300};
+    for (auto _ : state) {
+        const double times[2] = {timeMs(pick), timeMs(inspect)};
+        best[0] = std::min(best[0], times[0]);
+        best[1] = std::min(best[1], times[1]);
+        state.SetIterationTime((times[0] + times[1]) / 1e3);
+    }
+    state.counters["pick_ms"] = best[0];
+    state.counters["inspect_ms"] = best[1];
+    state.SetLabel(std::string(kMeshNames[mesh]) + ", " + mode.name +
+                   (inspection ? ", centre pixel inspected" : ", missed"));
+}
+
 // A fresh renderer's first frame of a mode: mesh upload plus the data that mode builds on first
 // use (edges, chess colouring, face normals, closedness). Shader compilation is not timed.
 void firstFrame(benchmark::State& state) {
@@ -373,6 +405,11 @@ BENCHMARK(antialiasedAgainstAliased)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(pickAgainstFill)
     ->DenseRange(0, 1)
+    ->Iterations(kIterations)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(inspectAfterPick)
+    ->ArgsProduct({{0, 1}, {0, 1}})  // Phong and chess on both meshes
     ->Iterations(kIterations)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
