@@ -20,8 +20,9 @@ Args render(const std::string& output, const Args& state) {
 TEST_F(CliTest, BadKeysNameTheToken) {
     for (const std::string command : {"render", "export"}) {
         const std::string out = path(command == "render" ? "out.png" : "out.ply");
-        for (const std::string token : {"bogus", "drag:1", "drag:a,b", "wheel:nan",
-                                        "wheel:", "pick:a,3", "wait:-2", "wait:inf", "F99"}) {
+        for (const std::string token :
+             {"bogus", "drag:1", "drag:a,b", "wheel:nan", "wheel:", "pick:a,3", "inspect:3",
+              "inspect:a,3", "wait:-2", "wait:inf", "F99"}) {
             const ProcessResult result = igstudio({command, "--keys", "p " + token, "-o", out});
             EXPECT_TRUE(failedWith(result, 2, {"'" + token + "'"})) << command << " " << token;
         }
@@ -148,7 +149,9 @@ TEST_F(CliTest, BadProfilesNameTheFile) {
 TEST_F(CliTest, ExtremeEventsStillRender) {
     for (const std::string keys :
          {"wheel:1e308", "wheel:-1e308", "drag:1e308,-1e308", "7 A wait:1e308 wait:1e308",
-          "pick:1000000000,1000000000", "C wheel:400 V wheel:-400 pick:5,5"}) {
+          "pick:1000000000,1000000000", "C wheel:400 V wheel:-400 pick:5,5",
+          "inspect:-1e308,1e308 inspect:32,24 5 F8 wheel:1e308 inspect:32,24",
+          "5 F4 V wheel:-1e308 inspect:32,24"}) {
         const std::string out = path("out.png");
         const ProcessResult result = igstudio(render(out, {"--size", "64x48", "--keys", keys}));
         EXPECT_TRUE(result.exited && result.exitCode == 0) << keys << ": " << result.err;
@@ -165,8 +168,8 @@ TEST_F(CliTest, EmptyOutputsUnknownSuffixesAndMisspeltOptionsAreUsageErrors) {
         EXPECT_TRUE(failedWith(igstudio({command, "--output", ""}), 2, {"--output needs"}));
     }
     for (const std::string name : {"out.png", "out", "out.ply.txt"}) {
-        EXPECT_TRUE(
-            failedWith(igstudio({"export", "-o", path(name)}), 2, {path(name), "(known: .ply, .obj, .stl)"}))
+        EXPECT_TRUE(failedWith(igstudio({"export", "-o", path(name)}), 2,
+                               {path(name), "(known: .ply, .obj, .stl)"}))
             << name;
         EXPECT_FALSE(std::filesystem::exists(path(name))) << name;
     }

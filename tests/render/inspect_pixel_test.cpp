@@ -152,6 +152,14 @@ TEST_F(InspectPixelTest, TheTotalIsThePixelOnBeethoven) {
     expectTotalsMatch(viewer, "beethoven");
 }
 
+// A parallel projection: every view ray has the same direction.
+TEST_F(InspectPixelTest, TheTotalIsThePixelInAParallelProjection) {
+    Viewer viewer;
+    prepared(viewer).pressKey("5");
+    viewer.pressKey("v");
+    expectTotalsMatch(viewer, "sphere, parallel");
+}
+
 // Parts lit in their own colour, each through its own model matrix (scaled, turned).
 TEST_F(InspectPixelTest, TheTotalIsThePixelOnTheCrane) {
     Viewer viewer;
