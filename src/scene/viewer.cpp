@@ -539,11 +539,13 @@ void Viewer::drag(double dx, double dy) {
     // Dragging right turns the scene right (the camera left); dragging down tilts it towards us.
     camera_.orbit(-dx * degreesPerPixel, dy * degreesPerPixel);
     atHome_ = false;
+    inspected_.reset();  // the box described a pixel of the view the mouse just moved
 }
 
 void Viewer::pan(double dx, double dy) {
     camera_.pan(dx, dy, viewportHeight_);
     atHome_ = false;
+    inspected_.reset();
 }
 
 void Viewer::wheel(double notches) {
@@ -551,6 +553,7 @@ void Viewer::wheel(double notches) {
     // closest and the farthest limit.
     camera_.dolly(std::pow(kDollyStep, notches));
     atHome_ = false;
+    inspected_.reset();
 }
 
 void Viewer::advanceTime(double seconds) {

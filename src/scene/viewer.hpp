@@ -63,8 +63,8 @@ class Viewer {
     void wheel(double notches);
     void advanceTime(double seconds);
     void applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame);
-    // The last inspection, shown in a box over the view until the next inspection, a pick or
-    // Escape; a pick clears it.
+    // The last inspection, shown in a box over the view until the next inspection, a pick, a
+    // camera moved with the mouse (drag, pan, wheel) or Escape (HideInspection).
     void setInspectedPixel(InspectedPixel inspected) { inspected_ = std::move(inspected); }
     [[nodiscard]] const std::optional<InspectedPixel>& inspectedPixel() const { return inspected_; }
     void setViewportSize(int width, int height);

@@ -162,5 +162,14 @@ TEST(PixelInspection, TheReplayPrintsTheLineAndEscapeHidesTheBox) {
     EXPECT_FALSE(viewer.buildFrame().inspectionBox);
 }
 
+TEST(PixelInspection, TheMouseMovingTheCameraHidesTheBox) {
+    for (const char* move : {"drag:5,0", "pan:5,0", "wheel:1"}) {
+        Viewer viewer;
+        std::ostringstream log;
+        replayEvents(viewer, parseInputEvents(std::string("inspect:10,20 ") + move), nullptr, log);
+        EXPECT_FALSE(viewer.inspectedPixel()) << move;
+    }
+}
+
 }  // namespace
 }  // namespace igstudio
