@@ -136,6 +136,50 @@ TEST(PixelInspection, UnlitStylesGiveTheColourShown) {
     EXPECT_TRUE(describeInspection(inspection).ends_with(" unlit total 0.200,0.400,0.600"));
 }
 
+TEST(PixelInspection, VertexColoursAreKd) {
+    Frame frame = frameFrom({0, 0, 5}, FillStyle::PhongLit);
+    Mesh mesh = *frame.items.front().mesh;
+    mesh.colors = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+    frame.items.front().mesh = std::make_shared<const Mesh>(std::move(mesh));
+    const std::optional<Inspection> inspection = inspectCentre(frame);
+    ASSERT_TRUE(inspection);
+    // Kd interpolated to (0.25, 0.25, 0.5), times Id * cos(alpha) = 0.4.
+    expectNear(inspection->lights[0].diffuse, {0.1F, 0.1F, 0.2F});
+}
+
+TEST(PixelInspection, TexturedStylesLightWithWhiteAndNameTheTexel) {
+    Frame frame = frameFrom({0, 0, 5}, FillStyle::TextureGouraudLit);
+    Mesh mesh = *frame.items.front().mesh;
+    mesh.texcoords = {{0, 0}, {1, 0}, {0.5F, 1}};
+    frame.items.front().mesh = std::make_shared<const Mesh>(std::move(mesh));
+    const std::optional<Inspection> inspection = inspectCentre(frame);
+    ASSERT_TRUE(inspection);
+    EXPECT_EQ(inspection->shading, InspectedShading::Gouraud);
+    expectNear(inspection->lights[0].diffuse, glm::vec3(0.4F));
+    ASSERT_TRUE(inspection->texcoord);
+    EXPECT_NEAR(inspection->texcoord->x, 0.5F, 1e-6F);
+    EXPECT_NEAR(inspection->texcoord->y, 0.5F, 1e-6F);
+    EXPECT_NE(describeInspection(inspection).find(" times-texel-at 0.5000,0.5000"),
+              std::string::npos);
+    // Without texture coordinates the textured style lights with the material, untextured.
+    frame = frameFrom({0, 0, 5}, FillStyle::TextureGouraudLit);
+    const std::optional<Inspection> plain = inspectCentre(frame);
+    ASSERT_TRUE(plain);
+    EXPECT_FALSE(plain->texcoord);
+    expectNear(plain->lights[0].diffuse, {0.4F, 0.2F, 0.1F});
+}
+
+TEST(PixelInspection, TheSelectedTriangleIsShownYellow) {
+    Frame frame = frameFrom({0, 0, 5}, FillStyle::PhongLit);
+    frame.selection = Selection{0, 0};
+    const std::optional<Inspection> inspection = inspectCentre(frame);
+    ASSERT_TRUE(inspection);
+    ASSERT_TRUE(inspection->shown);
+    expectNear(*inspection->shown, {1, 1, 0});
+    expectNear(inspection->total, {0.82F, 0.57F, 0.44F});
+    EXPECT_TRUE(describeInspection(inspection).ends_with(" shown 1.000,1.000,0.000 (selection)"));
+}
+
 TEST(PixelInspection, AMissSaysNone) {
     const Frame frame = frameFrom({0, 0, 5}, FillStyle::PhongLit);
     EXPECT_FALSE(inspectPixel(frame, std::nullopt, 0, 0, kSize, kSize));
