@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "core/formats/model_reader.hpp"
 #include "core/normals.hpp"
 #include "core/ply/ply_reader.hpp"
 #include "render_fixture.hpp"
@@ -150,6 +151,18 @@ TEST_F(InspectPixelTest, TheTotalIsThePixelOnBeethoven) {
     prepared(viewer).pressKey("6");
     viewer.wheel(3.0);
     expectTotalsMatch(viewer, "beethoven");
+}
+
+// Vertex colours (the OFF file's) are Kd.
+TEST_F(InspectPixelTest, TheTotalIsThePixelWithVertexColours) {
+    Mesh mesh =
+        loadModel(std::string(IGSTUDIO_DATA_MODELS) + "/formats/icosahedron_colors.off").mesh;
+    ASSERT_TRUE(mesh.hasColors());
+    ensureVertexNormals(mesh);
+    Viewer viewer;
+    viewer.setLoadedModel(std::make_shared<const Mesh>(std::move(mesh)), "icosahedron");
+    prepared(viewer).pressKey("6");
+    expectTotalsMatch(viewer, "coloured icosahedron");
 }
 
 // A parallel projection: every view ray has the same direction.
