@@ -22,9 +22,10 @@ namespace {
 // The Qt key that produces a key table name (the table's names are what keyNameOf returns).
 std::optional<Qt::Key> qtKeyOf(std::string_view name) {
     static const std::pair<std::string_view, Qt::Key> kNamed[] = {
-        {"Left", Qt::Key_Left}, {"Right", Qt::Key_Right}, {"Up", Qt::Key_Up},
-        {"Down", Qt::Key_Down}, {"PgUp", Qt::Key_PageUp}, {"PgDown", Qt::Key_PageDown},
-        {"Home", Qt::Key_Home}, {"+", Qt::Key_Plus},      {"-", Qt::Key_Minus}};
+        {"Left", Qt::Key_Left},    {"Right", Qt::Key_Right}, {"Up", Qt::Key_Up},
+        {"Down", Qt::Key_Down},    {"PgUp", Qt::Key_PageUp}, {"PgDown", Qt::Key_PageDown},
+        {"Home", Qt::Key_Home},    {"+", Qt::Key_Plus},      {"-", Qt::Key_Minus},
+        {"Escape", Qt::Key_Escape}};
     for (const auto& [key, code] : kNamed) {
         if (key == name) {
             return code;
@@ -195,7 +196,8 @@ class ViewerRobustnessTest : public QObject {
     }
 
     // Seeded random keys from the key table and mouse events, sent to the real widget: no GL
-    // error, nothing non-finite in any frame, every pick lands on an item or on nothing.
+    // error, nothing non-finite in any frame, every pick lands on an item or on nothing, every
+    // inspection prints finite numbers.
     void monkey() {
         std::vector<Qt::Key> keys;
         for (const KeyBinding& binding : keyTable()) {
@@ -234,8 +236,19 @@ class ViewerRobustnessTest : public QObject {
                 case 1:
                     wheel(anywhere(), (below(11) - 5) * 120);
                     break;
-                case 2:
-                    if (below(4) == 0) {
+                case 2: {
+                    const int click = below(4);
+                    if (click == 1) {
+                        // Inspect a pixel: a line that names a triangle or none, all finite.
+                        QTest::mouseClick(view(), Qt::RightButton, Qt::ControlModifier, anywhere());
+                        QVERIFY(viewer().inspectedPixel().has_value());
+                        const std::string& line = viewer().inspectedPixel()->line;
+                        QVERIFY2(line.starts_with("inspect: ") &&
+                                     line.find("nan") == std::string::npos &&
+                                     line.find("inf") == std::string::npos,
+                                 line.c_str());
+                    }
+                    if (click == 0) {
                         QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, anywhere());
                         if (viewer().selection()) {
                             ++hits;
@@ -247,6 +260,7 @@ class ViewerRobustnessTest : public QObject {
                         }
                     }
                     break;
+                }
                 default:
                     QTest::keyClick(
                         view(),
