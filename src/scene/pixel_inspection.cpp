@@ -265,6 +265,7 @@ std::optional<Inspection> inspectPixel(const Frame& frame, const std::optional<P
     inspection.backFace = !frontFacing(mesh, item.model, ray, corners);
     shadeInspection(frame, item, t, inspection);
     inspection.shown = shownColour(frame, item, inspection);
+    inspection.filled = frame.layers.fill;
     return inspection;
 }
 
@@ -299,6 +300,9 @@ std::string describeInspection(const std::optional<Inspection>& inspection) {
     }
     if (i.shown) {
         line += " shown " + colour(*i.shown) + " (selection)";
+    }
+    if (!i.filled) {
+        line += " (fill layer off: not drawn)";
     }
     return line;
 }

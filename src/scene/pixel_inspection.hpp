@@ -47,6 +47,9 @@ struct Inspection {
     // The pixel's colour where it is not `total`: the selected triangle is drawn yellow, the
     // selected object of an array tinted orange.
     std::optional<glm::vec3> shown;
+    // Whether the fill layer is drawn: with it off the pick still finds the triangle (as a
+    // click inside a wireframe triangle picks it) but the pixel shows the background or lines.
+    bool filled = true;
 };
 
 // The inspection of pixel (x, y) (origin top-left; the pixel's centre is used) of a width x

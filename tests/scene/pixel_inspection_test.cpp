@@ -180,6 +180,15 @@ TEST(PixelInspection, TheSelectedTriangleIsShownYellow) {
     EXPECT_TRUE(describeInspection(inspection).ends_with(" shown 1.000,1.000,0.000 (selection)"));
 }
 
+TEST(PixelInspection, WithTheFillLayerOffTheLineSaysTheColourIsNotDrawn) {
+    Frame frame = frameFrom({0, 0, 5}, FillStyle::PhongLit);
+    frame.layers.fill = false;
+    const std::optional<Inspection> inspection = inspectCentre(frame);
+    ASSERT_TRUE(inspection);
+    EXPECT_FALSE(inspection->filled);
+    EXPECT_TRUE(describeInspection(inspection).ends_with(" (fill layer off: not drawn)"));
+}
+
 TEST(PixelInspection, AMissSaysNone) {
     const Frame frame = frameFrom({0, 0, 5}, FillStyle::PhongLit);
     EXPECT_FALSE(inspectPixel(frame, std::nullopt, 0, 0, kSize, kSize));
