@@ -39,6 +39,9 @@ class Renderer {
     // one image pixel per framebuffer pixel). Uploaded once per call.
     void setOverlay(const RgbaImage& image);
     [[nodiscard]] bool hasOverlay() const;
+    // The inspect-a-pixel box drawn over frames whose inspectionBox is on, its top-left corner
+    // `left`, `top` pixels from the frame's top-left corner (over the help overlay).
+    void setInspectionBox(const RgbaImage& image, int left, int top);
 
     // What has been derived so far from a mesh the renderer holds; none for a mesh it has not
     // uploaded. Derived data arrives when first needed (see GpuMesh).

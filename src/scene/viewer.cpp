@@ -516,6 +516,9 @@ void Viewer::apply(Action action) {
         case Action::Dof3Slower:
             objects_->crane.dof(2).speedDown();
             break;
+        case Action::HideInspection:
+            inspected_.reset();
+            break;
         case Action::SaveScreenshot:
         case Action::OpenModel:
             break;
@@ -527,11 +530,13 @@ void Viewer::drag(double dx, double dy) {
     // Dragging right turns the scene right (the camera left); dragging down tilts it towards us.
     camera_.orbit(-dx * degreesPerPixel, dy * degreesPerPixel);
     atHome_ = false;
+    inspected_.reset();  // the box described a pixel of the view the mouse just moved
 }
 
 void Viewer::pan(double dx, double dy) {
     camera_.pan(dx, dy, viewportHeight_);
     atHome_ = false;
+    inspected_.reset();
 }
 
 void Viewer::wheel(double notches) {
@@ -539,6 +544,7 @@ void Viewer::wheel(double notches) {
     // closest and the farthest limit.
     camera_.dolly(std::pow(kDollyStep, notches));
     atHome_ = false;
+    inspected_.reset();
 }
 
 void Viewer::advanceTime(double seconds) {
@@ -557,9 +563,11 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
     if (!hit || hit->item >= pickedFrame.items.size()) {
         // The camera keeps its target: deselecting should not move the view.
         selection_.reset();
+        inspected_.reset();
         return;
     }
     const DrawItem& item = pickedFrame.items[hit->item];
+    inspected_.reset();
     selection_ = Selection{item.pickObject, item.firstTriangle + hit->triangle};
     if (arrayMode_ && arraySize_ > 1) {
         // Orbit around the picked object from now on (P5.5).
@@ -612,6 +620,7 @@ Frame Viewer::buildFrame() const {
     frame.style = style_;
     frame.selection = selection_;
     frame.helpOverlay = help_;
+    frame.inspectionBox = inspected_.has_value();
 
     const std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();
