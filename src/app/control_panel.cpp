@@ -67,6 +67,7 @@ ControlPanel::ControlPanel(Viewer& viewer, QWidget* parent)
     layout->addWidget(buildLightingGroup());
     layout->addWidget(buildCameraGroup());
     layout->addWidget(buildDofGroup());
+    layout->addWidget(buildViewsGroup());
     layout->addStretch(1);
     // Scrolls rather than forcing a tall window on a small screen.
     auto* scroll = new QScrollArea(this);
@@ -223,6 +224,36 @@ QWidget* ControlPanel::buildDofGroup() {
     return group;
 }
 
+QWidget* ControlPanel::buildViewsGroup() {
+    auto* group = new QGroupBox("How it works", this);
+    auto* form = new QFormLayout(group);
+    // A tri-state box steps unchecked -> partly checked -> checked -> unchecked on each click,
+    // as n steps off -> face -> vertex normals -> off.
+    normals_ = unfocused(named(new QCheckBox("normals (N)", group), "normals"));
+    normals_->setTristate(true);
+    normals_->setToolTip("off, face normals (partly checked), vertex normals (checked)");
+    connect(normals_, &QCheckBox::stateChanged, this, [this](int state) {
+        const auto wanted = state == Qt::Unchecked          ? NormalsView::Off
+                            : state == Qt::PartiallyChecked ? NormalsView::Face
+                                                            : NormalsView::Vertex;
+        for (int i = 0; i < 3 && viewer_.normalsView() != wanted; ++i) {
+            viewer_.apply(Action::CycleNormals);
+        }
+        emit changed();
+    });
+    form->addRow(normals_);
+    pickBuffer_ = unfocused(named(new QCheckBox("pick buffer (B)", group), "pickBuffer"));
+    connect(pickBuffer_, &QCheckBox::toggled, this, [this](bool on) {
+        toggleTo(viewer_.pickBufferVisible(), on, Action::TogglePickBuffer);
+    });
+    form->addRow(pickBuffer_);
+    frames_ = unfocused(named(new QCheckBox("frames (G)", group), "frames"));
+    connect(frames_, &QCheckBox::toggled, this,
+            [this](bool on) { toggleTo(viewer_.framesVisible(), on, Action::ToggleFrames); });
+    form->addRow(frames_);
+    return group;
+}
+
 void ControlPanel::apply(Action action) {
     viewer_.apply(action);
     emit changed();
@@ -248,9 +279,17 @@ void ControlPanel::refresh() {
          {std::pair{points_, viewer_.layers().points}, std::pair{lines_, viewer_.layers().lines},
           std::pair{fill_, viewer_.layers().fill}, std::pair{light0_, viewer_.lightEnabled(0)},
           std::pair{light1_, viewer_.lightEnabled(1)}, std::pair{array_, viewer_.arrayMode()},
-          std::pair{animation_, viewer_.animating()}}) {
+          std::pair{animation_, viewer_.animating()},
+          std::pair{pickBuffer_, viewer_.pickBufferVisible()},
+          std::pair{frames_, viewer_.framesVisible()}}) {
         const QSignalBlocker block(box);
         box->setChecked(on);
+    }
+    {
+        const QSignalBlocker block(normals_);
+        normals_->setCheckState(viewer_.normalsView() == NormalsView::Off    ? Qt::Unchecked
+                                : viewer_.normalsView() == NormalsView::Face ? Qt::PartiallyChecked
+                                                                             : Qt::Checked);
     }
     {
         const QSignalBlocker block(style_);

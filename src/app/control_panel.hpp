@@ -42,6 +42,7 @@ class ControlPanel : public QDockWidget {
     QWidget* buildLightingGroup();
     QWidget* buildCameraGroup();
     QWidget* buildDofGroup();
+    QWidget* buildViewsGroup();
     void apply(Action action);
     // Applies `action` when a toggle's state differs from `wanted`.
     void toggleTo(bool current, bool wanted, Action action);
@@ -60,6 +61,9 @@ class ControlPanel : public QDockWidget {
     QCheckBox* array_ = nullptr;
     QSpinBox* arraySize_ = nullptr;
     QCheckBox* animation_ = nullptr;
+    QCheckBox* normals_ = nullptr;  // three states: off, face (partly checked), vertex normals
+    QCheckBox* pickBuffer_ = nullptr;
+    QCheckBox* frames_ = nullptr;
     std::vector<DofControls> dofs_;
 };
 

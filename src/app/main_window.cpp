@@ -131,6 +131,7 @@ void MainWindow::buildViewMenu() {
     reset->setObjectName("resetView");
     reset->setToolTip("The camera as showing the object left it (Home)");
     connect(reset, &QAction::triggered, this, [this] { view_->apply(Action::ResetView); });
+    buildHowItWorksItems(*viewMenu);
     QAction* panel = panel_->toggleViewAction();
     panel->setText("&Panel");
     panel->setObjectName("panel");
@@ -143,6 +144,33 @@ void MainWindow::buildViewMenu() {
             view_->apply(Action::ToggleHelp);
         }
     });
+}
+
+void MainWindow::buildHowItWorksItems(QMenu& viewMenu) {
+    viewMenu.addSeparator();
+    // Not checkable: one item steps through the three states as the key does; its text says
+    // which is shown.
+    normalsAction_ = viewMenu.addAction("&Normals");
+    normalsAction_->setObjectName("normalsView");
+    connect(normalsAction_, &QAction::triggered, this,
+            [this] { view_->apply(Action::CycleNormals); });
+    const auto toggle = [&](const char* name, const QString& text, Action action,
+                            bool (Viewer::*visible)() const) {
+        QAction* item = viewMenu.addAction(text);
+        item->setObjectName(name);
+        item->setCheckable(true);
+        connect(item, &QAction::toggled, this, [this, action, visible](bool on) {
+            if ((viewer_.*visible)() != on) {
+                view_->apply(action);
+            }
+        });
+        return item;
+    };
+    pickBufferAction_ = toggle("pickBufferView", "&Pick buffer\tB", Action::TogglePickBuffer,
+                               &Viewer::pickBufferVisible);
+    framesAction_ =
+        toggle("framesView", "&Frames\tG", Action::ToggleFrames, &Viewer::framesVisible);
+    viewMenu.addSeparator();
 }
 
 void MainWindow::buildUpAxisMenu(QMenu& viewMenu) {
@@ -223,6 +251,13 @@ void MainWindow::refreshStatus() {
     frameTime_->setText(QString("frame %1 ms").arg(view_->lastFrameMilliseconds(), 0, 'f', 1));
     const QSignalBlocker block(helpAction_);
     helpAction_->setChecked(viewer_.helpVisible());
+    static constexpr const char* kNormalsNames[] = {"off", "face", "vertex"};
+    normalsAction_->setText(
+        QString("&Normals: %1\tN").arg(kNormalsNames[static_cast<int>(viewer_.normalsView())]));
+    const QSignalBlocker blockPickBuffer(pickBufferAction_);
+    pickBufferAction_->setChecked(viewer_.pickBufferVisible());
+    const QSignalBlocker blockFrames(framesAction_);
+    framesAction_->setChecked(viewer_.framesVisible());
 }
 
 void MainWindow::showMessage(const QString& message) {

@@ -68,6 +68,8 @@ class MainWindow : public QMainWindow {
     void buildViewMenu();
     // View > Up axis: six checkable items, one per UpAxis.
     void buildUpAxisMenu(QMenu& viewMenu);
+    // The views that show how it works: normals (n), pick buffer (b), frames (g).
+    void buildHowItWorksItems(QMenu& viewMenu);
     void buildHelpMenu();
     void refreshStatus();
     void chooseModel();
@@ -87,6 +89,9 @@ class MainWindow : public QMainWindow {
     ViewerWidget* view_ = nullptr;
     ControlPanel* panel_ = nullptr;
     QAction* helpAction_ = nullptr;
+    QAction* normalsAction_ = nullptr;
+    QAction* pickBufferAction_ = nullptr;
+    QAction* framesAction_ = nullptr;
     QAction* recordAction_ = nullptr;
     WindowRecorder* recorder_ = nullptr;
     QDialog* keysDialog_ = nullptr;

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <vector>
 
+#include "core/normal_lines.hpp"
 #include "core/normals.hpp"
 #include "core/topology.hpp"
 #include "render/gl.hpp"
@@ -92,9 +93,13 @@ GpuMesh::~GpuMesh() {
                               texcoordBuffer_,      triangleBuffer_,    edgeBuffer_,
                               chessClasses_.buffer, faceNormals_.buffer};
     glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
+    const GLuint lineBuffers[] = {faceNormalLines_.origins, faceNormalLines_.directions,
+                                  vertexNormalLines_.origins, vertexNormalLines_.directions};
+    glDeleteBuffers(static_cast<GLsizei>(std::size(lineBuffers)), lineBuffers);
     const GLuint textures[] = {chessClasses_.texture, faceNormals_.texture};
     glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
-    const GLuint arrays[] = {trianglesVao_, edgesVao_};
+    const GLuint arrays[] = {trianglesVao_, edgesVao_, faceNormalLines_.vao,
+                             vertexNormalLines_.vao};
     glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
 }
 
@@ -131,6 +136,27 @@ void GpuMesh::drawEdges(const Mesh& mesh) {
     }
     glBindVertexArray(edgesVao_);
     glDrawElements(GL_LINES, static_cast<GLsizei>(edgeCount_ * 2), GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::drawNormalLines(const Mesh& mesh, bool faces) {
+    LineSet& set = faces ? faceNormalLines_ : vertexNormalLines_;
+    if (set.vao == 0) {
+        const NormalLines lines = faces ? faceNormalLines(mesh) : vertexNormalLines(mesh);
+        set.count = lines.origins.size();
+        glGenVertexArrays(1, &set.vao);
+        glBindVertexArray(set.vao);
+        set.origins = uploadBuffer(GL_ARRAY_BUFFER, lines.origins);
+        attribute(kPositionAttribute, set.origins, 3);
+        glVertexAttribDivisor(kPositionAttribute, 1);
+        set.directions = uploadBuffer(GL_ARRAY_BUFFER, lines.directions);
+        attribute(kNormalAttribute, set.directions, 3);
+        glVertexAttribDivisor(kNormalAttribute, 1);
+    }
+    if (set.count == 0) {
+        return;
+    }
+    glBindVertexArray(set.vao);
+    glDrawArraysInstanced(GL_LINES, 0, 2, static_cast<GLsizei>(set.count));
 }
 
 void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {

@@ -36,6 +36,10 @@ class GpuMesh {
     void drawTriangleRange(const TriangleRange& range) const;
     void drawPoints() const;
     void drawEdges(const Mesh& mesh);
+    // The normals view's lines (core/normal_lines.hpp), face or vertex ones: built and uploaded
+    // the first time each is drawn, then kept. Instanced GL_LINES, two vertices per normal (see
+    // normal_line.vert).
+    void drawNormalLines(const Mesh& mesh, bool faces);
     // Binds the per-triangle buffer textures to texture units.
     void bindChessClasses(const Mesh& mesh, int unit);
     void bindFaceNormals(const Mesh& mesh, int unit);
@@ -65,6 +69,15 @@ class GpuMesh {
     unsigned texcoordBuffer_ = 0;
     unsigned triangleBuffer_ = 0;
     unsigned edgeBuffer_ = 0;
+    struct LineSet {
+        unsigned vao = 0;
+        unsigned origins = 0;
+        unsigned directions = 0;
+        std::size_t count = 0;
+    };
+
+    LineSet faceNormalLines_;
+    LineSet vertexNormalLines_;
     BufferTexture chessClasses_;
     BufferTexture faceNormals_;
     std::size_t vertexCount_ = 0;

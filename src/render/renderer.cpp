@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
@@ -12,10 +13,12 @@
 #include "render/gl.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/mesh_programs.hpp"
+#include "render/node_axes_pass.hpp"
 #include "render/overlay_pass.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
 #include "scene/cloud_point_size.hpp"
+#include "scene/pick_colour.hpp"
 
 namespace igstudio {
 
@@ -27,6 +30,10 @@ constexpr float kPointSize = 6.0F;
 constexpr int kSamples = 4;
 const glm::vec3 kLineColour(0.08F, 0.08F, 0.10F);
 const glm::vec3 kPointColour(0.85F, 0.15F, 0.10F);
+const glm::vec3 kFaceNormalColour(0.95F, 0.45F, 0.0F);
+const glm::vec3 kVertexNormalColour(0.0F, 0.45F, 0.85F);
+// The pick buffer view's background: white, the seed's "nothing" (kNothingPickColour).
+constexpr float kNothingWhite = 1.0F;
 
 // The axes as one small line mesh: X red, Y green, Z blue, from the origin.
 struct AxesVertex {
@@ -70,7 +77,8 @@ glm::mat4 pixelWindow(int width, int height, int x, int yFromBottom) {
 }
 
 const char* passName(int pass) {
-    static const char* kNames[] = {"fill", "lines", "points", "axes", "pick", "overlay", "resolve"};
+    static const char* kNames[] = {"fill",    "lines",   "points",  "axes",   "pick",
+                                   "overlay", "resolve", "normals", "frames", "pick buffer"};
     return kNames[pass];
 }
 
@@ -86,6 +94,9 @@ struct Renderer::State {
     ShaderProgram lineProgram{"line.vert", "line.frag", {}};
     ShaderProgram pickProgram{"pick.vert", "pick.frag", {}};
     ShaderProgram cloudProgram{"cloud.vert", "line.frag", {"lighting"}};
+    ShaderProgram normalProgram{"normal_line.vert", "line.frag", {}};
+    ShaderProgram pickColourProgram{"pick.vert", "pick_colour.frag", {}};
+    NodeAxesPass nodeAxes;
     std::unordered_map<const Mesh*, CachedMesh> meshes;
     Texture texture{checkerImage()};
     unsigned axesVao = 0;
@@ -269,6 +280,40 @@ struct Renderer::State {
         checkErrors(points ? 2 : 1);
     }
 
+    void drawNormals(const Frame& frame, const glm::mat4& viewProjection) {
+        const bool faces = frame.normals == NormalsView::Face;
+        normalProgram.use();
+        normalProgram.set("uViewProjection", viewProjection);
+        normalProgram.set("uLength", frame.normalLength);
+        normalProgram.set("uColour", faces ? kFaceNormalColour : kVertexNormalColour);
+        normalProgram.set("uRoundPoints", false);
+        for (const DrawItem& item : frame.items) {
+            normalProgram.set("uModel", item.model);
+            normalProgram.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
+            gpuMesh(item.mesh).drawNormalLines(*item.mesh, faces);
+        }
+        checkErrors(7);
+    }
+
+    // The ID pass as the pick reads it, in the seed's colours: the same matrices, depth test and
+    // culling as Renderer::pick, no lighting, nothing else drawn. Ids run over the frame's items
+    // in order, so a single object's are its flattened triangle numbers.
+    void drawPickBuffer(const Frame& frame, const glm::mat4& viewProjection) {
+        pickColourProgram.use();
+        pickColourProgram.set("uViewProjection", viewProjection);
+        std::uint64_t firstId = 0;
+        for (const DrawItem& item : frame.items) {
+            GpuMesh& gpu = gpuMesh(item.mesh);
+            pickColourProgram.set("uModel", item.model);
+            pickColourProgram.set("uFirstId", static_cast<unsigned>(firstId % kPickColourIdCount));
+            cullBackFacesIfClosed(gpu, item.model);
+            gpu.drawTriangles();
+            firstId += gpu.triangleCount();
+        }
+        stopCulling();
+        checkErrors(9);
+    }
+
     void drawAxes(const Frame& frame, const glm::mat4& viewProjection) {
         lineProgram.use();
         lineProgram.set("uViewProjection", viewProjection);
@@ -279,6 +324,29 @@ struct Renderer::State {
         glDrawArrays(GL_LINES, 0, 6);
         checkErrors(3);
     }
+
+    void drawScene(const Frame& frame, const glm::mat4& viewProjection, int width, int height) {
+        if (frame.layers.fill) {
+            drawFill(frame);
+        }
+        if (frame.layers.lines) {
+            drawWire(frame, viewProjection, false);
+        }
+        if (frame.layers.points) {
+            drawWire(frame, viewProjection, true);
+            drawClouds(frame, viewProjection, width, height);
+        }
+        if (frame.normals != NormalsView::Off) {
+            drawNormals(frame, viewProjection);
+        }
+        if (frame.axes) {
+            drawAxes(frame, viewProjection);
+        }
+        if (!frame.nodeAxes.empty()) {
+            nodeAxes.draw(frame, width, height, lineProgram);
+            checkErrors(8);
+        }
+    }
 };
 
 Renderer::Renderer() : state_(std::make_unique<State>()) {}
@@ -288,7 +356,9 @@ Renderer::~Renderer() = default;
 void Renderer::render(const Frame& frame, int width, int height, unsigned framebuffer) {
     State& s = *state_;
     s.dropDeadMeshes();
-    const unsigned multisampled = s.antialiasing ? s.multisampledTarget(width, height) : 0;
+    // The pick buffer is read one exact colour per pixel: never anti-aliased.
+    const unsigned multisampled =
+        s.antialiasing && !frame.pickBuffer ? s.multisampledTarget(width, height) : 0;
     glBindFramebuffer(GL_FRAMEBUFFER, multisampled != 0 ? multisampled : framebuffer);
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
@@ -300,7 +370,9 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     glEnable(GL_PROGRAM_POINT_SIZE);
     // A transparent background is cleared to black with alpha 0, so that anti-aliased edges
     // come out premultiplied and can be divided back (image readers expect straight alpha).
-    if (frame.transparentBackground) {
+    if (frame.pickBuffer) {
+        glClearColor(kNothingWhite, kNothingWhite, kNothingWhite, 1.0F);
+    } else if (frame.transparentBackground) {
         glClearColor(0.0F, 0.0F, 0.0F, 0.0F);
     } else {
         glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0F);
@@ -309,18 +381,10 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const glm::mat4 viewProjection = frame.projection * frame.view;
-    if (frame.layers.fill) {
-        s.drawFill(frame);
-    }
-    if (frame.layers.lines) {
-        s.drawWire(frame, viewProjection, false);
-    }
-    if (frame.layers.points) {
-        s.drawWire(frame, viewProjection, true);
-        s.drawClouds(frame, viewProjection, width, height);
-    }
-    if (frame.axes) {
-        s.drawAxes(frame, viewProjection);
+    if (frame.pickBuffer) {
+        s.drawPickBuffer(frame, viewProjection);
+    } else {
+        s.drawScene(frame, viewProjection, width, height);
     }
     if (multisampled != 0) {
         s.multisampled->resolveInto(framebuffer);

@@ -53,6 +53,9 @@ enum class Action {
     MoveFarther,
     ResetView,
     ToggleHelp,
+    CycleNormals,
+    TogglePickBuffer,
+    ToggleFrames,
     SaveScreenshot,
     OpenModel,
 };

@@ -49,6 +49,17 @@ struct Selection {
     friend bool operator==(const Selection&, const Selection&) = default;
 };
 
+// The normals view (key n): off, one line per triangle, one per vertex.
+enum class NormalsView { Off, Face, Vertex };
+
+// Small axes at the origin of one node of the model graph (the frames view, key g), along its
+// frame's axes. A node driven by a degree of freedom is drawn in that degree's colour, longer
+// and thicker; the others in red, green and blue.
+struct NodeAxes {
+    glm::mat4 world{1.0F};
+    std::optional<glm::vec3> dofColour;
+};
+
 // Everything the renderer needs to draw one frame; the scene builds it, the renderer only reads.
 struct Frame {
     glm::mat4 view{1.0F};
@@ -65,6 +76,13 @@ struct Frame {
     Material material{};
     std::vector<DrawItem> items;
     std::optional<Selection> selection;
+    NormalsView normals = NormalsView::Off;
+    float normalLength = 0.1F;  // world units, the same for every part
+    // The pick buffer view (key b): the ID pass as colours, and nothing else (see
+    // scene/pick_colour.hpp for the colours and docs/seeing-how-it-works.md for the ids).
+    bool pickBuffer = false;
+    std::vector<NodeAxes> nodeAxes;  // the frames view; empty when off
+    float nodeAxesLength = 0.1F;     // world units, of an undriven node's axes
     // The help overlay is drawn over the view (the renderer is given its image separately).
     bool helpOverlay = false;
 };

@@ -54,6 +54,27 @@ bool findMatrix(const SceneNode& node, std::span<const Dof> dofs, std::string_vi
     return hit;
 }
 
+void appendFrames(const SceneNode& node, std::span<const Dof> dofs, MatrixStack& stack,
+                  std::vector<NodeFrame>& out) {
+    stack.push();
+    stack.multiply(node.localMatrix(dofs));
+    const auto driven = std::find_if(node.transforms.begin(), node.transforms.end(),
+                                     [](const Transform& t) { return t.dof.has_value(); });
+    const bool hasChildren = std::any_of(node.children.begin(), node.children.end(),
+                                         [](const auto& child) { return child != nullptr; });
+    if (driven != node.transforms.end() || (hasChildren && !node.transforms.empty())) {
+        out.push_back(NodeFrame{stack.top(), driven != node.transforms.end()
+                                                 ? driven->dof
+                                                 : std::optional<std::size_t>{}});
+    }
+    for (const auto& child : node.children) {
+        if (child) {
+            appendFrames(*child, dofs, stack, out);
+        }
+    }
+    stack.pop();
+}
+
 void collectDistinct(const SceneNode& node, std::unordered_set<const SceneNode*>& seen,
                      std::vector<const SceneNode*>& out) {
     if (!seen.insert(&node).second) {
@@ -141,6 +162,12 @@ void appendDrawItems(const SceneNode& root, std::span<const Dof> dofs, const glm
                      std::vector<DrawItem>& out) {
     MatrixStack stack(parent);
     appendItems(root, dofs, stack, out);
+}
+
+void appendNodeFrames(const SceneNode& root, std::span<const Dof> dofs, const glm::mat4& parent,
+                      std::vector<NodeFrame>& out) {
+    MatrixStack stack(parent);
+    appendFrames(root, dofs, stack, out);
 }
 
 std::optional<glm::mat4> findWorldMatrix(const SceneNode& root, std::span<const Dof> dofs,

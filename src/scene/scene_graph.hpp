@@ -68,6 +68,18 @@ struct SceneNode {
 void appendDrawItems(const SceneNode& root, std::span<const Dof> dofs, const glm::mat4& parent,
                      std::vector<DrawItem>& out);
 
+// The frame a transform node sets up for its geometry and children (the frames view).
+struct NodeFrame {
+    glm::mat4 world{1.0F};
+    std::optional<std::size_t> dof;  // the first DOF driving one of its transforms
+};
+
+// One NodeFrame per instance of every transform node, depth first: a node with transforms and
+// children, or with a transform driven by a DOF. Leaves that only place their geometry, and
+// groups without transforms (their frame is their parent's), have none.
+void appendNodeFrames(const SceneNode& root, std::span<const Dof> dofs, const glm::mat4& parent,
+                      std::vector<NodeFrame>& out);
+
 // The world matrix of the first node named `name` met depth-first (the frame its geometry and
 // children are drawn in), or nothing when there is no such node.
 [[nodiscard]] std::optional<glm::mat4> findWorldMatrix(const SceneNode& root,

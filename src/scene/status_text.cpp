@@ -60,6 +60,20 @@ std::string statusText(const Viewer& viewer) {
          << materials()[static_cast<std::size_t>(viewer.materialIndex())].name;
     text << " | "
          << (viewer.camera().projection() == Projection::Perspective ? "perspective" : "parallel");
+    if (viewer.normalsView() != NormalsView::Off) {
+        const bool faces = viewer.normalsView() == NormalsView::Face;
+        text << " | " << (faces ? "face" : "vertex") << " normals";
+        // A big mesh shows a uniform subset, and the student must know it is one.
+        if (const std::size_t stride = viewer.normalLineStride(); stride > 1) {
+            text << " (one " << (faces ? "triangle" : "vertex") << " in " << stride << " shown)";
+        }
+    }
+    if (viewer.pickBufferVisible()) {
+        text << " | pick buffer";
+    }
+    if (viewer.framesVisible()) {
+        text << " | frames";
+    }
     text << " | animation " << (viewer.animating() ? "on" : "off");
     text << " |";
     for (const Dof& dof : viewer.crane().dofs()) {

@@ -8,11 +8,13 @@
 #include <limits>
 #include <numbers>
 
+#include "core/normal_lines.hpp"
 #include "core/normals.hpp"
 #include "core/primitives.hpp"
 #include "core/solids.hpp"
 #include "scene/crane/crane.hpp"
 #include "scene/default_model.hpp"
+#include "scene/dof_colours.hpp"
 #include "scene/framing.hpp"
 #include "scene/key_table.hpp"
 #include "scene/primitive_meshes.hpp"
@@ -32,6 +34,13 @@ constexpr double kTargetGlideSeconds = 0.5;  // the camera turning to a picked a
 constexpr double kCraneEnvelopeFill = 0.94;
 constexpr double kCraneEnvelopeReach = 0.98;
 constexpr double kCranePoseFill = 0.86;
+// The normals and the frames' axes, as fractions of the diagonal of the box the camera frames:
+// long enough to read, short enough not to cover the model.
+constexpr float kNormalLengthFraction = 0.04F;
+// The crane's members are thin (its lattice is a tenth of the mast's width) and its box is the
+// whole slewing envelope: a quarter of that length keeps its normals readable.
+constexpr float kCraneNormalLengthFraction = 0.01F;
+constexpr float kNodeAxesLengthFraction = 0.05F;
 
 const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
 
@@ -489,6 +498,17 @@ void Viewer::apply(Action action) {
         case Action::ToggleHelp:
             help_ = !help_;
             break;
+        case Action::CycleNormals:
+            normals_ = normals_ == NormalsView::Off    ? NormalsView::Face
+                       : normals_ == NormalsView::Face ? NormalsView::Vertex
+                                                       : NormalsView::Off;
+            break;
+        case Action::TogglePickBuffer:
+            pickBuffer_ = !pickBuffer_;
+            break;
+        case Action::ToggleFrames:
+            frames_ = !frames_;
+            break;
         case Action::Dof1Up:
             objects_->crane.dof(0).stepUp();
             break;
@@ -607,6 +627,36 @@ void Viewer::setViewportSize(int width, int height) {
     }
 }
 
+std::size_t Viewer::normalLineStride() const {
+    std::size_t stride = 1;
+    if (normals_ == NormalsView::Off) {
+        return stride;
+    }
+    for (const DrawItem& item : currentObjectItems()) {
+        if (item.mesh) {
+            stride = std::max(stride, igstudio::normalLineStride(normals_ == NormalsView::Face
+                                                                     ? item.mesh->triangleCount()
+                                                                     : item.mesh->vertexCount()));
+        }
+    }
+    return stride;
+}
+
+void Viewer::appendNodeAxes(const glm::mat4& place, std::vector<NodeAxes>& out) const {
+    if (object_ != 7) {
+        // A single mesh is one node: its frame is the model's origin and axes.
+        out.push_back(NodeAxes{place * upAxisRotation(upAxis_), std::nullopt});
+        return;
+    }
+    std::vector<NodeFrame> frames;
+    objects_->crane.appendNodeFrames(frames, place * upAxisRotation(upAxis_));
+    for (const NodeFrame& frame : frames) {
+        out.push_back(NodeAxes{frame.world, frame.dof
+                                                ? std::optional<glm::vec3>(dofColour(*frame.dof))
+                                                : std::nullopt});
+    }
+}
+
 Frame Viewer::buildFrame() const {
     Frame frame;
     const float aspect =
@@ -621,6 +671,8 @@ Frame Viewer::buildFrame() const {
     frame.style = style_;
     frame.selection = selection_;
     frame.helpOverlay = help_;
+    frame.normals = normals_;
+    frame.pickBuffer = pickBuffer_;
 
     const std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();
@@ -636,11 +688,20 @@ Frame Viewer::buildFrame() const {
                                            static_cast<float>(lightAngle_));
     frame.lights[1].enabled = lightOn_[1];
     frame.material = materials()[static_cast<std::size_t>(material_)];
+    // From the framed box, so that the crane's lines keep their length whatever its pose.
+    const Bounds framed = framingBounds();
+    const float diagonal = framed.empty ? 2.0F : 2.0F * std::max(framed.radius(), 1e-6F);
+    frame.normalLength =
+        (object_ == 7 ? kCraneNormalLengthFraction : kNormalLengthFraction) * diagonal;
+    frame.nodeAxesLength = kNodeAxesLengthFraction * diagonal;
 
     const int rows = arrayMode_ ? arraySize_ : 1;
     const auto objectCount = static_cast<std::uint32_t>(rows * rows);
     for (std::uint32_t objectIndex = 0; objectIndex < objectCount; ++objectIndex) {
         const glm::mat4 place = glm::translate(glm::mat4(1.0F), arrayOffset(objectIndex));
+        if (frames_) {
+            appendNodeAxes(place, frame.nodeAxes);
+        }
         std::uint32_t firstTriangle = 0;
         for (DrawItem item : objectItems) {
             if (!item.mesh) {

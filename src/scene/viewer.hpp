@@ -81,6 +81,13 @@ class Viewer {
     // the window keeps its clock and redraws running while this holds.
     [[nodiscard]] bool moving() const { return animating_ || camera_.gliding(); }
     [[nodiscard]] bool helpVisible() const { return help_; }
+    // The views that show how it works (docs/seeing-how-it-works.md): n, b and g.
+    [[nodiscard]] NormalsView normalsView() const { return normals_; }
+    [[nodiscard]] bool pickBufferVisible() const { return pickBuffer_; }
+    [[nodiscard]] bool framesVisible() const { return frames_; }
+    // Every how-many-th triangle (face normals) or vertex (vertex normals) of the current object
+    // has its normal drawn: 1 but on meshes of over kMaxNormalLines; 1 when the view is off.
+    [[nodiscard]] std::size_t normalLineStride() const;
     [[nodiscard]] bool arrayMode() const { return arrayMode_; }
     [[nodiscard]] int arraySize() const { return arraySize_; }
     [[nodiscard]] bool lightEnabled(int index) const { return lightOn_[index]; }
@@ -122,6 +129,8 @@ class Viewer {
     // Distance between neighbours of the n x n array, and where copy `object` sits.
     [[nodiscard]] float arrayStep() const;
     [[nodiscard]] glm::vec3 arrayOffset(std::uint32_t object) const;
+    // The frames view's axes of copy `place` of the current object.
+    void appendNodeAxes(const glm::mat4& place, std::vector<NodeAxes>& out) const;
 
     std::unique_ptr<Objects> objects_;
     std::string loadedName_;
@@ -134,6 +143,9 @@ class Viewer {
     UpAxis upAxis_ = UpAxis::PlusY;
     bool animating_ = false;
     bool help_ = false;
+    NormalsView normals_ = NormalsView::Off;
+    bool pickBuffer_ = false;
+    bool frames_ = false;
     bool arrayMode_ = false;
     int arraySize_ = 3;
     bool lightOn_[2] = {true, true};

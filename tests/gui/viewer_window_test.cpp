@@ -1,4 +1,6 @@
+#include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -6,6 +8,7 @@
 #include <thread>
 
 #include "../common/differing_pixels.hpp"
+#include "app/control_panel.hpp"
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "render/framebuffer.hpp"
@@ -22,6 +25,28 @@ class ViewerWindowTest : public QObject {
 
   private:
     std::unique_ptr<MainWindow> window_;
+
+    // The window's frame equals the headless renderer's after the same keys.
+    void expectHeadlessFrame(std::initializer_list<const char*> keys) {
+        const QImage shown = frame();
+        Viewer headless;
+        for (const char* key : keys) {
+            headless.pressKey(key);
+        }
+        headless.setViewportSize(shown.width(), shown.height());
+        RgbaImage image;
+        // glvnd allows one window-system API per thread, and this one has Qt's GLX context.
+        std::thread([&] {
+            HeadlessContext context;
+            Renderer renderer;
+            Framebuffer target(Framebuffer::Kind::Colour, shown.width(), shown.height());
+            renderer.render(headless.buildFrame(), shown.width(), shown.height(), target.id());
+            image = target.readColour();
+        }).join();
+        const QImage drawn(image.pixels.data(), image.width, image.height, image.width * 4,
+                           QImage::Format_RGBA8888);
+        QCOMPARE(test::differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
+    }
 
     ViewerWidget* view() { return window_->view(); }
     Viewer& viewer() { return window_->viewer(); }
@@ -93,7 +118,7 @@ class ViewerWindowTest : public QObject {
 
     void unknownKeysAreIgnored() {
         const QImage before = frame();
-        QTest::keyClick(view(), Qt::Key_G);
+        QTest::keyClick(view(), Qt::Key_O);
         QTest::keyClick(view(), Qt::Key_End);
         QCOMPARE(test::differingPixels(before, frame()), 0);
     }
@@ -120,6 +145,64 @@ class ViewerWindowTest : public QObject {
         const QImage drawn(image.pixels.data(), image.width, image.height, image.width * 4,
                            QImage::Format_RGBA8888);
         QCOMPARE(test::differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
+    }
+
+    // n, b and g reach the real widget, its menu items and panel boxes follow, and the window
+    // shows what the headless renderer draws for the same keys (as `render --keys` does).
+    void howItWorksViewsReachTheWidget() {
+        QTest::keyClick(view(), Qt::Key_7);
+        const QImage plain = frame();
+        QTest::keyClick(view(), Qt::Key_N);
+        QCOMPARE(viewer().normalsView(), NormalsView::Face);
+        QVERIFY(window_->statusLine().contains("face normals"));
+        auto* normalsBox = window_->panel()->findChild<QCheckBox*>("normals");
+        QVERIFY(normalsBox != nullptr);
+        QCOMPARE(normalsBox->checkState(), Qt::PartiallyChecked);
+        QVERIFY(window_->findChild<QAction*>("normalsView")->text().contains("face"));
+        QTest::keyClick(view(), Qt::Key_N);
+        QCOMPARE(viewer().normalsView(), NormalsView::Vertex);
+        QCOMPARE(normalsBox->checkState(), Qt::Checked);
+        QTest::keyClick(view(), Qt::Key_G);
+        QVERIFY(viewer().framesVisible());
+        QVERIFY(window_->findChild<QAction*>("framesView")->isChecked());
+        QVERIFY(window_->panel()->findChild<QCheckBox*>("frames")->isChecked());
+        QVERIFY(test::differingPixels(plain, frame()) > 100);
+        expectHeadlessFrame({"7", "n", "n", "g"});
+        QTest::keyClick(view(), Qt::Key_B);
+        QVERIFY(viewer().pickBufferVisible());
+        QVERIFY(window_->findChild<QAction*>("pickBufferView")->isChecked());
+        QVERIFY(window_->panel()->findChild<QCheckBox*>("pickBuffer")->isChecked());
+        expectHeadlessFrame({"7", "n", "n", "g", "b"});
+        // Picking still works in the pick buffer view.
+        QTest::keyClick(view(), Qt::Key_2);
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, view()->rect().center());
+        QVERIFY(viewer().selection().has_value());
+        for (const Qt::Key key : {Qt::Key_N, Qt::Key_B, Qt::Key_G}) {
+            QTest::keyClick(view(), key);
+        }
+        QCOMPARE(viewer().normalsView(), NormalsView::Off);
+        QVERIFY(!viewer().pickBufferVisible());
+        QVERIFY(!viewer().framesVisible());
+    }
+
+    void panelAndMenuTurnTheViewsOnAndOff() {
+        auto* normalsBox = window_->panel()->findChild<QCheckBox*>("normals");
+        normalsBox->click();
+        QCOMPARE(viewer().normalsView(), NormalsView::Face);
+        normalsBox->click();
+        QCOMPARE(viewer().normalsView(), NormalsView::Vertex);
+        normalsBox->click();
+        QCOMPARE(viewer().normalsView(), NormalsView::Off);
+        window_->findChild<QAction*>("normalsView")->trigger();
+        QCOMPARE(viewer().normalsView(), NormalsView::Face);
+        window_->panel()->findChild<QCheckBox*>("pickBuffer")->click();
+        QVERIFY(viewer().pickBufferVisible());
+        window_->findChild<QAction*>("pickBufferView")->trigger();
+        QVERIFY(!viewer().pickBufferVisible());
+        window_->findChild<QAction*>("framesView")->trigger();
+        QVERIFY(viewer().framesVisible());
+        window_->panel()->findChild<QCheckBox*>("frames")->click();
+        QVERIFY(!viewer().framesVisible());
     }
 
     void leftDragTurnsTheCameraAndWheelMovesIt() {

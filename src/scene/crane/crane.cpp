@@ -83,6 +83,10 @@ void Crane::appendDrawItems(std::vector<DrawItem>& out, const glm::mat4& parent)
     igstudio::appendDrawItems(*root_, dofs_, parent, out);
 }
 
+void Crane::appendNodeFrames(std::vector<NodeFrame>& out, const glm::mat4& parent) const {
+    igstudio::appendNodeFrames(*root_, dofs_, parent, out);
+}
+
 Bounds Crane::bounds() const {
     std::vector<DrawItem> items;
     appendDrawItems(items);
