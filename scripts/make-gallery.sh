@@ -46,6 +46,10 @@ picture p5-parallel-projection "2 v Left Up"
 picture p5-array-pick "2 9 pick:320,240 Left"
 picture p5-panned "6 F4 pan:150,40" --model "$models/meshes/cow.ply"
 picture viewer-help-overlay "7 F4 h"
+picture views-face-normals "5 F3 n Up"
+picture views-vertex-normals "2 F3 n n PgDown"
+picture views-pick-buffer "6 b" --model "$models/meshes/rana.ply"
+picture views-frames "7 F4 q q q q q q s s s s z z z z Up g"
 
 # A turntable of the working crane, as a looping GIF (igstudio record, encoded by ffmpeg).
 if command -v ffmpeg >/dev/null; then
