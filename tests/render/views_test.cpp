@@ -1,10 +1,14 @@
 // The three views that show how it works (docs/seeing-how-it-works.md), from their pixels:
 // normals (n), the pick buffer (b) and the model's frames (g).
 #include <cstdlib>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 #include <map>
 #include <set>
 #include <string>
 
+#include "core/normals.hpp"
 #include "render_fixture.hpp"
 #include "scene/crane/crane.hpp"
 #include "scene/dof_colours.hpp"
@@ -43,6 +47,9 @@ bool colourNear(const RgbaImage& image, int x, int y, int radius, const glm::vec
 bool faceNormalNear(const RgbaImage& plain, const RgbaImage& image, int x, int y, int radius) {
     for (int dy = -radius; dy <= radius; ++dy) {
         for (int dx = -radius; dx <= radius; ++dx) {
+            if (x + dx < 0 || y + dy < 0 || x + dx >= image.width || y + dy >= image.height) {
+                continue;
+            }
             const std::uint8_t* pixel = image.at(x + dx, y + dy);
             if (!samePixel(pixel, plain.at(x + dx, y + dy)) && pixel[0] > pixel[2] + 50) {
                 return true;
@@ -104,6 +111,68 @@ TEST_F(Views, TheCranesNormalsAreDrawnOnEveryPartInWorldSpace) {
         ++checked;
     }
     EXPECT_GE(checked, 4U);
+}
+
+// A part turned and then scaled unevenly, as the crane's are: its normals go through the normal
+// matrix (they stay perpendicular to the faces) and are normalLength long in world units.
+TEST_F(Views, NormalsStayPerpendicularAndOfTheirWorldLengthUnderUnevenScales) {
+    Viewer viewer;
+    replay(viewer, "2 n PgDown PgDown PgDown PgDown");
+    Frame frame = viewer.buildFrame();
+    const glm::mat4 model = glm::scale(glm::mat4(1.0F), glm::vec3(2.0F, 1.0F, 1.0F)) *
+                            glm::rotate(glm::mat4(1.0F), glm::radians(45.0F), glm::vec3(0, 0, 1));
+    frame.items.front().model = model;
+    frame.axes = false;
+    frame.layers.fill = false;  // only the lines: nothing hides a tip
+    frame.normalLength = 0.8F;
+    const int width = viewer.viewportWidth();
+    const int height = viewer.viewportHeight();
+    Framebuffer target(Framebuffer::Kind::Colour, width, height);
+    renderer_->render(frame, width, height, target.id());
+    const RgbaImage image = target.readColour();
+    frame.normals = NormalsView::Off;
+    renderer_->render(frame, width, height, target.id());
+    const RgbaImage plain = target.readColour();
+    // The cube's +z face: its world normal stays +z under any scale of x and y, so take +x.
+    const Mesh& cube = *frame.items.front().mesh;
+    const std::vector<glm::vec3> normals = faceNormals(cube);
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
+    std::size_t checked = 0;
+    for (std::size_t t = 0; t < cube.triangles.size(); ++t) {
+        if (normals[t] != glm::vec3(1, 0, 0)) {
+            continue;
+        }
+        const glm::uvec3& corners = cube.triangles[t];
+        const glm::vec3 centroid =
+            (cube.positions[corners.x] + cube.positions[corners.y] + cube.positions[corners.z]) /
+            3.0F;
+        const glm::vec3 origin(model * glm::vec4(centroid, 1.0F));
+        const glm::vec3 right =
+            origin + frame.normalLength * glm::normalize(normalMatrix * normals[t]);
+        // Turned by the model matrix itself the line would lean the other way.
+        const glm::vec3 wrong =
+            origin + frame.normalLength * glm::normalize(glm::mat3(model) * normals[t]);
+        const glm::vec2 tip = toScreen(frame, right, width, height);
+        // A fifth longer, past the tip, there is no line.
+        const glm::vec2 past = toScreen(frame, origin + 1.2F * (right - origin), width, height);
+        ASSERT_GT(glm::length(past - tip), 6.0F);
+        EXPECT_FALSE(
+            faceNormalNear(plain, image, static_cast<int>(past.x), static_cast<int>(past.y), 1))
+            << t;
+        const glm::vec2 wrongTip = toScreen(frame, wrong, width, height);
+        ASSERT_GT(glm::length(tip - wrongTip), 20.0F);
+        ASSERT_TRUE(tip.x >= 0.0F && tip.y >= 0.0F && tip.x < static_cast<float>(width) &&
+                    tip.y < static_cast<float>(height));
+        // The line's last pixels are at the tip, and none lies at the wrong tip.
+        EXPECT_TRUE(
+            faceNormalNear(plain, image, static_cast<int>(tip.x), static_cast<int>(tip.y), 2))
+            << t;
+        EXPECT_FALSE(faceNormalNear(plain, image, static_cast<int>(wrongTip.x),
+                                    static_cast<int>(wrongTip.y), 2))
+            << t;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 2U);
 }
 
 TEST_F(Views, NormalsOfBigMeshesAreAUniformSubsetAndTheStatusSaysSo) {
