@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench_meshes.hpp"
+#include "core/normal_lines.hpp"
 #include "core/normals.hpp"
 #include "core/revolution/revolution.hpp"
 #include "core/topology.hpp"
@@ -39,6 +40,23 @@ void vertexNormalsOf1M(benchmark::State& state) {
     const std::vector<glm::vec3> faces = faceNormals(sphere());
     for (auto _ : state) {
         benchmark::DoNotOptimize(vertexNormals(sphere(), faces).data());
+    }
+    setTriangleRate(state, sphere());
+}
+
+// The normals view's lines (key n), built once per mesh: a 1M-triangle mesh shows every 5th.
+void faceNormalLinesOf1M(benchmark::State& state) {
+    static_cast<void>(sphere());
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(faceNormalLines(sphere()).origins.data());
+    }
+    setTriangleRate(state, sphere());
+}
+
+void vertexNormalLinesOf1M(benchmark::State& state) {
+    static_cast<void>(sphere());
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(vertexNormalLines(sphere()).origins.data());
     }
     setTriangleRate(state, sphere());
 }
@@ -86,6 +104,8 @@ void revolve1MVertices(benchmark::State& state) {
 
 BENCHMARK(faceNormalsOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(vertexNormalsOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(faceNormalLinesOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(vertexNormalLinesOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(uniqueEdgesOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(chessColouringOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(closedCheckOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
