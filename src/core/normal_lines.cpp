@@ -34,6 +34,11 @@ NormalLines vertexNormalLines(const Mesh& mesh) {
     // Normals of another count than the positions' are not the vertices' own (see
     // ensureVertexNormals): computed then, as the renderer does.
     const bool own = mesh.normals.size() == mesh.positions.size();
+    // A point cloud without normals has nothing to compute them from: no lines rather than
+    // the fallback's, which would all point the same way.
+    if (!own && mesh.triangles.empty()) {
+        return lines;
+    }
     const std::vector<glm::vec3> computed = own ? std::vector<glm::vec3>{} : vertexNormals(mesh);
     const std::vector<glm::vec3>& normals = own ? mesh.normals : computed;
     const std::size_t count = (mesh.positions.size() + lines.stride - 1) / lines.stride;

@@ -32,7 +32,7 @@ inline constexpr std::size_t kMaxNormalLines = 200'000;
 [[nodiscard]] NormalLines faceNormalLines(const Mesh& mesh);
 
 // One line per vertex (every stride-th), from the vertex along its normal: the mesh's own
-// normals where it has them, else the computed ones.
+// normals where it has them, else the computed ones (none for a point cloud without normals).
 [[nodiscard]] NormalLines vertexNormalLines(const Mesh& mesh);
 
 }  // namespace igstudio

@@ -54,6 +54,17 @@ TEST(NormalLines, VertexLinesComputeNormalsWhenTheMeshHasNone) {
     }
 }
 
+TEST(NormalLines, APointCloudHasVertexLinesOnlyWithItsOwnNormals) {
+    Mesh cloud;
+    cloud.positions = {{0, 0, 0}, {1, 2, 3}};
+    EXPECT_TRUE(faceNormalLines(cloud).origins.empty());
+    EXPECT_TRUE(vertexNormalLines(cloud).origins.empty());
+    cloud.normals = {{0, 1, 0}, {1, 0, 0}};
+    const NormalLines lines = vertexNormalLines(cloud);
+    EXPECT_EQ(lines.origins, cloud.positions);
+    EXPECT_EQ(lines.directions, cloud.normals);
+}
+
 TEST(NormalLines, StrideKeepsBigMeshesWithinTheLimit) {
     EXPECT_EQ(normalLineStride(0), 1U);
     EXPECT_EQ(normalLineStride(kMaxNormalLines), 1U);
