@@ -37,8 +37,8 @@ constexpr double kCranePoseFill = 0.86;
 // The normals and the frames' axes, as fractions of the diagonal of the box the camera frames:
 // long enough to read, short enough not to cover the model.
 constexpr float kNormalLengthFraction = 0.04F;
-// The crane's members are thin (its lattice is a tenth of the mast's width) and its box is the
-// whole slewing envelope: a quarter of that length keeps its normals readable.
+// The crane's members are thin (its lattice's chords are 0.028 wide, its framed box's diagonal
+// about 5: the whole slewing envelope); a quarter of that length keeps its normals readable.
 constexpr float kCraneNormalLengthFraction = 0.01F;
 constexpr float kNodeAxesLengthFraction = 0.05F;
 
