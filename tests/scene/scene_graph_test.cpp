@@ -214,3 +214,50 @@ TEST(GraphExport, EscapesHtmlSpecialCharacters) {
 
 }  // namespace
 }  // namespace igstudio
+
+namespace igstudio {
+namespace {
+
+// The frames view's nodes: every transform node once per path, leaves and bare groups never.
+TEST(SceneGraph, NodeFramesAreTheTransformNodesOncePerPath) {
+    const SharedGraph graph = makeSharedGraph();
+    const std::vector<Dof> dofs = twoDofs(0.0, 1.0);
+    std::vector<NodeFrame> frames;
+    appendNodeFrames(*graph.root, dofs, glm::mat4(1.0F), frames);
+    // root, arm, left, right; the shared leaf only places its cube, in both paths.
+    ASSERT_EQ(frames.size(), 4U);
+    expectMatrixNear(frames[0].world, glm::translate(glm::mat4(1.0F), {0, 5, 0}));
+    EXPECT_FALSE(frames[0].dof.has_value());
+    expectMatrixNear(frames[1].world, glm::translate(glm::mat4(1.0F), {0, 5, 0}));
+    EXPECT_EQ(frames[1].dof, std::optional<std::size_t>(0));
+    expectMatrixNear(frames[2].world, glm::translate(glm::mat4(1.0F), {-1, 5, 0}));
+    EXPECT_FALSE(frames[2].dof.has_value());
+    // DOF 2 moves `right` by 1 from its offset 1.
+    expectMatrixNear(frames[3].world, glm::translate(glm::mat4(1.0F), {2, 5, 0}));
+    EXPECT_EQ(frames[3].dof, std::optional<std::size_t>(1));
+}
+
+TEST(SceneGraph, NodeFramesFollowTheDofsAndSkipBareGroups) {
+    SharedGraph graph = makeSharedGraph();
+    // A group without transforms between root and arm has its parent's frame: none of its own.
+    auto bare = makeNode("bare", {});
+    bare->children = graph.root->children;
+    graph.root->children = {bare};
+    // A leaf driven by a DOF (as the crane's cable) has one.
+    auto driven = makeNode("driven", {Transform::scaleBy(1, {0, 1, 0}, {1, 1, 1})});
+    driven->geometry = Geometry{graph.mesh, "cube", {0, 1, 0}};
+    bare->children.push_back(driven);
+    const std::vector<Dof> dofs = twoDofs(90.0, 0.0);
+    std::vector<NodeFrame> frames;
+    appendNodeFrames(*graph.root, dofs, glm::translate(glm::mat4(1.0F), {0, 0, 10}), frames);
+    ASSERT_EQ(frames.size(), 5U);
+    // Rotating +90 degrees about y takes `left`'s -x to +z.
+    EXPECT_NEAR(frames[2].world[3].x, 0.0F, 1e-5F);
+    EXPECT_NEAR(frames[2].world[3].y, 5.0F, 1e-5F);
+    EXPECT_NEAR(frames[2].world[3].z, 11.0F, 1e-5F);
+    EXPECT_EQ(frames[4].dof, std::optional<std::size_t>(1));
+    expectMatrixNear(frames[4].world, glm::translate(glm::mat4(1.0F), {0, 5, 10}));
+}
+
+}  // namespace
+}  // namespace igstudio
