@@ -16,3 +16,9 @@ add_test(NAME cli_render_pick_array
                  -o ${CMAKE_CURRENT_BINARY_DIR}/cli_pick_array.png)
 set_tests_properties(cli_render_pick_array PROPERTIES PASS_REGULAR_EXPRESSION
   "^pick: object 4 triangle [0-9]+\npick: none\npick: object 0 triangle [0-9]+\npick: object 8 triangle [0-9]+\n$")
+# Picking in the pick buffer view (key b) reports what it reports without it.
+add_test(NAME cli_render_pick_in_pick_buffer_view
+         COMMAND igstudio render --keys "2 b pick:400,300 n g pick:2,2"
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_pick_buffer_cube.png)
+set_tests_properties(cli_render_pick_in_pick_buffer_view PROPERTIES
+                     PASS_REGULAR_EXPRESSION "^pick: object 0 triangle 2\npick: none\n$")

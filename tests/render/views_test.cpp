@@ -267,6 +267,17 @@ TEST_F(Views, PickBufferOfAnArrayEncodesTheObjectToo) {
     EXPECT_EQ(objects.size(), 9U);
 }
 
+TEST_F(Views, PickBufferOfTheCraneNumbersItsPartsAsThePickDoes) {
+    Viewer viewer;
+    replay(viewer, "7 b");
+    const RgbaImage image = draw(viewer);
+    const auto triangles = static_cast<std::uint32_t>(viewer.currentTriangleCount());
+    const std::set<std::uint32_t> ids = expectPixelsDecodeToPicks(
+        viewer, image, triangles, 17,
+        [](Viewer& v, const std::string& keys) { return replay(v, keys); });
+    EXPECT_GT(ids.size(), 1000U);
+}
+
 TEST_F(Views, PickBufferHidesLinesPointsAndAxesAndKeepsThePlainFrame) {
     Viewer viewer;
     replay(viewer, "2 b");
