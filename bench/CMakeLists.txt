@@ -43,3 +43,7 @@ find_package(TinyGLTF REQUIRED)
 add_executable(model_formats_bench model_formats_bench.cpp)
 target_link_libraries(model_formats_bench PRIVATE igstudio_bench_meshes benchmark::benchmark
                                                   tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+
+# The stand-in of a 4M-triangle mesh (issue 17's goal: ready within 2 s).
+add_executable(stand_in_bench stand_in_bench.cpp)
+target_link_libraries(stand_in_bench PRIVATE igstudio_bench_meshes benchmark::benchmark)

@@ -30,6 +30,8 @@ void HeadlessView::draw(const Frame& frame) {
         renderer_.setOverlay(drawHelpOverlayHeadless(target_.width(), target_.height()));
         overlayShown_ = true;
     }
+    // As the window draws: a moving frame without anti-aliasing, a still one with it.
+    renderer_.setAntialiasing(!frame.moving);
     renderer_.render(frame, target_.width(), target_.height(), target_.id());
 }
 

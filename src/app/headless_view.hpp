@@ -19,7 +19,8 @@ class HeadlessView {
     explicit HeadlessView(const StateOptions& options);
 
     [[nodiscard]] Viewer& viewer() { return viewer_; }
-    // Draws `frame` (built from the viewer) with the help overlay when it is on.
+    // Draws `frame` (built from the viewer) with the help overlay when it is on, anti-aliased
+    // unless it is a moving frame.
     void draw(const Frame& frame);
     // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
     // background is transparent.

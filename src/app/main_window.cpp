@@ -220,7 +220,9 @@ QString MainWindow::message() const {
 
 void MainWindow::refreshStatus() {
     status_->setText(QString::fromStdString(statusText(viewer_)));
-    frameTime_->setText(QString("frame %1 ms").arg(view_->lastFrameMilliseconds(), 0, 'f', 1));
+    frameTime_->setText(QString("frame %1 ms%2")
+                            .arg(view_->lastFrameMilliseconds(), 0, 'f', 1)
+                            .arg(view_->lastFrameUsedStandIn() ? ", stand-in" : ""));
     const QSignalBlocker block(helpAction_);
     helpAction_->setChecked(viewer_.helpVisible());
 }

@@ -15,9 +15,12 @@ namespace igstudio {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: igstudio render [STATE] -o OUT.png [--frames N]\n"
+    "usage: igstudio render [STATE] -o OUT.png [--frames N] [--moving]\n"
     "Draws one frame of the viewer's 3D view off-screen (no window, no X server).\n"
-    "  --frames N          draw the final state N times; print frame times on stderr\n";
+    "  --frames N          draw the final state N times; print frame times on stderr\n"
+    "  --moving            draw the frame the window draws while the view moves: no\n"
+    "                      anti-aliasing, and models over 200,000 triangles drawn from their\n"
+    "                      simplified stand-in (waits until it is built)\n";
 
 void printFrameTimes(std::vector<double> milliseconds) {
     std::sort(milliseconds.begin(), milliseconds.end());
@@ -36,7 +39,12 @@ int runRenderCommand(const std::vector<std::string>& args) {
     }
     return exitStatusOf([&] {
         HeadlessView view(options);
-        const Frame frame = view.viewer().buildFrame();
+        if (options.moving) {
+            view.viewer().requestStandIns();
+            view.viewer().waitForStandIns();
+        }
+        Frame frame = view.viewer().buildFrame();
+        frame.moving = options.moving;
         const int count = options.frames.value_or(1);
         std::vector<double> times;
         for (int i = 0; i < count; ++i) {

@@ -164,6 +164,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             if (*options.frames < 1 || *options.frames > 100000) {
                 throw UsageError("--frames takes a number from 1 to 100000");
             }
+        } else if (allowFrames && arg == "--moving") {
+            options.moving = true;
         } else if (allowAscii && arg == "--ascii") {
             options.ascii = true;
         } else {

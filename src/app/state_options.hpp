@@ -25,14 +25,15 @@ struct StateOptions {
     UpAxis up = UpAxis::PlusY;
     bool transparentBackground = false;
     std::optional<int> frames;
+    bool moving = false;  // render: the frame the window draws while the view moves
     std::vector<InputEvent> events;
     std::optional<std::string> output;
     bool ascii = false;
     bool help = false;
 };
 
-// Parses the words after the command name. `allowFrames`/`allowAscii` say which of the
-// command-specific options are accepted. Throws UsageError.
+// Parses the words after the command name. `allowFrames` (--frames and --moving, render's)
+// and `allowAscii` say which of the command-specific options are accepted. Throws UsageError.
 [[nodiscard]] StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowFrames,
                                              bool allowAscii);
 

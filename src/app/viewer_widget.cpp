@@ -4,11 +4,13 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
 #include "app/help_overlay.hpp"
 #include "app/qt_key_names.hpp"
+#include "render/render_sync.hpp"
 #include "render/renderer.hpp"
 #include "render/texture.hpp"
 #include "scene/key_table.hpp"
@@ -22,6 +24,8 @@ constexpr int kAnimationIntervalMs = 16;
 constexpr double kWheelNotch = 120.0;  // angleDelta units per notch
 // A wheel turned notch after notch: the view is still once no notch came for this long.
 constexpr int kWheelSettleMs = 150;
+// How often the status line's "building stand-in..." is brought up to date.
+constexpr int kStandInPollMs = 250;
 
 }  // namespace
 
@@ -40,6 +44,15 @@ ViewerWidget::ViewerWidget(Viewer& viewer, QWidget* parent)
     wheelSettle_.setSingleShot(true);
     wheelSettle_.setInterval(kWheelSettleMs);
     connect(&wheelSettle_, &QTimer::timeout, this, [this] { update(); });
+    standInPoll_.setInterval(kStandInPollMs);
+    connect(&standInPoll_, &QTimer::timeout, this, [this] {
+        if (viewer_.standInBuildSeconds() == 0.0) {
+            standInPoll_.stop();
+            // A view moving now draws the stand-in from its next frame on.
+            update();
+        }
+        emit stateChanged();
+    });
 }
 
 bool ViewerWidget::viewStill() const {
@@ -125,13 +138,28 @@ void ViewerWidget::paintGL() {
     }
     lastFrameAntialiased_ = viewStill();
     renderer_->setAntialiasing(lastFrameAntialiased_);
-    renderer_->render(viewer_.buildFrame(), width, height, defaultFramebufferObject());
+    viewer_.requestStandIns();
+    if (viewer_.standInBuildSeconds() > 0.0 && !standInPoll_.isActive()) {
+        standInPoll_.start();
+    }
+    Frame frame = viewer_.buildFrame();
+    // Judged on the last full-detail frame: a stand-in frame is fast whatever the model costs.
+    frame.moving = !lastFrameAntialiased_ && lastFullFrameMilliseconds_ > frameBudgetMilliseconds_;
+    lastFrameUsedStandIn_ =
+        frame.moving && std::any_of(frame.items.begin(), frame.items.end(),
+                                    [](const DrawItem& item) { return item.standIn != nullptr; });
+    renderer_->render(frame, width, height, defaultFramebufferObject());
+    // The frame is timed to its end on the GPU: llvmpipe draws when the commands are flushed.
+    waitForGpu();
     for (const std::string& error : renderer_->takeErrors()) {
         glErrors_.append(QString::fromStdString(error));
     }
     ++framesDrawn_;
     lastFrameMilliseconds_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!lastFrameUsedStandIn_) {
+        lastFullFrameMilliseconds_ = lastFrameMilliseconds_;
+    }
 }
 
 void ViewerWidget::changed() {

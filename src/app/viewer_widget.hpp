@@ -52,6 +52,14 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] QImage grabStillFrame();
     // Whether the last frame was drawn anti-aliased.
     [[nodiscard]] bool lastFrameAntialiased() const { return lastFrameAntialiased_; }
+    // Whether the last frame drew a stand-in: frames drawn while the view is not still, after
+    // a full-detail frame that took longer than the frame budget, draw each big mesh's
+    // simplified stand-in once it is built (Frame::moving).
+    [[nodiscard]] bool lastFrameUsedStandIn() const { return lastFrameUsedStandIn_; }
+    // The time of the last frame drawn in full detail, which decides the next moving frame.
+    [[nodiscard]] double lastFullFrameMilliseconds() const { return lastFullFrameMilliseconds_; }
+    // 30 ms by default; tests set 0 so that any model with a stand-in uses it when moving.
+    void setFrameBudgetMilliseconds(double budget) { frameBudgetMilliseconds_ = budget; }
 
   signals:
     void stateChanged();
@@ -80,6 +88,7 @@ class ViewerWidget : public QOpenGLWidget {
     QTimer animationTimer_;
     QElapsedTimer clock_;
     QTimer wheelSettle_;  // runs from a wheel notch until the view counts as still again
+    QTimer standInPoll_;  // runs while a stand-in builds, for the status line's progress
     std::optional<QPointF> dragFrom_;
     bool lastFrameAntialiased_ = false;
     bool grabbingStill_ = false;
@@ -87,6 +96,9 @@ class ViewerWidget : public QOpenGLWidget {
     bool panning_ = false;  // the drag under way pans instead of orbiting
     int framesDrawn_ = 0;
     double lastFrameMilliseconds_ = 0.0;
+    double lastFullFrameMilliseconds_ = 0.0;
+    double frameBudgetMilliseconds_ = 30.0;
+    bool lastFrameUsedStandIn_ = false;
     QStringList glErrors_;
 };
 

@@ -2,6 +2,9 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
+#include <future>
+#include <memory>
 #include <vector>
 
 #include "core/normals.hpp"
@@ -15,28 +18,49 @@ namespace {
 constexpr float kTargetError = 0.01F;
 // Stopping above this share of the target counts as stalling.
 constexpr double kStallFactor = 1.5;
-// Meshes over this many times the target are first brought to it by the sloppy simplifier.
-constexpr std::size_t kSloppyFirstFactor = 4;
+// Meshes over this many times the target are first brought to it by the sloppy simplifier
+// (2 rather than 4: meshopt_simplify then takes 0.65 s instead of 1.8 s on 4M triangles).
+constexpr std::size_t kSloppyFirstFactor = 2;
+constexpr std::size_t kStride = sizeof(glm::vec3);
 
-std::vector<unsigned> flatIndices(const Mesh& mesh) {
-    std::vector<unsigned> indices;
-    indices.reserve(mesh.triangles.size() * 3);
-    for (const glm::uvec3& triangle : mesh.triangles) {
-        indices.push_back(triangle.x);
-        indices.push_back(triangle.y);
-        indices.push_back(triangle.z);
+static_assert(sizeof(glm::uvec3) == 3 * sizeof(unsigned), "triangles are read as flat indices");
+
+// The mesh's triangles as the flat index array meshoptimizer reads, without a copy.
+const unsigned* flatIndices(const Mesh& mesh) {
+    return &mesh.triangles[0].x;
+}
+
+// An index buffer's room, left unwritten: meshoptimizer writes what it returns, and zeroing
+// tens of MB that are never read costs as much as a simplifier pass on this machine.
+std::unique_ptr<unsigned[]> indexRoom(std::size_t count) {
+    return std::unique_ptr<unsigned[]>(new unsigned[count]);
+}
+
+// The vertices `indices` use, numbered anew in the order they are first met: `original[i]` is
+// vertex i's number in the mesh, and `indices` are rewritten to the new numbers. meshopt_simplify
+// sizes its tables by the vertex count, so after the sloppy pass it runs on these few.
+std::vector<unsigned> compactVertices(std::vector<unsigned>& indices, std::size_t vertexCount) {
+    std::vector<unsigned> remap(vertexCount);
+    const std::size_t used =
+        meshopt_optimizeVertexFetchRemap(remap.data(), indices.data(), indices.size(), vertexCount);
+    std::vector<unsigned> original(used);
+    for (unsigned& index : indices) {
+        const unsigned compact = remap[index];
+        original[compact] = index;
+        index = compact;
     }
-    return indices;
+    return original;
 }
 
 template <typename T>
-std::vector<T> remapped(const std::vector<T>& values, const std::vector<unsigned>& remap,
-                        std::size_t count) {
-    std::vector<T> result(values.empty() ? 0 : count);
-    for (std::size_t i = 0; i < remap.size() && !values.empty(); ++i) {
-        if (remap[i] != ~0U) {
-            result[remap[i]] = values[i];
-        }
+std::vector<T> picked(const std::vector<T>& values, const std::vector<unsigned>& original) {
+    std::vector<T> result;
+    if (values.empty()) {
+        return result;
+    }
+    result.reserve(original.size());
+    for (const unsigned index : original) {
+        result.push_back(values[index]);
     }
     return result;
 }
@@ -47,60 +71,88 @@ bool wantsStandIn(const Mesh& mesh) {
     return mesh.triangleCount() > kStandInThreshold;
 }
 
+std::size_t standInTarget(std::size_t triangles, std::size_t sceneTriangles) {
+    if (sceneTriangles <= kStandInThreshold || triangles == 0) {
+        return 0;
+    }
+    // triangles <= sceneTriangles, and kStandInTriangles * sceneTriangles fits in 64 bits for
+    // any mesh that fits in memory, in doubles to be safe from overflow all the same.
+    const double share = static_cast<double>(kStandInTriangles) * static_cast<double>(triangles) /
+                         static_cast<double>(sceneTriangles);
+    const std::size_t target = std::max(kMinStandInTriangles, static_cast<std::size_t>(share));
+    return 2 * target <= triangles ? target : 0;
+}
+
 Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
     if (mesh.triangleCount() <= targetTriangles || mesh.positions.empty()) {
         return mesh;
     }
-    const std::vector<unsigned> indices = flatIndices(mesh);
-    const std::size_t vertexCount = mesh.positions.size();
+    // The full mesh's vertex normals, on the second core while this one simplifies.
+    std::future<std::vector<glm::vec3>> computedNormals;
+    if (!mesh.hasNormals()) {
+        computedNormals = std::async(std::launch::async, [&mesh] { return vertexNormals(mesh); });
+    }
+    const std::size_t indexCount = mesh.triangles.size() * 3;
+    const std::size_t targetIndices = targetTriangles * 3;
     const float* positions = &mesh.positions[0].x;
-    constexpr std::size_t kStride = sizeof(glm::vec3);
+
+    // `indices` into the vertices `original` names (all of the mesh's at first).
+    std::vector<unsigned> indices;
+    std::vector<unsigned> original;
+    if (indexCount > kSloppyFirstFactor * targetIndices) {
+        // The topology-keeping simplifier costs about a second per million triangles; the
+        // sloppy one, which clusters vertices, a tenth of that. It brings a big mesh near the
+        // target first, leaving the careful pass little to do. Vertices that share a position
+        // fall in one cluster, so split normals or colours need no welding for it.
+        const std::unique_ptr<unsigned[]> coarse = indexRoom(indexCount);
+        const std::size_t kept = meshopt_simplifySloppy(
+            coarse.get(), flatIndices(mesh), indexCount, positions, mesh.positions.size(), kStride,
+            kSloppyFirstFactor * targetIndices, kTargetError, nullptr);
+        indices.assign(coarse.get(), coarse.get() + kept);
+        original = compactVertices(indices, mesh.positions.size());
+    } else {
+        indices.assign(flatIndices(mesh), flatIndices(mesh) + indexCount);
+    }
+    const std::vector<glm::vec3> compactPositions =
+        original.empty() ? std::vector<glm::vec3>() : picked(mesh.positions, original);
+    const float* from = original.empty() ? positions : &compactPositions[0].x;
+    const std::size_t vertexCount = original.empty() ? mesh.positions.size() : original.size();
 
     // Without texture coordinates nothing is lost by joining the vertices that share a
     // position (split normals, split colours): the simplifier then sees one connected surface.
-    std::vector<unsigned> source = indices;
+    std::vector<unsigned> shadow = indices;
     if (!mesh.hasTexcoords()) {
-        meshopt_generateShadowIndexBuffer(source.data(), indices.data(), indices.size(), positions,
+        meshopt_generateShadowIndexBuffer(shadow.data(), indices.data(), indices.size(), from,
                                           vertexCount, kStride, kStride);
     }
-    const std::size_t targetIndices = targetTriangles * 3;
-    std::vector<unsigned> simplified(source.size());
-    std::size_t kept = source.size();
-    const unsigned* from = source.data();
-    std::vector<unsigned> coarse;
-    if (source.size() > kSloppyFirstFactor * targetIndices) {
-        // The topology-keeping simplifier costs about a second per million triangles; the
-        // sloppy one, which clusters vertices, a tenth of that. It brings a big mesh near the
-        // target first, leaving the careful pass little to do.
-        coarse.resize(source.size());
-        kept = meshopt_simplifySloppy(coarse.data(), source.data(), source.size(), positions,
-                                      vertexCount, kStride, kSloppyFirstFactor * targetIndices,
-                                      kTargetError, nullptr);
-        coarse.resize(kept);
-        from = coarse.data();
-    }
-    kept = meshopt_simplify(simplified.data(), from, kept, positions, vertexCount, kStride,
-                            targetIndices, kTargetError, 0, nullptr);
+    std::vector<unsigned> simplified(shadow.size());
+    std::size_t kept =
+        meshopt_simplify(simplified.data(), shadow.data(), shadow.size(), from, vertexCount,
+                         kStride, targetIndices, kTargetError, 0, nullptr);
     if (static_cast<double>(kept) > kStallFactor * static_cast<double>(targetIndices)) {
-        kept = meshopt_simplifySloppy(simplified.data(), source.data(), source.size(), positions,
+        kept = meshopt_simplifySloppy(simplified.data(), shadow.data(), shadow.size(), from,
                                       vertexCount, kStride, targetIndices, 1.0F, nullptr);
     }
     simplified.resize(kept);
+    // Cache and fetch order for the stand-in, on the few vertices it keeps, which are then
+    // numbered as the mesh numbers them to read their attributes.
+    std::vector<unsigned> used = compactVertices(simplified, vertexCount);
     meshopt_optimizeVertexCache(simplified.data(), simplified.data(), simplified.size(),
-                                vertexCount);
-    std::vector<unsigned> remap(vertexCount);
-    const std::size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), simplified.data(),
-                                                              simplified.size(), vertexCount);
+                                used.size());
+    const std::vector<unsigned> fetchOrder = compactVertices(simplified, used.size());
+    for (unsigned& index : used) {
+        index = original.empty() ? index : original[index];
+    }
+    used = picked(used, fetchOrder);
 
     Mesh standIn;
-    standIn.positions = remapped(mesh.positions, remap, used);
-    standIn.normals = remapped(mesh.hasNormals() ? mesh.normals : vertexNormals(mesh), remap, used);
-    standIn.colors = remapped(mesh.colors, remap, used);
-    standIn.texcoords = remapped(mesh.texcoords, remap, used);
+    standIn.positions = picked(mesh.positions, used);
+    standIn.normals = picked(mesh.hasNormals() ? mesh.normals : computedNormals.get(), used);
+    standIn.colors = picked(mesh.colors, used);
+    standIn.texcoords = picked(mesh.texcoords, used);
     standIn.triangles.reserve(simplified.size() / 3);
     for (std::size_t i = 0; i + 2 < simplified.size(); i += 3) {
-        standIn.triangles.emplace_back(remap[simplified[i]], remap[simplified[i + 1]],
-                                       remap[simplified[i + 2]]);
+        standIn.triangles.emplace_back(simplified[i], simplified[i + 1], simplified[i + 2]);
     }
     return standIn;
 }

@@ -14,6 +14,13 @@ inline constexpr std::size_t kStandInTriangles = 100'000;
 // Whether drawing `mesh` is slow enough to want a stand-in while the view moves.
 [[nodiscard]] bool wantsStandIn(const Mesh& mesh);
 
+// The stand-in size for a mesh of `triangles` that is one part of a scene of `sceneTriangles`
+// (all its parts, times the copies of an array): its share of kStandInTriangles, at least
+// kMinStandInTriangles so that small parts keep their shape. 0 where no stand-in is wanted:
+// the scene is at or under kStandInThreshold, or the stand-in would not be under half the mesh.
+[[nodiscard]] std::size_t standInTarget(std::size_t triangles, std::size_t sceneTriangles);
+inline constexpr std::size_t kMinStandInTriangles = 500;
+
 // A simplified copy of `mesh` with about `targetTriangles` triangles, made by meshoptimizer:
 // its vertices are a subset of the original's, each keeping its normal, colour and texture
 // coordinates, so every style shades it as it shades the original (a mesh without normals

@@ -21,7 +21,11 @@ namespace igstudio {
 
 namespace {
 
+// The points layer's largest point size; dense meshes get smaller points (see drawWire).
 constexpr float kPointSize = 6.0F;
+// Points this small are drawn as the square sprites GL_POINTS makes: a round one would look
+// the same and cost llvmpipe a discard test per fragment.
+constexpr float kLargestSquarePoint = 3.0F;
 // Samples per pixel of the anti-aliased frame (fewer where the driver offers fewer). llvmpipe
 // offers 4 at most besides 8 and 16, and 4 is what a QOpenGLWidget asks for by convention.
 constexpr int kSamples = 4;
@@ -67,6 +71,12 @@ glm::mat4 pixelWindow(int width, int height, int x, int yFromBottom) {
     window[3][0] = -w * centreX;
     window[3][1] = -h * centreY;
     return window;
+}
+
+// What the frame draws of an item: its stand-in while the view moves, when it has one. Picking
+// never asks: it always draws item.mesh, whose triangle numbers the user sees.
+const std::shared_ptr<const Mesh>& drawnMesh(const Frame& frame, const DrawItem& item) {
+    return frame.moving && item.standIn ? item.standIn : item.mesh;
 }
 
 const char* passName(int pass) {
@@ -181,7 +191,8 @@ struct Renderer::State {
         // without texture coordinates): each gets the frame's uniforms once.
         std::vector<const ShaderProgram*> prepared;
         for (const DrawItem& item : frame.items) {
-            GpuMesh& gpu = gpuMesh(item.mesh);
+            const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
+            GpuMesh& gpu = gpuMesh(mesh);
             ShaderProgram& program =
                 meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), gpu.cullsBackFaces());
             if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
@@ -196,8 +207,11 @@ struct Renderer::State {
             program.set("uDiffuse", item.litInOwnColour ? item.colour : frame.material.diffuse);
             const bool selectedObject =
                 frame.selection && frame.selection->object == item.pickObject;
+            // The stand-in numbers its triangles otherwise: the selected one is shown again when
+            // the full mesh is, once the view is still.
             int selectedTriangle = -1;
-            if (selectedObject && frame.selection->triangle >= item.firstTriangle &&
+            if (selectedObject && mesh == item.mesh &&
+                frame.selection->triangle >= item.firstTriangle &&
                 frame.selection->triangle - item.firstTriangle < gpu.triangleCount()) {
                 selectedTriangle = static_cast<int>(frame.selection->triangle - item.firstTriangle);
             }
@@ -206,10 +220,10 @@ struct Renderer::State {
                         selectedObject && frame.items.size() > 1 &&
                             frame.items.front().pickObject != frame.items.back().pickObject);
             if (frame.style == FillStyle::Chess) {
-                gpu.bindChessClasses(*item.mesh, kChessUnit);
+                gpu.bindChessClasses(*mesh, kChessUnit);
             }
             if (frame.style == FillStyle::FlatLit || frame.style == FillStyle::TextureFlatLit) {
-                gpu.bindFaceNormals(*item.mesh, kFaceNormalUnit);
+                gpu.bindFaceNormals(*mesh, kFaceNormalUnit);
             }
             cullBackFacesIfClosed(gpu, item.model);
             gpu.drawTriangles();
@@ -225,7 +239,7 @@ struct Renderer::State {
         bool prepared = false;
         const bool lit = isLit(frame.style);
         for (const DrawItem& item : frame.items) {
-            GpuMesh& gpu = gpuMesh(item.mesh);
+            GpuMesh& gpu = gpuMesh(drawnMesh(frame, item));
             if (gpu.triangleCount() != 0) {
                 continue;
             }
@@ -247,23 +261,31 @@ struct Renderer::State {
         checkErrors(2);
     }
 
-    void drawWire(const Frame& frame, const glm::mat4& viewProjection, bool points) {
+    void drawWire(const Frame& frame, const glm::mat4& viewProjection, bool points, int width,
+                  int height) {
         lineProgram.use();
         lineProgram.set("uViewProjection", viewProjection);
         lineProgram.set("uUseVertexColour", false);
         lineProgram.set("uColour", points ? kPointColour : kLineColour);
-        lineProgram.set("uPointSize", kPointSize);
-        lineProgram.set("uRoundPoints", points);
         for (const DrawItem& item : frame.items) {
-            GpuMesh& gpu = gpuMesh(item.mesh);
+            const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
+            GpuMesh& gpu = gpuMesh(mesh);
             if (points && gpu.triangleCount() == 0) {
                 continue;  // a point cloud: drawClouds
             }
             lineProgram.set("uModel", item.model);
             if (points) {
+                // A mesh's vertices as big as their spacing on screen, as a cloud's are, but
+                // at most kPointSize: the few vertices of a cube stay the round dots they
+                // were, and a dense mesh's are small squares that do not cover its surface.
+                const float size =
+                    std::min(kPointSize, cloudPointSize(gpu.bounds(), viewProjection * item.model,
+                                                        width, height, gpu.vertexCount()));
+                lineProgram.set("uPointSize", size);
+                lineProgram.set("uRoundPoints", size > kLargestSquarePoint);
                 gpu.drawPoints();
             } else {
-                gpu.drawEdges(*item.mesh);
+                gpu.drawEdges(*mesh);
             }
         }
         checkErrors(points ? 2 : 1);
@@ -313,10 +335,10 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
         s.drawFill(frame);
     }
     if (frame.layers.lines) {
-        s.drawWire(frame, viewProjection, false);
+        s.drawWire(frame, viewProjection, false, width, height);
     }
     if (frame.layers.points) {
-        s.drawWire(frame, viewProjection, true);
+        s.drawWire(frame, viewProjection, true, width, height);
         s.drawClouds(frame, viewProjection, width, height);
     }
     if (frame.axes) {

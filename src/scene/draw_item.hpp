@@ -13,6 +13,9 @@ namespace igstudio {
 // and draws it once per DrawItem with its model matrix.
 struct DrawItem {
     std::shared_ptr<const Mesh> mesh;
+    // A simplified copy of `mesh` drawn instead of it while the view moves (frame.moving); null
+    // when the mesh is small or its stand-in is not built yet. Picking always uses `mesh`.
+    std::shared_ptr<const Mesh> standIn;
     glm::mat4 model{1.0F};
     glm::vec3 colour{0.55F, 0.62F, 0.78F};  // base colour of the solid fill style
     std::uint32_t pickObject = 0;           // index in the n x n array; 0 for a single object

@@ -65,6 +65,8 @@ struct Frame {
     Material material{};
     std::vector<DrawItem> items;
     std::optional<Selection> selection;
+    // The view is moving and its full frame is slow: items are drawn from their stand-ins.
+    bool moving = false;
     // The help overlay is drawn over the view (the renderer is given its image separately).
     bool helpOverlay = false;
 };

@@ -68,6 +68,11 @@ std::string statusText(const Viewer& viewer) {
     if (const auto& selection = viewer.selection()) {
         text << " | selected object " << selection->object << " triangle " << selection->triangle;
     }
+    // A build that ends within half a second is not worth a word.
+    if (const double seconds = viewer.standInBuildSeconds(); seconds > kStandInNoticeSeconds) {
+        text << " | building stand-in... " << std::fixed << std::setprecision(1) << seconds
+             << " s";
+    }
     return text.str();
 }
 

@@ -8,8 +8,11 @@
 namespace igstudio {
 
 // One line describing the viewer's state: object and counts, layers, style, lights, material,
-// projection, animation, and each degree of freedom of the hierarchical model.
+// projection, animation, and each degree of freedom of the hierarchical model; "building
+// stand-in... 1.2 s" once the current object's stand-in has been building for longer than
+// kStandInNoticeSeconds.
 [[nodiscard]] std::string statusText(const Viewer& viewer);
+inline constexpr double kStandInNoticeSeconds = 0.5;
 
 // The help overlay: every key of the key table, grouped by practical.
 [[nodiscard]] std::string helpText();

@@ -11,11 +11,13 @@
 #include "core/normals.hpp"
 #include "core/primitives.hpp"
 #include "core/solids.hpp"
+#include "core/stand_in.hpp"
 #include "scene/crane/crane.hpp"
 #include "scene/default_model.hpp"
 #include "scene/framing.hpp"
 #include "scene/key_table.hpp"
 #include "scene/primitive_meshes.hpp"
+#include "scene/stand_ins.hpp"
 
 namespace igstudio {
 
@@ -75,6 +77,8 @@ struct Viewer::Objects {
     std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> texturedMeshes{};
     Crane crane{makePrimitiveMeshes()};
     int solidSides = 0;  // the wedges of objects 3 to 5
+    // Last, so that it goes first: its destructor waits for builds that read the meshes.
+    StandIns standIns;
 };
 
 Viewer::Viewer() : objects_(std::make_unique<Objects>()) {
@@ -622,7 +626,7 @@ Frame Viewer::buildFrame() const {
     frame.selection = selection_;
     frame.helpOverlay = help_;
 
-    const std::vector<DrawItem> objectItems = currentObjectItems();
+    std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();
     const float radius = bounds.radius() > 0.0F ? bounds.radius() : 1.0F;
     // Long enough to stick out of the object wherever it sits.
@@ -639,6 +643,13 @@ Frame Viewer::buildFrame() const {
 
     const int rows = arrayMode_ ? arraySize_ : 1;
     const auto objectCount = static_cast<std::uint32_t>(rows * rows);
+    const std::size_t total = currentTriangleCount() * standInCopies();
+    for (DrawItem& item : objectItems) {
+        if (item.mesh) {
+            const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
+            item.standIn = target == 0 ? nullptr : objects_->standIns.ready(item.mesh, target);
+        }
+    }
     for (std::uint32_t objectIndex = 0; objectIndex < objectCount; ++objectIndex) {
         const glm::mat4 place = glm::translate(glm::mat4(1.0F), arrayOffset(objectIndex));
         std::uint32_t firstTriangle = 0;
@@ -654,6 +665,39 @@ Frame Viewer::buildFrame() const {
         }
     }
     return frame;
+}
+
+std::size_t Viewer::standInCopies() const {
+    return arrayMode_ ? static_cast<std::size_t>(arraySize_ * arraySize_) : 1;
+}
+
+void Viewer::requestStandIns() {
+    const std::size_t total = currentTriangleCount() * standInCopies();
+    for (const DrawItem& item : currentObjectItems()) {
+        if (!item.mesh) {
+            continue;
+        }
+        const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
+        if (target != 0) {
+            objects_->standIns.request(item.mesh, target);
+        }
+    }
+}
+
+void Viewer::waitForStandIns() const {
+    objects_->standIns.waitAll();
+}
+
+double Viewer::standInBuildSeconds() const {
+    const std::size_t total = currentTriangleCount() * standInCopies();
+    double seconds = 0.0;
+    for (const DrawItem& item : currentObjectItems()) {
+        if (item.mesh) {
+            const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
+            seconds = std::max(seconds, objects_->standIns.buildingSeconds(item.mesh, target));
+        }
+    }
+    return seconds;
 }
 
 }  // namespace igstudio

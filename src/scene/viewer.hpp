@@ -59,7 +59,19 @@ class Viewer {
     void setDofValue(int index, double value);
     void setDofSpeed(int index, double speed);
 
+    // Each item of the frame carries its mesh's stand-in when one has been built (see
+    // requestStandIns); the frame is full detail unless the caller sets frame.moving.
     [[nodiscard]] Frame buildFrame() const;
+
+    // Starts building the stand-ins the current object wants (its triangles, times the copies
+    // of the array, over kStandInThreshold), each on a worker thread. Only the window and
+    // `render --moving` ask: a still frame never needs one.
+    void requestStandIns();
+    // Waits until the builds requestStandIns started have ended.
+    void waitForStandIns() const;
+    // How long the current object's stand-in has been building, in seconds; 0 when none is
+    // building (ready, or not wanted).
+    [[nodiscard]] double standInBuildSeconds() const;
 
     [[nodiscard]] int object() const { return object_; }
     [[nodiscard]] const Layers& layers() const { return layers_; }
@@ -122,6 +134,8 @@ class Viewer {
     // Distance between neighbours of the n x n array, and where copy `object` sits.
     [[nodiscard]] float arrayStep() const;
     [[nodiscard]] glm::vec3 arrayOffset(std::uint32_t object) const;
+    // How many copies of the current object are drawn (the n x n array's).
+    [[nodiscard]] std::size_t standInCopies() const;
 
     std::unique_ptr<Objects> objects_;
     std::string loadedName_;

@@ -93,10 +93,23 @@ TEST(StandIn, OnlyMeshesOverTheThresholdWantOne) {
     EXPECT_TRUE(wantsStandIn(makeWavyGrid(400)));   // 318,402
 }
 
-// 4000 takes the sloppy pass first (the grid is over 4 times the target), 30000 does not.
+TEST(StandIn, ItsTargetIsTheMeshShareOfTheSceneOverTheThreshold) {
+    EXPECT_EQ(standInTarget(200'000, 200'000), 0U);  // at the threshold: drawn as it is
+    EXPECT_EQ(standInTarget(4'000'000, 4'000'000), kStandInTriangles);
+    // A 3 x 3 array of a 50k mesh: 450k triangles, each copy gets a ninth.
+    EXPECT_EQ(standInTarget(50'000, 450'000), 11'111U);
+    // A small part of a big scene gets at least kMinStandInTriangles; a part under twice that
+    // is drawn as it is.
+    EXPECT_EQ(standInTarget(20'000, 4'000'000), kMinStandInTriangles);
+    EXPECT_EQ(standInTarget(1'000, 4'000'000), kMinStandInTriangles);
+    EXPECT_EQ(standInTarget(999, 4'000'000), 0U);
+    EXPECT_EQ(standInTarget(0, 4'000'000), 0U);
+}
+
+// 4000 takes the sloppy pass first (the grid is over twice the target), 45000 does not.
 TEST(StandIn, AGridIsSimplifiedToAboutTheTargetAndStaysCloseToIt) {
     const Mesh grid = makeWavyGrid(200);  // 79,202 triangles
-    for (const std::size_t target : {std::size_t{4000}, std::size_t{30000}}) {
+    for (const std::size_t target : {std::size_t{4000}, std::size_t{45000}}) {
         SCOPED_TRACE(target);
         const Mesh standIn = buildStandIn(grid, target);
         EXPECT_EQ(describeInvalidMesh(standIn), "");

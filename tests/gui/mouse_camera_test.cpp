@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 
 #include "app/main_window.hpp"
+#include "core/normals.hpp"
+#include "core/solids.hpp"
 #include "app/viewer_widget.hpp"
 #include "window_test_main.hpp"
 
@@ -146,6 +148,39 @@ class MouseCameraTest : public QObject {
         sendWheel(120);
         QVERIFY(!view()->viewStill());
         QTRY_VERIFY(view()->framesDrawn() > drawn + 1 && view()->lastFrameAntialiased());
+    }
+
+    // A model over 200k triangles gets a stand-in, built on a worker thread; a drag draws it
+    // (here whatever the full frame costs: the budget is 0) and the still view the full mesh.
+    void aBigModelIsDrawnFromItsStandInWhileDraggedAndInFullWhenStill() {
+        Mesh sphere = makeSphere(500, 250);  // 249,000 triangles
+        ensureVertexNormals(sphere);
+        viewer().setLoadedModel(std::make_shared<const Mesh>(std::move(sphere)), "big sphere");
+        view()->setFrameBudgetMilliseconds(0.0);
+        QTest::keyClick(view(), Qt::Key_6);
+        static_cast<void>(frame());  // the first frame asks for the stand-in
+        QVERIFY(view()->lastFrameAntialiased() && !view()->lastFrameUsedStandIn());
+        QTRY_VERIFY_WITH_TIMEOUT(viewer().buildFrame().items.front().standIn != nullptr, 60000);
+        const QPoint start = view()->rect().center();
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, start);
+        QTest::mouseMove(view(), start + QPoint(20, 5));
+        const QImage moving = frame();
+        QVERIFY(view()->lastFrameUsedStandIn());
+        QVERIFY(!view()->lastFrameAntialiased());
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, start + QPoint(20, 5));
+        const QImage still = frame();
+        QVERIFY(!view()->lastFrameUsedStandIn());
+        QVERIFY(view()->lastFrameAntialiased());
+        // The same view of the same sphere, drawn from fewer triangles: close, not equal.
+        QVERIFY(moving != still);
+        int differing = 0;
+        for (int y = 0; y < still.height(); ++y) {
+            for (int x = 0; x < still.width(); ++x) {
+                const bool background = still.pixel(x, y) == still.pixel(0, 0);
+                differing += background != (moving.pixel(x, y) == moving.pixel(0, 0)) ? 1 : 0;
+            }
+        }
+        QVERIFY2(differing < still.width() * still.height() / 50, qPrintable(QString::number(differing)));
     }
 
     // Where the viewer's frame puts a world point, in device pixels (origin top-left).
