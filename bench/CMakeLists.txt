@@ -47,3 +47,12 @@ target_link_libraries(model_formats_bench PRIVATE igstudio_bench_meshes benchmar
 # The stand-in of a 4M-triangle mesh (issue 17's goal: ready within 2 s).
 add_executable(stand_in_bench stand_in_bench.cpp)
 target_link_libraries(stand_in_bench PRIVATE igstudio_bench_meshes benchmark::benchmark)
+
+if(NOT IGSTUDIO_CORE_ONLY)
+  # Level of detail: the moving frame, the points layer, vertex cache order (issue 17).
+  find_package(meshoptimizer REQUIRED)
+  add_executable(level_of_detail_bench level_of_detail_bench.cpp)
+  target_link_libraries(level_of_detail_bench PRIVATE igstudio_bench_meshes igstudio_render
+                                                      meshoptimizer::meshoptimizer
+                                                      benchmark::benchmark)
+endif()

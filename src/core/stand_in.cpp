@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <future>
+#include <glm/geometric.hpp>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/normals.hpp"
@@ -63,6 +65,23 @@ std::vector<T> picked(const std::vector<T>& values, const std::vector<unsigned>&
         result.push_back(values[index]);
     }
     return result;
+}
+
+// Collapses leave a few sliver triangles folded over (0.5% of them on a 249k-triangle sphere):
+// seen from outside they show their back, which the two-sided lighting of a mesh that is not
+// culled shades as the inside, a dark speck. Turned to face the way their vertex normals do,
+// they are lit as the surface around them.
+void turnFoldedTriangles(Mesh& mesh) {
+    for (glm::uvec3& triangle : mesh.triangles) {
+        const glm::vec3& a = mesh.positions[triangle.x];
+        const glm::vec3 face =
+            glm::cross(mesh.positions[triangle.y] - a, mesh.positions[triangle.z] - a);
+        const glm::vec3 vertices =
+            mesh.normals[triangle.x] + mesh.normals[triangle.y] + mesh.normals[triangle.z];
+        if (glm::dot(face, vertices) < 0.0F) {
+            std::swap(triangle.y, triangle.z);
+        }
+    }
 }
 
 }  // namespace
@@ -154,6 +173,7 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
     for (std::size_t i = 0; i + 2 < simplified.size(); i += 3) {
         standIn.triangles.emplace_back(simplified[i], simplified[i + 1], simplified[i + 2]);
     }
+    turnFoldedTriangles(standIn);
     return standIn;
 }
 

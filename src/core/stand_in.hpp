@@ -27,8 +27,11 @@ inline constexpr std::size_t kMinStandInTriangles = 500;
 // gets the original's vertex normals, computed on the full mesh). Texture seams stay where
 // they are: a mesh with texture coordinates is simplified on its own vertices; without them,
 // vertices that share a position are simplified as one. meshopt_simplify keeps the topology
-// and may stop short; then meshopt_simplifySloppy, which does not, reaches the target. The
-// result is vertex-cache and fetch ordered. A mesh at or under the target is copied as it is.
+// and may stop short; then meshopt_simplifySloppy, which does not, reaches the target (a mesh
+// over twice the target is brought to twice it by the sloppy one first, which is far cheaper).
+// Sliver triangles folded over by the collapses are turned to face the way their vertex
+// normals do. The result is vertex-cache and fetch ordered. A mesh at or under the target is copied
+// as it is.
 [[nodiscard]] Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles = kStandInTriangles);
 
 }  // namespace igstudio

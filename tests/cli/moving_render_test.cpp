@@ -11,7 +11,7 @@ namespace igstudio::cli {
 namespace {
 
 // A sphere of 500 sides and 250 rings: 249,000 triangles, Gouraud lit, no axes.
-const std::vector<std::string> kBigSphere = {"--sides", "500",   "--keys", "5 F4",
+const std::vector<std::string> kBigSphere = {"--sides", "500",     "--keys",   "5 F4",
                                              "--size",  "320x240", "--no-axes"};
 
 class MovingRender : public CliTest {

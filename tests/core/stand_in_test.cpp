@@ -161,6 +161,22 @@ TEST(StandIn, AClosedSurfaceKeepsItsVolume) {
     EXPECT_LT(hausdorff(sphere, standIn, 200), 0.01F * diagonal(sphere));
 }
 
+// Collapses fold a few slivers over; two-sided lighting would shade those as the inside.
+TEST(StandIn, NoTriangleFacesAgainstItsVertexNormals) {
+    const Mesh sphere = makeClosedSphere(250000);
+    const Mesh standIn = buildStandIn(sphere, 100000);
+    const std::vector<glm::vec3> faces = faceNormals(standIn);
+    std::size_t folded = 0;
+    for (std::size_t i = 0; i < standIn.triangleCount(); ++i) {
+        const glm::uvec3 t = standIn.triangles[i];
+        const glm::vec3 vertices =
+            standIn.normals[t.x] + standIn.normals[t.y] + standIn.normals[t.z];
+        folded += glm::dot(faces[i], vertices) < 0.0F ? 1 : 0;
+    }
+    EXPECT_EQ(folded, 0U);
+    EXPECT_LT(hausdorff(sphere, standIn, 100), 0.01F * diagonal(sphere));
+}
+
 TEST(StandIn, AMeshUnderTheTargetIsCopiedAsItIs) {
     const Mesh grid = makeWavyGrid(20);
     const Mesh standIn = buildStandIn(grid, 1000);

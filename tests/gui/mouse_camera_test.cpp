@@ -9,9 +9,9 @@
 #include <glm/geometric.hpp>
 
 #include "app/main_window.hpp"
+#include "app/viewer_widget.hpp"
 #include "core/normals.hpp"
 #include "core/solids.hpp"
-#include "app/viewer_widget.hpp"
 #include "window_test_main.hpp"
 
 namespace igstudio {
@@ -167,6 +167,11 @@ class MouseCameraTest : public QObject {
         const QImage moving = frame();
         QVERIFY(view()->lastFrameUsedStandIn());
         QVERIFY(!view()->lastFrameAntialiased());
+        // The same moving view with a budget no frame exceeds: the full mesh, also aliased.
+        view()->setFrameBudgetMilliseconds(1e9);
+        const QImage movingInFull = frame();
+        QVERIFY(!view()->lastFrameUsedStandIn() && !view()->lastFrameAntialiased());
+        QVERIFY(moving != movingInFull);
         QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, start + QPoint(20, 5));
         const QImage still = frame();
         QVERIFY(!view()->lastFrameUsedStandIn());
@@ -180,7 +185,8 @@ class MouseCameraTest : public QObject {
                 differing += background != (moving.pixel(x, y) == moving.pixel(0, 0)) ? 1 : 0;
             }
         }
-        QVERIFY2(differing < still.width() * still.height() / 50, qPrintable(QString::number(differing)));
+        QVERIFY2(differing < still.width() * still.height() / 50,
+                 qPrintable(QString::number(differing)));
     }
 
     // Where the viewer's frame puts a world point, in device pixels (origin top-left).

@@ -14,8 +14,8 @@ constexpr int kSize = 64;
 // A quad over x in [left, right], y in [-0.5, 0.5], facing the camera (+Z).
 std::shared_ptr<const Mesh> quad(float left, float right) {
     Mesh mesh;
-    mesh.positions = {{left, -0.5F, 0.0F}, {right, -0.5F, 0.0F}, {right, 0.5F, 0.0F},
-                      {left, 0.5F, 0.0F}};
+    mesh.positions = {
+        {left, -0.5F, 0.0F}, {right, -0.5F, 0.0F}, {right, 0.5F, 0.0F}, {left, 0.5F, 0.0F}};
     mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
     ensureVertexNormals(mesh);
     return std::make_shared<const Mesh>(std::move(mesh));
@@ -70,8 +70,8 @@ TEST_F(StandInDrawing, AStillFrameDrawsTheFullMeshAsIfThereWereNoStandIn) {
 }
 
 TEST_F(StandInDrawing, AMovingFrameDrawsTheStandInInEveryLayer) {
-    for (const Layers layers : {Layers{false, false, true}, Layers{false, true, false},
-                                Layers{true, false, false}}) {
+    for (const Layers layers :
+         {Layers{false, false, true}, Layers{false, true, false}, Layers{true, false, false}}) {
         SCOPED_TRACE(std::string(layers.points ? "points" : layers.lines ? "lines" : "fill"));
         Frame moving = frame(true);
         moving.layers = layers;

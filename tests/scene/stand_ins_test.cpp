@@ -1,5 +1,7 @@
 // Stand-ins in the viewer: built on request for objects over the threshold (an array counts
 // all its copies), handed out in the frame's items once ready, never for small objects.
+#include "scene/stand_ins.hpp"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -7,7 +9,6 @@
 #include "core/normals.hpp"
 #include "core/solids.hpp"
 #include "core/stand_in.hpp"
-#include "scene/stand_ins.hpp"
 #include "scene/status_text.hpp"
 #include "scene/viewer.hpp"
 
@@ -99,7 +100,7 @@ TEST(StandIns, TheCacheKeysOnTheMeshItselfNotItsAddress) {
     const std::shared_ptr<const Mesh> built = standIns.ready(mesh, 1000);
     ASSERT_NE(built, nullptr);
     EXPECT_LE(built->triangleCount(), 1500U);
-    EXPECT_EQ(standIns.ready(mesh, 2000), nullptr);  // another target: not asked for
+    EXPECT_EQ(standIns.ready(mesh, 2000), nullptr);         // another target: not asked for
     EXPECT_EQ(standIns.ready(sphere(100), 1000), nullptr);  // an equal mesh is not the mesh
     mesh.reset();
     standIns.dropDead();
