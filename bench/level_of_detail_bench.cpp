@@ -24,6 +24,7 @@
 #include "render/render_sync.hpp"
 #include "render/renderer.hpp"
 #include "render/shader_program.hpp"
+#include "scene/cloud_point_size.hpp"
 #include "scene/viewer.hpp"
 
 namespace igstudio {
@@ -43,6 +44,12 @@ struct Bench {
     Renderer renderer;
     Framebuffer target{Framebuffer::Kind::Colour, kWidth, kHeight};
 };
+
+std::shared_ptr<const Mesh> closedSphere(unsigned triangles) {
+    Mesh mesh = makeClosedSphere(triangles);
+    ensureVertexNormals(mesh);
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
 
 Bench& bench() {
     static Bench instance;
@@ -112,9 +119,44 @@ std::vector<double> fastestInTurn(const std::vector<std::function<double()>>& dr
     return best;
 }
 
+struct Likeness {
+    double iou = 0.0;         // of the pixels that are not background
+    double brightness = 0.0;  // mean grey of b's object pixels over a's
+};
+
+Likeness likeness(const RgbaImage& a, const RgbaImage& b) {
+    const std::uint8_t* background = a.at(0, 0);
+    const auto isObject = [&](const RgbaImage& image, int x, int y) {
+        const std::uint8_t* p = image.at(x, y);
+        return p[0] != background[0] || p[1] != background[1] || p[2] != background[2];
+    };
+    const auto grey = [](const std::uint8_t* p) {
+        return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+    };
+    double both = 0;
+    double either = 0;
+    double light[2] = {0, 0};
+    double count[2] = {0, 0};
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            const bool inA = isObject(a, x, y);
+            const bool inB = isObject(b, x, y);
+            both += inA && inB ? 1 : 0;
+            either += inA || inB ? 1 : 0;
+            light[0] += inA ? grey(a.at(x, y)) : 0.0;
+            light[1] += inB ? grey(b.at(x, y)) : 0.0;
+            count[0] += inA ? 1 : 0;
+            count[1] += inB ? 1 : 0;
+        }
+    }
+    return {both / either, (light[1] / count[1]) / (light[0] / count[0])};
+}
+
 void movingFrame(benchmark::State& state) {
-    const auto big = grid(1415);   // 4,000,008 triangles
-    const auto small = grid(225);  // 100,352 triangles
+    // range(0): 0 the open wavy grid (4,000,008 and 100,352 triangles), 1 the closed sphere.
+    const bool sphere = state.range(0) == 1;
+    const auto big = sphere ? closedSphere(4'000'000) : grid(1415);
+    const auto small = sphere ? closedSphere(100'000) : grid(225);
     const auto loaded = std::chrono::steady_clock::now();
     std::unique_ptr<Viewer> viewer = viewerOf(big);
     viewer->requestStandIns();
@@ -144,35 +186,16 @@ void movingFrame(benchmark::State& state) {
     state.counters["moving_over_small_aliased"] = best[0] / best[3];
     state.counters["moving_over_small"] = best[0] / best[4];
 
-    // How the moving frame looks against the still one the user then sees.
-    const RgbaImage a = drawImage(still, true);
-    const RgbaImage b = drawImage(moving, false);
-    const std::uint8_t* background = a.at(0, 0);
-    const auto isObject = [&](const RgbaImage& image, int x, int y) {
-        const std::uint8_t* p = image.at(x, y);
-        return p[0] != background[0] || p[1] != background[1] || p[2] != background[2];
-    };
-    const auto grey = [](const std::uint8_t* p) {
-        return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
-    };
-    double both = 0;
-    double either = 0;
-    double light[2] = {0, 0};
-    double count[2] = {0, 0};
-    for (int y = 0; y < kHeight; ++y) {
-        for (int x = 0; x < kWidth; ++x) {
-            const bool inA = isObject(a, x, y);
-            const bool inB = isObject(b, x, y);
-            both += inA && inB ? 1 : 0;
-            either += inA || inB ? 1 : 0;
-            light[0] += inA ? grey(a.at(x, y)) : 0.0;
-            light[1] += inB ? grey(b.at(x, y)) : 0.0;
-            count[0] += inA ? 1 : 0;
-            count[1] += inB ? 1 : 0;
-        }
-    }
-    state.counters["silhouette_iou"] = both / either;
-    state.counters["brightness_ratio"] = (light[1] / count[1]) / (light[0] / count[0]);
+    // How the moving frame looks against the still one the user then sees (anti-aliased), and
+    // against the full mesh drawn single-sampled too (what the stand-in itself changes).
+    const RgbaImage shown = drawImage(moving, false);
+    const Likeness toStill = likeness(drawImage(still, true), shown);
+    const Likeness toAliased = likeness(drawImage(still, false), shown);
+    state.counters["silhouette_iou"] = toStill.iou;
+    state.counters["brightness_ratio"] = toStill.brightness;
+    state.counters["silhouette_iou_aliased"] = toAliased.iou;
+    state.counters["brightness_ratio_aliased"] = toAliased.brightness;
+    state.SetLabel(sphere ? "closed sphere, Gouraud" : "open wavy grid, Gouraud");
     bench().renderer.setAntialiasing(true);
 }
 
@@ -190,8 +213,13 @@ void pointsAgainstFill(benchmark::State& state) {
     program.set("uModel", points.items.front().model);
     program.set("uUseVertexColour", false);
     program.set("uColour", glm::vec3(0.85F, 0.15F, 0.10F));
-    program.set("uPointSize", 2.0F);  // what the renderer picks for this grid at this size
-    program.set("uRoundPoints", false);
+    // The size and shape the renderer picks for these points (renderer.cpp's drawWire).
+    const float size =
+        std::min(6.0F, cloudPointSize(gpu.bounds(),
+                                      points.projection * points.view * points.items.front().model,
+                                      kWidth, kHeight, gpu.vertexCount()));
+    program.set("uPointSize", size);
+    program.set("uRoundPoints", size > 3.0F);
     Bench& b = bench();
     const auto minimal = [&] {
         return timeMs([&] {
@@ -212,6 +240,7 @@ void pointsAgainstFill(benchmark::State& state) {
     state.counters["minimal_points_ms"] = best[2];
     state.counters["points_over_fill"] = best[0] / best[1];
     state.counters["points_over_minimal"] = best[0] / best[2];
+    state.counters["point_size"] = size;
     b.renderer.setAntialiasing(true);
 }
 
@@ -244,7 +273,11 @@ void vertexCacheOrder(benchmark::State& state) {
     bench().renderer.setAntialiasing(true);
 }
 
-BENCHMARK(movingFrame)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(movingFrame)
+    ->DenseRange(0, 1)
+    ->Iterations(5)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(pointsAgainstFill)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(vertexCacheOrder)
     ->DenseRange(0, 1)
