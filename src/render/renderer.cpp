@@ -41,8 +41,8 @@ struct AxesVertex {
 // Back faces of a closed mesh facing outward are always hidden behind its front faces, so they
 // are not drawn: about half the triangles of such a mesh never reach the rasteriser. A model
 // matrix that mirrors turns the triangles' counter-clockwise order into clockwise.
-void cullBackFacesIfClosed(const GpuMesh& gpu, const glm::mat4& model) {
-    if (!gpu.cullsBackFaces()) {
+void cullBackFacesIfClosed(bool closed, const glm::mat4& model) {
+    if (!closed) {
         glDisable(GL_CULL_FACE);
         return;
     }
@@ -193,8 +193,9 @@ struct Renderer::State {
         for (const DrawItem& item : frame.items) {
             const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
             GpuMesh& gpu = gpuMesh(mesh);
-            ShaderProgram& program =
-                meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), gpu.cullsBackFaces());
+            const bool culls =
+                mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
+            ShaderProgram& program = meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
             if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
                 prepared.push_back(&program);
@@ -225,7 +226,7 @@ struct Renderer::State {
             if (frame.style == FillStyle::FlatLit || frame.style == FillStyle::TextureFlatLit) {
                 gpu.bindFaceNormals(*mesh, kFaceNormalUnit);
             }
-            cullBackFacesIfClosed(gpu, item.model);
+            cullBackFacesIfClosed(culls, item.model);
             gpu.drawTriangles();
         }
         stopCulling();
@@ -392,7 +393,7 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         }
         s.pickProgram.set("uModel", item.model);
         s.pickProgram.set("uItem", static_cast<unsigned>(i));
-        cullBackFacesIfClosed(gpu, item.model);
+        cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
         gpu.bindTriangles();
         for (const TriangleRange& range : ranges) {
             s.pickProgram.set("uFirstTriangle", range.first);

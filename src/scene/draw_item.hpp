@@ -16,6 +16,8 @@ struct DrawItem {
     // A simplified copy of `mesh` drawn instead of it while the view moves (frame.moving); null
     // when the mesh is small or its stand-in is not built yet. Picking always uses `mesh`.
     std::shared_ptr<const Mesh> standIn;
+    // The stand-in is drawn with its back faces culled, as `mesh` is (see StandIns::Built).
+    bool standInCullsBackFaces = false;
     glm::mat4 model{1.0F};
     glm::vec3 colour{0.55F, 0.62F, 0.78F};  // base colour of the solid fill style
     std::uint32_t pickObject = 0;           // index in the n x n array; 0 for a single object

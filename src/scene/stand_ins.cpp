@@ -1,6 +1,7 @@
 #include "scene/stand_ins.hpp"
 
 #include "core/stand_in.hpp"
+#include "core/topology.hpp"
 
 namespace igstudio {
 
@@ -41,17 +42,22 @@ void StandIns::request(const std::shared_ptr<const Mesh>& mesh, std::size_t targ
     entry.key = mesh.get();
     entry.target = targetTriangles;
     entry.started = std::chrono::steady_clock::now();
-    std::promise<std::shared_ptr<const Mesh>> promise;
+    std::promise<Built> promise;
     entry.pending = promise.get_future();
     entry.worker =
         std::jthread([source = mesh, targetTriangles, promise = std::move(promise)]() mutable {
             // A stand-in that cannot be built (out of memory) is no stand-in: the full mesh is
             // drawn.
-            std::shared_ptr<const Mesh> built;
+            Built built;
             try {
-                built = std::make_shared<const Mesh>(buildStandIn(*source, targetTriangles));
+                // The original's topology on the second core while this one simplifies.
+                auto closed = std::async(std::launch::async, [&source] {
+                    return isClosedAndConsistentlyOriented(*source) && signedVolume(*source) > 0.0;
+                });
+                built.mesh = std::make_shared<const Mesh>(buildStandIn(*source, targetTriangles));
+                built.cullsBackFaces = closed.get();
             } catch (const std::exception&) {
-                built.reset();
+                built = Built{};
             }
             // The mesh is let go before the result is handed over, so a mesh replaced during the
             // build is freed now and its entry found dead.
@@ -60,11 +66,11 @@ void StandIns::request(const std::shared_ptr<const Mesh>& mesh, std::size_t targ
         });
 }
 
-std::shared_ptr<const Mesh> StandIns::ready(const std::shared_ptr<const Mesh>& mesh,
-                                            std::size_t targetTriangles) const {
+StandIns::Built StandIns::ready(const std::shared_ptr<const Mesh>& mesh,
+                                std::size_t targetTriangles) const {
     Entry* entry = find(mesh, targetTriangles);
     if (entry == nullptr) {
-        return nullptr;
+        return {};
     }
     collect(*entry);
     return entry->result;

@@ -19,6 +19,14 @@ namespace igstudio {
 // destructor waits for the builds under way (at most the ~2 s of one big build).
 class StandIns {
   public:
+    struct Built {
+        std::shared_ptr<const Mesh> mesh;
+        // The original is closed and faces outward, so its back faces are culled: the stand-in's
+        // may be too. meshopt_simplify leaves a few edges unpaired, so the stand-in's own
+        // topology would say no and have it drawn two-sided, twice the fill.
+        bool cullsBackFaces = false;
+    };
+
     StandIns() = default;
     ~StandIns();
     StandIns(const StandIns&) = delete;
@@ -27,9 +35,9 @@ class StandIns {
     // Starts building the stand-in of `mesh` with about `targetTriangles` triangles, unless
     // it is built or being built.
     void request(const std::shared_ptr<const Mesh>& mesh, std::size_t targetTriangles);
-    // The stand-in of `mesh` at that target if its build has ended, else null.
-    [[nodiscard]] std::shared_ptr<const Mesh> ready(const std::shared_ptr<const Mesh>& mesh,
-                                                    std::size_t targetTriangles) const;
+    // The stand-in of `mesh` at that target if its build has ended, else a null mesh.
+    [[nodiscard]] Built ready(const std::shared_ptr<const Mesh>& mesh,
+                              std::size_t targetTriangles) const;
     // Waits for every build under way (render --moving draws the moving frame only then).
     void waitAll() const;
     // Seconds since the build of that stand-in started while it runs; 0 when it is not running.
@@ -44,9 +52,9 @@ class StandIns {
         const Mesh* key = nullptr;
         std::size_t target = 0;
         std::chrono::steady_clock::time_point started;
-        std::future<std::shared_ptr<const Mesh>> pending;
+        std::future<Built> pending;
         // Filled from `pending` once it is ready (read by const lookups: a cache).
-        std::shared_ptr<const Mesh> result;
+        Built result;
         bool done = false;
         std::jthread worker;
     };

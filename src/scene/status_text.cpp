@@ -70,8 +70,7 @@ std::string statusText(const Viewer& viewer) {
     }
     // A build that ends within half a second is not worth a word.
     if (const double seconds = viewer.standInBuildSeconds(); seconds > kStandInNoticeSeconds) {
-        text << " | building stand-in... " << std::fixed << std::setprecision(1) << seconds
-             << " s";
+        text << " | building stand-in... " << std::fixed << std::setprecision(1) << seconds << " s";
     }
     return text.str();
 }

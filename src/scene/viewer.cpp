@@ -647,7 +647,11 @@ Frame Viewer::buildFrame() const {
     for (DrawItem& item : objectItems) {
         if (item.mesh) {
             const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
-            item.standIn = target == 0 ? nullptr : objects_->standIns.ready(item.mesh, target);
+            if (target != 0) {
+                StandIns::Built built = objects_->standIns.ready(item.mesh, target);
+                item.standIn = std::move(built.mesh);
+                item.standInCullsBackFaces = built.cullsBackFaces;
+            }
         }
     }
     for (std::uint32_t objectIndex = 0; objectIndex < objectCount; ++objectIndex) {

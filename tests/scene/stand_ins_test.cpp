@@ -39,6 +39,8 @@ TEST(StandIns, ABigObjectGetsItsStandInOnceBuiltAndOnlyWhenAskedFor) {
     EXPECT_LE(item.standIn->triangleCount(), kStandInTriangles * 3 / 2);
     EXPECT_GT(item.standIn->triangleCount(), kStandInTriangles / 2);
     EXPECT_FALSE(frame.moving);  // the caller decides
+    // The sphere is closed and faces outward: its stand-in is culled as it is.
+    EXPECT_TRUE(item.standInCullsBackFaces);
     // Asking again builds nothing new: the same stand-in is handed out.
     viewer.requestStandIns();
     EXPECT_EQ(viewer.buildFrame().items.front().standIn, item.standIn);
@@ -97,11 +99,12 @@ TEST(StandIns, TheCacheKeysOnTheMeshItselfNotItsAddress) {
     std::shared_ptr<const Mesh> mesh = sphere(100);
     standIns.request(mesh, 1000);
     standIns.waitAll();
-    const std::shared_ptr<const Mesh> built = standIns.ready(mesh, 1000);
+    const std::shared_ptr<const Mesh> built = standIns.ready(mesh, 1000).mesh;
     ASSERT_NE(built, nullptr);
     EXPECT_LE(built->triangleCount(), 1500U);
-    EXPECT_EQ(standIns.ready(mesh, 2000), nullptr);         // another target: not asked for
-    EXPECT_EQ(standIns.ready(sphere(100), 1000), nullptr);  // an equal mesh is not the mesh
+    EXPECT_EQ(standIns.ready(mesh, 2000).mesh, nullptr);         // another target: not asked
+    EXPECT_EQ(standIns.ready(sphere(100), 1000).mesh, nullptr);  // an equal mesh is not it
+    EXPECT_TRUE(standIns.ready(mesh, 1000).cullsBackFaces);
     mesh.reset();
     standIns.dropDead();
     EXPECT_LE(built->triangleCount(), 1500U);  // a stand-in handed out stays valid
