@@ -196,6 +196,10 @@ void ViewerWidget::keyPressEvent(QKeyEvent* event) {
         return;
     }
     viewer_.apply(binding->action);
+    // A key held down (orbiting with an arrow key, say) moves the view as a turning wheel does.
+    if (event->isAutoRepeat()) {
+        wheelSettle_.start();
+    }
     changed();
 }
 

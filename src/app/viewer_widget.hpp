@@ -44,9 +44,9 @@ class ViewerWidget : public QOpenGLWidget {
     // Whether the clock is running: animation on, or the camera gliding to a picked object.
     [[nodiscard]] bool clockRunning() const { return animationTimer_.isActive(); }
     // Whether the view is still, so frames are drawn anti-aliased: no drag in progress, no wheel
-    // turned in the last 150 ms, no animation or camera glide. Anti-aliasing costs
-    // 2-6x a frame on llvmpipe (docs/performance.md), so moving frames are drawn without it and
-    // the view is redrawn anti-aliased as soon as it is still.
+    // turned and no held key repeated in the last 150 ms, no animation or camera glide.
+    // Anti-aliasing costs 2-6x a frame on llvmpipe (docs/performance.md), so moving frames are
+    // drawn without it and the view is redrawn anti-aliased as soon as it is still.
     [[nodiscard]] bool viewStill() const;
     // The current frame drawn anti-aliased whatever the view does (screenshots).
     [[nodiscard]] QImage grabStillFrame();
@@ -87,7 +87,8 @@ class ViewerWidget : public QOpenGLWidget {
     std::function<void(Action)> applicationActions_;
     QTimer animationTimer_;
     QElapsedTimer clock_;
-    QTimer wheelSettle_;  // runs from a wheel notch until the view counts as still again
+    // Runs from a wheel notch or a held key's repeat until the view counts as still again.
+    QTimer wheelSettle_;
     QTimer standInPoll_;  // runs while a stand-in builds, for the status line's progress
     std::optional<QPointF> dragFrom_;
     bool lastFrameAntialiased_ = false;

@@ -1,6 +1,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QImage>
+#include <QKeyEvent>
 #include <QSet>
 #include <QSpinBox>
 #include <QTest>
@@ -148,6 +149,19 @@ class MouseCameraTest : public QObject {
         sendWheel(120);
         QVERIFY(!view()->viewStill());
         QTRY_VERIFY(view()->framesDrawn() > drawn + 1 && view()->lastFrameAntialiased());
+    }
+
+    // A key held down repeats: the view moves until 150 ms after the last repeat.
+    void aHeldKeyMovesTheViewUntilItsRepeatsStop() {
+        QKeyEvent press(QEvent::KeyPress, Qt::Key_Left, Qt::NoModifier, QString(), false);
+        QApplication::sendEvent(view(), &press);
+        QVERIFY(view()->viewStill());  // one press is a step, not a motion
+        const float yaw = viewer().camera().yawDegrees();
+        QKeyEvent repeat(QEvent::KeyPress, Qt::Key_Left, Qt::NoModifier, QString(), true);
+        QApplication::sendEvent(view(), &repeat);
+        QVERIFY(viewer().camera().yawDegrees() != yaw);
+        QVERIFY(!view()->viewStill());
+        QTRY_VERIFY(view()->viewStill());
     }
 
     // A model over 200k triangles gets a stand-in, built on a worker thread; a drag draws it
