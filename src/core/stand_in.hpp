@@ -24,14 +24,15 @@ inline constexpr std::size_t kMinStandInTriangles = 500;
 // A simplified copy of `mesh` with about `targetTriangles` triangles, made by meshoptimizer:
 // its vertices are a subset of the original's, each keeping its normal, colour and texture
 // coordinates, so every style shades it as it shades the original (a mesh without normals
-// gets the original's vertex normals, computed on the full mesh). Texture seams stay where
-// they are: a mesh with texture coordinates is simplified on its own vertices; without them,
-// vertices that share a position are simplified as one. meshopt_simplify keeps the topology
-// and may stop short; then meshopt_simplifySloppy, which does not, reaches the target (a mesh
-// over twice the target is brought to twice it by the sloppy one first, which is far cheaper).
-// Sliver triangles folded over by the collapses are turned to face the way their vertex
-// normals do. The result is vertex-cache and fetch ordered. A mesh at or under the target is copied
-// as it is.
+// gets the original's vertex normals, computed on the full mesh). A mesh over twice the
+// target is first brought to twice it by meshopt_simplifySloppy, which clusters vertices by
+// position and is far cheaper (so a texture seam may shift by a cluster); then
+// meshopt_simplify, which keeps the topology, takes it to the target: on the mesh's own
+// vertices where it has texture coordinates (seams stay), with vertices that share a position
+// joined where it has none. Where meshopt_simplify stops short, the sloppy one reaches the
+// target. Sliver triangles folded over by the collapses are turned to face the way their
+// vertex normals do. The result is vertex-cache and fetch ordered. A mesh at or under the
+// target is copied as it is.
 [[nodiscard]] Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles = kStandInTriangles);
 
 }  // namespace igstudio
