@@ -278,7 +278,7 @@ struct Renderer::State {
             if (points) {
                 // A mesh's vertices as big as their spacing on screen, as a cloud's are, but
                 // at most kPointSize: the few vertices of a cube stay the round dots they
-                // were, and a dense mesh's are small squares that do not cover its surface.
+                // were, and a dense mesh's are small squares, a fraction of the fragments.
                 const float size =
                     std::min(kPointSize, cloudPointSize(gpu.bounds(), viewProjection * item.model,
                                                         width, height, gpu.vertexCount()));
