@@ -47,14 +47,22 @@ class ViewerWidget : public QOpenGLWidget {
     // Whether the clock is running: animation on, or the camera gliding to a picked object.
     [[nodiscard]] bool clockRunning() const { return animationTimer_.isActive(); }
     // Whether the view is still, so frames are drawn anti-aliased: no drag in progress, no wheel
-    // turned in the last 150 ms, no animation or camera glide. Anti-aliasing costs
-    // 2-6x a frame on llvmpipe (docs/performance.md), so moving frames are drawn without it and
-    // the view is redrawn anti-aliased as soon as it is still.
+    // turned and no held key repeated in the last 150 ms, no animation or camera glide.
+    // Anti-aliasing costs 2-6x a frame on llvmpipe (docs/performance.md), so moving frames are
+    // drawn without it and the view is redrawn anti-aliased as soon as it is still.
     [[nodiscard]] bool viewStill() const;
     // The current frame drawn anti-aliased whatever the view does (screenshots).
     [[nodiscard]] QImage grabStillFrame();
     // Whether the last frame was drawn anti-aliased.
     [[nodiscard]] bool lastFrameAntialiased() const { return lastFrameAntialiased_; }
+    // Whether the last frame drew a stand-in: frames drawn while the view is not still, after
+    // a full-detail frame that took longer than the frame budget, draw each big mesh's
+    // simplified stand-in once it is built (Frame::moving).
+    [[nodiscard]] bool lastFrameUsedStandIn() const { return lastFrameUsedStandIn_; }
+    // The time of the last frame drawn in full detail, which decides the next moving frame.
+    [[nodiscard]] double lastFullFrameMilliseconds() const { return lastFullFrameMilliseconds_; }
+    // 30 ms by default; tests set 0 so that any model with a stand-in uses it when moving.
+    void setFrameBudgetMilliseconds(double budget) { frameBudgetMilliseconds_ = budget; }
 
   signals:
     void stateChanged();
@@ -86,7 +94,9 @@ class ViewerWidget : public QOpenGLWidget {
     std::function<void(Action)> applicationActions_;
     QTimer animationTimer_;
     QElapsedTimer clock_;
-    QTimer wheelSettle_;  // runs from a wheel notch until the view counts as still again
+    // Runs from a wheel notch or a held key's repeat until the view counts as still again.
+    QTimer wheelSettle_;
+    QTimer standInPoll_;  // runs while a stand-in builds, for the status line's progress
     std::optional<QPointF> dragFrom_;
     bool lastFrameAntialiased_ = false;
     bool grabbingStill_ = false;
@@ -94,6 +104,9 @@ class ViewerWidget : public QOpenGLWidget {
     bool panning_ = false;  // the drag under way pans instead of orbiting
     int framesDrawn_ = 0;
     double lastFrameMilliseconds_ = 0.0;
+    double lastFullFrameMilliseconds_ = 0.0;
+    double frameBudgetMilliseconds_ = 30.0;
+    bool lastFrameUsedStandIn_ = false;
     QStringList glErrors_;
 };
 

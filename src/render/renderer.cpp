@@ -24,7 +24,11 @@ namespace igstudio {
 
 namespace {
 
+// The points layer's largest point size; dense meshes get smaller points (see drawWire).
 constexpr float kPointSize = 6.0F;
+// Points this small are drawn as the square sprites GL_POINTS makes: a round one would look
+// the same and cost llvmpipe a discard test per fragment.
+constexpr float kLargestSquarePoint = 3.0F;
 // Samples per pixel of the anti-aliased frame (fewer where the driver offers fewer). llvmpipe
 // offers 4 at most besides 8 and 16, and 4 is what a QOpenGLWidget asks for by convention.
 constexpr int kSamples = 4;
@@ -44,8 +48,8 @@ struct AxesVertex {
 // Back faces of a closed mesh facing outward are always hidden behind its front faces, so they
 // are not drawn: about half the triangles of such a mesh never reach the rasteriser. A model
 // matrix that mirrors turns the triangles' counter-clockwise order into clockwise.
-void cullBackFacesIfClosed(GpuMesh& gpu, const glm::mat4& model) {
-    if (!gpu.cullsBackFaces()) {
+void cullBackFacesIfClosed(bool closed, const glm::mat4& model) {
+    if (!closed) {
         glDisable(GL_CULL_FACE);
         return;
     }
@@ -74,6 +78,12 @@ glm::mat4 pixelWindow(int width, int height, int x, int yFromBottom) {
     window[3][0] = -w * centreX;
     window[3][1] = -h * centreY;
     return window;
+}
+
+// What the frame draws of an item: its stand-in while the view moves, when it has one. Picking
+// never asks: it always draws item.mesh, whose triangle numbers the user sees.
+const std::shared_ptr<const Mesh>& drawnMesh(const Frame& frame, const DrawItem& item) {
+    return frame.moving && item.standIn ? item.standIn : item.mesh;
 }
 
 const char* passName(int pass) {
@@ -193,9 +203,11 @@ struct Renderer::State {
         // without texture coordinates): each gets the frame's uniforms once.
         std::vector<const ShaderProgram*> prepared;
         for (const DrawItem& item : frame.items) {
-            GpuMesh& gpu = gpuMesh(item.mesh);
-            ShaderProgram& program =
-                meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), gpu.cullsBackFaces());
+            const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
+            GpuMesh& gpu = gpuMesh(mesh);
+            const bool culls =
+                mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
+            ShaderProgram& program = meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
             if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
                 prepared.push_back(&program);
@@ -208,8 +220,11 @@ struct Renderer::State {
             program.set("uDiffuse", item.litInOwnColour ? item.colour : frame.material.diffuse);
             const bool selectedObject =
                 frame.selection && frame.selection->object == item.pickObject;
+            // The stand-in numbers its triangles otherwise: the selected one is shown again when
+            // the full mesh is, once the view is still.
             int selectedTriangle = -1;
-            if (selectedObject && frame.selection->triangle >= item.firstTriangle &&
+            if (selectedObject && mesh == item.mesh &&
+                frame.selection->triangle >= item.firstTriangle &&
                 frame.selection->triangle - item.firstTriangle < gpu.triangleCount()) {
                 selectedTriangle = static_cast<int>(frame.selection->triangle - item.firstTriangle);
             }
@@ -218,12 +233,12 @@ struct Renderer::State {
                         selectedObject && frame.items.size() > 1 &&
                             frame.items.front().pickObject != frame.items.back().pickObject);
             if (frame.style == FillStyle::Chess) {
-                gpu.bindChessClasses(*item.mesh, kChessUnit);
+                gpu.bindChessClasses(*mesh, kChessUnit);
             }
             if (frame.style == FillStyle::FlatLit || frame.style == FillStyle::TextureFlatLit) {
-                gpu.bindFaceNormals(*item.mesh, kFaceNormalUnit);
+                gpu.bindFaceNormals(*mesh, kFaceNormalUnit);
             }
-            cullBackFacesIfClosed(gpu, item.model);
+            cullBackFacesIfClosed(culls, item.model);
             gpu.drawTriangles();
         }
         stopCulling();
@@ -237,7 +252,8 @@ struct Renderer::State {
         bool prepared = false;
         const bool lit = isLit(frame.style);
         for (const DrawItem& item : frame.items) {
-            GpuMesh& gpu = gpuMesh(item.mesh);
+            const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
+            GpuMesh& gpu = gpuMesh(mesh);
             if (gpu.triangleCount() != 0) {
                 continue;
             }
@@ -253,30 +269,38 @@ struct Renderer::State {
             cloudProgram.set("uDiffuse",
                              !lit || item.litInOwnColour ? item.colour : frame.material.diffuse);
             cloudProgram.set("uPointSize",
-                             cloudPointSize(gpu.bounds(*item.mesh), viewProjection * item.model,
-                                            width, height, gpu.vertexCount()));
+                             cloudPointSize(gpu.bounds(*mesh), viewProjection * item.model, width,
+                                            height, gpu.vertexCount()));
             gpu.drawPoints();
         }
         checkErrors(2);
     }
 
-    void drawWire(const Frame& frame, const glm::mat4& viewProjection, bool points) {
+    void drawWire(const Frame& frame, const glm::mat4& viewProjection, bool points, int width,
+                  int height) {
         lineProgram.use();
         lineProgram.set("uViewProjection", viewProjection);
         lineProgram.set("uUseVertexColour", false);
         lineProgram.set("uColour", points ? kPointColour : kLineColour);
-        lineProgram.set("uPointSize", kPointSize);
-        lineProgram.set("uRoundPoints", points);
         for (const DrawItem& item : frame.items) {
-            GpuMesh& gpu = gpuMesh(item.mesh);
+            const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
+            GpuMesh& gpu = gpuMesh(mesh);
             if (points && gpu.triangleCount() == 0) {
                 continue;  // a point cloud: drawClouds
             }
             lineProgram.set("uModel", item.model);
             if (points) {
+                // A mesh's vertices as big as their spacing on screen, as a cloud's are, but
+                // at most kPointSize: the few vertices of a cube stay the round dots they
+                // were, and a dense mesh's are small squares, a fraction of the fragments.
+                const float size = std::min(
+                    kPointSize, cloudPointSize(gpu.bounds(*mesh), viewProjection * item.model,
+                                               width, height, gpu.vertexCount()));
+                lineProgram.set("uPointSize", size);
+                lineProgram.set("uRoundPoints", size > kLargestSquarePoint);
                 gpu.drawPoints();
             } else {
-                gpu.drawEdges(*item.mesh);
+                gpu.drawEdges(*mesh);
             }
         }
         checkErrors(points ? 2 : 1);
@@ -308,7 +332,7 @@ struct Renderer::State {
             GpuMesh& gpu = gpuMesh(item.mesh);
             pickColourProgram.set("uModel", item.model);
             pickColourProgram.set("uFirstId", static_cast<unsigned>(firstId % kPickColourIdCount));
-            cullBackFacesIfClosed(gpu, item.model);
+            cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
             gpu.drawTriangles();
             firstId += gpu.triangleCount();
         }
@@ -332,10 +356,10 @@ struct Renderer::State {
             drawFill(frame);
         }
         if (frame.layers.lines) {
-            drawWire(frame, viewProjection, false);
+            drawWire(frame, viewProjection, false, width, height);
         }
         if (frame.layers.points) {
-            drawWire(frame, viewProjection, true);
+            drawWire(frame, viewProjection, true, width, height);
             drawClouds(frame, viewProjection, width, height);
         }
         if (frame.normals != NormalsView::Off) {
@@ -448,7 +472,7 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         }
         s.pickProgram.set("uModel", item.model);
         s.pickProgram.set("uItem", static_cast<unsigned>(i));
-        cullBackFacesIfClosed(gpu, item.model);
+        cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
         gpu.bindTriangles();
         for (const TriangleRange& range : ranges) {
             s.pickProgram.set("uFirstTriangle", range.first);

@@ -105,6 +105,8 @@ struct Frame {
     bool pickBuffer = false;
     std::vector<NodeAxes> nodeAxes;  // the frames view; empty when off
     float nodeAxesLength = 0.1F;     // world units, of an undriven node's axes
+    // The view is moving and its full frame is slow: items are drawn from their stand-ins.
+    bool moving = false;
     // The help overlay is drawn over the view (the renderer is given its image separately).
     bool helpOverlay = false;
     // So is the inspect-a-pixel box (Viewer::inspectedPixel), where the renderer was given it.

@@ -93,10 +93,23 @@ TEST(StandIn, OnlyMeshesOverTheThresholdWantOne) {
     EXPECT_TRUE(wantsStandIn(makeWavyGrid(400)));   // 318,402
 }
 
-// 4000 takes the sloppy pass first (the grid is over 4 times the target), 30000 does not.
+TEST(StandIn, ItsTargetIsTheMeshShareOfTheSceneOverTheThreshold) {
+    EXPECT_EQ(standInTarget(200'000, 200'000), 0U);  // at the threshold: drawn as it is
+    EXPECT_EQ(standInTarget(4'000'000, 4'000'000), kStandInTriangles);
+    // A 3 x 3 array of a 50k mesh: 450k triangles, each copy gets a ninth.
+    EXPECT_EQ(standInTarget(50'000, 450'000), 11'111U);
+    // A small part of a big scene gets at least kMinStandInTriangles; a part under twice that
+    // is drawn as it is.
+    EXPECT_EQ(standInTarget(20'000, 4'000'000), kMinStandInTriangles);
+    EXPECT_EQ(standInTarget(1'000, 4'000'000), kMinStandInTriangles);
+    EXPECT_EQ(standInTarget(999, 4'000'000), 0U);
+    EXPECT_EQ(standInTarget(0, 4'000'000), 0U);
+}
+
+// 4000 takes the sloppy pass first (the grid is over twice the target), 45000 does not.
 TEST(StandIn, AGridIsSimplifiedToAboutTheTargetAndStaysCloseToIt) {
     const Mesh grid = makeWavyGrid(200);  // 79,202 triangles
-    for (const std::size_t target : {std::size_t{4000}, std::size_t{30000}}) {
+    for (const std::size_t target : {std::size_t{4000}, std::size_t{45000}}) {
         SCOPED_TRACE(target);
         const Mesh standIn = buildStandIn(grid, target);
         EXPECT_EQ(describeInvalidMesh(standIn), "");
@@ -146,6 +159,22 @@ TEST(StandIn, AClosedSurfaceKeepsItsVolume) {
     EXPECT_LE(standIn.triangleCount(), 4500U);
     EXPECT_NEAR(signedVolume(standIn), signedVolume(sphere), 0.02 * signedVolume(sphere));
     EXPECT_LT(hausdorff(sphere, standIn, 200), 0.01F * diagonal(sphere));
+}
+
+// Collapses fold a few slivers over; two-sided lighting would shade those as the inside.
+TEST(StandIn, NoTriangleFacesAgainstItsVertexNormals) {
+    const Mesh sphere = makeClosedSphere(250000);
+    const Mesh standIn = buildStandIn(sphere, 100000);
+    const std::vector<glm::vec3> faces = faceNormals(standIn);
+    std::size_t folded = 0;
+    for (std::size_t i = 0; i < standIn.triangleCount(); ++i) {
+        const glm::uvec3 t = standIn.triangles[i];
+        const glm::vec3 vertices =
+            standIn.normals[t.x] + standIn.normals[t.y] + standIn.normals[t.z];
+        folded += glm::dot(faces[i], vertices) < 0.0F ? 1 : 0;
+    }
+    EXPECT_EQ(folded, 0U);
+    EXPECT_LT(hausdorff(sphere, standIn, 100), 0.01F * diagonal(sphere));
 }
 
 TEST(StandIn, AMeshUnderTheTargetIsCopiedAsItIs) {
