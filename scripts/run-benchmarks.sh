@@ -73,5 +73,10 @@ if command -v xvfb-run >/dev/null; then
   done | tee "$out/window_startup.txt"
 fi
 
+echo "== open to first picture: a 4M-triangle binary PLY's phases, then whole processes"
+GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$bench/first_picture" --model "$big_ply" --keys F4 |
+  tee "$out/first_picture.txt"
+"$root/scripts/first-picture.sh" "$build" 3 | tee -a "$out/first_picture.txt"
+
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a "$out/environment.txt"
 python3 "$root/scripts/plot-performance.py" "$out" "$root/docs"

@@ -148,10 +148,6 @@ void ViewerWidget::paintGL() {
     }
     lastFrameAntialiased_ = viewStill();
     renderer_->setAntialiasing(lastFrameAntialiased_);
-    viewer_.requestStandIns();
-    if (viewer_.standInBuildSeconds() > 0.0 && !standInPoll_.isActive()) {
-        standInPoll_.start();
-    }
     Frame frame = viewer_.buildFrame();
     // Judged on the last full-detail frame: a stand-in frame is fast whatever the model costs.
     frame.moving = !lastFrameAntialiased_ && lastFullFrameMilliseconds_ > frameBudgetMilliseconds_;
@@ -161,6 +157,12 @@ void ViewerWidget::paintGL() {
     renderer_->render(frame, width, height, defaultFramebufferObject());
     // The frame is timed to its end on the GPU: llvmpipe draws when the commands are flushed.
     waitForGpu();
+    // After the frame: a model's stand-in is built once its first picture is on screen, not
+    // on the cores that picture needs.
+    viewer_.requestStandIns();
+    if (viewer_.standInBuildSeconds() > 0.0 && !standInPoll_.isActive()) {
+        standInPoll_.start();
+    }
     for (const std::string& error : renderer_->takeErrors()) {
         glErrors_.append(QString::fromStdString(error));
     }

@@ -120,6 +120,13 @@ std::vector<glm::vec3> meanNormals(const Mesh& mesh, std::size_t count, NormalOf
 
 }  // namespace
 
+void writeFaceNormals(const Mesh& mesh, std::span<glm::vec3> out) {
+    const std::size_t count = std::min(out.size(), mesh.triangles.size());
+    for (std::size_t i = 0; i < count; ++i) {
+        out[i] = unitFaceNormal(mesh, mesh.triangles[i]);
+    }
+}
+
 std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
     // Big meshes: fresh memory is slow to touch here without huge pages (see ply_memory.hpp).
     // Reserved, not resized: every element is written once, so zeroing them first is waste.

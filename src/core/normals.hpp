@@ -13,6 +13,9 @@ namespace igstudio {
 // extreme the cross product is not finite) gets the zero vector, never NaN, so it adds
 // nothing to its vertices' normals.
 [[nodiscard]] std::vector<glm::vec3> faceNormals(const Mesh& mesh);
+// The same written into `out` (one element per triangle; a shorter span gets the first ones),
+// for memory that only feeds the GPU: a mapped buffer is written once, with no copy.
+void writeFaceNormals(const Mesh& mesh, std::span<glm::vec3> out);
 // The same for one triangle (faceNormals(mesh)[triangle] without the whole array).
 [[nodiscard]] glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle);
 

@@ -1,6 +1,7 @@
 #include "render/gpu_mesh.hpp"
 
 #include <glm/geometric.hpp>
+#include <span>
 #include <vector>
 
 #include "core/normal_lines.hpp"
@@ -201,7 +202,33 @@ void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {
 
 void GpuMesh::bindFaceNormals(const Mesh& mesh, int unit) {
     if (faceNormals_.texture == 0) {
-        makeBufferTexture(faceNormals_.buffer, faceNormals_.texture, GL_RGB32F, faceNormals(mesh));
+        if (mesh.triangles.empty()) {
+            makeBufferTexture(faceNormals_.buffer, faceNormals_.texture, GL_RGB32F,
+                              std::vector<glm::vec3>());
+        } else {
+            // Only the GPU reads them: written straight into the mapped buffer, no array of
+            // the mesh's size to fill and copy.
+            const auto bytes = static_cast<GLsizeiptr>(mesh.triangles.size() * sizeof(glm::vec3));
+            glGenBuffers(1, &faceNormals_.buffer);
+            glBindBuffer(GL_TEXTURE_BUFFER, faceNormals_.buffer);
+            glBufferData(GL_TEXTURE_BUFFER, bytes, nullptr, GL_STATIC_DRAW);
+            void* mapped = glMapBufferRange(GL_TEXTURE_BUFFER, 0, bytes,
+                                            GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
+            bool written = false;
+            if (mapped != nullptr) {
+                writeFaceNormals(mesh,
+                                 std::span(static_cast<glm::vec3*>(mapped), mesh.triangles.size()));
+                // False when the store was lost while mapped: then it is written again.
+                written = glUnmapBuffer(GL_TEXTURE_BUFFER) == GL_TRUE;
+            }
+            if (!written) {
+                const std::vector<glm::vec3> normals = faceNormals(mesh);
+                glBufferSubData(GL_TEXTURE_BUFFER, 0, bytes, normals.data());
+            }
+            glGenTextures(1, &faceNormals_.texture);
+            glBindTexture(GL_TEXTURE_BUFFER, faceNormals_.texture);
+            glTexBuffer(GL_TEXTURE_BUFFER, GL_RGB32F, faceNormals_.buffer);
+        }
     }
     bindBufferTexture(faceNormals_.texture, unit);
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
@@ -140,6 +141,18 @@ TEST(VertexNormals, WithoutTheFaceNormalArrayTheyAreTheSame) {
     for (const Mesh& mesh : {beethoven, makeCube(), makeCone(7), Mesh{}}) {
         EXPECT_EQ(vertexNormals(mesh), vertexNormals(mesh, faceNormals(mesh)));
     }
+}
+
+TEST(FaceNormals, WrittenIntoASpanTheyAreTheSame) {
+    const Mesh cone = makeCone(9);
+    std::vector<glm::vec3> out(cone.triangleCount() + 1, glm::vec3(7.0F));
+    writeFaceNormals(cone, std::span(out).first(cone.triangleCount()));
+    const std::vector<glm::vec3> expected = faceNormals(cone);
+    EXPECT_TRUE(std::equal(expected.begin(), expected.end(), out.begin()));
+    EXPECT_EQ(out.back(), glm::vec3(7.0F));  // nothing written past the span
+    std::vector<glm::vec3> shorter(2);
+    writeFaceNormals(cone, shorter);
+    EXPECT_EQ(shorter[1], expected[1]);
 }
 
 TEST(VertexNormals, ABigMeshDoneOnTwoThreadsIsTheMeanOfItsFaces) {
