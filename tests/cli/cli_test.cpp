@@ -5,9 +5,11 @@
 #include <QTemporaryDir>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
-#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "../common/differing_pixels.hpp"
 
@@ -87,6 +89,54 @@ TEST_F(Cli, RenderShowsTheHelpOverlayOnlyAfterH) {
     EXPECT_GT(dark, 20000);
 }
 
+// Whether `output` is a miss then one Phong inspection with both lights, word for word in the
+// documented shape (numbers where numbers go). Tokens, not std::regex: libstdc++'s regex
+// makes g++ 12 warn in the sanitizer build.
+bool isInspectionOutput(const std::string& output) {
+    const auto isNumber = [](const std::string& token) {
+        char* end = nullptr;
+        std::strtod(token.c_str(), &end);
+        return !token.empty() && end == token.c_str() + token.size();
+    };
+    // Three numbers joined by commas; `threeDecimals`: each written as D.DDD in 0..1.
+    const auto isTriple = [&](const std::string& token, bool threeDecimals) {
+        std::istringstream parts(token);
+        int count = 0;
+        for (std::string part; std::getline(parts, part, ',');) {
+            const bool decimals =
+                part.size() == 5 && (part[0] == '0' || part[0] == '1') && part[1] == '.';
+            count += isNumber(part) && (!threeDecimals || decimals) ? 1 : 100;
+        }
+        return count == 3;
+    };
+    const std::string miss = "inspect: none\n";
+    if (!output.starts_with(miss) || !output.ends_with("\n")) {
+        return false;
+    }
+    std::istringstream words(output.substr(miss.size()));
+    const std::vector<std::string> shape = {
+        "inspect:", "object",   "0",        "triangle", "#",       "point",
+        "#",        "#",        "#",        "normal",   "#",       "#",
+        "#",        "phong",    "light0",   "ambient",  "#,#,#",   "diffuse",
+        "#,#,#",    "specular", "#,#,#",    "light1",   "ambient", "#,#,#",
+        "diffuse",  "#,#,#",    "specular", "#,#,#",    "total",   "#.###,#.###,#.###"};
+    for (const std::string& expected : shape) {
+        std::string word;
+        if (!(words >> word)) {
+            return false;
+        }
+        const bool fits = expected == "#"                   ? isNumber(word)
+                          : expected == "#,#,#"             ? isTriple(word, false)
+                          : expected == "#.###,#.###,#.###" ? isTriple(word, true)
+                                                            : word == expected;
+        if (!fits) {
+            return false;
+        }
+    }
+    std::string extra;
+    return !(words >> extra);
+}
+
 // Inspect a pixel: `inspect:X,Y` prints the seed's equation there, and the PNG shows the box
 // beside the pixel until Escape.
 TEST_F(Cli, InspectPrintsTheEquationAndTheRenderShowsTheBox) {
@@ -94,14 +144,7 @@ TEST_F(Cli, InspectPrintsTheEquationAndTheRenderShowsTheBox) {
     const Result run =
         igstudio(state + "\"5 F8 inspect:2,2 inspect:320,240\" -o " + file("inspected.png"));
     EXPECT_EQ(run.status, 0) << run.output;
-    const std::regex lines(
-        "inspect: none\n"
-        "inspect: object 0 triangle [0-9]+ point -?[0-9.]+ -?[0-9.]+ -?[0-9.]+ "
-        "normal -?[0-9.]+ -?[0-9.]+ -?[0-9.]+ phong "
-        "light0 ambient [0-9.,]+ diffuse [0-9.,]+ specular [0-9.,]+ "
-        "light1 ambient [0-9.,]+ diffuse [0-9.,]+ specular [0-9.,]+ "
-        "total [01][.][0-9]{3},[01][.][0-9]{3},[01][.][0-9]{3}\n");
-    EXPECT_TRUE(std::regex_match(run.output, lines)) << run.output;
+    EXPECT_TRUE(isInspectionOutput(run.output)) << run.output;
 
     const QImage plain = render("5 F8", "plain.png");
     const QImage inspected(QString::fromStdString(file("inspected.png")));
