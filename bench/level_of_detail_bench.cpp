@@ -206,7 +206,7 @@ void pointsAgainstFill(benchmark::State& state) {
     const auto mesh = grid(708);  // 999,698 triangles
     const Frame points = viewerOf(mesh, "F1 f p")->buildFrame();
     const Frame fill = viewerOf(mesh, "F1")->buildFrame();
-    GpuMesh gpu(*mesh);
+    GpuMesh gpu(mesh);
     ShaderProgram program{"line.vert", "line.frag", {}};
     program.use();
     program.set("uViewProjection", points.projection * points.view);
@@ -215,7 +215,7 @@ void pointsAgainstFill(benchmark::State& state) {
     program.set("uColour", glm::vec3(0.85F, 0.15F, 0.10F));
     // The size and shape the renderer picks for these points (renderer.cpp's drawWire).
     const float size =
-        std::min(6.0F, cloudPointSize(gpu.bounds(),
+        std::min(6.0F, cloudPointSize(gpu.bounds(*mesh),
                                       points.projection * points.view * points.items.front().model,
                                       kWidth, kHeight, gpu.vertexCount()));
     program.set("uPointSize", size);
