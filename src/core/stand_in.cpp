@@ -118,7 +118,8 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
     // `indices` into the vertices `original` names (all of the mesh's at first).
     std::vector<unsigned> indices;
     std::vector<unsigned> original;
-    if (indexCount > kSloppyFirstFactor * targetIndices) {
+    const bool clusteredFirst = indexCount > kSloppyFirstFactor * targetIndices;
+    if (clusteredFirst) {
         // The topology-keeping simplifier costs about a second per million triangles; the
         // sloppy one, which clusters vertices, a tenth of that. It brings a big mesh near the
         // target first, leaving the careful pass little to do. Vertices that share a position
@@ -148,7 +149,9 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
     std::size_t kept =
         meshopt_simplify(simplified.data(), shadow.data(), shadow.size(), from, vertexCount,
                          kStride, targetIndices, kTargetError, 0, nullptr);
-    if (static_cast<double>(kept) > kStallFactor * static_cast<double>(targetIndices)) {
+    const bool stalled =
+        static_cast<double>(kept) > kStallFactor * static_cast<double>(targetIndices);
+    if (stalled) {
         kept = meshopt_simplifySloppy(simplified.data(), shadow.data(), shadow.size(), from,
                                       vertexCount, kStride, targetIndices, 1.0F, nullptr);
     }
@@ -174,6 +177,12 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
         standIn.triangles.emplace_back(simplified[i], simplified[i + 1], simplified[i + 2]);
     }
     turnFoldedTriangles(standIn);
+    if (clusteredFirst || stalled) {
+        standIn.normals = vertexNormals(standIn);
+        // A sliver's own normal counts little in its vertices' means: it may face against
+        // them again, and is turned to the surface around it as before.
+        turnFoldedTriangles(standIn);
+    }
     return standIn;
 }
 

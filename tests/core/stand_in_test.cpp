@@ -122,7 +122,8 @@ TEST(StandIn, AGridIsSimplifiedToAboutTheTargetAndStaysCloseToIt) {
 }
 
 // Simplified on the real course model with texture coordinates: every kept vertex is an
-// original vertex with its own attributes.
+// original vertex with its own attributes; the frog is clustered first (8x the target), so
+// its normals are the stand-in's own.
 TEST(StandIn, KeepsEachVertexWithItsOwnAttributes) {
     const Mesh frog = readPly(IGSTUDIO_DATA_MODELS "/meshes/rana.ply").mesh;  // 64,698 triangles
     ASSERT_TRUE(frog.hasTexcoords());
@@ -130,7 +131,7 @@ TEST(StandIn, KeepsEachVertexWithItsOwnAttributes) {
     EXPECT_EQ(describeInvalidMesh(standIn), "");
     EXPECT_LE(standIn.triangleCount(), 12000U);
     ASSERT_EQ(standIn.texcoords.size(), standIn.vertexCount());
-    const std::vector<glm::vec3> normals = vertexNormals(frog);
+    EXPECT_EQ(standIn.normals, vertexNormals(standIn));
     std::size_t matched = 0;
     for (std::size_t v = 0; v < standIn.vertexCount(); ++v) {
         const auto found =
@@ -140,7 +141,7 @@ TEST(StandIn, KeepsEachVertexWithItsOwnAttributes) {
         // The first original with this position; another with the same one may be the source.
         for (std::size_t o = original; o < frog.vertexCount(); ++o) {
             if (frog.positions[o] == standIn.positions[v] &&
-                frog.texcoords[o] == standIn.texcoords[v] && normals[o] == standIn.normals[v]) {
+                frog.texcoords[o] == standIn.texcoords[v]) {
                 ++matched;
                 break;
             }
@@ -175,6 +176,23 @@ TEST(StandIn, NoTriangleFacesAgainstItsVertexNormals) {
     }
     EXPECT_EQ(folded, 0U);
     EXPECT_LT(hausdorff(sphere, standIn, 100), 0.01F * diagonal(sphere));
+}
+
+// Under twice the target only the topology-keeping pass runs: each vertex keeps its normal.
+TEST(StandIn, AGentleReductionKeepsTheOriginalNormals) {
+    Mesh grid = makeWavyGrid(200);  // 79,202 triangles
+    ensureVertexNormals(grid);
+    for (glm::vec3& normal : grid.normals) {
+        normal = glm::normalize(normal + glm::vec3(0.3F, 0.0F, 0.0F));  // not the geometry's
+    }
+    const Mesh standIn = buildStandIn(grid, 45000);
+    ASSERT_EQ(standIn.normals.size(), standIn.vertexCount());
+    for (std::size_t v = 0; v < standIn.vertexCount(); ++v) {
+        const auto found =
+            std::find(grid.positions.begin(), grid.positions.end(), standIn.positions[v]);
+        ASSERT_NE(found, grid.positions.end());
+        EXPECT_EQ(standIn.normals[v], grid.normals[found - grid.positions.begin()]) << v;
+    }
 }
 
 TEST(StandIn, AMeshUnderTheTargetIsCopiedAsItIs) {
