@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
         for (const QString& key : keys.split(' ', Qt::SkipEmptyParts)) {
             window.viewer().pressKey(key.toStdString());
         }
+        std::printf("model opened: %.1f ms after main()\n", sinceStart());
     }
     window.show();
     const auto pageFaults = [] {

@@ -12,8 +12,10 @@
 namespace igstudio {
 
 HeadlessView::HeadlessView(const StateOptions& options)
-    : target_(Framebuffer::Kind::Colour, options.width, options.height) {
-    const std::optional<RgbaImage> modelTexture = applyStateOptions(viewer_, options);
+    : model_(loadModelOfOptions(options)),
+      target_(Framebuffer::Kind::Colour, options.width, options.height) {
+    const std::optional<RgbaImage> modelTexture = applyStateOptions(
+        viewer_, options, model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt);
     // --texture wins over the texture the model file names.
     if (options.textureFile) {
         renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ class HeadlessView {
 
   private:
     Viewer viewer_;
+    // The model file read on a worker thread while the context below starts (the context and
+    // the shaders take about as long as a 4M-triangle read and its normals).
+    std::future<LoadedModel> model_;
     HeadlessContext context_;  // before the renderer and the target, which need it current
     Renderer renderer_;
     Framebuffer target_;

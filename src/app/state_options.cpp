@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
+#include <system_error>
 
 #include "app/image_io.hpp"
 #include "app/model_loading.hpp"
@@ -216,7 +217,21 @@ std::string stateOptionsHelp() {
            "                      pick:X,Y, inspect:X,Y, wait:S\n";
 }
 
-std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options) {
+std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {
+    if (!options.modelFile) {
+        return {};
+    }
+    try {
+        return std::async(std::launch::async,
+                          [file = *options.modelFile] { return loadViewerModel(file); });
+    } catch (const std::system_error&) {
+        // No thread: the model is loaded where it is applied.
+        return {};
+    }
+}
+
+std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options,
+                                           std::optional<LoadedModel> loadedModel) {
     viewer.setAxesVisible(options.axes);
     viewer.setViewportSize(options.width, options.height);
     if (options.background) {
@@ -227,7 +242,8 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     viewer.setUpAxis(options.up);
     std::optional<RgbaImage> texture;
     if (options.modelFile) {
-        LoadedModel model = loadViewerModel(*options.modelFile);
+        LoadedModel model =
+            loadedModel ? std::move(*loadedModel) : loadViewerModel(*options.modelFile);
         // Without a GL context (export) this is the usual limit, 16384.
         texture = readModelTexture(model, maxTextureSize());
         for (const std::string& warning : model.warnings) {

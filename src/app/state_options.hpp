@@ -1,10 +1,12 @@
 #pragma once
 
+#include <future>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/model_loading.hpp"
 #include "render/image.hpp"
 #include "scene/input_event.hpp"
 #include "scene/viewer.hpp"
@@ -53,8 +55,15 @@ struct StateOptions {
 
 // Puts the viewer in the state the options describe, before any --keys are replayed: object 6's
 // model or profile, axes. Returns the texture the model file brings (an OBJ's map_Kd, a glTF's
-// base colour), if any. Throws LoadError for files that cannot be used.
-[[nodiscard]] std::optional<RgbaImage> applyStateOptions(Viewer& viewer,
-                                                         const StateOptions& options);
+// base colour), if any. Throws LoadError for files that cannot be used. `loadedModel`, if
+// given, is options.modelFile already loaded (see loadModelOfOptions).
+[[nodiscard]] std::optional<RgbaImage> applyStateOptions(
+    Viewer& viewer, const StateOptions& options,
+    std::optional<LoadedModel> loadedModel = std::nullopt);
+
+// Starts loading options.modelFile (read and vertex normals) on a worker thread, so that it
+// runs while the caller starts its GL context; none without a model file. The future throws
+// the load's LoadError.
+[[nodiscard]] std::future<LoadedModel> loadModelOfOptions(const StateOptions& options);
 
 }  // namespace igstudio
