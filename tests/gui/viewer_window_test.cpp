@@ -127,24 +127,7 @@ class ViewerWindowTest : public QObject {
         QTest::keyClick(view(), Qt::Key_2);
         QTest::keyClick(view(), Qt::Key_L);
         QTest::keyClick(view(), Qt::Key_F2);
-        const QImage shown = frame();
-        Viewer headless;
-        for (const char* key : {"2", "l", "F2"}) {
-            headless.pressKey(key);
-        }
-        headless.setViewportSize(shown.width(), shown.height());
-        RgbaImage image;
-        // glvnd allows one window-system API per thread, and this one has Qt's GLX context.
-        std::thread([&] {
-            HeadlessContext context;
-            Renderer renderer;
-            Framebuffer target(Framebuffer::Kind::Colour, shown.width(), shown.height());
-            renderer.render(headless.buildFrame(), shown.width(), shown.height(), target.id());
-            image = target.readColour();
-        }).join();
-        const QImage drawn(image.pixels.data(), image.width, image.height, image.width * 4,
-                           QImage::Format_RGBA8888);
-        QCOMPARE(test::differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
+        expectHeadlessFrame({"2", "l", "F2"});
     }
 
     // n, b and g reach the real widget, its menu items and panel boxes follow, and the window
