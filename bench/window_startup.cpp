@@ -70,12 +70,16 @@ int main(int argc, char** argv) {
         return usage.ru_minflt + usage.ru_majflt;
     };
     std::vector<double> paintEnds;
+    int firstPaints = 0;  // a resize paints at once, so the first look may find several
     std::vector<long> faults;
     QTimer poll;
     poll.setInterval(0);
     QObject::connect(&poll, &QTimer::timeout, [&] {
         if (view.framesDrawn() <= static_cast<int>(paintEnds.size())) {
             return;
+        }
+        if (paintEnds.empty()) {
+            firstPaints = view.framesDrawn();
         }
         paintEnds.push_back(sinceStart());
         faults.push_back(pageFaults());
@@ -87,7 +91,8 @@ int main(int argc, char** argv) {
     });
     poll.start();
     QApplication::exec();
-    std::printf("first frame painted: %.1f ms after main()\n", paintEnds.front());
+    std::printf("first frame painted: %.1f ms after main() (%d paints by then)\n", paintEnds.front(),
+                firstPaints);
     for (std::size_t i = 1; i < paintEnds.size(); ++i) {
         std::printf("frame %zu: %.2f ms after the previous one, %ld page faults\n", i + 1,
                     paintEnds[i] - paintEnds[i - 1], faults[i] - faults[i - 1]);

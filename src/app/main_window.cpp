@@ -41,6 +41,14 @@ MainWindow::MainWindow() {
     statusBar()->addWidget(status_, 1);
     statusBar()->addPermanentWidget(message_);
     statusBar()->addPermanentWidget(frameTime_);
+    // The view is resized, and so drawn again at once, whenever the status bar changes size: a
+    // second full frame of a big model. The frame time keeps one width, and the bar the height
+    // of two lines, so that a new frame time or a wrap does not move the view.
+    frameTime_->setMinimumWidth(
+        frameTime_->fontMetrics().horizontalAdvance("frame 00000.0 ms, stand-in"));
+    statusBar()->setMinimumHeight(2 * status_->fontMetrics().lineSpacing() +
+                                  statusBar()->sizeHint().height() -
+                                  status_->fontMetrics().lineSpacing());
     buildMenus();
     connect(view_, &ViewerWidget::stateChanged, this, &MainWindow::refreshStatus);
     connect(view_, &ViewerWidget::stateChanged, panel_, &ControlPanel::refresh);

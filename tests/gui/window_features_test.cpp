@@ -180,6 +180,20 @@ class WindowFeaturesTest : public QObject {
         QVERIFY(window_->frameTimeText().endsWith(" ms"));
     }
 
+    // A resized view is drawn again at once, a second full frame of a big model: a longer
+    // status line (the crane's degrees of freedom wrap it to two lines at this width) or a
+    // longer frame time must not change the view's size.
+    void theViewKeepsItsSizeWhenTheStatusLineChanges() {
+        QCoreApplication::processEvents();
+        const QSize before = view()->size();
+        QTest::keyClick(view(), Qt::Key_7);
+        QTest::keyClick(view(), Qt::Key_Q);
+        view()->grabFramebuffer();
+        QCoreApplication::processEvents();
+        QVERIFY(window_->statusLine().contains("slewing"));
+        QCOMPARE(view()->size(), before);
+    }
+
     void keysUpdateThePanel() {
         QTest::keyClick(view(), Qt::Key_7);
         QCOMPARE(child<QComboBox>("object")->currentIndex(), 6);
