@@ -72,6 +72,11 @@ int main(int argc, char** argv) {
     std::vector<double> paintEnds;
     int firstPaints = 0;  // a resize paints at once, so the first look may find several
     std::vector<long> faults;
+    // Each paint as it ends, with the view's size: a resize paints at once.
+    QObject::connect(&view, &QOpenGLWidget::frameSwapped, [&] {
+        std::printf("paint %d: %dx%d, ends %.1f ms after main()\n", view.framesDrawn(),
+                    view.width(), view.height(), sinceStart());
+    });
     QTimer poll;
     poll.setInterval(0);
     QObject::connect(&poll, &QTimer::timeout, [&] {
