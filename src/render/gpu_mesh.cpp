@@ -34,6 +34,13 @@ void attribute(GLuint index, GLuint buffer, GLint components) {
     glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, 0, nullptr);
 }
 
+// A texture over `buffer`, read per element in the shaders (texelFetch).
+void attachTexture(unsigned buffer, unsigned& texture, GLenum format) {
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+}
+
 template <typename T>
 void makeBufferTexture(unsigned& buffer, unsigned& texture, GLenum format,
                        const std::vector<T>& data) {
@@ -45,9 +52,36 @@ void makeBufferTexture(unsigned& buffer, unsigned& texture, GLenum format,
     const bool empty = data.empty();
     glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>((empty ? 1 : data.size()) * sizeof(T)),
                  empty ? &one : data.data(), GL_STATIC_DRAW);
-    glGenTextures(1, &texture);
-    glBindTexture(GL_TEXTURE_BUFFER, texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+    attachTexture(buffer, texture, format);
+}
+
+// The same for `count` elements that only the GPU reads: `write` fills them straight in the
+// mapped store, so no array of the mesh's size is filled and copied. Where the store cannot be
+// mapped, or is lost while mapped, `write` fills a copy that is uploaded.
+template <typename T, typename Write>
+void makeWrittenBufferTexture(unsigned& buffer, unsigned& texture, GLenum format, std::size_t count,
+                              const Write& write) {
+    if (count == 0) {
+        makeBufferTexture(buffer, texture, format, std::vector<T>());
+        return;
+    }
+    const auto bytes = static_cast<GLsizeiptr>(count * sizeof(T));
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+    glBufferData(GL_TEXTURE_BUFFER, bytes, nullptr, GL_STATIC_DRAW);
+    void* mapped = glMapBufferRange(GL_TEXTURE_BUFFER, 0, bytes,
+                                    GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
+    bool written = false;
+    if (mapped != nullptr) {
+        write(std::span(static_cast<T*>(mapped), count));
+        written = glUnmapBuffer(GL_TEXTURE_BUFFER) == GL_TRUE;
+    }
+    if (!written) {
+        std::vector<T> copy(count);
+        write(std::span(copy));
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, bytes, copy.data());
+    }
+    attachTexture(buffer, texture, format);
 }
 
 void bindBufferTexture(unsigned texture, int unit) {
@@ -202,33 +236,9 @@ void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {
 
 void GpuMesh::bindFaceNormals(const Mesh& mesh, int unit) {
     if (faceNormals_.texture == 0) {
-        if (mesh.triangles.empty()) {
-            makeBufferTexture(faceNormals_.buffer, faceNormals_.texture, GL_RGB32F,
-                              std::vector<glm::vec3>());
-        } else {
-            // Only the GPU reads them: written straight into the mapped buffer, no array of
-            // the mesh's size to fill and copy.
-            const auto bytes = static_cast<GLsizeiptr>(mesh.triangles.size() * sizeof(glm::vec3));
-            glGenBuffers(1, &faceNormals_.buffer);
-            glBindBuffer(GL_TEXTURE_BUFFER, faceNormals_.buffer);
-            glBufferData(GL_TEXTURE_BUFFER, bytes, nullptr, GL_STATIC_DRAW);
-            void* mapped = glMapBufferRange(GL_TEXTURE_BUFFER, 0, bytes,
-                                            GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
-            bool written = false;
-            if (mapped != nullptr) {
-                writeFaceNormals(mesh,
-                                 std::span(static_cast<glm::vec3*>(mapped), mesh.triangles.size()));
-                // False when the store was lost while mapped: then it is written again.
-                written = glUnmapBuffer(GL_TEXTURE_BUFFER) == GL_TRUE;
-            }
-            if (!written) {
-                const std::vector<glm::vec3> normals = faceNormals(mesh);
-                glBufferSubData(GL_TEXTURE_BUFFER, 0, bytes, normals.data());
-            }
-            glGenTextures(1, &faceNormals_.texture);
-            glBindTexture(GL_TEXTURE_BUFFER, faceNormals_.texture);
-            glTexBuffer(GL_TEXTURE_BUFFER, GL_RGB32F, faceNormals_.buffer);
-        }
+        makeWrittenBufferTexture<glm::vec3>(
+            faceNormals_.buffer, faceNormals_.texture, GL_RGB32F, mesh.triangles.size(),
+            [&mesh](std::span<glm::vec3> out) { writeFaceNormals(mesh, out); });
     }
     bindBufferTexture(faceNormals_.texture, unit);
 }

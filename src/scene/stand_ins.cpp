@@ -52,7 +52,7 @@ void StandIns::request(const std::shared_ptr<const Mesh>& mesh, std::size_t targ
             try {
                 // The original's topology on the second core while this one simplifies.
                 auto closed = std::async(std::launch::async, [&source] {
-                    return isClosedAndConsistentlyOriented(*source) && signedVolume(*source) > 0.0;
+                    return isClosedAndFacingOutward(*source, std::stop_token()).value_or(false);
                 });
                 built.mesh = std::make_shared<const Mesh>(buildStandIn(*source, targetTriangles));
                 built.cullsBackFaces = closed.get();
