@@ -12,10 +12,12 @@
 #include <QTimer>
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <string>
 #include <vector>
 
 #include "app/main_window.hpp"
+#include "app/model_loading.hpp"
 #include "app/viewer_app.hpp"
 #include "app/viewer_widget.hpp"
 
@@ -46,14 +48,20 @@ int main(int argc, char** argv) {
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count();
     };
+    std::future<igstudio::LoadedModel> loading =
+        model.isEmpty() ? std::future<igstudio::LoadedModel>()
+                        : igstudio::loadViewerModelInBackground(model.toStdString());
     igstudio::requestCoreProfile();
     int qtArgc = 1;
     QApplication application(qtArgc, argv);
     igstudio::MainWindow window;
     window.resize(1024, 768);
     igstudio::ViewerWidget& view = *window.view();
-    if (!model.isEmpty()) {
-        const QString failure = window.openModel(model);
+    if (model.isEmpty()) {
+        window.show();
+    } else {
+        const QString failure =
+            igstudio::showWithModel(window, model.toStdString(), std::move(loading));
         if (!failure.isEmpty()) {
             std::fprintf(stderr, "window_startup: %s\n", failure.toLocal8Bit().constData());
             return 1;
@@ -61,9 +69,8 @@ int main(int argc, char** argv) {
         for (const QString& key : keys.split(' ', Qt::SkipEmptyParts)) {
             window.viewer().pressKey(key.toStdString());
         }
-        std::printf("model opened: %.1f ms after main()\n", sinceStart());
+        std::printf("window shown, model opened: %.1f ms after main()\n", sinceStart());
     }
-    window.show();
     const auto pageFaults = [] {
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
@@ -96,8 +103,8 @@ int main(int argc, char** argv) {
     });
     poll.start();
     QApplication::exec();
-    std::printf("first frame painted: %.1f ms after main() (%d paints by then)\n", paintEnds.front(),
-                firstPaints);
+    std::printf("first frame painted: %.1f ms after main() (%d paints by then)\n",
+                paintEnds.front(), firstPaints);
     for (std::size_t i = 1; i < paintEnds.size(); ++i) {
         std::printf("frame %zu: %.2f ms after the previous one, %ld page faults\n", i + 1,
                     paintEnds[i] - paintEnds[i - 1], faults[i] - faults[i - 1]);

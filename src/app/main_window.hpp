@@ -2,7 +2,9 @@
 
 #include <QLabel>
 #include <QMainWindow>
+#include <future>
 
+#include "app/model_loading.hpp"
 #include "scene/viewer.hpp"
 
 class QAction;
@@ -26,8 +28,11 @@ class MainWindow : public QMainWindow {
     MainWindow();
     ~MainWindow() override;
 
-    // Loads a PLY file as object 6 and, if `show`, shows it.
+    // Loads a model file as object 6 and, if `show`, shows it.
     QString openModel(const QString& file, bool show = true);
+    // The same for a file whose loading was started earlier (loadViewerModelInBackground), so
+    // that it was read while the window started; an invalid `loading` loads it here.
+    QString openModel(const QString& file, std::future<LoadedModel> loading);
     // The model opened last (remembered in the settings) as object 6, not shown. A file that
     // is gone or no longer loads is said in the status line; object 6 then stays empty.
     QString reopenLastModel();
@@ -63,6 +68,7 @@ class MainWindow : public QMainWindow {
     void dropEvent(QDropEvent* event) override;
 
   private:
+    QString openModelFrom(const QString& file, std::future<LoadedModel> loading, bool show);
     void buildMenus();
     void buildFileMenu();
     void buildViewMenu();

@@ -86,8 +86,17 @@ void MainWindow::rememberDirectory(const QString& file) {
 }
 
 QString MainWindow::openModel(const QString& file, bool show) {
+    return openModelFrom(file, std::future<LoadedModel>(), show);
+}
+
+QString MainWindow::openModel(const QString& file, std::future<LoadedModel> loading) {
+    return openModelFrom(file, std::move(loading), true);
+}
+
+QString MainWindow::openModelFrom(const QString& file, std::future<LoadedModel> loading,
+                                  bool show) {
     try {
-        LoadedModel model = loadViewerModel(file.toStdString());
+        LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
         if (const std::optional<RgbaImage> texture =
                 readModelTexture(model, view_->maxTextureSize())) {
             view_->setTexture(*texture);

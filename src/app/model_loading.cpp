@@ -1,6 +1,7 @@
 #include "app/model_loading.hpp"
 
 #include <filesystem>
+#include <system_error>
 
 #include "core/formats/model_reader.hpp"
 #include "core/load_error.hpp"
@@ -32,6 +33,14 @@ LoadedModel loadViewerModel(const std::string& file) {
         model.textureFile = result.textureFile->string();
     }
     return model;
+}
+
+std::future<LoadedModel> loadViewerModelInBackground(const std::string& file) {
+    try {
+        return std::async(std::launch::async, [file] { return loadViewerModel(file); });
+    } catch (const std::system_error&) {
+        return {};
+    }
 }
 
 LoadedModel loadProfile(const std::string& file, const std::string& axis, int sides) {

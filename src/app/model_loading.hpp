@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,10 @@ struct LoadedModel {
 // the texture it carries or names (see readModelTexture). Throws LoadError with a located
 // message.
 [[nodiscard]] LoadedModel loadViewerModel(const std::string& file);
+// loadViewerModel(file) started on a worker thread, so that it runs while the caller starts a
+// window or a GL context; an invalid future where no thread can be started (the caller then
+// loads the model itself). The future throws the load's LoadError.
+[[nodiscard]] std::future<LoadedModel> loadViewerModelInBackground(const std::string& file);
 // A profile PLY revolved about `axis` ("x", "y" or "z") with `sides` sides. Throws LoadError.
 [[nodiscard]] LoadedModel loadProfile(const std::string& file, const std::string& axis, int sides);
 

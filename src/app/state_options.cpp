@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
-#include <system_error>
 
 #include "app/image_io.hpp"
 #include "app/model_loading.hpp"
@@ -221,13 +220,7 @@ std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {
     if (!options.modelFile) {
         return {};
     }
-    try {
-        return std::async(std::launch::async,
-                          [file = *options.modelFile] { return loadViewerModel(file); });
-    } catch (const std::system_error&) {
-        // No thread: the model is loaded where it is applied.
-        return {};
-    }
+    return loadViewerModelInBackground(*options.modelFile);
 }
 
 std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options,

@@ -1,13 +1,16 @@
 #include "app/viewer_app.hpp"
 
 #include <QApplication>
+#include <QEvent>
 #include <QIcon>
 #include <QSurfaceFormat>
 #include <cstdlib>
+#include <future>
 #include <iostream>
 #include <string_view>
 
 #include "app/main_window.hpp"
+#include "app/model_loading.hpp"
 #include "app/settings_format.hpp"
 
 namespace igstudio {
@@ -54,6 +57,10 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
                      "for a picture\n";
         return 2;
     }
+    const std::optional<std::string> modelFile =
+        args.empty() ? std::nullopt : std::optional<std::string>(args.front());
+    std::future<LoadedModel> loading =
+        modelFile ? loadViewerModelInBackground(*modelFile) : std::future<LoadedModel>();
     requestCoreProfile();
     QApplication application(argc, argv);
     QApplication::setApplicationName("igstudio");
@@ -62,13 +69,26 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     useSafeSettingsFormat();
     QApplication::setWindowIcon(QIcon::fromTheme("igstudio"));
     MainWindow window;
-    if (!args.empty()) {
-        window.openModel(QString::fromStdString(args.front()));
-    } else {
-        window.reopenLastModel();
-    }
-    window.show();
+    showWithModel(window, modelFile, std::move(loading));
     return QApplication::exec();
+}
+
+QString showWithModel(MainWindow& window, const std::optional<std::string>& modelFile,
+                      std::future<LoadedModel> loading) {
+    if (!modelFile) {
+        QString message = window.reopenLastModel();
+        window.show();
+        return message;
+    }
+    // Shown first, so that the file is read while the window and its GL context start: the
+    // view's first paint waits for the event loop (ViewerWidget::paintGL), and the model is
+    // there by then.
+    window.show();
+    QString message = window.openModel(QString::fromStdString(*modelFile), std::move(loading));
+    // The status line wraps the model's longer state onto another line. Laid out now, the view
+    // is resized before its first paint, not drawn at one size and then again at the other.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    return message;
 }
 
 }  // namespace igstudio

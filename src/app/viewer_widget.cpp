@@ -8,6 +8,7 @@
 #include <chrono>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "app/help_overlay.hpp"
 #include "app/inspection_box.hpp"
@@ -122,8 +123,25 @@ void ViewerWidget::initializeGL() {
     boxShown_.reset();
 }
 
+void ViewerWidget::resizeGL(int /*width*/, int /*height*/) {
+    resizedSinceLastPaint_ = true;
+}
+
 void ViewerWidget::paintGL() {
     if (!renderer_) {
+        return;
+    }
+    // QOpenGLWidget paints at once on every resize, and sizes come in runs: the window's first
+    // layout settles in two (the status line wraps once its width is known), a dragged window
+    // edge sends many. A big model's frame takes a second, so the resize only clears the new
+    // framebuffer, and one frame is drawn when the event loop has done resizing, before the
+    // window is next shown on screen.
+    const qreal ratio = devicePixelRatioF();
+    const int width = static_cast<int>(this->width() * ratio);
+    const int height = static_cast<int>(this->height() * ratio);
+    if (std::exchange(resizedSinceLastPaint_, false)) {
+        Renderer::clear(viewer_.background(), width, height, defaultFramebufferObject());
+        update();
         return;
     }
     const auto start = std::chrono::steady_clock::now();
@@ -131,9 +149,6 @@ void ViewerWidget::paintGL() {
         renderer_->setTexture(*pendingTexture_);
         pendingTexture_.reset();
     }
-    const qreal ratio = devicePixelRatioF();
-    const int width = static_cast<int>(this->width() * ratio);
-    const int height = static_cast<int>(this->height() * ratio);
     viewer_.setViewportSize(width, height);
     if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {
         renderer_->setOverlay(drawHelpOverlay(width, height, ratio));

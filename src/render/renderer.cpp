@@ -429,6 +429,14 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     glBindVertexArray(0);
 }
 
+void Renderer::clear(const glm::vec3& colour, int width, int height, unsigned framebuffer) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(colour.x, colour.y, colour.z, 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
 std::optional<MeshDerivedData> Renderer::derivedDataOf(const Mesh& mesh) const {
     const auto found = state_->meshes.find(&mesh);
     if (found == state_->meshes.end() || found->second.owner.expired()) {

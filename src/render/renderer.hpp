@@ -26,6 +26,8 @@ class Renderer {
     // Anti-aliased (on by default): drawn with 4 samples per pixel into the renderer's own
     // multisampled target and resolved into `framebuffer`, which can be single-sampled.
     void render(const Frame& frame, int width, int height, unsigned framebuffer);
+    // Fills `framebuffer` with `colour` and nothing else: a placeholder until the next frame.
+    static void clear(const glm::vec3& colour, int width, int height, unsigned framebuffer);
     void setAntialiasing(bool on);
     [[nodiscard]] bool antialiasing() const;
 

@@ -24,7 +24,9 @@
 #include "app/control_panel.hpp"
 #include "app/help_overlay.hpp"
 #include "app/main_window.hpp"
+#include "app/model_loading.hpp"
 #include "app/settings_keys.hpp"
+#include "app/viewer_app.hpp"
 #include "app/viewer_widget.hpp"
 #include "app/window_recorder.hpp"
 #include "core/ply/ply_reader.hpp"
@@ -71,6 +73,13 @@ class WindowFeaturesTest : public QObject {
     std::unique_ptr<QTemporaryDir> folder_;
 
     ViewerWidget* view() { return window_->view(); }
+    // Every event already posted, and those they post in turn, handled.
+    static void settleEvents() {
+        for (int round = 0; round < 4; ++round) {
+            QCoreApplication::sendPostedEvents();
+            QCoreApplication::processEvents();
+        }
+    }
     Viewer& viewer() { return window_->viewer(); }
     QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
     template <typename T>
@@ -192,6 +201,50 @@ class WindowFeaturesTest : public QObject {
         QCoreApplication::processEvents();
         QVERIFY(window_->statusLine().contains("slewing"));
         QCOMPARE(view()->size(), before);
+    }
+
+    // `igstudio FILE`: a big model's frame takes a second, so the window's first frame must be
+    // drawn once, at the size the view keeps. The model's longer state wraps the status line
+    // onto another line at this width, which resizes the view once it is laid out.
+    void aModelOpenedAtStartIsDrawnOnceAtTheViewsFinalSize() {
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(900, 640);
+        const std::string file = (kModels + "/meshes/beethoven.ply").toStdString();
+        QCOMPARE(showWithModel(*window_, file, loadViewerModelInBackground(file)), QString());
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QTRY_VERIFY(view()->framesDrawn() > 0);
+        settleEvents();
+        QCOMPARE(view()->framesDrawn(), 1);
+        QCOMPARE(viewer().object(), 6);
+        const qreal ratio = view()->devicePixelRatioF();
+        QCOMPARE(viewer().viewportWidth(), static_cast<int>(view()->width() * ratio));
+        QCOMPARE(viewer().viewportHeight(), static_cast<int>(view()->height() * ratio));
+    }
+
+    // Each resize would draw a frame at once (QOpenGLWidget); a run of them, as a dragged window
+    // edge sends, is drawn once, when the event loop is done with them.
+    void resizesInARowAreDrawnOnce() {
+        // In a parent without a layout: nothing else sizes the view.
+        QWidget parent;
+        parent.resize(500, 400);
+        Viewer shown;
+        auto* view = new ViewerWidget(shown, &parent);
+        view->setGeometry(0, 0, 400, 300);
+        parent.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&parent));
+        QTRY_VERIFY(view->framesDrawn() > 0);
+        settleEvents();
+        const int drawn = view->framesDrawn();
+        for (int step = 1; step <= 4; ++step) {
+            view->resize(400 - 10 * step, 300 - 5 * step);
+        }
+        QCOMPARE(view->framesDrawn(), drawn);
+        QTRY_VERIFY(view->framesDrawn() > drawn);
+        settleEvents();
+        QCOMPARE(view->framesDrawn(), drawn + 1);
+        const qreal ratio = view->devicePixelRatioF();
+        QCOMPARE(shown.viewportWidth(), static_cast<int>(360 * ratio));
+        QCOMPARE(shown.viewportHeight(), static_cast<int>(280 * ratio));
     }
 
     void keysUpdateThePanel() {
