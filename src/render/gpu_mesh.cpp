@@ -34,8 +34,11 @@ void attribute(GLuint index, GLuint buffer, GLint components) {
     glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, 0, nullptr);
 }
 
-// A texture over `buffer`, read per element in the shaders (texelFetch).
+// A texture over `buffer`, read per element in the shaders (texelFetch). Made on unit 0, which
+// no shader reads a buffer texture from: a pass binds several before drawing, and making one on
+// the active unit would replace the one bound there.
 void attachTexture(unsigned buffer, unsigned& texture, GLenum format) {
+    glActiveTexture(GL_TEXTURE0);
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_BUFFER, texture);
     glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
@@ -136,7 +139,8 @@ GpuMesh::~GpuMesh() {
     const GLuint lineBuffers[] = {faceNormalLines_.origins, faceNormalLines_.directions,
                                   vertexNormalLines_.origins, vertexNormalLines_.directions};
     glDeleteBuffers(static_cast<GLsizei>(std::size(lineBuffers)), lineBuffers);
-    const GLuint textures[] = {chessClasses_.texture, faceNormals_.texture};
+    const GLuint textures[] = {chessClasses_.texture, faceNormals_.texture, triangleIndexTexture_,
+                               positionTexture_};
     glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
     const GLuint arrays[] = {trianglesVao_, edgesVao_, faceNormalLines_.vao,
                              vertexNormalLines_.vao};
@@ -232,6 +236,22 @@ void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {
                           chessColouring(mesh));
     }
     bindBufferTexture(chessClasses_.texture, unit);
+}
+
+bool GpuMesh::bindEdgeSources(int indexUnit, int positionUnit) {
+    if (triangleIndexTexture_ == 0) {
+        GLint largest = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &largest);
+        const auto texels = static_cast<std::size_t>(largest);
+        if (triangleCount_ == 0 || triangleCount_ > texels || vertexCount_ > texels) {
+            return false;
+        }
+        attachTexture(triangleBuffer_, triangleIndexTexture_, GL_RGB32UI);
+        attachTexture(positionBuffer_, positionTexture_, GL_RGB32F);
+    }
+    bindBufferTexture(triangleIndexTexture_, indexUnit);
+    bindBufferTexture(positionTexture_, positionUnit);
+    return true;
 }
 
 void GpuMesh::bindFaceNormals(const Mesh& mesh, int unit) {

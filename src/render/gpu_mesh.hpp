@@ -65,6 +65,10 @@ class GpuMesh {
     // Binds the per-triangle buffer textures to texture units.
     void bindChessClasses(const Mesh& mesh, int unit);
     void bindFaceNormals(const Mesh& mesh, int unit);
+    // Binds the index and vertex buffers as buffer textures (a triangle's indices, a vertex's
+    // position per texel) for the lines layer drawn in the fill; no data is copied. False, with
+    // nothing bound, where the mesh is larger than a buffer texture can be.
+    [[nodiscard]] bool bindEdgeSources(int indexUnit, int positionUnit);
     // The triangle vertex array, bound, for passes that draw the triangles themselves.
     void bindTriangles() const;
 
@@ -105,6 +109,9 @@ class GpuMesh {
     LineSet vertexNormalLines_;
     BufferTexture chessClasses_;
     BufferTexture faceNormals_;
+    // Textures over triangleBuffer_ and positionBuffer_ (which they do not own).
+    unsigned triangleIndexTexture_ = 0;
+    unsigned positionTexture_ = 0;
     std::size_t vertexCount_ = 0;
     std::size_t triangleCount_ = 0;
     std::size_t edgeCount_ = 0;

@@ -36,29 +36,37 @@ std::vector<std::string_view> definesOf(FillStyle style) {
 }  // namespace
 
 MeshPrograms::MeshPrograms() {
-    for (std::size_t style = 0; style < kStyleCount; ++style) {
-        programs_[style] = std::make_unique<ShaderProgram>(
-            "mesh.vert", "mesh.frag", std::vector<std::string_view>{"lighting"},
-            definesOf(static_cast<FillStyle>(style)));
-    }
     const FillStyle gouraudStyles[2] = {FillStyle::GouraudLit, FillStyle::TextureGouraudLit};
-    for (std::size_t i = 0; i < 2; ++i) {
-        std::vector<std::string_view> defines = definesOf(gouraudStyles[i]);
-        defines.emplace_back("FRONT_ONLY");
-        frontOnlyGouraud_[i] = std::make_unique<ShaderProgram>(
-            "mesh.vert", "mesh.frag", std::vector<std::string_view>{"lighting"}, defines);
+    for (std::size_t edges = 0; edges < 2; ++edges) {
+        const auto build = [edges](std::vector<std::string_view> defines) {
+            if (edges != 0) {
+                defines.emplace_back("EDGES");
+            }
+            return std::make_unique<ShaderProgram>(
+                "mesh.vert", "mesh.frag", std::vector<std::string_view>{"lighting"}, defines);
+        };
+        for (std::size_t style = 0; style < kStyleCount; ++style) {
+            programs_[edges][style] = build(definesOf(static_cast<FillStyle>(style)));
+        }
+        for (std::size_t i = 0; i < 2; ++i) {
+            std::vector<std::string_view> defines = definesOf(gouraudStyles[i]);
+            defines.emplace_back("FRONT_ONLY");
+            frontOnlyGouraud_[edges][i] = build(std::move(defines));
+        }
     }
 }
 
-ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled) {
+ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled,
+                                      bool edges) {
     const FillStyle drawn = drawnStyle(style, hasTexcoords);
+    const std::size_t withEdges = edges ? 1 : 0;
     if (backFacesCulled && drawn == FillStyle::GouraudLit) {
-        return *frontOnlyGouraud_[0];
+        return *frontOnlyGouraud_[withEdges][0];
     }
     if (backFacesCulled && drawn == FillStyle::TextureGouraudLit) {
-        return *frontOnlyGouraud_[1];
+        return *frontOnlyGouraud_[withEdges][1];
     }
-    return *programs_[static_cast<std::size_t>(drawn)];
+    return *programs_[withEdges][static_cast<std::size_t>(drawn)];
 }
 
 void setFrameUniforms(ShaderProgram& program, const Frame& frame) {
@@ -67,6 +75,8 @@ void setFrameUniforms(ShaderProgram& program, const Frame& frame) {
     program.set("uChessClasses", kChessUnit);
     program.set("uFaceNormals", kFaceNormalUnit);
     program.set("uTexture", kTextureUnit);
+    program.set("uTriangleIndices", kTriangleIndexUnit);
+    program.set("uPositions", kPositionUnit);
     program.set("uChessColours[0]", chessColours()[0]);
     program.set("uChessColours[1]", chessColours()[1]);
     const LightTerms terms = lightTerms(frame.lights, frame.material);

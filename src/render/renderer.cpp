@@ -191,29 +191,43 @@ struct Renderer::State {
         std::erase_if(meshes, [](const auto& entry) { return entry.second.owner.expired(); });
     }
 
-    void drawFill(const Frame& frame) {
+    // Fills the items; returns, per item, whether its lines layer was drawn in the fill too.
+    std::vector<bool> drawFill(const Frame& frame, int width, int height) {
         texture.bind(kTextureUnit);
-        // Lines and points drawn over the fill must win the depth test. Only then: the offset
-        // costs llvmpipe work on every triangle.
-        if (frame.layers.lines || frame.layers.points) {
-            glEnable(GL_POLYGON_OFFSET_FILL);
-            glPolygonOffset(1.0F, 1.0F);
-        }
+        glPolygonOffset(1.0F, 1.0F);
+        std::vector<bool> edgesDrawn(frame.items.size(), false);
         // Items of one frame can need different programs (a textured style on meshes with and
         // without texture coordinates): each gets the frame's uniforms once.
         std::vector<const ShaderProgram*> prepared;
-        for (const DrawItem& item : frame.items) {
+        for (std::size_t i = 0; i < frame.items.size(); ++i) {
+            const DrawItem& item = frame.items[i];
             const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
             GpuMesh& gpu = gpuMesh(mesh);
             const bool culls =
                 mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
-            ShaderProgram& program = meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
+            // The lines layer drawn in the fill: no second pass over millions of edges (one as
+            // long as the fill on llvmpipe), and no depth offset.
+            edgesDrawn[i] =
+                frame.layers.lines && gpu.bindEdgeSources(kTriangleIndexUnit, kPositionUnit);
+            // Lines and points drawn over the fill must win the depth test. Only then: the
+            // offset costs llvmpipe work on every triangle.
+            if (frame.layers.points || (frame.layers.lines && !edgesDrawn[i])) {
+                glEnable(GL_POLYGON_OFFSET_FILL);
+            } else {
+                glDisable(GL_POLYGON_OFFSET_FILL);
+            }
+            ShaderProgram& program =
+                meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls, edgesDrawn[i]);
             if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
+                program.set("uViewportSize",
+                            glm::vec2(static_cast<float>(width), static_cast<float>(height)));
+                program.set("uEdgeColour", kLineColour);
                 prepared.push_back(&program);
             }
             program.use();
             program.set("uModel", item.model);
+            program.set("uClipFromObject", frame.projection * frame.view * item.model);
             program.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
             program.set("uUseVertexColour", gpu.hasColours());
             program.set("uColour", item.colour);
@@ -244,6 +258,7 @@ struct Renderer::State {
         stopCulling();
         glDisable(GL_POLYGON_OFFSET_FILL);
         checkErrors(0);
+        return edgesDrawn;
     }
 
     // The points of meshes without triangles, in their own colours, lit where the style is
@@ -276,13 +291,18 @@ struct Renderer::State {
         checkErrors(2);
     }
 
+    // The points or lines layer of the items; `skipped`: items whose layer is already drawn.
     void drawWire(const Frame& frame, const glm::mat4& viewProjection, bool points, int width,
-                  int height) {
+                  int height, const std::vector<bool>& skipped) {
         lineProgram.use();
         lineProgram.set("uViewProjection", viewProjection);
         lineProgram.set("uUseVertexColour", false);
         lineProgram.set("uColour", points ? kPointColour : kLineColour);
-        for (const DrawItem& item : frame.items) {
+        for (std::size_t i = 0; i < frame.items.size(); ++i) {
+            if (i < skipped.size() && skipped[i]) {
+                continue;
+            }
+            const DrawItem& item = frame.items[i];
             const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
             GpuMesh& gpu = gpuMesh(mesh);
             if (points && gpu.triangleCount() == 0) {
@@ -352,14 +372,15 @@ struct Renderer::State {
     }
 
     void drawScene(const Frame& frame, const glm::mat4& viewProjection, int width, int height) {
+        std::vector<bool> edgesDrawn;
         if (frame.layers.fill) {
-            drawFill(frame);
+            edgesDrawn = drawFill(frame, width, height);
         }
         if (frame.layers.lines) {
-            drawWire(frame, viewProjection, false, width, height);
+            drawWire(frame, viewProjection, false, width, height, edgesDrawn);
         }
         if (frame.layers.points) {
-            drawWire(frame, viewProjection, true, width, height);
+            drawWire(frame, viewProjection, true, width, height, {});
             drawClouds(frame, viewProjection, width, height);
         }
         if (frame.normals != NormalsView::Off) {

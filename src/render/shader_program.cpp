@@ -111,6 +111,9 @@ void ShaderProgram::set(std::string_view name, bool value) {
 void ShaderProgram::set(std::string_view name, float value) {
     glUniform1f(location(name), value);
 }
+void ShaderProgram::set(std::string_view name, const glm::vec2& value) {
+    glUniform2fv(location(name), 1, glm::value_ptr(value));
+}
 void ShaderProgram::set(std::string_view name, const glm::vec3& value) {
     glUniform3fv(location(name), 1, glm::value_ptr(value));
 }

@@ -154,6 +154,11 @@ class ViewerRobustnessTest : public QObject {
         // The 1x1 view was framed for its own shape and then zoomed, so the camera is no longer
         // as framed and the new size keeps it; Home frames for the size again.
         QTest::keyClick(view(), Qt::Key_Home);
+        // The pick in the 1x1 view selected the triangle it showed (drawn yellow under its
+        // lines): a pick on the background clears it.
+        QVERIFY(viewer().selection().has_value());
+        QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, QPoint(4, size.height() - 4));
+        QVERIFY(!viewer().selection().has_value());
         // Frames right after a wheel notch are drawn without anti-aliasing: compare the still one.
         QTRY_VERIFY(view()->viewStill());
         QVERIFY(frame() == before);

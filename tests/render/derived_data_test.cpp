@@ -55,7 +55,11 @@ TEST_F(DerivedData, EachModeDerivesOnlyWhatItDraws) {
     draw(viewer);
     EXPECT_TRUE(renderer_->derivedDataOf(mesh)->faceNormals);
     EXPECT_FALSE(renderer_->derivedDataOf(mesh)->edges);
+    // Over the fill, the lines are drawn in it (from the index buffer): no edges derived.
     viewer.pressKey("l");
+    draw(viewer);
+    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->edges);
+    viewer.pressKey("f");
     draw(viewer);
     EXPECT_TRUE(renderer_->derivedDataOf(mesh)->edges);
     EXPECT_FALSE(renderer_->derivedDataOf(mesh)->pickChunks);

@@ -32,6 +32,16 @@ in vec2 vTexcoord;
 uniform sampler2D uTexture;
 #endif
 
+#ifdef EDGES
+// The lines layer drawn in the fill: each fragment blends in the edge colour by its distance in
+// pixels to its triangle's edges, found from the triangle's vertices (see edgeCoverage).
+uniform usamplerBuffer uTriangleIndices;  // the index buffer: a triangle's three per texel
+uniform samplerBuffer uPositions;         // the vertex buffer: a position per texel
+uniform mat4 uClipFromObject;  // uViewProjection * uModel
+uniform vec2 uViewportSize;    // pixels
+uniform vec3 uEdgeColour;
+#endif
+
 uniform int uSelectedTriangle;  // -1: none in this item
 uniform bool uHighlighted;      // the selected object of an array
 
@@ -62,17 +72,52 @@ vec3 styleColour() {
 #endif
 }
 
-void main() {
-    if (gl_PrimitiveID == uSelectedTriangle) {
-        fragColour = vec4(1.0, 1.0, 0.0, 1.0);
-        return;
-    }
-    vec3 colour = styleColour();
-#ifdef TEXTURED
-    colour *= texture(uTexture, vTexcoord).rgb;
+#ifdef EDGES
+// A vertex in homogeneous window coordinates: (x, y) in pixels times w, and w.
+vec3 windowCorner(uint vertex) {
+    vec4 clip = uClipFromObject * vec4(texelFetch(uPositions, int(vertex)).xyz, 1.0);
+    return vec3((clip.xy + clip.w) * 0.5 * uViewportSize, clip.w);
+}
+
+// The distance in pixels from this fragment to the image of the edge from a to b: the line
+// through two homogeneous points is their cross product, which holds for a vertex behind the
+// eye too. An edge seen end on has no line: infinitely far.
+float edgeDistance(vec3 a, vec3 b, vec3 fragment) {
+    vec3 line = cross(a, b);
+    float scale = length(line.xy);
+    return scale > 0.0 ? abs(dot(line, fragment)) / scale : 1e30;
+}
+
+// How much of the pixel a one-pixel-wide line along the nearest edge covers: 1 on the edge, 0
+// a pixel away. The triangles on both sides of an edge each draw their half, so the line is
+// one pixel wide in all, anti-aliased without blending.
+float edgeCoverage() {
+    uvec3 corners = texelFetch(uTriangleIndices, gl_PrimitiveID).xyz;
+    vec3 a = windowCorner(corners.x);
+    vec3 b = windowCorner(corners.y);
+    vec3 c = windowCorner(corners.z);
+    vec3 fragment = vec3(gl_FragCoord.xy, 1.0);
+    float nearest = min(edgeDistance(a, b, fragment),
+                        min(edgeDistance(b, c, fragment), edgeDistance(c, a, fragment)));
+    return clamp(1.0 - nearest, 0.0, 1.0);
+}
 #endif
-    if (uHighlighted) {
-        colour = mix(colour, vec3(1.0, 0.55, 0.1), 0.35);
+
+void main() {
+    vec3 colour;
+    if (gl_PrimitiveID == uSelectedTriangle) {
+        colour = vec3(1.0, 1.0, 0.0);
+    } else {
+        colour = styleColour();
+#ifdef TEXTURED
+        colour *= texture(uTexture, vTexcoord).rgb;
+#endif
+        if (uHighlighted) {
+            colour = mix(colour, vec3(1.0, 0.55, 0.1), 0.35);
+        }
     }
+#ifdef EDGES
+    colour = mix(colour, uEdgeColour, edgeCoverage());
+#endif
     fragColour = vec4(colour, 1.0);
 }
