@@ -14,8 +14,13 @@ namespace igstudio {
 HeadlessView::HeadlessView(const StateOptions& options)
     : model_(loadModelOfOptions(options)),
       target_(Framebuffer::Kind::Colour, options.width, options.height) {
-    const std::optional<RgbaImage> modelTexture = applyStateOptions(
-        viewer_, options, model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt);
+    std::optional<LoadedModel> model =
+        model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt;
+    if (model && model->mesh) {
+        renderer_.upload(model->mesh);
+    }
+    const std::optional<RgbaImage> modelTexture =
+        applyStateOptions(viewer_, options, std::move(model));
     // --texture wins over the texture the model file names.
     if (options.textureFile) {
         renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));

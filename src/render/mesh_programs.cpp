@@ -1,5 +1,6 @@
 #include "render/mesh_programs.hpp"
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,40 +34,56 @@ std::vector<std::string_view> definesOf(FillStyle style) {
     return {"SOLID"};
 }
 
+// The program's index in MeshPrograms' arrays: the styles, then the two front-only Gouraud ones.
+std::size_t programIndex(FillStyle style, bool hasTexcoords, bool backFacesCulled) {
+    const FillStyle drawn = drawnStyle(style, hasTexcoords);
+    if (backFacesCulled && drawn == FillStyle::GouraudLit) {
+        return MeshPrograms::kStyleCount;
+    }
+    if (backFacesCulled && drawn == FillStyle::TextureGouraudLit) {
+        return MeshPrograms::kStyleCount + 1;
+    }
+    return static_cast<std::size_t>(drawn);
+}
+
+std::unique_ptr<ShaderProgram> buildProgram(std::size_t index, bool edges) {
+    std::vector<std::string_view> defines;
+    if (index < MeshPrograms::kStyleCount) {
+        defines = definesOf(static_cast<FillStyle>(index));
+    } else {
+        defines = definesOf(index == MeshPrograms::kStyleCount ? FillStyle::GouraudLit
+                                                               : FillStyle::TextureGouraudLit);
+        defines.emplace_back("FRONT_ONLY");
+    }
+    if (edges) {
+        defines.emplace_back("EDGES");
+    }
+    return std::make_unique<ShaderProgram>("mesh.vert", "mesh.frag",
+                                           std::vector<std::string_view>{"lighting"}, defines);
+}
+
 }  // namespace
 
 MeshPrograms::MeshPrograms() {
-    const FillStyle gouraudStyles[2] = {FillStyle::GouraudLit, FillStyle::TextureGouraudLit};
-    for (std::size_t edges = 0; edges < 2; ++edges) {
-        const auto build = [edges](std::vector<std::string_view> defines) {
-            if (edges != 0) {
-                defines.emplace_back("EDGES");
-            }
-            return std::make_unique<ShaderProgram>(
-                "mesh.vert", "mesh.frag", std::vector<std::string_view>{"lighting"}, defines);
-        };
-        for (std::size_t style = 0; style < kStyleCount; ++style) {
-            programs_[edges][style] = build(definesOf(static_cast<FillStyle>(style)));
-        }
-        for (std::size_t i = 0; i < 2; ++i) {
-            std::vector<std::string_view> defines = definesOf(gouraudStyles[i]);
-            defines.emplace_back("FRONT_ONLY");
-            frontOnlyGouraud_[edges][i] = build(std::move(defines));
-        }
+    for (std::size_t index = 0; index < kProgramCount; ++index) {
+        programs_[index] = buildProgram(index, false);
     }
 }
 
-ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled,
-                                      bool edges) {
-    const FillStyle drawn = drawnStyle(style, hasTexcoords);
-    const std::size_t withEdges = edges ? 1 : 0;
-    if (backFacesCulled && drawn == FillStyle::GouraudLit) {
-        return *frontOnlyGouraud_[withEdges][0];
+ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled) {
+    return *programs_[programIndex(style, hasTexcoords, backFacesCulled)];
+}
+
+ShaderProgram* MeshPrograms::withEdges(FillStyle style, bool hasTexcoords, bool backFacesCulled) {
+    const std::size_t index = programIndex(style, hasTexcoords, backFacesCulled);
+    if (!edgePrograms_[index] && !edgeProgramFailed_[index]) {
+        try {
+            edgePrograms_[index] = buildProgram(index, true);
+        } catch (const std::runtime_error&) {
+            edgeProgramFailed_[index] = true;
+        }
     }
-    if (backFacesCulled && drawn == FillStyle::TextureGouraudLit) {
-        return *frontOnlyGouraud_[withEdges][1];
-    }
-    return *programs_[withEdges][static_cast<std::size_t>(drawn)];
+    return edgePrograms_[index].get();
 }
 
 void setFrameUniforms(ShaderProgram& program, const Frame& frame) {

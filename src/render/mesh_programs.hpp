@@ -18,9 +18,11 @@ inline constexpr int kTriangleIndexUnit = 5;
 inline constexpr int kPositionUnit = 6;
 
 // The fill programs, one per fill style, each made from mesh.vert and mesh.frag with that
-// style's defines, each with and without the lines layer drawn in it (EDGES). All are built at
-// construction (about 10 ms for the eight on llvmpipe), so a shader that does not compile fails
-// there, not in the first frame of its style. Needs a current context for its whole life.
+// style's defines. All are built at construction, so a shader that does not compile fails there,
+// not in the first frame of its style. Each also has a variant that draws the lines layer in the
+// fill (EDGES), built the first time it is asked for: each program takes about 8 ms to build on
+// llvmpipe, and most sessions never show lines over a fill. Needs a current context for its
+// whole life.
 class MeshPrograms {
   public:
     MeshPrograms();
@@ -28,17 +30,21 @@ class MeshPrograms {
     // The program that fills a mesh in `style`. Without texture coordinates a textured style is
     // drawn as its untextured lighting: the unlit texture as Gouraud. `backFacesCulled`: the
     // Gouraud programs then light the front side only (FRONT_ONLY), since no back face is drawn;
-    // lighting both sides made a culled 1M-triangle Gouraud frame about 1.2x as long. `edges`:
-    // the program also draws the mesh's edges (the lines layer over the fill, see mesh.frag).
-    ShaderProgram& forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled = false,
-                            bool edges = false);
+    // lighting both sides made a culled 1M-triangle Gouraud frame about 1.2x as long.
+    ShaderProgram& forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled = false);
+    // The same program drawing the mesh's edges too (the lines layer over the fill, see
+    // mesh.frag); null where it could not be built (the lines are then drawn on their own).
+    [[nodiscard]] ShaderProgram* withEdges(FillStyle style, bool hasTexcoords,
+                                           bool backFacesCulled);
+
+    static constexpr std::size_t kStyleCount = static_cast<std::size_t>(FillStyle::PhongLit) + 1;
 
   private:
-    static constexpr std::size_t kStyleCount = static_cast<std::size_t>(FillStyle::PhongLit) + 1;
-    // Indexed [edges][style].
-    std::array<std::array<std::unique_ptr<ShaderProgram>, kStyleCount>, 2> programs_;
-    // GouraudLit and TextureGouraudLit with FRONT_ONLY, [edges][i].
-    std::array<std::array<std::unique_ptr<ShaderProgram>, 2>, 2> frontOnlyGouraud_;
+    // The styles, then GouraudLit and TextureGouraudLit with FRONT_ONLY.
+    static constexpr std::size_t kProgramCount = kStyleCount + 2;
+    std::array<std::unique_ptr<ShaderProgram>, kProgramCount> programs_;
+    std::array<std::unique_ptr<ShaderProgram>, kProgramCount> edgePrograms_;
+    std::array<bool, kProgramCount> edgeProgramFailed_{};
 };
 
 // What every item of `frame` shares: the view-projection, the light terms, the eye, the chess

@@ -207,8 +207,11 @@ struct Renderer::State {
                 mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
             // The lines layer drawn in the fill: no second pass over millions of edges (one as
             // long as the fill on llvmpipe), and no depth offset.
+            ShaderProgram* withEdges =
+                frame.layers.lines ? meshPrograms.withEdges(frame.style, gpu.hasTexcoords(), culls)
+                                   : nullptr;
             edgesDrawn[i] =
-                frame.layers.lines && gpu.bindEdgeSources(kTriangleIndexUnit, kPositionUnit);
+                withEdges != nullptr && gpu.bindEdgeSources(kTriangleIndexUnit, kPositionUnit);
             // Lines and points drawn over the fill must win the depth test. Only then: the
             // offset costs llvmpipe work on every triangle.
             if (frame.layers.points || (frame.layers.lines && !edgesDrawn[i])) {
@@ -217,7 +220,8 @@ struct Renderer::State {
                 glDisable(GL_POLYGON_OFFSET_FILL);
             }
             ShaderProgram& program =
-                meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls, edgesDrawn[i]);
+                edgesDrawn[i] ? *withEdges
+                              : meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
             if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
                 program.set("uViewportSize",
@@ -456,6 +460,10 @@ void Renderer::clear(const glm::vec3& colour, int width, int height, unsigned fr
     glDisable(GL_SCISSOR_TEST);
     glClearColor(colour.x, colour.y, colour.z, 1.0F);
     glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void Renderer::upload(const std::shared_ptr<const Mesh>& mesh) {
+    state_->gpuMesh(mesh);
 }
 
 std::optional<MeshDerivedData> Renderer::derivedDataOf(const Mesh& mesh) const {

@@ -45,6 +45,10 @@ class Renderer {
     // `left`, `top` pixels from the frame's top-left corner (over the help overlay).
     void setInspectionBox(const RgbaImage& image, int left, int top);
 
+    // Uploads `mesh` now, ahead of the first frame that shows it, so that what starts with an
+    // upload (the closedness test, on a worker thread) runs while the caller frames the view.
+    void upload(const std::shared_ptr<const Mesh>& mesh);
+
     // What has been derived so far from a mesh the renderer holds; none for a mesh it has not
     // uploaded. Derived data arrives when first needed (see GpuMesh).
     [[nodiscard]] std::optional<MeshDerivedData> derivedDataOf(const Mesh& mesh) const;

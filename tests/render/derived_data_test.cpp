@@ -100,6 +100,24 @@ TEST_F(DerivedData, ThePointsOfACloudDeriveItsBoxOnly) {
     EXPECT_FALSE(data->edges);
 }
 
+// `render` uploads a loaded model before framing the view, so that its closedness test runs
+// meanwhile: the frame is the same as one whose upload it made itself.
+TEST_F(DerivedData, AMeshUploadedAheadIsDrawnAsOneUploadedByItsFrame) {
+    const auto ahead = std::make_shared<const Mesh>(makeSphere(40, 20));
+    const auto byFrame = std::make_shared<const Mesh>(makeSphere(40, 20));
+    renderer_->upload(ahead);
+    ASSERT_TRUE(renderer_->derivedDataOf(*ahead).has_value());
+    EXPECT_FALSE(renderer_->derivedDataOf(*byFrame).has_value());
+    Viewer first;
+    first.setLoadedModel(ahead, "ahead");
+    show(first, "6 F4");
+    Viewer second;
+    second.setLoadedModel(byFrame, "by its frame");
+    show(second, "6 F4");
+    EXPECT_EQ(differingPixels(draw(first), draw(second)), 0);
+    EXPECT_EQ(renderer_->derivedDataOf(*ahead)->culling, std::optional<bool>(true));
+}
+
 TEST_F(DerivedData, AMeshDroppedWhileItsClosednessTestRunsStopsIt) {
     // Big enough that its test is still running when the upload is over.
     const auto big = std::make_shared<const Mesh>(makeSphere(700, 350));
