@@ -82,6 +82,15 @@ void closedCheckOf1M(benchmark::State& state) {
     setTriangleRate(state, sphere());
 }
 
+// An open mesh: the one pass over its directed edges answers, without the grouping.
+void closedCheckOfOpen1M(benchmark::State& state) {
+    static const Mesh grid = makeWavyGrid(708);
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(isClosedAndConsistentlyOriented(grid));
+    }
+    setTriangleRate(state, grid);
+}
+
 // A 1000-point wavy profile revolved with 1000 sides: about 1M vertices, 2M triangles.
 void revolve1MVertices(benchmark::State& state) {
     std::vector<glm::vec3> profile;
@@ -109,6 +118,7 @@ BENCHMARK(vertexNormalLinesOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(uniqueEdgesOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(chessColouringOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(closedCheckOf1M)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(closedCheckOfOpen1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(revolve1MVertices)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -122,6 +122,32 @@ void forEachUndirectedEdge(const HalfEdgeGroups& groups, Visit&& visit) {
     }
 }
 
+// A 64-bit scramble of a vertex index: not linear, so that a pattern of indices repeated
+// across a mesh (a grid's rows, a solid of revolution's sides) does not repeat its values.
+std::uint64_t scrambled(std::uint32_t vertex) {
+    const std::uint64_t x = vertex * 0x9E3779B97F4A7C15ULL;
+    return x ^ (x >> 29U);
+}
+
+// A quick test that can only say no. Give each directed edge a -> b the value
+// h(a) h(b) (h(b) - h(a)), h scrambled: the value of b -> a is its negative, so on a closed,
+// consistently oriented mesh, where each directed edge is matched by its reverse, the values
+// add up to 0. A triangle's three edges add up to (h(a) - h(b))(h(b) - h(c))(h(c) - h(a)), in
+// wrapping 64-bit arithmetic, where the identity holds as well. An open or wrongly turned edge
+// leaves its value in the sum; an open mesh whose values cancel by chance only goes on to the
+// full test. One streaming pass, a fraction of the grouping's time: most scanned models are
+// open, and this answers them. A triangle with a repeated index adds 0, as the grouping skips it.
+bool directedEdgesCancel(const Mesh& mesh) {
+    std::uint64_t sum = 0;
+    for (const glm::uvec3& t : mesh.triangles) {
+        const std::uint64_t a = scrambled(t.x);
+        const std::uint64_t b = scrambled(t.y);
+        const std::uint64_t c = scrambled(t.z);
+        sum += (a - b) * (b - c) * (c - a);
+    }
+    return sum == 0;
+}
+
 }  // namespace
 
 std::vector<glm::uvec2> uniqueEdges(const Mesh& mesh) {
@@ -198,6 +224,9 @@ bool isClosedAndConsistentlyOriented(const Mesh& mesh) {
 }
 
 std::optional<bool> isClosedAndConsistentlyOriented(const Mesh& mesh, const std::stop_token& stop) {
+    if (!directedEdgesCancel(mesh)) {
+        return stop.stop_requested() ? std::nullopt : std::optional<bool>(false);
+    }
     const std::optional<HalfEdgeGroups> groups = groupHalfEdges(mesh, Degenerate::Skip, stop);
     if (!groups) {
         return std::nullopt;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <random>
 #include <set>
 #include <utility>
@@ -57,6 +58,33 @@ TEST(Closedness, AnEdgeSharedByFourTrianglesIsNotClosed) {
         twin.triangles.push_back(t);
     }
     EXPECT_FALSE(isClosedAndConsistentlyOriented(twin));
+}
+
+// The one-pass test that answers open meshes first (a sum over the directed edges) must never
+// turn a closed mesh away, whatever its vertices' numbering, and must let the full test decide
+// when a single triangle is missing or turned.
+TEST(Closedness, AnyNumberingOfAClosedMeshIsClosedAndOneTriangleOffIsNot) {
+    std::mt19937 random(7);
+    const Mesh sphere = makeSphere(24, 12);
+    for (int round = 0; round < 20; ++round) {
+        std::vector<std::uint32_t> label(sphere.positions.size());
+        std::iota(label.begin(), label.end(), 0U);
+        std::shuffle(label.begin(), label.end(), random);
+        Mesh renumbered = sphere;
+        for (std::size_t v = 0; v < label.size(); ++v) {
+            renumbered.positions[label[v]] = sphere.positions[v];
+        }
+        for (glm::uvec3& t : renumbered.triangles) {
+            t = glm::uvec3(label[t.x], label[t.y], label[t.z]);
+        }
+        std::shuffle(renumbered.triangles.begin(), renumbered.triangles.end(), random);
+        EXPECT_TRUE(isClosedAndConsistentlyOriented(renumbered)) << round;
+        const std::size_t chosen = random() % renumbered.triangles.size();
+        EXPECT_FALSE(isClosedAndConsistentlyOriented(flippedTriangle(renumbered, chosen))) << round;
+        Mesh holed = renumbered;
+        holed.triangles.erase(holed.triangles.begin() + static_cast<std::ptrdiff_t>(chosen));
+        EXPECT_FALSE(isClosedAndConsistentlyOriented(holed)) << round;
+    }
 }
 
 TEST(Closedness, DegenerateTrianglesAreIgnored) {
