@@ -5,8 +5,12 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <glm/vec2.hpp>
 #include <limits>
+#include <span>
 #include <vector>
+
+#include "core/ply/ply_parallel.hpp"
 
 namespace igstudio {
 
@@ -16,6 +20,8 @@ namespace {
 // enlarges a point by at most (bin depth / distance) more than it should, under 0.1% here.
 constexpr int kBins = 1024;
 constexpr int kSolveSteps = 60;
+// Below this many points in a batch a second thread costs more than it saves.
+constexpr std::size_t kPointsPerThread = 100'000;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -47,56 +53,101 @@ class Extremes {
     // Calls use(local point) for every point the visitor gives.
     template <class Use>
     void forEachLocal(const PointVisitor& points, const Use& use) const {
+        points([&](const PointBatch& batch) { forEachLocalIn(batch, batch.positions, use); });
+    }
+
+    // Gathers what `gather(partial, local point)` takes from every point into a Partial that
+    // starts as `empty`. A batch of many points is split between two threads, each gathering
+    // into a partial of its own, then merge(into, from): framing is part of a model's first
+    // picture. Only minima and maxima are gathered, so the result does not depend on the split.
+    template <class Partial, class Gather, class Merge>
+    Partial gatherLocal(const PointVisitor& points, const Partial& empty, const Gather& gather,
+                        const Merge& merge) const {
+        Partial total = empty;
         points([&](const PointBatch& batch) {
-            // Most models are shown unturned: the identity gives each point back exactly.
-            if (batch.model == glm::dmat4(1.0)) {
-                for (const glm::vec3& position : batch.positions) {
-                    use(local(glm::dvec3(position) + batch.offset));
-                }
+            const std::span<const glm::vec3> all = batch.positions;
+            if (all.size() < 2 * kPointsPerThread) {
+                forEachLocalIn(batch, all, [&](const glm::dvec3& p) { gather(total, p); });
                 return;
             }
-            for (const glm::vec3& position : batch.positions) {
-                use(local(glm::dvec3(batch.model * glm::dvec4(glm::dvec3(position), 1.0)) +
-                          batch.offset));
-            }
+            Partial second = empty;
+            const std::size_t half = all.size() / 2;
+            runInParallel(2, [&](std::size_t part) {
+                Partial& into = part == 0 ? total : second;
+                forEachLocalIn(batch, part == 0 ? all.first(half) : all.subspan(half),
+                               [&](const glm::dvec3& p) { gather(into, p); });
+            });
+            merge(total, second);
         });
+        return total;
     }
 
     std::vector<Bin> bins(const PointVisitor& points) {
-        double nearest = -kInfinity;
-        double farthest = kInfinity;
-        forEachLocal(points, [&](const glm::dvec3& p) {
-            if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
-                nearest = std::max(nearest, p.z);
-                farthest = std::min(farthest, p.z);
-            }
-        });
-        std::vector<Bin> bins;
+        const glm::dvec2 depths = gatherLocal(
+            points, glm::dvec2(-kInfinity, kInfinity),
+            [](glm::dvec2& nearestAndFarthest, const glm::dvec3& p) {
+                if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+                    nearestAndFarthest.x = std::max(nearestAndFarthest.x, p.z);
+                    nearestAndFarthest.y = std::min(nearestAndFarthest.y, p.z);
+                }
+            },
+            [](glm::dvec2& into, const glm::dvec2& from) {
+                into = glm::dvec2(std::max(into.x, from.x), std::min(into.y, from.y));
+            });
+        const double nearest = depths.x;
+        const double farthest = depths.y;
         if (!(nearest >= farthest)) {
-            return bins;
+            return {};
         }
-        bins.resize(kBins);
+        std::vector<Bin> empty(kBins);
         const double width = (nearest - farthest) / kBins;
         for (int i = 0; i < kBins; ++i) {
-            bins[static_cast<std::size_t>(i)].depth =
+            empty[static_cast<std::size_t>(i)].depth =
                 i + 1 == kBins ? nearest : farthest + width * (i + 1);
         }
-        forEachLocal(points, [&](const glm::dvec3& p) {
-            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-                return;
-            }
-            const double slot = width > 0.0 ? (p.z - farthest) / width : 0.0;
-            Bin& bin = bins[static_cast<std::size_t>(std::clamp(slot, 0.0, kBins - 1.0))];
-            bin.lowX = std::min(bin.lowX, p.x);
-            bin.highX = std::max(bin.highX, p.x);
-            bin.lowY = std::min(bin.lowY, p.y);
-            bin.highY = std::max(bin.highY, p.y);
-        });
+        std::vector<Bin> bins = gatherLocal(
+            points, empty,
+            [&](std::vector<Bin>& into, const glm::dvec3& p) {
+                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+                    return;
+                }
+                const double slot = width > 0.0 ? (p.z - farthest) / width : 0.0;
+                Bin& bin = into[static_cast<std::size_t>(std::clamp(slot, 0.0, kBins - 1.0))];
+                bin.lowX = std::min(bin.lowX, p.x);
+                bin.highX = std::max(bin.highX, p.x);
+                bin.lowY = std::min(bin.lowY, p.y);
+                bin.highY = std::max(bin.highY, p.y);
+            },
+            [](std::vector<Bin>& into, const std::vector<Bin>& from) {
+                for (std::size_t i = 0; i < into.size(); ++i) {
+                    into[i].lowX = std::min(into[i].lowX, from[i].lowX);
+                    into[i].highX = std::max(into[i].highX, from[i].highX);
+                    into[i].lowY = std::min(into[i].lowY, from[i].lowY);
+                    into[i].highY = std::max(into[i].highY, from[i].highY);
+                }
+            });
         std::erase_if(bins, [](const Bin& bin) { return bin.lowX > bin.highX; });
         return bins;
     }
 
   private:
+    // use(local point) for `positions`, a part of `batch`.
+    template <class Use>
+    void forEachLocalIn(const PointBatch& batch, std::span<const glm::vec3> positions,
+                        const Use& use) const {
+        // Most models are shown unturned: the identity gives each point back exactly.
+        if (batch.model == glm::dmat4(1.0)) {
+            for (const glm::vec3& position : positions) {
+                use(local(glm::dvec3(position) + batch.offset));
+            }
+            return;
+        }
+        for (const glm::vec3& position : positions) {
+            use(local(glm::dvec3(batch.model * glm::dvec4(glm::dvec3(position), 1.0)) +
+                      batch.offset));
+        }
+    }
+
     glm::dvec3 centre_;
     ViewAxes axes_;
     double aspect_;
