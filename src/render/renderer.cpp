@@ -207,11 +207,17 @@ struct Renderer::State {
                 mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
             // The lines layer drawn in the fill: no second pass over millions of edges (one as
             // long as the fill on llvmpipe), and no depth offset.
-            ShaderProgram* withEdges =
-                frame.layers.lines ? meshPrograms.withEdges(frame.style, gpu.hasTexcoords(), culls)
-                                   : nullptr;
-            edgesDrawn[i] =
-                withEdges != nullptr && gpu.bindEdgeSources(kTriangleIndexUnit, kPositionUnit);
+            ShaderProgram* chosen = &meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
+            if (frame.layers.lines) {
+                ShaderProgram* withEdges =
+                    meshPrograms.withEdges(frame.style, gpu.hasTexcoords(), culls);
+                if (withEdges != nullptr &&
+                    gpu.bindEdgeSources(kTriangleIndexUnit, kPositionUnit)) {
+                    chosen = withEdges;
+                    edgesDrawn[i] = true;
+                }
+            }
+            ShaderProgram& program = *chosen;
             // Lines and points drawn over the fill must win the depth test. Only then: the
             // offset costs llvmpipe work on every triangle.
             if (frame.layers.points || (frame.layers.lines && !edgesDrawn[i])) {
@@ -219,9 +225,6 @@ struct Renderer::State {
             } else {
                 glDisable(GL_POLYGON_OFFSET_FILL);
             }
-            ShaderProgram& program =
-                edgesDrawn[i] ? *withEdges
-                              : meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
             if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
                 program.set("uViewportSize",
