@@ -3,6 +3,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QResizeEvent>
 #include <QWheelEvent>
 #include <algorithm>
 #include <chrono>
@@ -123,8 +124,10 @@ void ViewerWidget::initializeGL() {
     boxShown_.reset();
 }
 
-void ViewerWidget::resizeGL(int /*width*/, int /*height*/) {
-    resizedSinceLastPaint_ = true;
+void ViewerWidget::resizeEvent(QResizeEvent* event) {
+    resizing_ = true;
+    QOpenGLWidget::resizeEvent(event);
+    resizing_ = false;
 }
 
 void ViewerWidget::paintGL() {
@@ -139,7 +142,7 @@ void ViewerWidget::paintGL() {
     const qreal ratio = devicePixelRatioF();
     const int width = static_cast<int>(this->width() * ratio);
     const int height = static_cast<int>(this->height() * ratio);
-    if (std::exchange(resizedSinceLastPaint_, false)) {
+    if (resizing_) {
         Renderer::clear(viewer_.background(), width, height, defaultFramebufferObject());
         update();
         return;

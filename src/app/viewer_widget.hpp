@@ -71,7 +71,7 @@ class ViewerWidget : public QOpenGLWidget {
 
   protected:
     void initializeGL() override;
-    void resizeGL(int width, int height) override;
+    void resizeEvent(QResizeEvent* event) override;
     void paintGL() override;
     void keyPressEvent(QKeyEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
@@ -101,7 +101,7 @@ class ViewerWidget : public QOpenGLWidget {
     std::optional<QPointF> dragFrom_;
     bool lastFrameAntialiased_ = false;
     bool grabbingStill_ = false;
-    bool resizedSinceLastPaint_ = false;
+    bool resizing_ = false;  // within resizeEvent, which paints at once
     Qt::MouseButton dragButton_ = Qt::NoButton;
     bool panning_ = false;  // the drag under way pans instead of orbiting
     int framesDrawn_ = 0;

@@ -245,6 +245,17 @@ class WindowFeaturesTest : public QObject {
         const qreal ratio = view->devicePixelRatioF();
         QCOMPARE(shown.viewportWidth(), static_cast<int>(360 * ratio));
         QCOMPARE(shown.viewportHeight(), static_cast<int>(280 * ratio));
+        // Only the paint a resize makes at once is put off: a grab after one draws the scene.
+        view->resize(330, 260);
+        const QImage grabbed = view->grabFramebuffer();
+        const QRgb background = grabbed.pixel(0, 0);
+        int drawnPixels = 0;
+        for (int y = 0; y < grabbed.height(); ++y) {
+            for (int x = 0; x < grabbed.width(); ++x) {
+                drawnPixels += grabbed.pixel(x, y) != background ? 1 : 0;
+            }
+        }
+        QVERIFY(drawnPixels > 1000);
     }
 
     void keysUpdateThePanel() {
