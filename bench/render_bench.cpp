@@ -18,6 +18,7 @@
 
 #include "bench_meshes.hpp"
 #include "core/normals.hpp"
+#include "gl_benchmark_main.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
 #include "render/gpu_mesh.hpp"
@@ -426,13 +427,5 @@ BENCHMARK(firstFrame)
 }  // namespace igstudio
 
 int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-        return 1;
-    }
-    // The renderer that made the figures, in the report's context (GL version and Mesa's).
-    benchmark::AddCustomContext("gl", igstudio::bench().context.description());
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return igstudio::runGlBenchmarks(argc, argv, igstudio::bench().context.description());
 }
