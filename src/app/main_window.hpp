@@ -28,11 +28,10 @@ class MainWindow : public QMainWindow {
     MainWindow();
     ~MainWindow() override;
 
-    // Loads a model file as object 6 and, if `show`, shows it.
-    QString openModel(const QString& file, bool show = true);
-    // The same for a file whose loading was started earlier (loadViewerModelInBackground), so
-    // that it was read while the window started; an invalid `loading` loads it here.
-    QString openModel(const QString& file, std::future<LoadedModel> loading);
+    // Loads a model file as object 6 and, if `show`, shows it. `loading`, if valid, is the
+    // file's loading started earlier (loadViewerModelInBackground), so that it was read while
+    // the window started; otherwise the file is loaded here.
+    QString openModel(const QString& file, bool show = true, std::future<LoadedModel> loading = {});
     // The model opened last (remembered in the settings) as object 6, not shown. A file that
     // is gone or no longer loads is said in the status line; object 6 then stays empty.
     QString reopenLastModel();
@@ -68,7 +67,6 @@ class MainWindow : public QMainWindow {
     void dropEvent(QDropEvent* event) override;
 
   private:
-    QString openModelFrom(const QString& file, std::future<LoadedModel> loading, bool show);
     void buildMenus();
     void buildFileMenu();
     void buildViewMenu();

@@ -85,16 +85,7 @@ void MainWindow::rememberDirectory(const QString& file) {
     QSettings().setValue(settings_keys::kLastDirectory, QFileInfo(file).absolutePath());
 }
 
-QString MainWindow::openModel(const QString& file, bool show) {
-    return openModelFrom(file, std::future<LoadedModel>(), show);
-}
-
-QString MainWindow::openModel(const QString& file, std::future<LoadedModel> loading) {
-    return openModelFrom(file, std::move(loading), true);
-}
-
-QString MainWindow::openModelFrom(const QString& file, std::future<LoadedModel> loading,
-                                  bool show) {
+QString MainWindow::openModel(const QString& file, bool show, std::future<LoadedModel> loading) {
     try {
         LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
         if (const std::optional<RgbaImage> texture =

@@ -84,7 +84,8 @@ QString showWithModel(MainWindow& window, const std::optional<std::string>& mode
     // view's first paint waits for the event loop (ViewerWidget::paintGL), and the model is
     // there by then.
     window.show();
-    QString message = window.openModel(QString::fromStdString(*modelFile), std::move(loading));
+    QString message =
+        window.openModel(QString::fromStdString(*modelFile), true, std::move(loading));
     // The status line wraps the model's longer state onto another line. Laid out now, the view
     // is resized before its first paint, not drawn at one size and then again at the other.
     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
