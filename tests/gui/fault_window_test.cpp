@@ -23,6 +23,7 @@
 #include "app/settings_format.hpp"
 #include "app/settings_keys.hpp"
 #include "app/viewer_widget.hpp"
+#include "window_test.hpp"
 
 namespace igstudio {
 namespace {
@@ -58,27 +59,17 @@ class FileSizeLimit {
 
 }  // namespace
 
-class FaultWindowTest : public QObject {
+class FaultWindowTest : public WindowTest {
     Q_OBJECT
 
   private:
-    std::unique_ptr<MainWindow> window_;
+    static constexpr QSize kWindowSize{640, 480};
     std::unique_ptr<QTemporaryDir> folder_;
 
-    QImage frame() {
-        return window_->view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
-    }
     // Where QSettings keeps the window's settings, found without a QSettings: Qt caches what
     // a QSettings read, and a file changed behind that cache is not judged again.
     static QString settingsFile() {
         return qEnvironmentVariable("XDG_CONFIG_HOME") + "/igstudio/igstudio.settings";
-    }
-
-    void openWindow() {
-        window_ = std::make_unique<MainWindow>();
-        window_->resize(640, 480);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     }
 
   private slots:
@@ -89,11 +80,8 @@ class FaultWindowTest : public QObject {
     }
 
     void cleanup() {
-        if (window_) {
-            QVERIFY2(window_->view()->glErrors().isEmpty(),
-                     qPrintable(window_->view()->glErrors().join("; ")));
-        }
-        window_.reset();
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
         QFile::setPermissions(folder_->path(),
                               QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         folder_.reset();
@@ -109,7 +97,7 @@ class FaultWindowTest : public QObject {
         const QString file = settingsFile();
         QDir().mkpath(QFileInfo(file).absolutePath());
         put(file, garbage);
-        openWindow();
+        QVERIFY(openWindow(kWindowSize));
         QCOMPARE(window_->message(), file + ": not a settings file igstudio can read; kept as " +
                                          file + ".corrupt, the window starts with its defaults");
         QCOMPARE(contents(file + ".corrupt"), garbage);
@@ -122,7 +110,7 @@ class FaultWindowTest : public QObject {
     }
 
     void aSettingsSaveUnderASizeLimitKeepsTheOldSettings() {
-        openWindow();
+        QVERIFY(openWindow(kWindowSize));
         window_->close();  // saves the geometry: a settings file to protect
         const QString file = settingsFile();
         const QByteArray old = contents(file);
@@ -145,7 +133,7 @@ class FaultWindowTest : public QObject {
     void aLastModelThatIsGoneIsSaid() {
         const QString gone = folder_->filePath("gone.ply");
         QSettings().setValue(settings_keys::kLastModel, gone);
-        openWindow();
+        QVERIFY(openWindow(kWindowSize));
         const QImage before = frame();
         const QString message = window_->reopenLastModel();
         QCOMPARE(message, gone + ": the model opened last is gone (object 6 stays empty)");
@@ -156,9 +144,9 @@ class FaultWindowTest : public QObject {
     void aLastModelThatNoLongerLoadsIsSaidAndTheSceneStays() {
         const QString model = folder_->filePath("model.ply");
         QVERIFY(QFile::copy(IGSTUDIO_DATA_MODELS "/meshes/icosahedron_ascii.ply", model));
-        openWindow();
+        QVERIFY(openWindow(kWindowSize));
         QCOMPARE(window_->openModel(model), QString());
-        QTest::keyClick(window_->view(), Qt::Key_6);
+        QTest::keyClick(view(), Qt::Key_6);
         const QImage before = frame();
         put(model, "solid cube\n");  // rewritten by another program since: an STL cut short
         const QString message = window_->reopenLastModel();
@@ -168,7 +156,7 @@ class FaultWindowTest : public QObject {
     }
 
     void aScreenshotIntoAFullFolderIsSaidAndTheSceneStays() {
-        openWindow();
+        QVERIFY(openWindow(kWindowSize));
         const QImage before = frame();
         QString saved;
         {
@@ -188,8 +176,8 @@ class FaultWindowTest : public QObject {
     }
 
     void anExportIntoAFullFolderKeepsTheOldFile() {
-        openWindow();
-        QTest::keyClick(window_->view(), Qt::Key_7);  // the crane: far more than 1 KB
+        QVERIFY(openWindow(kWindowSize));
+        QTest::keyClick(view(), Qt::Key_7);  // the crane: far more than 1 KB
         const QString file = folder_->filePath("crane.ply");
         put(file, "the good model");
         QString message;
@@ -211,7 +199,7 @@ class FaultWindowTest : public QObject {
                 "running as root, which may write into a read-only folder; the command-line "
                 "and core tests make this fault as the user nobody");
         }
-        openWindow();
+        QVERIFY(openWindow(kWindowSize));
         const QString file = folder_->filePath("model.ply");
         put(file, "the good model");
         QVERIFY(QFile::setPermissions(folder_->path(), QFile::ReadOwner | QFile::ExeOwner));

@@ -6,20 +6,18 @@
 
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
+#include "window_test.hpp"
 #include "window_test_main.hpp"
 
 namespace igstudio {
 
-class InspectWindowTest : public QObject {
+class InspectWindowTest : public WindowTest {
     Q_OBJECT
 
   private:
-    std::unique_ptr<MainWindow> window_;
-
-    ViewerWidget* view() { return window_->view(); }
-    Viewer& viewer() { return window_->viewer(); }
-
-    QImage frame() { return view()->grabStillFrame().convertToFormat(QImage::Format_RGBA8888); }
+    QImage stillFrame() {
+        return view()->grabStillFrame().convertToFormat(QImage::Format_RGBA8888);
+    }
 
     // Pixels that differ between two frames of the same size, within a rectangle.
     static int differing(const QImage& a, const QImage& b, const QRect& area) {
@@ -33,22 +31,17 @@ class InspectWindowTest : public QObject {
     }
 
   private slots:
-    void init() {
-        window_ = std::make_unique<MainWindow>();
-        window_->resize(640, 520);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    }
+    void init() { QVERIFY(openWindow()); }
 
     void cleanup() {
-        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
-        window_.reset();
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
     }
 
     void ctrlRightClickInspectsAndEscapeHidesTheBox() {
         QTest::keyClick(view(), Qt::Key_5);
         QTest::keyClick(view(), Qt::Key_F8);
-        const QImage before = frame();
+        const QImage before = stillFrame();
         const qreal ratio = view()->devicePixelRatioF();
         const QPoint centre(view()->width() / 2, view()->height() / 2);
         QSignalSpy reported(view(), &ViewerWidget::inspectReported);
@@ -64,7 +57,7 @@ class InspectWindowTest : public QObject {
         QVERIFY(!viewer().selection().has_value());
 
         // The box sits below and to the right of the pixel and leaves the pixel itself alone.
-        const QImage boxed = frame();
+        const QImage boxed = stillFrame();
         const QPoint pixel(static_cast<int>(centre.x() * ratio),
                            static_cast<int>(centre.y() * ratio));
         const QRect besidePixel(
@@ -76,21 +69,21 @@ class InspectWindowTest : public QObject {
 
         QTest::keyClick(view(), Qt::Key_Escape);
         QVERIFY(!viewer().inspectedPixel().has_value());
-        QVERIFY(frame() == before);
+        QVERIFY(stillFrame() == before);
     }
 
     void aMissSaysNoneAndAPickHidesTheBox() {
         QTest::keyClick(view(), Qt::Key_5);
-        const QImage before = frame();
+        const QImage before = stillFrame();
         QSignalSpy reported(view(), &ViewerWidget::inspectReported);
         QTest::mouseClick(view(), Qt::RightButton, Qt::ControlModifier, QPoint(2, 2));
         QCOMPARE(reported.count(), 1);
         QCOMPARE(reported.front().front().toString(), QString("inspect: none"));
-        QVERIFY(frame() != before);  // the box says so
+        QVERIFY(stillFrame() != before);  // the box says so
         // A right click off the model picks nothing, and the box goes.
         QTest::mouseClick(view(), Qt::RightButton, Qt::NoModifier, QPoint(2, 2));
         QVERIFY(!viewer().inspectedPixel().has_value());
-        QVERIFY(frame() == before);
+        QVERIFY(stillFrame() == before);
     }
 };
 

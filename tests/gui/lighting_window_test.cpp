@@ -7,21 +7,17 @@
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "scene/lighting.hpp"
+#include "window_test.hpp"
 #include "window_test_main.hpp"
 
 namespace igstudio {
 
 // Lights, materials and textures through the real window: real key events and image files.
-class LightingWindowTest : public QObject {
+class LightingWindowTest : public WindowTest {
     Q_OBJECT
 
   private:
-    std::unique_ptr<MainWindow> window_;
     QTemporaryDir folder_;
-
-    ViewerWidget* view() { return window_->view(); }
-    Viewer& viewer() { return window_->viewer(); }
-    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
 
     // A solid-colour PNG in the test's folder.
     QString imageFile(const QString& name, QColor colour) {
@@ -35,15 +31,12 @@ class LightingWindowTest : public QObject {
   private slots:
     void init() {
         QVERIFY(folder_.isValid());
-        window_ = std::make_unique<MainWindow>();
-        window_->resize(640, 520);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QVERIFY(openWindow());
     }
 
     void cleanup() {
-        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
-        window_.reset();
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
     }
 
     void lightAndMaterialKeysChangeTheStateTheStatusAndTheFrame() {

@@ -13,6 +13,7 @@
 #include "app/viewer_widget.hpp"
 #include "core/normals.hpp"
 #include "core/solids.hpp"
+#include "window_test.hpp"
 #include "window_test_main.hpp"
 
 namespace igstudio {
@@ -34,16 +35,10 @@ int colourCount(const QImage& image) {
 // Real mouse events on the real view: drags turn the camera, the wheel moves it, right clicks
 // pick. Run once at the screen's own pixel ratio and once at twice that (QT_SCALE_FACTOR=2),
 // where widget coordinates are half the device pixels the pick pass works in.
-class MouseCameraTest : public QObject {
+class MouseCameraTest : public WindowTest {
     Q_OBJECT
 
   private:
-    std::unique_ptr<MainWindow> window_;
-
-    ViewerWidget* view() { return window_->view(); }
-    Viewer& viewer() { return window_->viewer(); }
-    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
-
     // The widget position (logical pixels) over the centre of copy `object` of the array.
     QPoint positionOfCopy(std::uint32_t object) {
         const Frame frame = viewer().buildFrame();
@@ -70,17 +65,14 @@ class MouseCameraTest : public QObject {
 
   private slots:
     void init() {
-        window_ = std::make_unique<MainWindow>();
-        window_->resize(480, 400);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QVERIFY(openWindow(QSize(480, 400)));
         // The viewer learns the view's device size when the first frame is drawn.
         QTRY_VERIFY(view()->framesDrawn() > 0);
     }
 
     void cleanup() {
-        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
-        window_.reset();
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
     }
 
     void pixelRatioIsTheOneAskedFor() {

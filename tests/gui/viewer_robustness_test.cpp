@@ -13,6 +13,7 @@
 #include "app/main_window.hpp"
 #include "app/viewer_widget.hpp"
 #include "scene/key_table.hpp"
+#include "window_test.hpp"
 #include "window_test_main.hpp"
 
 namespace igstudio {
@@ -56,16 +57,11 @@ bool frameIsFinite(const Frame& frame) {
 
 }  // namespace
 
-class ViewerRobustnessTest : public QObject {
+class ViewerRobustnessTest : public WindowTest {
     Q_OBJECT
 
   private:
-    std::unique_ptr<MainWindow> window_;
     std::filesystem::path dir_;
-
-    ViewerWidget* view() { return window_->view(); }
-    Viewer& viewer() { return window_->viewer(); }
-    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
 
     QString write(const std::string& name, const std::string& bytes) {
         const std::filesystem::path file = dir_ / name;
@@ -88,18 +84,11 @@ class ViewerRobustnessTest : public QObject {
 
     void cleanupTestCase() { std::filesystem::remove_all(dir_); }
 
-    void init() {
-        window_ = std::make_unique<MainWindow>();
-        window_->resize(640, 520);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    }
+    void init() { QVERIFY(openWindow()); }
 
     void cleanup() {
-        if (window_) {
-            QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
-            window_.reset();
-        }
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
     }
 
     // Whatever is wrong with the file, the model on screen stays, pixel for pixel.

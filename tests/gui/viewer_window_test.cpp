@@ -15,17 +15,16 @@
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
 #include "scene/key_table.hpp"
+#include "window_test.hpp"
 #include "window_test_main.hpp"
 
 namespace igstudio {
 
 // Drives the real window with real key and mouse events, then checks the state and the frame.
-class ViewerWindowTest : public QObject {
+class ViewerWindowTest : public WindowTest {
     Q_OBJECT
 
   private:
-    std::unique_ptr<MainWindow> window_;
-
     // The window's frame equals the headless renderer's after the same keys.
     void expectHeadlessFrame(std::initializer_list<const char*> keys) {
         const QImage shown = frame();
@@ -48,22 +47,12 @@ class ViewerWindowTest : public QObject {
         QCOMPARE(test::differingPixels(shown, drawn.convertToFormat(QImage::Format_RGBA8888)), 0);
     }
 
-    ViewerWidget* view() { return window_->view(); }
-    Viewer& viewer() { return window_->viewer(); }
-
-    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
-
   private slots:
-    void init() {
-        window_ = std::make_unique<MainWindow>();
-        window_->resize(640, 520);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    }
+    void init() { QVERIFY(openWindow()); }
 
     void cleanup() {
-        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
-        window_.reset();
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
     }
 
     void titleStartsWithIgstudio() { QVERIFY(window_->windowTitle().startsWith("igstudio")); }

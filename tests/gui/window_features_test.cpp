@@ -35,6 +35,7 @@
 #include "render/renderer.hpp"
 #include "scene/crane/crane.hpp"
 #include "scene/status_text.hpp"
+#include "window_test.hpp"
 #include "window_test_main.hpp"
 
 namespace igstudio {
@@ -65,14 +66,12 @@ bool dropFiles(QWidget* target, const QStringList& files) {
 }  // namespace
 
 // The window's features beyond the keys: overlay, panel, menus, files, drag and drop, settings.
-class WindowFeaturesTest : public QObject {
+class WindowFeaturesTest : public WindowTest {
     Q_OBJECT
 
   private:
-    std::unique_ptr<MainWindow> window_;
     std::unique_ptr<QTemporaryDir> folder_;
 
-    ViewerWidget* view() { return window_->view(); }
     // Every event already posted, and those they post in turn, handled.
     static void settleEvents() {
         for (int round = 0; round < 4; ++round) {
@@ -80,8 +79,6 @@ class WindowFeaturesTest : public QObject {
             QCoreApplication::processEvents();
         }
     }
-    Viewer& viewer() { return window_->viewer(); }
-    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
     template <typename T>
     T* child(const char* name) {
         T* found = window_->findChild<T*>(name);
@@ -95,15 +92,12 @@ class WindowFeaturesTest : public QObject {
     void init() {
         QSettings().clear();
         folder_ = std::make_unique<QTemporaryDir>();
-        window_ = std::make_unique<MainWindow>();
-        window_->resize(900, 640);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QVERIFY(openWindow(QSize(900, 640)));
     }
 
     void cleanup() {
-        QVERIFY2(view()->glErrors().isEmpty(), qPrintable(view()->glErrors().join("; ")));
-        window_.reset();
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
         folder_.reset();
     }
 

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <QImage>
+#include <QObject>
+#include <QSize>
+#include <QString>
+#include <QTest>
+#include <memory>
+
+#include "app/main_window.hpp"
+#include "app/viewer_widget.hpp"
+
+namespace igstudio {
+
+// What the window tests share: the window under test with its view and viewer, and the steps
+// their test functions start and end with.
+class WindowTest : public QObject {
+  protected:
+    std::unique_ptr<MainWindow> window_;
+
+    ViewerWidget* view() { return window_->view(); }
+    Viewer& viewer() { return window_->viewer(); }
+    // The view drawn now, read back as RGBA.
+    QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
+
+    // A new window of `size`, shown; false when the window system never exposed it.
+    [[nodiscard]] bool openWindow(const QSize& size = QSize(640, 520)) {
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(size);
+        window_->show();
+        return QTest::qWaitForWindowExposed(window_.get());
+    }
+
+    // Closes the window; returns the GL errors its view met, joined ("" for none, or when no
+    // window was open).
+    [[nodiscard]] QString closeWindow() {
+        if (!window_) {
+            return {};
+        }
+        const QString errors = view()->glErrors().join("; ");
+        window_.reset();
+        return errors;
+    }
+};
+
+}  // namespace igstudio
