@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "app/offscreen_gui.hpp"
+#include "app/overlay_palette.hpp"
 #include "scene/status_text.hpp"
 
 namespace igstudio {
@@ -17,9 +18,7 @@ namespace {
 
 constexpr int kLargestFontPixels = 14;
 constexpr int kSmallestFontPixels = 7;
-const QColor kPanelColour(20, 22, 28, 200);
-const QColor kTextColour(235, 235, 235);
-const QColor kHeadingColour(250, 205, 90);
+const QColor kPanelColour = overlayPanelColour(200);
 
 // helpText()'s blocks: a heading line, then its entries (indented), blank lines between.
 std::vector<QStringList> helpBlocks() {
@@ -133,7 +132,7 @@ RgbaImage drawHelpOverlay(int width, int height, double pixelRatio) {
             for (int i = 0; i < blocks[b].size(); ++i) {
                 const bool isHeading = !blocks[b][i].startsWith(' ');
                 painter.setFont(isHeading ? heading : entry);
-                painter.setPen(isHeading ? kHeadingColour : kTextColour);
+                painter.setPen(isHeading ? kOverlayHeadingColour : kOverlayTextColour);
                 const int y = layout.margin + (firstLine + i) * layout.lineHeight + ascent;
                 painter.drawText(x, y, blocks[b][i]);
             }

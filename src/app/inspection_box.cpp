@@ -12,6 +12,7 @@
 
 #include "app/image_io.hpp"
 #include "app/offscreen_gui.hpp"
+#include "app/overlay_palette.hpp"
 
 namespace igstudio {
 
@@ -20,11 +21,9 @@ namespace {
 constexpr int kFontPixels = 12;
 // Between the inspected pixel and the box, so the pixel stays visible.
 constexpr int kGapPixels = 12;
-const QColor kPanelColour(20, 22, 28, 210);
-const QColor kTextColour(235, 235, 235);
-const QColor kHeadingColour(250, 205, 90);
+const QColor kPanelColour = overlayPanelColour(210);
 const QColor kEquationColour(150, 200, 250);
-const QColor kMarkerColour(250, 205, 90);
+const QColor kMarkerColour = kOverlayHeadingColour;
 constexpr int kLabelWidth = 8;  // characters of the column of labels
 constexpr int kTermWidth = 9;   // of "ambient ", "diffuse ", "specular "
 // The seed's reflection model, summed over the lights that are on (section 4.2.2).
@@ -129,7 +128,9 @@ InspectionBox drawInspectionBox(const std::string& line, int x, int y, int width
         painter.setFont(font);
         for (int i = 0; i < lines.size(); ++i) {
             const bool equation = lines[i].startsWith("I ");
-            painter.setPen(i == 0 ? kHeadingColour : equation ? kEquationColour : kTextColour);
+            painter.setPen(i == 0     ? kOverlayHeadingColour
+                           : equation ? kEquationColour
+                                      : kOverlayTextColour);
             painter.drawText(panel.left() + margin,
                              panel.top() + margin + i * metrics.lineSpacing() + metrics.ascent(),
                              lines[i]);
