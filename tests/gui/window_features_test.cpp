@@ -18,6 +18,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
+#include <fstream>
 #include <thread>
 
 #include "../common/differing_pixels.hpp"
@@ -213,6 +214,25 @@ class WindowFeaturesTest : public WindowTest {
         const qreal ratio = view()->devicePixelRatioF();
         QCOMPARE(viewer().viewportWidth(), static_cast<int>(view()->width() * ratio));
         QCOMPARE(viewer().viewportHeight(), static_cast<int>(view()->height() * ratio));
+    }
+
+    // A file that fails to load at start (read on the worker thread) is named in the message;
+    // the window opens on its default scene.
+    void aModelThatFailsToLoadAtStartLeavesTheDefaultScene() {
+        window_ = std::make_unique<MainWindow>();
+        const int object = viewer().object();
+        const std::string file = folder_->filePath("broken.ply").toStdString();
+        std::ofstream(file)
+            << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n";
+        const QString message = showWithModel(*window_, file, loadViewerModelInBackground(file));
+        QVERIFY2(message.contains("broken.ply"), qPrintable(message));
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QCOMPARE(viewer().object(), object);
+        QTRY_VERIFY(view()->framesDrawn() > 0);
+        const QImage drawn = frame();
+        QImage background(drawn.size(), drawn.format());
+        background.fill(drawn.pixelColor(0, 0));
+        QVERIFY(test::differingPixels(drawn, background) > 1000);
     }
 
     // Each resize would draw a frame at once (QOpenGLWidget); a run of them, as a dragged window
