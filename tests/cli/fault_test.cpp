@@ -105,8 +105,10 @@ TEST_F(FaultCliTest, AReadOnlyFolderRefusesEveryWriteAndKeepsTheOldFiles) {
     for (const auto& args : commands) {
         const ProcessResult result = igstudio(args, options);
         if (result.exited && result.exitCode == kCannotDropRoot) {
-            GTEST_SKIP() << "running as root and cannot become the user nobody; root may write "
-                            "into a read-only folder, so the fault cannot be made";
+            GTEST_SKIP()
+                << "running as root, and the program cannot be run as the user nobody (who "
+                   "may not reach it); root may write into a read-only folder, so the fault "
+                   "cannot be made";
         }
         EXPECT_TRUE(failedWith(result, 1, {args.back() + ": cannot write: Permission denied"}))
             << args.front();

@@ -85,7 +85,8 @@ pid_t startFeeder(const std::string& prefix, const std::string& filler, int& rea
                          static_cast<rlim_t>(*options.fileSizeLimitBytes)};
         setrlimit(RLIMIT_FSIZE, &cap);
     }
-    if (options.asNobodyIfRoot && geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) {
+    if (options.asNobodyIfRoot && geteuid() == 0 &&
+        (setgid(65534) != 0 || setuid(65534) != 0 || access(program.c_str(), X_OK) != 0)) {
         _exit(kCannotDropRoot);
     }
     const std::optional<long long> limit = options.addressSpaceLimitBytes;

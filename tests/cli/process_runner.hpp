@@ -41,7 +41,9 @@ struct ProcessOptions {
                                        const ProcessOptions& options);
 
 inline constexpr int kSanitizerExitCode = 86;
-// The child could not become the user nobody (asNobodyIfRoot).
+// The child could not run the program as the user nobody (asNobodyIfRoot): it could not become
+// nobody, or nobody cannot reach the program (a folder above it is private to root, as
+// `mktemp -d` makes its folders).
 inline constexpr int kCannotDropRoot = 77;
 
 }  // namespace igstudio::cli
