@@ -137,12 +137,14 @@ int runRecordCommand(const std::vector<std::string>& args) {
         const int frames = std::max(1, static_cast<int>(frameCount));
         VideoEncoder encoder(*options.output, options.width, options.height, record.fps);
         const Progress progress(frames);
+        const double firstYaw = viewer.camera().yaw();
         for (int k = 0; k < frames; ++k) {
             if (k > 0) {
                 // Frame k is the state at k / F seconds, as `wait:` would leave it.
                 viewer.advanceTime(k / record.fps - (k - 1) / record.fps);
                 if (record.turntable) {
-                    viewer.turnCamera(360.0 / frames);
+                    // Each frame's angle from the first, not summed steps: no rounding drift.
+                    viewer.setCameraYaw(firstYaw + 360.0 * k / frames);
                 }
             }
             view.draw(viewer.buildFrame());

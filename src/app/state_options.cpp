@@ -213,7 +213,10 @@ std::string stateOptionsHelp() {
            "  --texture IMAGE     image for the textured modes\n"
            "  --keys \"T1 T2 ..\"   events replayed from the default state: key names (p 1 F2\n"
            "                      Left PgUp Home + -), drag:DX,DY, pan:DX,DY, wheel:N,\n"
-           "                      pick:X,Y, inspect:X,Y, wait:S\n";
+           "                      pick:X,Y, inspect:X,Y, wait:S\n"
+           "                      (inspect prints 'inspect: object I triangle T ...',\n"
+           "                      'inspect: axis X|Y|Z' over an axis line, or\n"
+           "                      'inspect: none')\n";
 }
 
 std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {

@@ -85,6 +85,7 @@ void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handl
 
 void ViewerWidget::setTexture(const RgbaImage& image) {
     pendingTexture_ = image;
+    viewer_.textureChanged();
     update();
 }
 

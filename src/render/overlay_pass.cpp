@@ -36,8 +36,10 @@ void OverlayPass::draw(int width, int height) {
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
-    // The framebuffer's alpha stays opaque, so a compositor never shows the desktop through.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    // Alpha composites "over" as the colour does: an opaque frame stays opaque (a compositor
+    // never shows the desktop through), and over a transparent background the panel keeps its
+    // own opacity, its colour premultiplied like the frame's anti-aliased edges.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     program_.use();
     program_.set("uOverlay", kOverlayUnit);
     program_.set("uBottom", height - top_ - imageHeight_);

@@ -6,6 +6,7 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec2.hpp>
 #include <unordered_map>
 #include <vector>
 
@@ -63,10 +64,10 @@ void stopCulling() {
     glFrontFace(GL_CCW);
 }
 
-// Maps the pixel (x, yFromBottom) of a width x height view onto a whole 1x1 viewport, as
-// gluPickMatrix does: the pick pass then draws only that pixel, and the clipper discards every
-// triangle outside it before rasterisation, where a scissor would let each reach triangle setup.
-// The pixel's centre stays the sample point, so the triangle found is the one drawn there.
+// Maps the pixel (x, yFromBottom) of a width x height view onto the whole clip volume, as
+// gluPickMatrix does. Only to choose the runs of triangles a pick draws (those whose box reaches
+// the pixel): the pick itself draws them with the frame's own matrices, so that they are
+// rasterised exactly as the pick buffer view draws them.
 glm::mat4 pixelWindow(int width, int height, int x, int yFromBottom) {
     const auto w = static_cast<float>(width);
     const auto h = static_cast<float>(height);
@@ -111,7 +112,10 @@ struct Renderer::State {
     Texture texture{checkerImage()};
     unsigned axesVao = 0;
     unsigned axesBuffer = 0;
+    // The ID pass's targets, the view's size, single-sampled, with the same depth buffer: the
+    // ids a pick reads, and the colours of the pick buffer view.
     std::unique_ptr<Framebuffer> pickTarget;
+    std::unique_ptr<Framebuffer> pickColourTarget;
     // Frames are drawn here and resolved into the caller's framebuffer, so the window and the
     // headless commands anti-alias alike whatever their own framebuffer is.
     std::unique_ptr<Framebuffer> multisampled;
@@ -348,22 +352,68 @@ struct Renderer::State {
         checkErrors(7);
     }
 
-    // The ID pass as the pick reads it, in the seed's colours: the same matrices, depth test and
-    // culling as Renderer::pick, no lighting, nothing else drawn. Ids run over the frame's items
-    // in order, so a single object's are its flattened triangle numbers.
-    void drawPickBuffer(const Frame& frame, const glm::mat4& viewProjection) {
-        pickColourProgram.use();
-        pickColourProgram.set("uViewProjection", viewProjection);
+    // `target`, made anew when the view's size changes.
+    static Framebuffer& sizedTarget(std::unique_ptr<Framebuffer>& target, Framebuffer::Kind kind,
+                                    int width, int height) {
+        if (!target || target->width() != width || target->height() != height) {
+            target.reset();
+            target = std::make_unique<Framebuffer>(kind, width, height);
+        }
+        return *target;
+    }
+
+    // The ID pass, the one pass both the pick and the pick buffer view (key b) draw: every
+    // item's triangles with the frame's matrices, depth test and culling, nothing else, into a
+    // single-sampled target of the view's size. Each fragment shader writes its own form of the
+    // id (pick.frag the item and triangle, pick_colour.frag the seed's colour of the frame's
+    // running triangle number); the rasterisation is the same, so the two agree on every pixel.
+    // With `pixel` (x, yFromBottom) set, only the runs of triangles whose box reaches that pixel
+    // are drawn: the others cannot cover it (the caller scissors to it).
+    void drawIds(const Frame& frame, ShaderProgram& program, int width, int height,
+                 const std::optional<glm::ivec2>& pixel) {
+        const glm::mat4 viewProjection = frame.projection * frame.view;
+        const glm::mat4 window =
+            pixel ? pixelWindow(width, height, pixel->x, pixel->y) : glm::mat4(1.0F);
+        program.use();
+        program.set("uViewProjection", viewProjection);
         std::uint64_t firstId = 0;
-        for (const DrawItem& item : frame.items) {
+        for (std::size_t i = 0; i < frame.items.size(); ++i) {
+            const DrawItem& item = frame.items[i];
             GpuMesh& gpu = gpuMesh(item.mesh);
-            pickColourProgram.set("uModel", item.model);
-            pickColourProgram.set("uFirstId", static_cast<unsigned>(firstId % kPickColourIdCount));
-            cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
-            gpu.drawTriangles();
-            firstId += gpu.triangleCount();
+            const auto triangles = static_cast<std::uint32_t>(gpu.triangleCount());
+            // The narrowed projection leaves nearly every triangle outside the clip volume, and
+            // llvmpipe would still shade all their vertices.
+            const std::vector<TriangleRange> ranges =
+                pixel ? rangesInClipVolume(gpu.pickChunks(*item.mesh),
+                                           window * viewProjection * item.model)
+                      : std::vector<TriangleRange>{TriangleRange{0, triangles}};
+            if (triangles != 0 && !ranges.empty()) {
+                program.set("uModel", item.model);
+                program.set("uItem", static_cast<unsigned>(i));
+                program.set("uFirstId", static_cast<unsigned>(firstId % kPickColourIdCount));
+                cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
+                gpu.bindTriangles();
+                for (const TriangleRange& range : ranges) {
+                    program.set("uFirstTriangle", range.first);
+                    gpu.drawTriangleRange(range);
+                }
+            }
+            firstId += triangles;
         }
         stopCulling();
+    }
+
+    // The pick buffer view: the ID pass in the seed's colours, copied into `framebuffer`. Ids run
+    // over the frame's items in order, so a single object's are its flattened triangle numbers.
+    void drawPickBuffer(const Frame& frame, int width, int height, unsigned framebuffer) {
+        Framebuffer& target =
+            sizedTarget(pickColourTarget, Framebuffer::Kind::Colour, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, target.id());
+        glClearColor(kNothingWhite, kNothingWhite, kNothingWhite, 1.0F);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        drawIds(frame, pickColourProgram, width, height, std::nullopt);
+        target.resolveInto(framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
         checkErrors(9);
     }
 
@@ -436,7 +486,7 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
 
     const glm::mat4 viewProjection = frame.projection * frame.view;
     if (frame.pickBuffer) {
-        s.drawPickBuffer(frame, viewProjection);
+        s.drawPickBuffer(frame, width, height, framebuffer);
     } else {
         s.drawScene(frame, viewProjection, width, height);
     }
@@ -483,45 +533,26 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
     if (x < 0 || y < 0 || x >= width || y >= height) {
         return std::nullopt;
     }
-    if (!s.pickTarget) {
-        s.pickTarget = std::make_unique<Framebuffer>(Framebuffer::Kind::PickIds, 1, 1);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, s.pickTarget->id());
-    glViewport(0, 0, 1, 1);
-    glDisable(GL_SCISSOR_TEST);
+    Framebuffer& target =
+        State::sizedTarget(s.pickTarget, Framebuffer::Kind::PickIds, width, height);
+    const int yFromBottom = height - 1 - y;
+    glBindFramebuffer(GL_FRAMEBUFFER, target.id());
+    glViewport(0, 0, width, height);
+    // Only the pixel is cleared and drawn: llvmpipe rasterises nothing outside the scissor.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, yFromBottom, 1, 1);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     const GLuint nothing[4] = {0, 0, 0, 0};
     glClearBufferuiv(GL_COLOR, 0, nothing);
+    glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
-    s.pickProgram.use();
-    const glm::mat4 pickViewProjection =
-        pixelWindow(width, height, x, height - 1 - y) * frame.projection * frame.view;
-    s.pickProgram.set("uViewProjection", pickViewProjection);
-    for (std::size_t i = 0; i < frame.items.size(); ++i) {
-        const DrawItem& item = frame.items[i];
-        GpuMesh& gpu = s.gpuMesh(item.mesh);
-        // The narrowed projection leaves nearly every triangle outside the clip volume, but
-        // llvmpipe would still shade all their vertices: runs whose box misses it are not drawn.
-        const std::vector<TriangleRange> ranges =
-            rangesInClipVolume(gpu.pickChunks(*item.mesh), pickViewProjection * item.model);
-        if (ranges.empty()) {
-            continue;
-        }
-        s.pickProgram.set("uModel", item.model);
-        s.pickProgram.set("uItem", static_cast<unsigned>(i));
-        cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
-        gpu.bindTriangles();
-        for (const TriangleRange& range : ranges) {
-            s.pickProgram.set("uFirstTriangle", range.first);
-            gpu.drawTriangleRange(range);
-        }
-    }
-    stopCulling();
+    s.drawIds(frame, s.pickProgram, width, height, glm::ivec2(x, yFromBottom));
+    glDisable(GL_SCISSOR_TEST);
     unsigned ids[2] = {0, 0};
-    s.pickTarget->readIds(0, 0, ids);
+    target.readIds(x, y, ids);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, restoreFramebuffer);
     s.checkErrors(4);

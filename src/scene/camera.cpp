@@ -62,10 +62,18 @@ std::optional<Span> rayThroughBox(const glm::dvec3& origin, const glm::dvec3& di
     return Span{enter, leave};
 }
 
+// The length of `v`, without the overflow of squaring components over 1e154.
+double lengthWithoutOverflow(const glm::dvec3& v) {
+    const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(largest > 0.0) || !std::isfinite(largest)) {
+        return largest;
+    }
+    return largest * glm::length(v / largest);
+}
+
 }  // namespace
 
 void Camera::orbit(double yawDegrees, double pitchDegrees) {
-    const double previous = distance_;
     // A turn too large to add (or not a number) leaves yaw where it is; pitch goes to its limit.
     if (std::isfinite(yawDegrees)) {
         yawDegrees_ = wrapDegrees(yawDegrees_ + wrapDegrees(yawDegrees));
@@ -75,7 +83,7 @@ void Camera::orbit(double yawDegrees, double pitchDegrees) {
             std::clamp(pitchDegrees_ + pitchDegrees, -static_cast<double>(kMaxPitchDegrees),
                        static_cast<double>(kMaxPitchDegrees));
     }
-    keepDistanceInLimits(previous);
+    placeEye();
 }
 
 void Camera::setAngles(double yawDegrees, double pitchDegrees) {
@@ -84,14 +92,23 @@ void Camera::setAngles(double yawDegrees, double pitchDegrees) {
     orbit(yawDegrees, pitchDegrees);
 }
 
+void Camera::setYaw(double yawDegrees) {
+    if (std::isfinite(yawDegrees)) {
+        yawDegrees_ = wrapDegrees(yawDegrees);
+    }
+    placeEye();
+}
+
 void Camera::dolly(double factor) {
     if (std::isnan(factor)) {
         return;
     }
-    const double previous = distance_;
-    // An underflowed factor (0) means "as close as allowed"; an overflowed one "as far".
-    distance_ = factor > 0.0 ? distance_ * factor : 0.0;
-    keepDistanceInLimits(previous);
+    // From where the eye is, not from the chosen distance: each step moves the view. An
+    // underflowed factor (0) means "as close as allowed"; an overflowed one "as far".
+    chosenDistance_ =
+        distanceWithinLimits(factor > 0.0 ? distance_ * factor : 0.0, inFrontOfBox(distance_));
+    chosenInFront_ = inFrontOfBox(chosenDistance_);
+    placeEye();
 }
 
 void Camera::pan(double dxPixels, double dyPixels, int viewHeight) {
@@ -99,57 +116,77 @@ void Camera::pan(double dxPixels, double dyPixels, int viewHeight) {
         return;
     }
     glide_.reset();
+    const double largest = std::max(std::abs(dxPixels), std::abs(dyPixels));
+    if (largest == 0.0) {
+        return;
+    }
     const double worldPerPixel = 2.0 * distance_ * halfFovTangent() / std::max(viewHeight, 1);
     const ViewAxes view = axes();
     // The scene follows the cursor, so the target moves the other way (screen y points down).
-    glm::dvec3 offset =
-        target_ - sceneCentre_ + (view.up * dyPixels - view.right * dxPixels) * worldPerPixel;
-    const double reach = glm::length(offset);
+    // The drag is split into a direction of length 1 to sqrt(2) and its size, so that neither
+    // overflows for any finite drag; a step too big for a double is as far as a pan goes.
+    const glm::dvec3 direction = view.up * (dyPixels / largest) - view.right * (dxPixels / largest);
     const double limit = kMaxDistanceFactor * sceneRadius_;
-    if (!(reach <= limit)) {
-        offset = std::isfinite(reach) && reach > 0.0
-                     ? offset * (limit / reach)
-                     : glm::normalize(view.up * dyPixels - view.right * dxPixels) * limit;
-    }
-    target_ = sceneCentre_ + offset;
-    keepDistanceInLimits(distance_);
-}
-
-void Camera::keepDistanceInLimits(double previous) {
-    const double closest = kMinDistanceFraction * sceneRadius_;
-    const double farthest = kMaxDistanceFactor * sceneRadius_;
-    double distance = std::clamp(distance_, closest, farthest);
-    if (box_) {
-        const std::optional<Span> span = rayThroughBox(target_, axes().back, *box_);
-        const double margin = kBoxMargin * sceneRadius_;
-        if (span && span->leave > 0.0) {
-            const double before = span->enter - margin;
-            const double after = span->leave + margin;
-            if (distance > before && distance < after) {
-                // Stay on the side of the box the eye was on: in front of it only when the
-                // target lies outside the box and the eye was between them.
-                distance = before > closest && previous <= before ? before : after;
-            }
+    const double step = largest * worldPerPixel;
+    glm::dvec3 offset = direction * (limit / glm::length(direction));
+    if (std::isfinite(step)) {
+        const glm::dvec3 moved = target_ - sceneCentre_ + direction * step;
+        const double reach = lengthWithoutOverflow(moved);
+        if (reach <= limit) {
+            offset = moved;
+        } else if (std::isfinite(reach)) {
+            offset = moved * (limit / reach);
         }
     }
-    distance_ = distance;
+    target_ = sceneCentre_ + offset;
+    placeEye();
+}
+
+std::optional<Camera::Blocked> Camera::blockedAlongView() const {
+    if (!box_) {
+        return std::nullopt;
+    }
+    const std::optional<Span> span = rayThroughBox(target_, axes().back, *box_);
+    if (!span || span->leave <= 0.0) {
+        return std::nullopt;
+    }
+    const double margin = kBoxMargin * sceneRadius_;
+    return Blocked{span->enter - margin, span->leave + margin};
+}
+
+bool Camera::inFrontOfBox(double distance) const {
+    const std::optional<Blocked> blocked = blockedAlongView();
+    return blocked && blocked->before > kMinDistanceFraction * sceneRadius_ &&
+           distance <= blocked->before;
+}
+
+double Camera::distanceWithinLimits(double chosen, bool inFront) const {
+    const double closest = kMinDistanceFraction * sceneRadius_;
+    const double farthest = kMaxDistanceFactor * sceneRadius_;
+    double distance = std::clamp(chosen, closest, farthest);
+    const std::optional<Blocked> blocked = blockedAlongView();
+    if (blocked && distance > blocked->before && distance < blocked->after) {
+        // In front of the box (between it and the target) only when the target lies outside
+        // the box and the distance was chosen there.
+        distance = inFront && blocked->before > closest ? blocked->before : blocked->after;
+    }
+    return distance;
+}
+
+void Camera::placeEye() {
+    distance_ = distanceWithinLimits(chosenDistance_, chosenInFront_);
 }
 
 double Camera::closestDistance() const {
     const double closest = kMinDistanceFraction * sceneRadius_;
-    if (!box_) {
-        return closest;
-    }
-    const std::optional<Span> span = rayThroughBox(target_, axes().back, *box_);
-    if (!span || span->leave <= 0.0) {
-        return closest;
-    }
-    return std::max(closest, span->leave + kBoxMargin * sceneRadius_);
+    const std::optional<Blocked> blocked = blockedAlongView();
+    return blocked ? std::max(closest, blocked->after) : closest;
 }
 
 void Camera::setTarget(const glm::vec3& target) {
     glide_.reset();
     target_ = target;
+    placeEye();
 }
 
 void Camera::glideTargetTo(const glm::vec3& goal, double seconds) {
@@ -168,12 +205,13 @@ void Camera::advance(double seconds) {
     if (glide_->elapsed >= glide_->duration) {
         target_ = glide_->to;
         glide_.reset();
-        return;
+    } else {
+        // Smoothstep: starts and stops without a jolt.
+        const double t = glide_->elapsed / glide_->duration;
+        const double eased = t * t * (3.0 - 2.0 * t);
+        target_ = glide_->from + (glide_->to - glide_->from) * eased;
     }
-    // Smoothstep: starts and stops without a jolt.
-    const double t = glide_->elapsed / glide_->duration;
-    const double eased = t * t * (3.0 - 2.0 * t);
-    target_ = glide_->from + (glide_->to - glide_->from) * eased;
+    placeEye();
 }
 
 void Camera::frame(const Bounds& bounds, double distance, const std::optional<glm::dvec3>& target) {
@@ -198,10 +236,11 @@ void Camera::frame(const Bounds& bounds, double distance, const std::optional<gl
         target && std::isfinite(target->x) && std::isfinite(target->y) && std::isfinite(target->z);
     target_ = finiteTarget ? *target : centre;
     sceneRadius_ = radius;
-    distance_ = distance > 0.0 && std::isfinite(distance)
-                    ? distance
-                    : radius / (kFallbackFill * halfFovTangent());
-    keepDistanceInLimits(distance_);
+    chosenInFront_ = false;
+    chosenDistance_ = distance > 0.0 && std::isfinite(distance)
+                          ? distance
+                          : radius / (kFallbackFill * halfFovTangent());
+    placeEye();
 }
 
 ViewAxes Camera::axes() const {

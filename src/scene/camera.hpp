@@ -23,6 +23,10 @@ struct ViewAxes {
 // is distance * tan(fovy / 2), so what lies at the target's depth keeps its size on screen when
 // the projection is switched, and zooming (changing the distance) works in both. The view is
 // always computed from the target (lookAt), so orbiting re-aims at it and never drifts.
+// The distance the eye is at is a function of the distance last chosen (by framing or a dolly),
+// the angles and the target alone: where the framed box would hold the eye it stands just
+// outside, and it comes back to the chosen distance where the box no longer does, so a full
+// turn gives back the view it started from at any zoom.
 // State is kept in double: a model at 1e19 or of size 1e-8 is framed as well as a unit cube.
 class Camera {
   public:
@@ -32,6 +36,8 @@ class Camera {
     // Turns by the given angles; yaw wraps, pitch stops at the limit (however large the turn).
     void orbit(double yawDegrees, double pitchDegrees);
     void setAngles(double yawDegrees, double pitchDegrees);
+    // Sets the yaw (wrapped), keeping the pitch, the target and the chosen distance.
+    void setYaw(double yawDegrees);
     // distance *= factor, within the limits: never into the framed box, never farther than
     // 200 scene radii. A factor too small (or zero) goes to the closest limit, too large to the
     // farthest.
@@ -56,6 +62,8 @@ class Camera {
 
     [[nodiscard]] glm::vec3 target() const { return glm::vec3(target_); }
     [[nodiscard]] float yawDegrees() const { return static_cast<float>(yawDegrees_); }
+    // The yaw as kept, unrounded (a turntable computes its angles from it).
+    [[nodiscard]] double yaw() const { return yawDegrees_; }
     [[nodiscard]] float pitchDegrees() const { return static_cast<float>(pitchDegrees_); }
     [[nodiscard]] float distance() const { return static_cast<float>(distance_); }
     [[nodiscard]] float sceneRadius() const { return static_cast<float>(sceneRadius_); }
@@ -75,15 +83,28 @@ class Camera {
         double elapsed;
     };
 
-    // Puts the distance back within the limits; `previous` tells on which side of the box the
-    // eye was when the target lies outside it.
-    void keepDistanceInLimits(double previous);
+    // The distances along the view ray, from the target, that would put the eye inside the
+    // framed box (with a margin): between `before` and `after`; none where the ray misses it.
+    struct Blocked {
+        double before;
+        double after;
+    };
+    [[nodiscard]] std::optional<Blocked> blockedAlongView() const;
+    // Whether an eye at `distance` is between the target and the box (the target outside it).
+    [[nodiscard]] bool inFrontOfBox(double distance) const;
+    // `chosen` within the limits at the present angles and target: never into the framed box;
+    // in front of it where `inFront` and the box leaves room, else behind it.
+    [[nodiscard]] double distanceWithinLimits(double chosen, bool inFront) const;
+    // The eye's distance from the chosen one, after any change of the angles or the target.
+    void placeEye();
 
     glm::dvec3 target_{0.0};
     std::optional<Glide> glide_;
     double yawDegrees_ = 35.0;
     double pitchDegrees_ = 25.0;
-    double distance_ = 6.0;
+    double chosenDistance_ = 6.0;  // what framing or the last dolly chose
+    bool chosenInFront_ = false;   // and whether it was chosen in front of the box
+    double distance_ = 6.0;        // where the eye is: chosenDistance_ within the limits
     double sceneRadius_ = 1.7320508;
     glm::dvec3 sceneCentre_{0.0};
     std::optional<Bounds> box_;  // the framed box the eye stays out of

@@ -28,6 +28,7 @@ struct DrawItem {
     // replaces the material's diffuse colour, while ambient, specular and shininess stay the
     // material's.
     bool litInOwnColour = false;
+    friend bool operator==(const DrawItem&, const DrawItem&) = default;
 };
 
 }  // namespace igstudio

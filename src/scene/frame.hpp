@@ -61,6 +61,7 @@ struct Layers {
     bool points = false;
     bool lines = false;
     bool fill = true;
+    friend bool operator==(const Layers&, const Layers&) = default;
 };
 
 // A picked triangle: the object's index in the n x n array (0 for a single object) and the
@@ -80,6 +81,7 @@ enum class NormalsView { Off, Face, Vertex };
 struct NodeAxes {
     glm::mat4 world{1.0F};
     std::optional<glm::vec3> dofColour;
+    friend bool operator==(const NodeAxes&, const NodeAxes&) = default;
 };
 
 // Everything the renderer needs to draw one frame; the scene builds it, the renderer only reads.
@@ -111,6 +113,12 @@ struct Frame {
     bool helpOverlay = false;
     // So is the inspect-a-pixel box (Viewer::inspectedPixel), where the renderer was given it.
     bool inspectionBox = false;
+    friend bool operator==(const Frame&, const Frame&) = default;
 };
+
+// Whether two frames draw the same picture under the overlays: every field but the help
+// overlay and the inspect-a-pixel box drawn over it, and the stand-ins of a still frame (which
+// draws its full meshes whether a stand-in is ready or not).
+[[nodiscard]] bool samePicture(const Frame& a, const Frame& b);
 
 }  // namespace igstudio

@@ -14,6 +14,7 @@ struct Light {
     glm::vec3 ambient{0.0F};
     glm::vec3 diffuse{1.0F};
     glm::vec3 specular{1.0F};
+    friend bool operator==(const Light&, const Light&) = default;
 };
 
 struct Material {
@@ -22,6 +23,7 @@ struct Material {
     glm::vec3 diffuse;
     glm::vec3 specular;
     float shininess;
+    friend bool operator==(const Material&, const Material&) = default;
 };
 
 inline constexpr int kMaterialCount = 3;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -232,11 +233,123 @@ const char* shadingWord(InspectedShading shading) {
     return "unlit";
 }
 
+// Where the rasteriser samples a pixel, from its bottom-left corner: the four samples of the
+// anti-aliased frame (the standard 4x pattern) and the centre, which a frame drawn without
+// anti-aliasing samples.
+constexpr glm::dvec2 kSamples[] = {
+    {0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}, {0.5, 0.5}};
+
+// Window coordinates (x, y from the bottom-left corner in pixels, z the depth in 0..1) of a
+// clip-space point in front of the eye.
+glm::dvec3 toWindow(const glm::dvec4& clip, int width, int height) {
+    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    return {(ndc.x + 1.0) * 0.5 * width, (ndc.y + 1.0) * 0.5 * height, (ndc.z + 1.0) * 0.5};
+}
+
+constexpr double kDepthTie = 1e-5;
+
+// The window depth of the picked triangle at a point of the window (x, y from the bottom-left
+// corner): depth is affine in window coordinates over a triangle, as the rasteriser
+// interpolates it. 1 (the far plane) where nothing is drawn.
+std::function<double(const glm::dvec2&)> surfaceDepthOf(const Frame& frame,
+                                                        const std::optional<PickHit>& hit,
+                                                        int width, int height) {
+    const auto background = [](const glm::dvec2&) { return 1.0; };
+    if (!frame.layers.fill || !hit || hit->item >= frame.items.size()) {
+        return background;
+    }
+    const DrawItem& item = frame.items[hit->item];
+    if (!item.mesh || hit->triangle >= item.mesh->triangleCount()) {
+        return background;
+    }
+    const glm::dmat4 clipFromObject =
+        glm::dmat4(frame.projection) * glm::dmat4(frame.view) * glm::dmat4(item.model);
+    glm::dvec3 corners[3];
+    for (int c = 0; c < 3; ++c) {
+        const glm::dvec4 clip =
+            clipFromObject *
+            glm::dvec4(glm::dvec3(item.mesh->positions[item.mesh->triangles[hit->triangle][c]]),
+                       1.0);
+        if (!(clip.w > 0.0)) {
+            return background;  // crossing the eye's plane: clipped, no one plane of depth
+        }
+        corners[c] = toWindow(clip, width, height);
+    }
+    const glm::dvec3 normal = glm::cross(corners[1] - corners[0], corners[2] - corners[0]);
+    if (normal.z == 0.0 || !std::isfinite(normal.z)) {
+        return background;
+    }
+    return [normal, origin = corners[0]](const glm::dvec2& point) {
+        return origin.z -
+               (normal.x * (point.x - origin.x) + normal.y * (point.y - origin.y)) / normal.z;
+    };
+}
+
+// The axis line drawn over pixel (x, y) (origin top-left), if any, in front of the surface
+// (`surfaceDepth` at a window point; 1 over the background): a line covers the pixel when it
+// covers one of its samples, and the depth test keeps those not behind the surface (the axes
+// are drawn after the fill, with LEQUAL). The last axis drawn wins.
+std::optional<int> axisOverPixel(const Frame& frame, double x, double y, int width, int height,
+                                 const std::function<double(const glm::dvec2&)>& surfaceDepth) {
+    if (!frame.axes || frame.pickBuffer) {
+        return std::nullopt;
+    }
+    const glm::dmat4 clipFromWorld = glm::dmat4(frame.projection) * glm::dmat4(frame.view);
+    const glm::dvec2 corner(std::floor(x), height - 1.0 - std::floor(y));
+    std::optional<int> covering;
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::dvec4 end(0.0, 0.0, 0.0, 1.0);
+        end[axis] = frame.axesLength;
+        glm::dvec4 a = clipFromWorld * glm::dvec4(0.0, 0.0, 0.0, 1.0);
+        glm::dvec4 b = clipFromWorld * end;
+        // Clipped to the near plane (z >= -w), as the rasteriser clips it.
+        const double da = a.z + a.w;
+        const double db = b.z + b.w;
+        if (da < 0.0 && db < 0.0) {
+            continue;
+        }
+        if (da < 0.0) {
+            a += (b - a) * (da / (da - db));
+        } else if (db < 0.0) {
+            b += (a - b) * (db / (db - da));
+        }
+        if (!(a.w > 0.0) || !(b.w > 0.0)) {
+            continue;
+        }
+        const glm::dvec3 from = toWindow(a, width, height);
+        const glm::dvec3 to = toWindow(b, width, height);
+        const glm::dvec2 along = glm::dvec2(to) - glm::dvec2(from);
+        if (!(std::max(std::abs(along.x), std::abs(along.y)) > 0.0) ||
+            !std::isfinite(along.x + along.y)) {
+            continue;
+        }
+        for (const glm::dvec2& sample : kSamples) {
+            // A one-pixel line covers the samples within half a pixel of the segment, between
+            // its ends.
+            const glm::dvec2 offset = corner + sample - glm::dvec2(from);
+            const double t = glm::dot(offset, along) / glm::dot(along, along);
+            const double across =
+                std::abs(offset.x * along.y - offset.y * along.x) / glm::length(along);
+            const double depth = from.z + t * (to.z - from.z);
+            // The depth buffer holds 24 bits: an axis lying in the surface ties with it, and
+            // LEQUAL lets it through.
+            if (t >= 0.0 && t <= 1.0 && across <= 0.5 &&
+                depth <= surfaceDepth(corner + sample) + kDepthTie) {
+                covering = axis;
+                break;
+            }
+        }
+    }
+    return covering;
+}
+
 }  // namespace
 
-std::optional<Inspection> inspectPixel(const Frame& frame, const std::optional<PickHit>& hit,
-                                       double x, double y, int width, int height) {
-    if (!hit || hit->item >= frame.items.size() || width <= 0 || height <= 0) {
+namespace {
+
+std::optional<Inspection> inspectSurface(const Frame& frame, const std::optional<PickHit>& hit,
+                                         double x, double y, int width, int height) {
+    if (!hit || hit->item >= frame.items.size()) {
         return std::nullopt;
     }
     const DrawItem& item = frame.items[hit->item];
@@ -269,11 +382,30 @@ std::optional<Inspection> inspectPixel(const Frame& frame, const std::optional<P
     return inspection;
 }
 
+}  // namespace
+
+std::optional<Inspection> inspectPixel(const Frame& frame, const std::optional<PickHit>& hit,
+                                       double x, double y, int width, int height) {
+    if (width <= 0 || height <= 0) {
+        return std::nullopt;
+    }
+    if (const std::optional<int> axis =
+            axisOverPixel(frame, x, y, width, height, surfaceDepthOf(frame, hit, width, height))) {
+        Inspection line;
+        line.axis = axis;
+        return line;
+    }
+    return inspectSurface(frame, hit, x, y, width, height);
+}
+
 std::string describeInspection(const std::optional<Inspection>& inspection) {
     if (!inspection) {
         return "inspect: none";
     }
     const Inspection& i = *inspection;
+    if (i.axis) {
+        return std::string("inspect: axis ") + "XYZ"[*i.axis];
+    }
     std::string line = "inspect: object " + std::to_string(i.object) + " triangle " +
                        std::to_string(i.triangle) + " point " + number(i.point.x) + " " +
                        number(i.point.y) + " " + number(i.point.z) + " normal " +

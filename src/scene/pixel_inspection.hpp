@@ -50,18 +50,23 @@ struct Inspection {
     // Whether the fill layer is drawn: with it off the pick still finds the triangle (as a
     // click inside a wireframe triangle picks it) but the pixel shows the background or lines.
     bool filled = true;
+    // The axis line (0 X, 1 Y, 2 Z) drawn over the pixel, in front of the surface the pick found
+    // (or over the background): the pixel shows the line, not the equation's colour, and the
+    // rest of the inspection is not made.
+    std::optional<int> axis;
 };
 
 // The inspection of pixel (x, y) (origin top-left; the pixel's centre is used) of a width x
 // height view of `frame`, where the pick pass found `hit`; none for a miss (or a triangle the
-// ray runs along).
+// ray runs along) unless an axis is drawn over the pixel.
 [[nodiscard]] std::optional<Inspection> inspectPixel(const Frame& frame,
                                                      const std::optional<PickHit>& hit, double x,
                                                      double y, int width, int height);
 
 // Its one line: "inspect: object I triangle T point X Y Z normal NX NY NZ phong light0 ambient
-// R,G,B diffuse R,G,B specular R,G,B light1 off total R,G,B", or "inspect: none". Colours in
-// 0..1, as the equation has them.
+// R,G,B diffuse R,G,B specular R,G,B light1 off total R,G,B", "inspect: axis X" (Y, Z) where an
+// axis line is drawn over the pixel, or "inspect: none". Colours in 0..1, as the equation has
+// them.
 [[nodiscard]] std::string describeInspection(const std::optional<Inspection>& inspection);
 
 }  // namespace igstudio

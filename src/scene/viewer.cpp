@@ -554,13 +554,11 @@ void Viewer::drag(double dx, double dy) {
     // Dragging right turns the scene right (the camera left); dragging down tilts it towards us.
     camera_.orbit(-dx * degreesPerPixel, dy * degreesPerPixel);
     atHome_ = false;
-    inspected_.reset();  // the box described a pixel of the view the mouse just moved
 }
 
 void Viewer::pan(double dx, double dy) {
     camera_.pan(dx, dy, viewportHeight_);
     atHome_ = false;
-    inspected_.reset();
 }
 
 void Viewer::wheel(double notches) {
@@ -568,7 +566,6 @@ void Viewer::wheel(double notches) {
     // closest and the farthest limit.
     camera_.dolly(std::pow(kDollyStep, notches));
     atHome_ = false;
-    inspected_.reset();
 }
 
 void Viewer::advanceTime(double seconds) {
@@ -602,6 +599,18 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
     }
 }
 
+void Viewer::setInspectedPixel(InspectedPixel inspected) {
+    inspected_ = std::move(inspected);
+    inspectedFrame_ = buildFrame();
+    inspectedWidth_ = viewportWidth_;
+    inspectedHeight_ = viewportHeight_;
+    inspectedTexture_ = textureVersion_;
+}
+
+std::optional<InspectedPixel> Viewer::inspectedPixel() const {
+    return buildFrame().inspectionBox ? inspected_ : std::nullopt;
+}
+
 void Viewer::setDofValue(int index, double value) {
     objects_->crane.dof(index).setValue(value);
 }
@@ -612,8 +621,12 @@ void Viewer::setDofSpeed(int index, double speed) {
 
 void Viewer::turnCamera(double yawDegrees) {
     if (std::isfinite(yawDegrees)) {
-        camera_.orbit(static_cast<float>(std::fmod(yawDegrees, 360.0)), 0.0F);
+        camera_.orbit(std::fmod(yawDegrees, 360.0), 0.0);
     }
+}
+
+void Viewer::setCameraYaw(double yawDegrees) {
+    camera_.setYaw(yawDegrees);
 }
 
 void Viewer::setViewportSize(int width, int height) {
@@ -674,7 +687,6 @@ Frame Viewer::buildFrame() const {
     frame.style = style_;
     frame.selection = selection_;
     frame.helpOverlay = help_;
-    frame.inspectionBox = inspected_.has_value();
     frame.normals = normals_;
     frame.pickBuffer = pickBuffer_;
 
@@ -729,6 +741,9 @@ Frame Viewer::buildFrame() const {
             frame.items.push_back(std::move(item));
         }
     }
+    frame.inspectionBox =
+        inspected_ && samePicture(frame, inspectedFrame_) && inspectedWidth_ == viewportWidth_ &&
+        inspectedHeight_ == viewportHeight_ && inspectedTexture_ == textureVersion_;
     return frame;
 }
 

@@ -63,10 +63,16 @@ class Viewer {
     void wheel(double notches);
     void advanceTime(double seconds);
     void applyPick(const std::optional<PickHit>& hit, const Frame& pickedFrame);
-    // The last inspection, shown in a box over the view until the next inspection, a pick, a
-    // camera moved with the mouse (drag, pan, wheel) or Escape (HideInspection).
-    void setInspectedPixel(InspectedPixel inspected) { inspected_ = std::move(inspected); }
-    [[nodiscard]] const std::optional<InspectedPixel>& inspectedPixel() const { return inspected_; }
+    // The last inspection, made on the picture the view shows now. It is shown in a box over the
+    // view while the view shows that picture (samePicture, at the same view size and texture):
+    // whatever changes what is drawn, by a key, the mouse, the panel, time or a file opened,
+    // hides it, without a list of the changes to forget one from. The next inspection replaces
+    // it; a pick and Escape (HideInspection) drop it.
+    void setInspectedPixel(InspectedPixel inspected);
+    // The inspection while the view shows what it described; none otherwise.
+    [[nodiscard]] std::optional<InspectedPixel> inspectedPixel() const;
+    // The texture the renderer draws (it holds the image) is another from now on.
+    void textureChanged() { ++textureVersion_; }
     void setViewportSize(int width, int height);
     // Sets the hierarchical model's DOF `index` (0-based) to a value or speed, kept within its
     // limits as the keys keep it (see Dof). An index out of range throws std::out_of_range.
@@ -102,6 +108,9 @@ class Viewer {
     void setUpAxis(UpAxis axis);
     // Turns the camera about the up axis (a turntable's step), keeping its target and distance.
     void turnCamera(double yawDegrees);
+    // Sets the camera's yaw, keeping the rest: a turntable's frame k is at its first frame's
+    // yaw + 360 k / frames, so frames at the same angle are the same frame.
+    void setCameraYaw(double yawDegrees);
     [[nodiscard]] bool animating() const { return animating_; }
     // Whether time changes what is shown (animation on, or the camera gliding to a new target):
     // the window keeps its clock and redraws running while this holds.
@@ -187,6 +196,12 @@ class Viewer {
     Camera camera_;
     std::optional<Selection> selection_;
     std::optional<InspectedPixel> inspected_;
+    // The picture the inspection described: the frame, the view's size and the texture.
+    Frame inspectedFrame_;
+    int inspectedWidth_ = 0;
+    int inspectedHeight_ = 0;
+    std::uint64_t inspectedTexture_ = 0;
+    std::uint64_t textureVersion_ = 0;
     int viewportWidth_ = 800;
     int viewportHeight_ = 600;
 };

@@ -236,7 +236,7 @@ class ViewerRobustnessTest : public WindowTest {
                         // Inspect a pixel: a line that names a triangle or none, all finite.
                         QTest::mouseClick(view(), Qt::RightButton, Qt::ControlModifier, anywhere());
                         QVERIFY(viewer().inspectedPixel().has_value());
-                        const std::string& line = viewer().inspectedPixel()->line;
+                        const std::string line = viewer().inspectedPixel()->line;
                         QVERIFY2(line.starts_with("inspect: ") &&
                                      line.find("nan") == std::string::npos &&
                                      line.find("inf") == std::string::npos,

@@ -65,6 +65,51 @@ TEST_F(Overlay, HDrawsTheOverlayImageOverTheFrameAndASecondHRemovesIt) {
     EXPECT_EQ(differingPixels(plain, drawWith(renderer, viewer)), 0);
 }
 
+TEST_F(Overlay, OverATransparentBackgroundBothPanelsKeepTheirOwnOpacity) {
+    // Issue 32, item 1: the help overlay and the inspect-a-pixel box were as transparent as the
+    // background under them (alpha 0), so only the text crossing the model showed. Every pixel's
+    // alpha is the panel's over the frame's: a + (1 - a) * under.
+    const RgbaImage help = testOverlay(kWidth, kHeight);
+    const RgbaImage box = testOverlay(60, 40);
+    const int boxLeft = 30;
+    const int boxTop = 15;
+    Renderer renderer;
+    renderer.setOverlay(help);
+    renderer.setInspectionBox(box, boxLeft, boxTop);
+    Viewer viewer;
+    viewer.setViewportSize(kWidth, kHeight);
+    viewer.setAxesVisible(false);
+    viewer.setTransparentBackground(true);
+    const auto drawFrame = [&](bool helpShown, bool boxShown) {
+        Frame frame = viewer.buildFrame();
+        frame.helpOverlay = helpShown;
+        frame.inspectionBox = boxShown;
+        Framebuffer target(Framebuffer::Kind::Colour, kWidth, kHeight);
+        renderer.render(frame, kWidth, kHeight, target.id());
+        return target.readColour();
+    };
+    const RgbaImage plain = drawFrame(false, false);
+    int overBackground = 0;
+    for (const bool helpShown : {true, false}) {
+        const RgbaImage shown = drawFrame(helpShown, !helpShown);
+        const RgbaImage& panel = helpShown ? help : box;
+        const int left = helpShown ? 0 : boxLeft;
+        const int top = helpShown ? 0 : boxTop;
+        for (int y = 0; y < panel.height; ++y) {
+            for (int x = 0; x < panel.width; ++x) {
+                const int a = panel.at(x, y)[3];
+                const int under = plain.at(left + x, top + y)[3];
+                overBackground += a > 0 && under == 0 ? 1 : 0;
+                EXPECT_NEAR(shown.at(left + x, top + y)[3], a + (255 - a) * under / 255, 1)
+                    << helpShown << " " << x << "," << y;
+            }
+        }
+        // The opaque red block keeps its colour.
+        EXPECT_EQ(shown.at(left + 2, top + 2)[0], 255) << helpShown;
+    }
+    EXPECT_GT(overBackground, 0);
+}
+
 TEST_F(Overlay, ASmallerImageHangsFromTheTopEdge) {
     Renderer renderer;
     renderer.setOverlay(testOverlay(kWidth / 2, kHeight / 3));

@@ -37,6 +37,8 @@ Frame frameFrom(const glm::vec3& eye, FillStyle style) {
     frame.view = glm::lookAt(eye, glm::vec3(0.0F), glm::vec3(0, 1, 0));
     frame.projection = glm::perspective(glm::radians(45.0F), 1.0F, 0.1F, 100.0F);
     frame.style = style;
+    // The axes start at the origin, the inspected point: the pixel would show them.
+    frame.axes = false;
     frame.lights[0].enabled = true;
     frame.lights[0].position = glm::vec4(0.0F, 0.6F, 0.8F, 0.0F);
     frame.lights[0].ambient = glm::vec3(0.1F);
