@@ -17,9 +17,18 @@ namespace igstudio {
 
 void saveImage(const QImage& image, const std::string& file) {
     const QByteArray format = QFileInfo(QString::fromStdString(file)).suffix().toLower().toLatin1();
-    if (!QImageWriter::supportedImageFormats().contains(format)) {
-        throw LoadError(file + ": cannot write: '." + format.toStdString() +
-                        "' is not an image format igstudio can write (use .png)");
+    const QList<QByteArray> formats = QImageWriter::supportedImageFormats();
+    if (!formats.contains(format)) {
+        std::string known;
+        for (const QByteArray& each : formats) {
+            known += (known.empty() ? "." : ", .") + each.toStdString();
+        }
+        throw LoadError(file + ": cannot write: " +
+                        (format.isEmpty() ? std::string("the name has no suffix to say the image "
+                                                        "format")
+                                          : "'." + format.toStdString() +
+                                                "' is not an image format igstudio writes") +
+                        "; it writes " + known + " (.png keeps every pixel exactly)");
     }
     // Encoded in memory, then written by the one atomic writer: QSaveFile was tried and
     // committed a truncated PNG under a file size limit (QImageWriter misses the short write).

@@ -23,7 +23,10 @@ constexpr const char* kUsage =
     "Draws the state's animation off-screen (no window, no X server), the clock advancing 1/F\n"
     "a frame, into OUT.mp4 (H.264), OUT.webm (VP9), OUT.gif (looping) or a PNG sequence\n"
     "(OUT holds %d or %0Nd, e.g. frames-%04d.png; frame 0 is the state itself). Videos are\n"
-    "encoded by the ffmpeg program.\n"
+    "encoded by the ffmpeg program. An MP4 of an odd width or height gets one more column or\n"
+    "row repeating the last (H.264 needs even sides): --size 321x241 gives 322x242. A GIF\n"
+    "plays at most 50 frames a second (its delays are hundredths, and players show 10 ms as\n"
+    "100 ms): above that it is written at 50, lasting --seconds all the same.\n"
     "  --seconds S         length (default 4)\n"
     "  --fps F             frames a second (default 25)\n"
     "  --turntable         the camera turns 360 degrees about the up axis over the recording\n";
@@ -135,7 +138,7 @@ int runRecordCommand(const std::vector<std::string>& args) {
         HeadlessView view(options);
         Viewer& viewer = view.viewer();
         const int frames = std::max(1, static_cast<int>(frameCount));
-        VideoEncoder encoder(*options.output, options.width, options.height, record.fps);
+        VideoEncoder encoder(*options.output, options.width, options.height, record.fps, frames);
         const Progress progress(frames);
         for (int k = 0; k < frames; ++k) {
             if (k > 0) {

@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -94,33 +96,59 @@ class IgnoredSigpipe {
     struct sigaction previous_ {};
 };
 
-std::vector<std::string> encoderArguments(VideoFormat format) {
+// GIF delays are whole hundredths of a second, and browsers play a 10 ms delay as 100 ms:
+// faster recordings are written at 50 frames a second, 20 ms each.
+constexpr double kFastestGifRate = 50.0;
+
+// The delay after the last of `frames` GIF frames at `fps`, in hundredths: ffmpeg rounds the
+// time of every other frame to the nearest hundredth, and this makes the total the same
+// rounding of frames / fps (ffmpeg's own, the last frame's duration rounded, was 10 ms off).
+int finalGifDelay(int frames, double fps) {
+    if (fps > kFastestGifRate) {
+        return static_cast<int>(100.0 / kFastestGifRate);
+    }
+    const auto at = [fps](int frame) { return std::lround(frame * 100.0 / fps); };
+    return static_cast<int>(std::max(1L, at(frames) - at(frames - 1)));
+}
+
+std::vector<std::string> encoderArguments(VideoFormat format, double fps, int frames) {
     switch (format) {
         case VideoFormat::Mp4:
-            // yuv420p plays everywhere and needs even sides.
-            return {"-vf",       "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                    "-c:v",      "libx264",
-                    "-preset",   "medium",
-                    "-crf",      "18",
-                    "-pix_fmt",  "yuv420p",
-                    "-movflags", "+faststart",
-                    "-f",        "mp4"};
+            // yuv420p plays everywhere; its sides are even (addFrame pads odd ones).
+            return {"-c:v",     "libx264", "-preset",   "medium",     "-crf", "18",
+                    "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f",   "mp4"};
         case VideoFormat::Webm:
             return {"-c:v",      "libvpx-vp9", "-b:v",      "0",   "-crf",    "32",
                     "-deadline", "good",       "-cpu-used", "4",   "-row-mt", "1",
                     "-pix_fmt",  "yuv420p",    "-f",        "webm"};
-        case VideoFormat::Gif:
+        case VideoFormat::Gif: {
             // One palette made from the whole clip, then used for every frame; loops forever.
+            const std::string resample =
+                fps > kFastestGifRate
+                    ? "fps=" + std::to_string(static_cast<int>(kFastestGifRate)) + ","
+                    : std::string();
+            const std::string graph =
+                "[0:v]" + resample +
+                "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse";
             return {"-filter_complex",
-                    "[0:v]split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse",
+                    graph,
                     "-loop",
                     "0",
+                    "-final_delay",
+                    std::to_string(finalGifDelay(frames, fps)),
                     "-f",
                     "gif"};
+        }
         case VideoFormat::PngSequence:
             break;
     }
     return {};
+}
+
+// H.264 in yuv420p has even sides: one more column or row, a copy of the last (the
+// background wherever nothing is drawn at the edge), rather than black.
+int evenSide(VideoFormat format, int side) {
+    return format == VideoFormat::Mp4 && side % 2 == 1 ? side + 1 : side;
 }
 
 }  // namespace
@@ -157,8 +185,9 @@ std::string sequenceFrameName(const std::string& pattern, int index) {
            pattern.substr(conversion->at + conversion->length);
 }
 
-VideoEncoder::VideoEncoder(std::string output, int width, int height, double fps)
-    : output_(std::move(output)), width_(width), height_(height), fps_(fps) {
+VideoEncoder::VideoEncoder(std::string output, int width, int height, double fps,
+                           std::optional<int> frames)
+    : output_(std::move(output)), width_(width), height_(height), fps_(fps), expected_(frames) {
     const std::optional<VideoFormat> format = videoFormatOf(output_);
     if (!format) {
         throw LoadError(output_ +
@@ -195,14 +224,15 @@ void VideoEncoder::startFfmpeg() {
         close(logFile);
         throw LoadError(output_ + ": cannot write: " + std::strerror(errno));
     }
-    const std::string size = std::to_string(width_) + "x" + std::to_string(height_);
+    const std::string size = std::to_string(evenSide(format_, width_)) + "x" +
+                             std::to_string(evenSide(format_, height_));
     std::ostringstream rate;
     rate << fps_;
     std::vector<std::string> words = {"ffmpeg",     "-nostdin", "-hide_banner", "-loglevel",
                                       "error",      "-y",       "-f",           "rawvideo",
                                       "-pix_fmt",   "rgba",     "-s",           size,
                                       "-framerate", rate.str(), "-i",           "-"};
-    for (std::string& word : encoderArguments(format_)) {
+    for (std::string& word : encoderArguments(format_, fps_, expected_.value_or(1))) {
         words.push_back(std::move(word));
     }
     words.push_back(partial_);
@@ -249,8 +279,9 @@ void VideoEncoder::addFrame(const RgbaImage& frame) {
         return;
     }
     const IgnoredSigpipe quiet;
-    const auto* bytes = frame.pixels.data();
-    std::size_t left = frame.pixels.size();
+    const RgbaImage& sent = padded(frame);
+    const auto* bytes = sent.pixels.data();
+    std::size_t left = sent.pixels.size();
     while (left > 0) {
         const ssize_t written = write(pipe_, bytes, left);
         if (written < 0 && errno == EINTR) {
@@ -270,6 +301,27 @@ void VideoEncoder::addFrame(const RgbaImage& frame) {
         left -= static_cast<std::size_t>(written);
     }
     ++frames_;
+}
+
+const RgbaImage& VideoEncoder::padded(const RgbaImage& frame) {
+    const int width = evenSide(format_, width_);
+    const int height = evenSide(format_, height_);
+    if (width == width_ && height == height_) {
+        return frame;
+    }
+    padded_.width = width;
+    padded_.height = height;
+    padded_.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4U);
+    const std::size_t row = static_cast<std::size_t>(width_) * 4U;
+    const std::size_t paddedRow = static_cast<std::size_t>(width) * 4U;
+    for (int y = 0; y < height; ++y) {
+        std::uint8_t* to = padded_.pixels.data() + static_cast<std::size_t>(y) * paddedRow;
+        std::memcpy(to, frame.at(0, std::min(y, height_ - 1)), row);
+        if (width > width_) {
+            std::memcpy(to + row, to + row - 4, 4);
+        }
+    }
+    return padded_;
 }
 
 void VideoEncoder::finish() {

@@ -21,9 +21,14 @@ enum class VideoFormat { Mp4, Webm, Gif, PngSequence };
 // temporary images) or as PNG files. A video goes to a temporary file beside the output and
 // is renamed over it only once ffmpeg has finished it, so a failed recording leaves an
 // existing file as it was. Errors throw LoadError naming the output and the reason.
+// An MP4 of an odd width or height gets one more column or row repeating the last (H.264 in
+// yuv420p has even sides). A GIF over 50 frames a second is written at 50 (its delays are
+// hundredths, and players show 10 ms as 100 ms); `frames`, the count to come when known,
+// makes a GIF's length the nearest hundredth to frames / fps.
 class VideoEncoder {
   public:
-    VideoEncoder(std::string output, int width, int height, double fps);
+    VideoEncoder(std::string output, int width, int height, double fps,
+                 std::optional<int> frames = std::nullopt);
     ~VideoEncoder();  // without finish(): stops ffmpeg and removes the unfinished file
     VideoEncoder(const VideoEncoder&) = delete;
     VideoEncoder& operator=(const VideoEncoder&) = delete;
@@ -38,6 +43,8 @@ class VideoEncoder {
   private:
     void startFfmpeg();
     void abandon();
+    // `frame`, or a copy with the sides the format needs.
+    const RgbaImage& padded(const RgbaImage& frame);
 
     std::string output_;
     std::string partial_;
@@ -46,6 +53,8 @@ class VideoEncoder {
     int width_;
     int height_;
     double fps_;
+    std::optional<int> expected_;
+    RgbaImage padded_;
     int frames_ = 0;
     int pipe_ = -1;
     int pid_ = -1;

@@ -173,6 +173,15 @@ TEST_F(CliTest, EmptyOutputsUnknownSuffixesAndMisspeltOptionsAreUsageErrors) {
             << name;
         EXPECT_FALSE(std::filesystem::exists(path(name))) << name;
     }
+    // render names the file and the image formats it writes, with or without a suffix.
+    for (const std::string name : {"out", "out.xyz"}) {
+        EXPECT_TRUE(failedWith(igstudio({"render", "--size", "8x8", "-o", path(name)}), 1,
+                               {path(name), "it writes ", ".png", ".jpg", ".bmp"}))
+            << name;
+        EXPECT_FALSE(std::filesystem::exists(path(name))) << name;
+    }
+    EXPECT_TRUE(failedWith(igstudio({"render", "--size", "8x8", "-o", path("out")}), 1,
+                           {"the name has no suffix"}));
     const ProcessResult upper = igstudio({"export", "-o", path("OUT.PLY")});
     EXPECT_TRUE(upper.exited && upper.exitCode == 0) << upper.err;
     for (const std::string option : {"--versio", "-v", "--frobnicate"}) {

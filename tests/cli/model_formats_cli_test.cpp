@@ -1,6 +1,7 @@
 // The model formats as a user meets them: --model with each format, the texture an OBJ names,
 // export by suffix, and bad files of each format (exit 1, a located message).
 #include <QImage>
+#include <filesystem>
 
 #include "../common/differing_pixels.hpp"
 #include "cli_fixture.hpp"
@@ -97,6 +98,26 @@ TEST_F(ModelFormatsCli, ExportWritesTheFormatItsSuffixNames) {
     EXPECT_NE(info.out.find("type: STL\nformat: binary_little_endian\n"), std::string::npos);
     const ProcessResult bad = igstudio({"export", "--model", kAnt, "-o", path("ant.fbx")});
     EXPECT_TRUE(failedWith(bad, 2, {"ant.fbx", "(known: .ply, .obj, .stl)"}));
+}
+
+// A point cloud exports to OBJ as `v` lines that read back as the same cloud; an STL, which
+// holds only triangles, is refused and no file is made.
+TEST_F(ModelFormatsCli, PointCloudsExportToObjAndAreRefusedByStl) {
+    const std::string cloud = write("cloud.ply",
+                                    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                                    "property float y\nproperty float z\nend_header\n"
+                                    "0 0 0\n1 0 0\n0 2 0\n0 0 3\n");
+    const std::string obj = path("cloud.obj");
+    const ProcessResult exported = igstudio({"export", "--model", cloud, "--keys", "6", "-o", obj});
+    ASSERT_EQ(exported.exitCode, 0) << exported.err;
+    const ProcessResult info = igstudio({"info", obj});
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_NE(info.out.find("vertices: 4\n"), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find("triangles: 0\n"), std::string::npos) << info.out;
+    const std::string stl = path("cloud.stl");
+    EXPECT_TRUE(failedWith(igstudio({"export", "--model", cloud, "--keys", "6", "-o", stl}), 1,
+                           {stl, "holds only triangles", "4 vertices", ".ply or .obj"}));
+    EXPECT_FALSE(std::filesystem::exists(stl));
 }
 
 TEST_F(ModelFormatsCli, BadFilesExitOneNamingTheLineByteOrJsonPosition) {

@@ -1,6 +1,8 @@
 // `igstudio record`, backgrounds and f3d's spellings, checked on the files they write: frame
 // counts and sizes from ffprobe, pixels from the frames.
 #include <QImage>
+#include <QImageReader>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -119,15 +121,60 @@ TEST_F(Record, EachVideoFormatHasItsFramesSizeAndChangingContent) {
     }
 }
 
-TEST_F(Record, OddSizesStillMakeAPlayableMp4) {
+// H.264 in yuv420p has even sides: the extra column and row repeat the last ones, the
+// background here, not black.
+TEST_F(Record, OddSizesMakeAPlayableMp4PaddedWithItsOwnEdge) {
     const std::string out = path("odd.mp4");
     const ProcessResult run =
         igstudio({"record", "--size", "161x121", "--seconds", "0.2", "--fps", "10", "-o", out});
     ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
     const VideoFacts facts = probe(out);
     EXPECT_EQ(facts.frames, 2);
-    EXPECT_EQ(facts.width % 2, 0);
-    EXPECT_EQ(facts.height % 2, 0);
+    EXPECT_EQ(facts.width, 162);
+    EXPECT_EQ(facts.height, 122);
+    const QImage frame = videoFrame(out, 0, path("odd-frame.png"));
+    ASSERT_EQ(frame.size(), QSize(162, 122));
+    const auto near = [](QRgb a, QRgb b) {
+        return std::abs(qRed(a) - qRed(b)) <= 6 && std::abs(qGreen(a) - qGreen(b)) <= 6 &&
+               std::abs(qBlue(a) - qBlue(b)) <= 6;
+    };
+    for (const int y : {0, 60, 120}) {
+        EXPECT_TRUE(near(frame.pixel(161, y), frame.pixel(160, y))) << y;
+        EXPECT_GT(qGray(frame.pixel(161, y)), 200) << y;  // the light grey background
+    }
+    for (const int x : {0, 80, 160}) {
+        EXPECT_TRUE(near(frame.pixel(x, 121), frame.pixel(x, 120))) << x;
+        EXPECT_GT(qGray(frame.pixel(x, 121)), 200) << x;
+    }
+}
+
+// GIF delays are hundredths of a second and players show 10 ms as 100 ms: every rate gives
+// delays of 20 ms or more that add up to the recording's length, frames over 50 a second
+// resampled to 50.
+TEST_F(Record, GifsLastTheirSecondsAtEveryFrameRate) {
+    for (const int fps : {240, 100, 60, 50, 30, 25, 7}) {
+        SCOPED_TRACE(fps);
+        const std::string out = path("rate.gif");
+        const ProcessResult run =
+            igstudio({"record", "--size", "48x36", "--keys", "7 a", "--seconds", "1", "--fps",
+                      std::to_string(fps), "-o", out});
+        ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+        QImageReader reader(QString::fromStdString(out));
+        int frames = 0;
+        int total = 0;
+        int shortest = 1000;
+        while (reader.canRead() && frames < 1000) {
+            if (reader.read().isNull()) {
+                break;
+            }
+            ++frames;
+            total += reader.nextImageDelay();
+            shortest = std::min(shortest, reader.nextImageDelay());
+        }
+        EXPECT_EQ(frames, std::min(fps, 50));
+        EXPECT_EQ(total, 1000);
+        EXPECT_GE(shortest, 20);
+    }
 }
 
 // Frame k of a recording is the state `render --keys "... wait:k/F"` draws.

@@ -149,6 +149,12 @@ void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asc
     } else if (suffix == ".obj") {
         writeFileThrough(file, [&](std::ostream& out) { writeObj(mesh, out); });
     } else if (suffix == ".stl") {
+        if (mesh.triangles.empty()) {
+            // An empty STL would load as nothing, not as the points it was meant to keep.
+            throw LoadError(file.string() + ": cannot export: an STL holds only triangles and " +
+                            "this mesh has none (" + std::to_string(mesh.vertexCount()) +
+                            " vertices, a point cloud): export it as .ply or .obj");
+        }
         writeFileThrough(file, [&](std::ostream& out) { writeStl(mesh, out); });
     } else {
         throw LoadError(file.string() + ": cannot export to '" + suffix +

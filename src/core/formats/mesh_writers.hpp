@@ -22,8 +22,8 @@ void writeFileThrough(const std::filesystem::path& file,
                       const std::function<void(std::ostream&)>& write);
 
 // Writes `mesh` in the format `file`'s suffix names: .ply (binary little endian, or ascii when
-// `asciiPly`), .obj or .stl. Throws LoadError for any other suffix or a file that cannot be
-// written.
+// `asciiPly`), .obj or .stl. Throws LoadError for any other suffix, an STL of a mesh without
+// triangles (before the file is touched) or a file that cannot be written.
 void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asciiPly);
 
 }  // namespace igstudio

@@ -262,6 +262,36 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
             }
         }
     }
+    // Vertices no face uses are kept, after the others, as a PLY's are: a file of `v` lines
+    // alone is a point cloud, and a mesh's box and framing are those of all its vertices. A
+    // `vn` or `vt` at a vertex's own index goes with it (as igstudio writes them).
+    const bool noCorners = cornerCount == 0;
+    const bool withNormals = noCorners ? normalCount >= positionCount : allNormals;
+    const bool withTexcoords = noCorners ? texcoordCount >= positionCount : anyTexcoords;
+    for (std::size_t p = 0; p < positionCount; ++p) {
+        if (firstVertex[p] != kNone) {
+            continue;
+        }
+        mesh.positions.emplace_back(attrib.vertices[3 * p], attrib.vertices[3 * p + 1],
+                                    attrib.vertices[3 * p + 2]);
+        if (withNormals) {
+            mesh.normals.push_back(p < normalCount
+                                       ? glm::vec3(attrib.normals[3 * p], attrib.normals[3 * p + 1],
+                                                   attrib.normals[3 * p + 2])
+                                       : glm::vec3(0.0F));
+        }
+        if (withTexcoords) {
+            mesh.texcoords.push_back(
+                p < texcoordCount ? glm::vec2(attrib.texcoords[2 * p], attrib.texcoords[2 * p + 1])
+                                  : glm::vec2(0.0F));
+        }
+        if (vertexColors) {
+            mesh.colors.emplace_back(attrib.colors[3 * p], attrib.colors[3 * p + 1],
+                                     attrib.colors[3 * p + 2], 1.0F);
+        } else if (kdColors) {
+            mesh.colors.emplace_back(1.0F);
+        }
+    }
     result.faceCount = face;
     if (outOfRange > 0) {
         result.warnings.push_back(source + ": dropped " + std::to_string(outOfRange) +
