@@ -12,13 +12,12 @@ add_executable(geometry_bench geometry_bench.cpp)
 target_link_libraries(geometry_bench PRIVATE igstudio_bench_meshes benchmark::benchmark)
 
 # `igstudio info` without Qt, so core-only builds can time loading as a whole process.
-add_executable(ply_info ply_info_main.cpp ${PROJECT_SOURCE_DIR}/src/app/info_command.cpp)
-target_link_libraries(ply_info PRIVATE igstudio_core)
+add_executable(ply_info ply_info_main.cpp)
+target_link_libraries(ply_info PRIVATE igstudio_info)
 
 # Peak memory of the viewer's load path, in a process of its own.
-add_executable(ply_peak_memory ply_peak_memory.cpp
-                               ${PROJECT_SOURCE_DIR}/src/app/model_loading.cpp)
-target_link_libraries(ply_peak_memory PRIVATE igstudio_bench_meshes)
+add_executable(ply_peak_memory ply_peak_memory.cpp)
+target_link_libraries(ply_peak_memory PRIVATE igstudio_bench_meshes igstudio_app_model_loading)
 
 if(NOT IGSTUDIO_CORE_ONLY)
   add_executable(render_bench render_bench.cpp)

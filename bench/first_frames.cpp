@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/model_loading.hpp"
+#include "app/io/model_loading.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/render_sync.hpp"

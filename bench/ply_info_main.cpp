@@ -1,7 +1,7 @@
 #include <string>
 #include <vector>
 
-#include "app/info_command.hpp"
+#include "app/launcher/info_command.hpp"
 
 int main(int argc, char** argv) {
     return igstudio::runInfoCommand(std::vector<std::string>(argv + 1, argv + argc));

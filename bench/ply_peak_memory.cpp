@@ -10,7 +10,7 @@
 #include <iostream>
 #include <string>
 
-#include "app/model_loading.hpp"
+#include "app/io/model_loading.hpp"
 #include "bench_meshes.hpp"
 #include "core/load_error.hpp"
 #include "core/ply/ply_writer.hpp"

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "app/main_window.hpp"
-#include "app/model_loading.hpp"
-#include "app/viewer_app.hpp"
-#include "app/viewer_widget.hpp"
+#include "app/io/model_loading.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/viewer_app.hpp"
+#include "app/window/viewer_widget.hpp"
 
 int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();

@@ -1,8 +1,8 @@
 // The igstudio program is a launcher: `info`, `--help` and `--version` run without loading Qt
-// or OpenGL; every other command loads the igstudio-app module (src/app/app_module.hpp).
+// or OpenGL; every other command loads the igstudio-app module (src/app/launcher/app_module.hpp).
 #include <filesystem>
 
-#include "app/huge_page_malloc.hpp"
+#include "app/launcher/huge_page_malloc.hpp"
 #include "cli_fixture.hpp"
 
 namespace igstudio::cli {

@@ -6,7 +6,7 @@ target_compile_definitions(core_tests PRIVATE
   IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 # `igstudio info` is plain C++ on core: tested here so that core-only builds cover it too.
-target_sources(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/app/info_command.cpp)
+target_link_libraries(core_tests PRIVATE igstudio_info)
 # Tests of big files use the benchmarks' generated meshes (plain C++ on core).
 target_sources(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/bench_meshes.cpp)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)

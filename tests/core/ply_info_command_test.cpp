@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "app/info_command.hpp"
+#include "app/launcher/info_command.hpp"
 
 namespace igstudio {
 namespace {

@@ -19,10 +19,10 @@
 #include <random>
 
 #include "../common/differing_pixels.hpp"
-#include "app/main_window.hpp"
-#include "app/settings_format.hpp"
-#include "app/settings_keys.hpp"
-#include "app/viewer_widget.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/settings_format.hpp"
+#include "app/window/settings_keys.hpp"
+#include "app/window/viewer_widget.hpp"
 #include "window_test.hpp"
 
 namespace igstudio {

@@ -4,8 +4,8 @@
 #include <QTest>
 
 #include "../common/differing_pixels.hpp"
-#include "app/main_window.hpp"
-#include "app/viewer_widget.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/viewer_widget.hpp"
 #include "scene/lighting.hpp"
 #include "window_test.hpp"
 #include "window_test_main.hpp"

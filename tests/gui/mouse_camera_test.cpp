@@ -9,8 +9,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "app/main_window.hpp"
-#include "app/viewer_widget.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/viewer_widget.hpp"
 #include "core/normals.hpp"
 #include "core/solids.hpp"
 #include "window_test.hpp"

@@ -10,8 +10,8 @@
 #include <random>
 
 #include "../common/finite_matrix.hpp"
-#include "app/main_window.hpp"
-#include "app/viewer_widget.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/viewer_widget.hpp"
 #include "scene/key_table.hpp"
 #include "window_test.hpp"
 #include "window_test_main.hpp"

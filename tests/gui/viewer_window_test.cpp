@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "../common/differing_pixels.hpp"
-#include "app/control_panel.hpp"
-#include "app/main_window.hpp"
-#include "app/viewer_widget.hpp"
+#include "app/window/control_panel.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/viewer_widget.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"

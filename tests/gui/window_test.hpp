@@ -7,8 +7,8 @@
 #include <QTest>
 #include <memory>
 
-#include "app/main_window.hpp"
-#include "app/viewer_widget.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/viewer_widget.hpp"
 
 namespace igstudio {
 

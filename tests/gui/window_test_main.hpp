@@ -5,7 +5,7 @@
 #include <QSurfaceFormat>
 #include <QTest>
 
-#include "app/settings_format.hpp"
+#include "app/window/settings_format.hpp"
 
 namespace igstudio {
 

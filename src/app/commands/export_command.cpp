@@ -1,0 +1,84 @@
+#include "app/commands/export_command.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "app/commands/command_failure.hpp"
+#include "app/commands/export_formats.hpp"
+#include "app/commands/state_options.hpp"
+#include "app/commands/usage_error.hpp"
+#include "core/formats/mesh_writers.hpp"
+#include "core/ply/ply_writer.hpp"
+#include "render/framebuffer.hpp"
+#include "render/headless_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/flatten.hpp"
+#include "scene/replay.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: igstudio export [STATE] -o OUT.ply|OUT.obj|OUT.stl [--ascii]\n"
+    "Writes the current object's mesh (world space, turned by --up as shown; the hierarchical\n"
+    "model flattened) in the format the suffix names: PLY (binary little endian unless\n"
+    "--ascii), OBJ, or binary STL.\n";
+
+// Picks need the GPU: an off-screen context is made only when the events contain one.
+class LazyPicker {
+  public:
+    explicit LazyPicker(const StateOptions& options) : options_(options) {}
+
+    std::optional<PickHit> operator()(const Frame& frame, int x, int y) {
+        if (!renderer_) {
+            context_ = std::make_unique<HeadlessContext>();
+            renderer_ = std::make_unique<Renderer>();
+            target_ = std::make_unique<Framebuffer>(Framebuffer::Kind::Colour, options_.width,
+                                                    options_.height);
+        }
+        return renderer_->pick(frame, options_.width, options_.height, x, y, target_->id());
+    }
+
+    ~LazyPicker() {
+        target_.reset();
+        renderer_.reset();
+        context_.reset();
+    }
+    LazyPicker(const LazyPicker&) = delete;
+    LazyPicker& operator=(const LazyPicker&) = delete;
+
+  private:
+    const StateOptions& options_;
+    std::unique_ptr<HeadlessContext> context_;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<Framebuffer> target_;
+};
+
+}  // namespace
+
+int runExportCommand(const std::vector<std::string>& args) {
+    StateOptions options;
+    if (const auto done = parseCommandOptions(
+            args, false, true, kUsage, "export needs -o OUT.ply, OUT.obj or OUT.stl", options)) {
+        return *done;
+    }
+    if (!exportSuffixOf(*options.output)) {
+        std::cerr << "igstudio: " << unknownExportSuffixMessage(*options.output) << "\n" << kUsage;
+        return 2;
+    }
+    return exitStatusOf([&] {
+        Viewer viewer;
+        static_cast<void>(applyStateOptions(viewer, options));
+        LazyPicker picker(options);
+        replayEvents(
+            viewer, options.events,
+            [&picker](const Frame& frame, int x, int y) { return picker(frame, x, y); }, std::cout);
+        const Mesh mesh = flattenItems(viewer.currentObjectItems());
+        writeMeshFile(mesh, *options.output, options.ascii);
+        return 0;
+    });
+}
+
+}  // namespace igstudio

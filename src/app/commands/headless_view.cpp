@@ -1,0 +1,80 @@
+#include "app/commands/headless_view.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include "app/io/image_io.hpp"
+#include "app/overlays/help_overlay.hpp"
+#include "app/overlays/inspection_box.hpp"
+#include "render/texture.hpp"
+#include "scene/replay.hpp"
+
+namespace igstudio {
+
+HeadlessView::HeadlessView(const StateOptions& options)
+    : model_(loadModelOfOptions(options)),
+      target_(Framebuffer::Kind::Colour, options.width, options.height) {
+    std::optional<LoadedModel> model =
+        model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt;
+    if (model && model->mesh) {
+        renderer_.upload(model->mesh);
+    }
+    const std::optional<RgbaImage> modelTexture =
+        applyStateOptions(viewer_, options, std::move(model));
+    // --texture wins over the texture the model file names.
+    if (options.textureFile) {
+        renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));
+    } else if (modelTexture) {
+        renderer_.setTexture(*modelTexture);
+    }
+    const PickFunction pick = [&](const Frame& frame, int x, int y) {
+        return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
+    };
+    replayEvents(viewer_, options.events, pick, std::cout);
+}
+
+void HeadlessView::draw(const Frame& frame) {
+    if (frame.helpOverlay && !overlayShown_) {
+        renderer_.setOverlay(drawHelpOverlayHeadless(target_.width(), target_.height()));
+        overlayShown_ = true;
+    }
+    const std::optional<InspectedPixel>& inspected = viewer_.inspectedPixel();
+    if (frame.inspectionBox && inspected && inspected != boxShown_) {
+        const InspectionBox box = drawInspectionBoxHeadless(
+            inspected->line, inspected->x, inspected->y, target_.width(), target_.height());
+        renderer_.setInspectionBox(box.image, box.left, box.top);
+        boxShown_ = inspected;
+    }
+    // As the window draws: a moving frame without anti-aliasing, a still one with it.
+    renderer_.setAntialiasing(!frame.moving);
+    renderer_.render(frame, target_.width(), target_.height(), target_.id());
+}
+
+void HeadlessView::reportGlErrors() {
+    for (const std::string& error : renderer_.takeErrors()) {
+        std::cerr << "igstudio: " << error << "\n";
+    }
+}
+
+RgbaImage HeadlessView::read() const {
+    RgbaImage image = target_.readColour();
+    if (viewer_.transparentBackground()) {
+        unpremultiplyAlpha(image);
+    }
+    return image;
+}
+
+void unpremultiplyAlpha(RgbaImage& image) {
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) {
+        const unsigned alpha = image.pixels[i + 3];
+        if (alpha == 0 || alpha == 255) {
+            continue;
+        }
+        for (std::size_t c = 0; c < 3; ++c) {
+            const unsigned straight = (image.pixels[i + c] * 255U + alpha / 2) / alpha;
+            image.pixels[i + c] = static_cast<std::uint8_t>(std::min(straight, 255U));
+        }
+    }
+}
+
+}  // namespace igstudio

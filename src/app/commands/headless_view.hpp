@@ -1,0 +1,49 @@
+#pragma once
+
+#include <future>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/commands/state_options.hpp"
+#include "render/framebuffer.hpp"
+#include "render/headless_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+
+// The viewer drawn off-screen as `render` and `record` draw it: the state the options
+// describe, their --keys replayed (picks printed on stdout), frames drawn into an off-screen
+// target of the options' size and read back. Throws LoadError for unusable files.
+class HeadlessView {
+  public:
+    explicit HeadlessView(const StateOptions& options);
+
+    [[nodiscard]] Viewer& viewer() { return viewer_; }
+    // Draws `frame` (built from the viewer) with the help overlay and the inspect-a-pixel box
+    // when they are on, anti-aliased unless it is a moving frame.
+    void draw(const Frame& frame);
+    // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
+    // background is transparent.
+    [[nodiscard]] RgbaImage read() const;
+    // Prints the GL errors the renderer met on stderr, one `igstudio:` line each.
+    void reportGlErrors();
+
+  private:
+    Viewer viewer_;
+    // The model file read on a worker thread while the context below starts (the context and
+    // the shaders take about as long as a 4M-triangle read and its normals).
+    std::future<LoadedModel> model_;
+    HeadlessContext context_;  // before the renderer and the target, which need it current
+    Renderer renderer_;
+    Framebuffer target_;
+    bool overlayShown_ = false;
+    std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
+};
+
+// Divides colour by alpha where alpha is partial: the renderer's transparent clear leaves
+// anti-aliased edges premultiplied, which image files would show darkened.
+void unpremultiplyAlpha(RgbaImage& image);
+
+}  // namespace igstudio

@@ -1,0 +1,97 @@
+#include "app/io/image_io.hpp"
+
+#include <QBuffer>
+#include <QFileInfo>
+#include <QImage>
+#include <QImageReader>
+#include <QImageWriter>
+#include <algorithm>
+#include <climits>
+#include <cstring>
+#include <string>
+
+#include "core/atomic_file.hpp"
+#include "core/load_error.hpp"
+
+namespace igstudio {
+
+void saveImage(const QImage& image, const std::string& file) {
+    const QByteArray format = QFileInfo(QString::fromStdString(file)).suffix().toLower().toLatin1();
+    if (!QImageWriter::supportedImageFormats().contains(format)) {
+        throw LoadError(file + ": cannot write: '." + format.toStdString() +
+                        "' is not an image format igstudio can write (use .png)");
+    }
+    // Encoded in memory, then written by the one atomic writer: QSaveFile was tried and
+    // committed a truncated PNG under a file size limit (QImageWriter misses the short write).
+    QByteArray encoded;
+    QBuffer buffer(&encoded);
+    buffer.open(QIODevice::WriteOnly);
+    QImageWriter writer(&buffer, format);
+    if (!writer.write(image)) {
+        throw LoadError(file + ": cannot write: " + writer.errorString().toStdString());
+    }
+    writeFileAtomically(
+        file, std::string_view(encoded.constData(), static_cast<std::size_t>(encoded.size())));
+}
+
+void saveImage(const RgbaImage& image, const std::string& file) {
+    const QImage view(image.pixels.data(), image.width, image.height, image.width * 4,
+                      QImage::Format_RGBA8888);
+    saveImage(view, file);
+}
+
+RgbaImage loadImage(const std::string& file, int maxTextureSide) {
+    QImageReader reader(QString::fromStdString(file));
+    // Course textures circulate as WEBP or PNG files named .jpeg: the bytes decide.
+    reader.setDecideFormatFromContent(true);
+    const long long side = std::max(maxTextureSide, 1);
+    const long long limit = side * side * 4;
+    constexpr long long kMegabyte = 1 << 20;
+    const long long limitMegabytes = (limit + kMegabyte - 1) / kMegabyte;
+    reader.setAllocationLimit(static_cast<int>(std::min<long long>(limitMegabytes, INT_MAX)));
+    const QSize size = reader.size();
+    const long long bytes = static_cast<long long>(size.width()) * size.height() * 4;
+    if (size.isValid() && bytes > limit) {
+        throw LoadError(file + ": the image is " + std::to_string(size.width()) + " x " +
+                        std::to_string(size.height()) + " pixels: decoding it needs " +
+                        std::to_string((bytes + kMegabyte - 1) / kMegabyte) +
+                        " MB, more than the " + std::to_string(limitMegabytes) +
+                        " MB allowed for the GPU's maximum texture size of " +
+                        std::to_string(side) + " x " + std::to_string(side));
+    }
+    QImage image = reader.read();
+    if (image.isNull()) {
+        throw LoadError(file + ": cannot read the image: " + reader.errorString().toStdString());
+    }
+    return toRgbaImage(image);
+}
+
+RgbaImage toRgbaImage(const QImage& image) {
+    const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
+    RgbaImage result;
+    result.width = rgba.width();
+    result.height = rgba.height();
+    const std::size_t row = static_cast<std::size_t>(result.width) * 4U;
+    result.pixels.resize(row * static_cast<std::size_t>(result.height));
+    for (int y = 0; y < result.height; ++y) {
+        std::memcpy(result.pixels.data() + static_cast<std::size_t>(y) * row, rgba.constScanLine(y),
+                    row);
+    }
+    return result;
+}
+
+std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide) {
+    if (model.texture) {
+        return std::move(model.texture);
+    }
+    if (model.textureFile) {
+        try {
+            return loadImage(*model.textureFile, maxTextureSide);
+        } catch (const LoadError& error) {
+            model.warnings.push_back(std::string(error.what()) + " (the model's texture)");
+        }
+    }
+    return std::nullopt;
+}
+
+}  // namespace igstudio

@@ -1,0 +1,35 @@
+#include "app/module/commands.hpp"
+
+#include <string>
+#include <vector>
+
+#include "app/commands/export_command.hpp"
+#include "app/commands/graph_command.hpp"
+#include "app/commands/record_command.hpp"
+#include "app/commands/render_command.hpp"
+#include "app/window/viewer_app.hpp"
+
+namespace igstudio {
+
+int runQtCommands(int argc, char** argv) {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    const std::string command = args.empty() ? std::string() : args.front();
+    const std::vector<std::string> rest =
+        args.empty() ? std::vector<std::string>()
+                     : std::vector<std::string>(args.begin() + 1, args.end());
+    if (command == "render") {
+        return runRenderCommand(rest);
+    }
+    if (command == "record") {
+        return runRecordCommand(rest);
+    }
+    if (command == "export") {
+        return runExportCommand(rest);
+    }
+    if (command == "graph") {
+        return runGraphCommand(rest);
+    }
+    return runViewerApp(argc, argv, args);
+}
+
+}  // namespace igstudio

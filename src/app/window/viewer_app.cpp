@@ -1,0 +1,95 @@
+#include "app/window/viewer_app.hpp"
+
+#include <QApplication>
+#include <QEvent>
+#include <QIcon>
+#include <QSurfaceFormat>
+#include <cstdlib>
+#include <future>
+#include <iostream>
+#include <string_view>
+
+#include "app/io/model_loading.hpp"
+#include "app/window/main_window.hpp"
+#include "app/window/settings_format.hpp"
+
+namespace igstudio {
+
+namespace {
+
+bool environmentSet(const char* name) {
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0';
+}
+
+}  // namespace
+
+void requestCoreProfile() {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(0);
+    QSurfaceFormat::setDefaultFormat(format);
+}
+
+bool displayAvailable() {
+    if (const char* platform = std::getenv("QT_QPA_PLATFORM")) {
+        const std::string_view name(platform);
+        // These platforms give no OpenGL core window (offscreen crashes when one is shown).
+        if (name.starts_with("offscreen") || name.starts_with("minimal") ||
+            name.starts_with("vnc")) {
+            return false;
+        }
+    }
+    return environmentSet("DISPLAY") || environmentSet("WAYLAND_DISPLAY");
+}
+
+int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
+    if (args.size() > 1 || (!args.empty() && args.front().starts_with("-"))) {
+        std::cerr << "igstudio: usage: igstudio [MODEL] (see igstudio --help)\n";
+        return 2;
+    }
+    if (!displayAvailable()) {
+        std::cerr << "igstudio: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
+                     "unset, or QT_QPA_PLATFORM names a platform without windows); run "
+                     "`xvfb-run -a igstudio` for a virtual one, or `igstudio render -o out.png` "
+                     "for a picture\n";
+        return 2;
+    }
+    const std::optional<std::string> modelFile =
+        args.empty() ? std::nullopt : std::optional<std::string>(args.front());
+    std::future<LoadedModel> loading =
+        modelFile ? loadViewerModelInBackground(*modelFile) : std::future<LoadedModel>();
+    requestCoreProfile();
+    QApplication application(argc, argv);
+    QApplication::setApplicationName("igstudio");
+    QApplication::setOrganizationName("igstudio");
+    QApplication::setApplicationVersion(IGSTUDIO_VERSION);
+    useSafeSettingsFormat();
+    QApplication::setWindowIcon(QIcon::fromTheme("igstudio"));
+    MainWindow window;
+    showWithModel(window, modelFile, std::move(loading));
+    return QApplication::exec();
+}
+
+QString showWithModel(MainWindow& window, const std::optional<std::string>& modelFile,
+                      std::future<LoadedModel> loading) {
+    if (!modelFile) {
+        QString message = window.reopenLastModel();
+        window.show();
+        return message;
+    }
+    // Shown first, so that the file is read while the window and its GL context start: the
+    // view's first paint waits for the event loop (ViewerWidget::paintGL), and the model is
+    // there by then.
+    window.show();
+    QString message =
+        window.openModel(QString::fromStdString(*modelFile), true, std::move(loading));
+    // The status line wraps the model's longer state onto another line. Laid out now, the view
+    // is resized before its first paint, not drawn at one size and then again at the other.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    return message;
+}
+
+}  // namespace igstudio

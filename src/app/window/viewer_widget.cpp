@@ -1,0 +1,325 @@
+#include "app/window/viewer_widget.hpp"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QResizeEvent>
+#include <QWheelEvent>
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <utility>
+
+#include "app/overlays/help_overlay.hpp"
+#include "app/overlays/inspection_box.hpp"
+#include "app/window/qt_key_names.hpp"
+#include "render/render_sync.hpp"
+#include "render/renderer.hpp"
+#include "render/texture.hpp"
+#include "scene/key_table.hpp"
+#include "scene/replay.hpp"
+
+namespace igstudio {
+
+namespace {
+
+constexpr int kAnimationIntervalMs = 16;
+constexpr double kWheelNotch = 120.0;  // angleDelta units per notch
+// A wheel turned notch after notch: the view is still once no notch came for this long.
+constexpr int kWheelSettleMs = 150;
+// How often the status line's "building stand-in..." is brought up to date.
+constexpr int kStandInPollMs = 250;
+
+}  // namespace
+
+ViewerWidget::ViewerWidget(Viewer& viewer, QWidget* parent)
+    : QOpenGLWidget(parent), viewer_(viewer) {
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(1, 1);
+    animationTimer_.setInterval(kAnimationIntervalMs);
+    connect(&animationTimer_, &QTimer::timeout, this, [this] {
+        advanceClock();
+        // A camera glide ends by itself: the timer stops with it unless animation is on.
+        updateAnimationTimer();
+        update();
+        emit stateChanged();
+    });
+    wheelSettle_.setSingleShot(true);
+    wheelSettle_.setInterval(kWheelSettleMs);
+    connect(&wheelSettle_, &QTimer::timeout, this, [this] { update(); });
+    standInPoll_.setInterval(kStandInPollMs);
+    connect(&standInPoll_, &QTimer::timeout, this, [this] {
+        if (viewer_.standInBuildSeconds() == 0.0) {
+            standInPoll_.stop();
+            // A view moving now draws the stand-in from its next frame on.
+            update();
+        }
+        emit stateChanged();
+    });
+}
+
+bool ViewerWidget::viewStill() const {
+    return grabbingStill_ || (!dragFrom_ && !wheelSettle_.isActive() && !viewer_.moving());
+}
+
+QImage ViewerWidget::grabStillFrame() {
+    grabbingStill_ = true;
+    QImage image = grabFramebuffer();
+    grabbingStill_ = false;
+    return image;
+}
+
+ViewerWidget::~ViewerWidget() {
+    releaseGl();
+    // ~QOpenGLWidget destroys the context after this object is gone: its aboutToBeDestroyed
+    // must not call releaseGl on what is by then only a QOpenGLWidget (UBSan: bad downcast).
+    if (context() != nullptr) {
+        disconnect(context(), nullptr, this, nullptr);
+    }
+}
+
+void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handler) {
+    applicationActions_ = std::move(handler);
+}
+
+void ViewerWidget::setTexture(const RgbaImage& image) {
+    pendingTexture_ = image;
+    update();
+}
+
+int ViewerWidget::maxTextureSize() {
+    if (context() == nullptr) {
+        return igstudio::maxTextureSize();  // its fallback: there is no context to ask yet
+    }
+    makeCurrent();
+    const int side = igstudio::maxTextureSize();
+    doneCurrent();
+    return side;
+}
+
+void ViewerWidget::apply(Action action) {
+    viewer_.apply(action);
+    changed();
+}
+
+void ViewerWidget::sceneChanged() {
+    changed();
+}
+
+void ViewerWidget::releaseGl() {
+    if (renderer_ && context() != nullptr) {
+        makeCurrent();
+        renderer_.reset();
+        doneCurrent();
+    }
+}
+
+void ViewerWidget::initializeGL() {
+    // GL objects must go while their context still exists.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewerWidget::releaseGl,
+            Qt::UniqueConnection);
+    renderer_ = std::make_unique<Renderer>();
+    overlaySize_ = QSize();
+    boxShown_.reset();
+}
+
+void ViewerWidget::resizeEvent(QResizeEvent* event) {
+    resizing_ = true;
+    QOpenGLWidget::resizeEvent(event);
+    resizing_ = false;
+}
+
+void ViewerWidget::paintGL() {
+    if (!renderer_) {
+        return;
+    }
+    // QOpenGLWidget paints at once on every resize, and sizes come in runs: the window's first
+    // layout settles in two (the status line wraps once its width is known), a dragged window
+    // edge sends many. A big model's frame takes a second, so the resize only clears the new
+    // framebuffer, and one frame is drawn when the event loop has done resizing, before the
+    // window is next shown on screen.
+    const qreal ratio = devicePixelRatioF();
+    const int width = static_cast<int>(this->width() * ratio);
+    const int height = static_cast<int>(this->height() * ratio);
+    if (resizing_) {
+        Renderer::clear(viewer_.background(), width, height, defaultFramebufferObject());
+        update();
+        return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    if (pendingTexture_) {
+        renderer_->setTexture(*pendingTexture_);
+        pendingTexture_.reset();
+    }
+    viewer_.setViewportSize(width, height);
+    if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {
+        renderer_->setOverlay(drawHelpOverlay(width, height, ratio));
+        overlaySize_ = QSize(width, height);
+    }
+    const std::optional<InspectedPixel>& inspected = viewer_.inspectedPixel();
+    if (inspected && inspected != boxShown_) {
+        const InspectionBox box =
+            drawInspectionBox(inspected->line, inspected->x, inspected->y, width, height, ratio);
+        renderer_->setInspectionBox(box.image, box.left, box.top);
+        boxShown_ = inspected;
+    }
+    lastFrameAntialiased_ = viewStill();
+    renderer_->setAntialiasing(lastFrameAntialiased_);
+    Frame frame = viewer_.buildFrame();
+    // Judged on the last full-detail frame: a stand-in frame is fast whatever the model costs.
+    frame.moving = !lastFrameAntialiased_ && lastFullFrameMilliseconds_ > frameBudgetMilliseconds_;
+    lastFrameUsedStandIn_ =
+        frame.moving && std::any_of(frame.items.begin(), frame.items.end(),
+                                    [](const DrawItem& item) { return item.standIn != nullptr; });
+    renderer_->render(frame, width, height, defaultFramebufferObject());
+    // The frame is timed to its end on the GPU: llvmpipe draws when the commands are flushed.
+    waitForGpu();
+    // After the frame: a model's stand-in is built once its first picture is on screen, not
+    // on the cores that picture needs.
+    viewer_.requestStandIns();
+    if (viewer_.standInBuildSeconds() > 0.0 && !standInPoll_.isActive()) {
+        standInPoll_.start();
+    }
+    for (const std::string& error : renderer_->takeErrors()) {
+        glErrors_.append(QString::fromStdString(error));
+    }
+    ++framesDrawn_;
+    lastFrameMilliseconds_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!lastFrameUsedStandIn_) {
+        lastFullFrameMilliseconds_ = lastFrameMilliseconds_;
+    }
+}
+
+void ViewerWidget::changed() {
+    updateAnimationTimer();
+    update();
+    emit stateChanged();
+}
+
+void ViewerWidget::advanceClock() {
+    const double seconds = static_cast<double>(clock_.restart()) / 1000.0;
+    viewer_.advanceTime(seconds);
+}
+
+void ViewerWidget::updateAnimationTimer() {
+    if (viewer_.moving() && !animationTimer_.isActive()) {
+        clock_.start();
+        animationTimer_.start();
+    } else if (!viewer_.moving() && animationTimer_.isActive()) {
+        animationTimer_.stop();
+    }
+}
+
+void ViewerWidget::keyPressEvent(QKeyEvent* event) {
+    const std::string name = keyNameOf(*event);
+    const KeyBinding* binding = name.empty() ? nullptr : findKeyBinding(name);
+    if (binding == nullptr) {
+        QOpenGLWidget::keyPressEvent(event);
+        return;
+    }
+    if (binding->action == Action::SaveScreenshot || binding->action == Action::OpenModel) {
+        if (applicationActions_) {
+            applicationActions_(binding->action);
+        }
+        return;
+    }
+    viewer_.apply(binding->action);
+    // A key held down (orbiting with an arrow key, say) moves the view as a turning wheel does.
+    if (event->isAutoRepeat()) {
+        wheelSettle_.start();
+    }
+    changed();
+}
+
+void ViewerWidget::mousePressEvent(QMouseEvent* event) {
+    // Left drag orbits; Shift + left drag and middle drag pan (as in most 3D viewers).
+    if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
+        dragFrom_ = event->position();
+        dragButton_ = event->button();
+        panning_ =
+            event->button() == Qt::MiddleButton || (event->modifiers() & Qt::ShiftModifier) != 0;
+    }
+}
+
+void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
+    if (!dragFrom_ || (event->buttons() & dragButton_) == 0) {
+        return;
+    }
+    const QPointF delta = (event->position() - *dragFrom_) * devicePixelRatioF();
+    dragFrom_ = event->position();
+    if (panning_) {
+        viewer_.pan(delta.x(), delta.y());
+    } else {
+        viewer_.drag(delta.x(), delta.y());
+    }
+    changed();
+}
+
+void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
+    if (dragFrom_ && event->button() == dragButton_) {
+        dragFrom_.reset();
+        update();  // still now: the anti-aliased frame
+    } else if (event->button() == Qt::RightButton) {
+        if ((event->modifiers() & Qt::ControlModifier) != 0) {
+            inspectAt(event->position().toPoint());
+        } else {
+            pickAt(event->position().toPoint());
+        }
+    }
+}
+
+void ViewerWidget::wheelEvent(QWheelEvent* event) {
+    const double notches = event->angleDelta().y() / kWheelNotch;
+    if (notches != 0.0) {
+        viewer_.wheel(notches);
+        wheelSettle_.start();
+        changed();
+    }
+    event->accept();
+}
+
+void ViewerWidget::pickAt(const QPoint& position) {
+    if (renderer_) {
+        emit pickReported(replayAt(InputEvent::Kind::Pick, position));
+        changed();
+    }
+}
+
+void ViewerWidget::inspectAt(const QPoint& position) {
+    if (renderer_) {
+        const QString line = replayAt(InputEvent::Kind::Inspect, position);
+        // The seed's equation is printed for the student, as `render --keys inspect:X,Y` does.
+        std::cout << line.toStdString() << std::endl;
+        emit inspectReported(line);
+        changed();
+    }
+}
+
+QString ViewerWidget::replayAt(InputEvent::Kind kind, const QPoint& position) {
+    const qreal ratio = devicePixelRatioF();
+    const int width = static_cast<int>(this->width() * ratio);
+    const int height = static_cast<int>(this->height() * ratio);
+    viewer_.setViewportSize(width, height);
+    InputEvent event;
+    event.kind = kind;
+    event.x = position.x() * ratio;
+    event.y = position.y() * ratio;
+    makeCurrent();
+    std::ostringstream line;
+    handleEvent(
+        viewer_, event,
+        [&](const Frame& frame, int x, int y) {
+            return renderer_->pick(frame, width, height, x, y, defaultFramebufferObject());
+        },
+        line);
+    doneCurrent();
+    std::string text = line.str();
+    if (!text.empty() && text.back() == '\n') {
+        text.pop_back();
+    }
+    return QString::fromStdString(text);
+}
+
+}  // namespace igstudio
