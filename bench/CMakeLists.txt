@@ -49,6 +49,11 @@ if(NOT IGSTUDIO_CORE_ONLY)
   target_link_libraries(first_picture PRIVATE igstudio_app)
 endif()
 
+# The CPU side of a frame of a 10 x 10 array of a 1M-triangle model (issue 29).
+add_executable(viewer_frame_bench viewer_frame_bench.cpp)
+target_link_libraries(viewer_frame_bench PRIVATE igstudio_bench_meshes igstudio_scene
+                                                 benchmark::benchmark)
+
 # The stand-in of a 4M-triangle mesh (issue 17's goal: ready within 2 s).
 add_executable(stand_in_bench stand_in_bench.cpp)
 target_link_libraries(stand_in_bench PRIVATE igstudio_bench_meshes benchmark::benchmark)

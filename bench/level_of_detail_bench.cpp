@@ -167,7 +167,7 @@ void movingFrame(benchmark::State& state) {
             .count();
     Frame still = viewer->buildFrame();
     Frame moving = still;
-    moving.moving = true;
+    moving.coarse = true;
     const Frame smallStill = viewerOf(small)->buildFrame();
     const std::vector<double> best = fastestInTurn(
         {[&] { return drawMs(moving, false); }, [&] { return drawMs(still, false); },

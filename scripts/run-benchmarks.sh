@@ -41,6 +41,7 @@ run_json ply_bench
 run_json model_formats_bench
 run_json render_bench
 run_json stand_in_bench
+run_json viewer_frame_bench
 run_json level_of_detail_bench
 
 echo "== peak memory of a 4M-triangle binary PLY load (a process of its own)"

@@ -45,8 +45,8 @@ void HeadlessView::draw(const Frame& frame) {
         renderer_.setInspectionBox(box.image, box.left, box.top);
         boxShown_ = inspected;
     }
-    // As the window draws: a moving frame without anti-aliasing, a still one with it.
-    renderer_.setAntialiasing(!frame.moving);
+    // As the window draws: a coarse frame without anti-aliasing, a full one with it.
+    renderer_.setAntialiasing(!frame.coarse);
     renderer_.render(frame, target_.width(), target_.height(), target_.id());
 }
 

@@ -22,7 +22,7 @@ class HeadlessView {
 
     [[nodiscard]] Viewer& viewer() { return viewer_; }
     // Draws `frame` (built from the viewer) with the help overlay and the inspect-a-pixel box
-    // when they are on, anti-aliased unless it is a moving frame.
+    // when they are on, anti-aliased unless it is a coarse frame.
     void draw(const Frame& frame);
     // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
     // background is transparent.

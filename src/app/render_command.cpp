@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 
 #include "app/command_failure.hpp"
@@ -9,6 +10,7 @@
 #include "app/image_io.hpp"
 #include "app/state_options.hpp"
 #include "render/render_sync.hpp"
+#include "scene/draw_item.hpp"
 
 namespace igstudio {
 
@@ -17,16 +19,27 @@ namespace {
 constexpr const char* kUsage =
     "usage: igstudio render [STATE] -o OUT.png [--frames N] [--moving]\n"
     "Draws one frame of the viewer's 3D view off-screen (no window, no X server).\n"
-    "  --frames N          draw the final state N times; print frame times on stderr\n"
+    "  --frames N          draw the final state N times; print frame times and the\n"
+    "                      triangles each frame draws on stderr\n"
     "  --moving            draw the frame the window draws while the view moves: no\n"
     "                      anti-aliasing, and models over 200,000 triangles drawn from their\n"
     "                      simplified stand-in (waits until it is built)\n";
 
-void printFrameTimes(std::vector<double> milliseconds) {
+// Stand-ins counted where the frame draws them: what the frame times are the time of.
+std::size_t drawnTriangles(const Frame& frame) {
+    std::size_t triangles = 0;
+    for (const DrawItem& item : frame.items) {
+        const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame.coarse, item);
+        triangles += mesh ? mesh->triangleCount() : 0;
+    }
+    return triangles;
+}
+
+void printFrameTimes(std::vector<double> milliseconds, std::size_t triangles) {
     std::sort(milliseconds.begin(), milliseconds.end());
     const double median = milliseconds[milliseconds.size() / 2];
-    std::fprintf(stderr, "frames: %zu median %.3f ms min %.3f ms\n", milliseconds.size(), median,
-                 milliseconds.front());
+    std::fprintf(stderr, "frames: %zu median %.3f ms min %.3f ms, %zu triangles\n",
+                 milliseconds.size(), median, milliseconds.front(), triangles);
 }
 
 }  // namespace
@@ -44,7 +57,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
             view.viewer().waitForStandIns();
         }
         Frame frame = view.viewer().buildFrame();
-        frame.moving = options.moving;
+        frame.coarse = options.moving;
         const int count = options.frames.value_or(1);
         std::vector<double> times;
         for (int i = 0; i < count; ++i) {
@@ -58,7 +71,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
         view.reportGlErrors();
         saveImage(view.read(), *options.output);
         if (options.frames) {
-            printFrameTimes(times);
+            printFrameTimes(times, drawnTriangles(frame));
         }
         return 0;
     });

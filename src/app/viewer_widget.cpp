@@ -168,9 +168,9 @@ void ViewerWidget::paintGL() {
     renderer_->setAntialiasing(lastFrameAntialiased_);
     Frame frame = viewer_.buildFrame();
     // Judged on the last full-detail frame: a stand-in frame is fast whatever the model costs.
-    frame.moving = !lastFrameAntialiased_ && lastFullFrameMilliseconds_ > frameBudgetMilliseconds_;
+    frame.coarse = !lastFrameAntialiased_ && lastFullFrameMilliseconds_ > frameBudgetMilliseconds_;
     lastFrameUsedStandIn_ =
-        frame.moving && std::any_of(frame.items.begin(), frame.items.end(),
+        frame.coarse && std::any_of(frame.items.begin(), frame.items.end(),
                                     [](const DrawItem& item) { return item.standIn != nullptr; });
     renderer_->render(frame, width, height, defaultFramebufferObject());
     // The frame is timed to its end on the GPU: llvmpipe draws when the commands are flushed.

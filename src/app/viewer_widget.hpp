@@ -57,7 +57,7 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] bool lastFrameAntialiased() const { return lastFrameAntialiased_; }
     // Whether the last frame drew a stand-in: frames drawn while the view is not still, after
     // a full-detail frame that took longer than the frame budget, draw each big mesh's
-    // simplified stand-in once it is built (Frame::moving).
+    // simplified stand-in once it is built (Frame::coarse).
     [[nodiscard]] bool lastFrameUsedStandIn() const { return lastFrameUsedStandIn_; }
     // The time of the last frame drawn in full detail, which decides the next moving frame.
     [[nodiscard]] double lastFullFrameMilliseconds() const { return lastFullFrameMilliseconds_; }

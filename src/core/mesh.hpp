@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -8,6 +9,28 @@
 #include <vector>
 
 namespace igstudio {
+
+class MeshCache;
+
+// Holds a mesh's cache of derived data (core/mesh_cache.hpp), made when first asked for. A
+// copied, moved or assigned mesh starts with an empty one: its arrays may change after that.
+class MeshCacheSlot {
+  public:
+    MeshCacheSlot() = default;
+    ~MeshCacheSlot();
+    MeshCacheSlot(const MeshCacheSlot& /*other*/) noexcept {}
+    MeshCacheSlot(MeshCacheSlot&& other) noexcept { other.clear(); }
+    MeshCacheSlot& operator=(const MeshCacheSlot& other) noexcept;
+    MeshCacheSlot& operator=(MeshCacheSlot&& other) noexcept;
+
+    // The cache, made on the first call from any thread.
+    [[nodiscard]] MeshCache& get() const;
+
+  private:
+    void clear() noexcept;
+
+    mutable std::atomic<MeshCache*> cache_{nullptr};
+};
 
 // An indexed triangle mesh: shared vertices, counter-clockwise triangles seen from outside.
 // The optional per-vertex arrays are either empty or exactly as long as `positions`.
@@ -23,6 +46,12 @@ struct Mesh {
     [[nodiscard]] bool hasNormals() const { return !normals.empty(); }
     [[nodiscard]] bool hasColors() const { return !colors.empty(); }
     [[nodiscard]] bool hasTexcoords() const { return !texcoords.empty(); }
+
+    // What is derived from the arrays (bounds, closedness, chess colouring, ...), each computed
+    // once when first asked and shared by every thread. Ask only once the arrays stop changing,
+    // as they do when the mesh is shared as a const Mesh.
+    [[nodiscard]] MeshCache& derived() const { return derivedSlot.get(); }
+    MeshCacheSlot derivedSlot;
 };
 
 struct Bounds {

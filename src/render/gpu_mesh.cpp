@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "core/mesh_cache.hpp"
 #include "core/normal_lines.hpp"
 #include "core/normals.hpp"
 #include "core/topology.hpp"
@@ -103,7 +104,7 @@ GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared)
         culling_ = false;
     } else {
         cullingTest_ = BackgroundTask<bool>([shared](const std::stop_token& stop) {
-            return isClosedAndFacingOutward(*shared, stop);
+            return shared->derived().closedAndFacingOutward(*shared, stop);
         });
     }
     const Mesh& mesh = *shared;
@@ -156,22 +157,22 @@ bool GpuMesh::cullsBackFaces() {
 
 const std::vector<TriangleChunk>& GpuMesh::pickChunks(const Mesh& mesh) {
     if (!chunks_) {
-        chunks_ = triangleChunks(mesh, kTrianglesPerChunk);
+        chunks_ = mesh.derived().pickChunks(mesh);
     }
     return *chunks_;
 }
 
 const Bounds& GpuMesh::bounds(const Mesh& mesh) {
     if (!bounds_) {
-        bounds_ = computeBounds(mesh);
+        bounds_ = mesh.derived().bounds(mesh);
     }
     return *bounds_;
 }
 
 MeshDerivedData GpuMesh::derivedData() const {
     return MeshDerivedData{
-        edgesBuilt_,         chessClasses_.texture != 0, faceNormals_.texture != 0,
-        chunks_.has_value(), bounds_.has_value(),        culling_};
+        edgesBuilt_,        chessClasses_.texture != 0, faceNormals_.texture != 0,
+        chunks_ != nullptr, bounds_.has_value(),        culling_};
 }
 
 void GpuMesh::bindTriangles() const {
@@ -233,7 +234,7 @@ void GpuMesh::drawNormalLines(const Mesh& mesh, bool faces) {
 void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {
     if (chessClasses_.texture == 0) {
         makeBufferTexture(chessClasses_.buffer, chessClasses_.texture, GL_R8UI,
-                          chessColouring(mesh));
+                          *mesh.derived().chessColouring(mesh));
     }
     bindBufferTexture(chessClasses_.texture, unit);
 }

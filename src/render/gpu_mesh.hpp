@@ -8,11 +8,13 @@
 
 #include "core/background_task.hpp"
 #include "core/mesh.hpp"
+#include "core/mesh_cache.hpp"
 #include "core/triangle_chunks.hpp"
 
 namespace igstudio {
 
-// What of a mesh's derived data has been built so far (each is built once, when first needed).
+// What of a mesh's derived data its GPU copy has taken so far (each is taken when first needed;
+// the CPU data comes from the mesh's own cache, Mesh::derived).
 struct MeshDerivedData {
     bool edges = false;
     bool chessColours = false;
@@ -40,11 +42,8 @@ struct MeshDerivedData {
 //   differently, and a one-frame `igstudio render` would disagree with the window's later frames.
 class GpuMesh {
   public:
-    // A run of a sphere's or a grid's index order is a strip of the surface: the shorter the
-    // strip, the fewer triangles a pick draws besides the one under its pixel. At 64 a pick
-    // on 1M triangles tests 15,625 boxes (about 0.4 ms on llvmpipe's machine) and draws a few
-    // thousand triangles; at 4096 it drew a third of the mesh (docs/performance.md).
-    static constexpr std::uint32_t kTrianglesPerChunk = 64;
+    // The pick pass's runs of triangles (core/mesh_cache.hpp says why this many).
+    static constexpr std::uint32_t kTrianglesPerChunk = kTrianglesPerPickChunk;
 
     // Uploads `mesh`; the closedness test keeps a reference to it while it runs.
     explicit GpuMesh(const std::shared_ptr<const Mesh>& mesh);
@@ -120,7 +119,7 @@ class GpuMesh {
     bool hasTexcoords_ = false;
     std::optional<bool> culling_;
     BackgroundTask<bool> cullingTest_;
-    std::optional<std::vector<TriangleChunk>> chunks_;
+    std::shared_ptr<const std::vector<TriangleChunk>> chunks_;
     std::optional<Bounds> bounds_;
 };
 

@@ -80,10 +80,8 @@ glm::mat4 pixelWindow(int width, int height, int x, int yFromBottom) {
     return window;
 }
 
-// What the frame draws of an item: its stand-in while the view moves, when it has one. Picking
-// never asks: it always draws item.mesh, whose triangle numbers the user sees.
 const std::shared_ptr<const Mesh>& drawnMesh(const Frame& frame, const DrawItem& item) {
-    return frame.moving && item.standIn ? item.standIn : item.mesh;
+    return drawnMesh(frame.coarse, item);
 }
 
 const char* passName(int pass) {

@@ -13,7 +13,7 @@ namespace igstudio {
 // and draws it once per DrawItem with its model matrix.
 struct DrawItem {
     std::shared_ptr<const Mesh> mesh;
-    // A simplified copy of `mesh` drawn instead of it while the view moves (frame.moving); null
+    // A simplified copy of `mesh` drawn instead of it while the view moves (frame.coarse); null
     // when the mesh is small or its stand-in is not built yet. Picking always uses `mesh`.
     std::shared_ptr<const Mesh> standIn;
     // The stand-in is drawn with its back faces culled, as `mesh` is (see StandIns::Built).
@@ -29,5 +29,12 @@ struct DrawItem {
     // material's.
     bool litInOwnColour = false;
 };
+
+// What a frame draws of an item: its stand-in in a coarse frame (Frame::coarse), when it has
+// one. Picking never asks: it always draws item.mesh, whose triangle numbers the user sees.
+[[nodiscard]] inline const std::shared_ptr<const Mesh>& drawnMesh(bool coarseFrame,
+                                                                  const DrawItem& item) {
+    return coarseFrame && item.standIn ? item.standIn : item.mesh;
+}
 
 }  // namespace igstudio

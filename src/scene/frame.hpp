@@ -105,8 +105,9 @@ struct Frame {
     bool pickBuffer = false;
     std::vector<NodeAxes> nodeAxes;  // the frames view; empty when off
     float nodeAxesLength = 0.1F;     // world units, of an undriven node's axes
-    // The view is moving and its full frame is slow: items are drawn from their stand-ins.
-    bool moving = false;
+    // A coarse frame, drawn while the view moves and its full frame is slow: items are drawn
+    // from their stand-ins, without anti-aliasing.
+    bool coarse = false;
     // The help overlay is drawn over the view (the renderer is given its image separately).
     bool helpOverlay = false;
     // So is the inspect-a-pixel box (Viewer::inspectedPixel), where the renderer was given it.

@@ -8,8 +8,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/mesh_cache.hpp"
 #include "core/normals.hpp"
-#include "core/topology.hpp"
 
 namespace igstudio {
 
@@ -57,7 +57,8 @@ std::optional<glm::dvec3> intersect(const Ray& ray, const glm::dvec3 (&v)[3]) {
 bool frontFacing(const Mesh& mesh, const glm::mat4& model, const Ray& ray,
                  const glm::dvec3 (&v)[3]) {
     const bool mirrored = glm::determinant(glm::mat3(model)) < 0.0F;
-    if (mirrored && isClosedAndConsistentlyOriented(mesh) && signedVolume(mesh) > 0.0) {
+    if (mirrored &&
+        mesh.derived().closedAndFacingOutward(mesh, std::stop_token()).value_or(false)) {
         return true;
     }
     return glm::dot(glm::cross(v[1] - v[0], v[2] - v[0]), ray.direction) < 0.0;
@@ -176,7 +177,7 @@ void shadeInspection(const Frame& frame, const DrawItem& item, std::size_t t,
             inspection.total = interpolate(weights, corners.colour);
             break;
         case FillStyle::Chess:
-            inspection.total = chessColours()[chessColouring(mesh)[t] & 1U];
+            inspection.total = chessColours()[(*mesh.derived().chessColouring(mesh))[t] & 1U];
             break;
         case FillStyle::TextureUnlit:
             inspection.total = glm::vec3(1.0F);

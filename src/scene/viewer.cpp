@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/mesh_cache.hpp"
 #include "core/normal_lines.hpp"
 #include "core/normals.hpp"
 #include "core/primitives.hpp"
@@ -191,10 +192,13 @@ float Viewer::arrayStep() const {
 }
 
 glm::vec3 Viewer::arrayOffset(std::uint32_t object) const {
+    return arrayOffset(object, arrayStep());
+}
+
+glm::vec3 Viewer::arrayOffset(std::uint32_t object, float step) const {
     const int rows = arrayMode_ ? arraySize_ : 1;
     const auto row = static_cast<int>(object) / rows;
     const auto column = static_cast<int>(object) % rows;
-    const float step = arrayStep();
     const float half = 0.5F * step * static_cast<float>(rows - 1);
     // Row 0 at the top, as the array is read; the array lies in the XY plane.
     return {static_cast<float>(column) * step - half, half - static_cast<float>(row) * step, 0.0F};
@@ -230,20 +234,23 @@ void Viewer::reframe() {
         }
     }
     const std::vector<glm::vec3> envelopePoints = craneEnvelopePoints(envelope);
-    const PointVisitor points = [&](const std::function<void(const PointBatch&)>& visit) {
+    // Every vertex of every copy: a sphere fills the view as a sphere, not as the box around it.
+    const std::vector<DrawItem> items = currentObjectItems();
+    const PointVisitor vertices = [&](const std::function<void(const PointBatch&)>& visit) {
         for (const glm::dvec3& offset : offsets) {
-            if (object_ == 7) {
-                visit(PointBatch{envelopePoints, turn, offset});
-                continue;
-            }
-            // Every vertex: a sphere fills the view as a sphere, not as the box around it.
-            for (const DrawItem& item : currentObjectItems()) {
+            for (const DrawItem& item : items) {
                 if (item.mesh) {
                     visit(PointBatch{item.mesh->positions, glm::dmat4(item.model), offset});
                 }
             }
         }
     };
+    const PointVisitor envelopeCorners = [&](const std::function<void(const PointBatch&)>& visit) {
+        for (const glm::dvec3& offset : offsets) {
+            visit(PointBatch{envelopePoints, turn, offset});
+        }
+    };
+    const PointVisitor& points = object_ == 7 ? envelopeCorners : vertices;
     const double aspect =
         static_cast<double>(viewportWidth_) / static_cast<double>(viewportHeight_);
     const ViewAxes axes = camera_.axes();
@@ -254,17 +261,8 @@ void Viewer::reframe() {
         points, centre, axes, aspect,
         object_ == 7 ? FramingGoal{kCraneEnvelopeFill, kCraneEnvelopeReach} : FramingGoal{});
     if (framed && object_ == 7) {
-        const PointVisitor pose = [&](const std::function<void(const PointBatch&)>& visit) {
-            for (const glm::dvec3& offset : offsets) {
-                for (const DrawItem& item : currentObjectItems()) {
-                    if (item.mesh) {
-                        visit(PointBatch{item.mesh->positions, glm::dmat4(item.model), offset});
-                    }
-                }
-            }
-        };
         for (int step = 0; step < 8; ++step) {
-            const double fill = framedFill(pose, *framed, axes, aspect);
+            const double fill = framedFill(vertices, *framed, axes, aspect);
             if (!(fill > kCranePoseFill)) {
                 break;
             }
@@ -306,7 +304,8 @@ Bounds Viewer::currentObjectBounds() const {
         if (!item.mesh) {
             continue;
         }
-        const Bounds local = computeBounds(*item.mesh);
+        // From the mesh's cache: a frame asks for these bounds once per copy of an array.
+        const Bounds local = item.mesh->derived().bounds(*item.mesh);
         if (local.empty) {
             continue;
         }
@@ -701,19 +700,17 @@ Frame Viewer::buildFrame() const {
 
     const int rows = arrayMode_ ? arraySize_ : 1;
     const auto objectCount = static_cast<std::uint32_t>(rows * rows);
-    const std::size_t total = currentTriangleCount() * standInCopies();
-    for (DrawItem& item : objectItems) {
-        if (item.mesh) {
-            const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
-            if (target != 0) {
-                StandIns::Built built = objects_->standIns.ready(item.mesh, target);
-                item.standIn = std::move(built.mesh);
-                item.standInCullsBackFaces = built.cullsBackFaces;
-            }
+    const std::vector<std::size_t> targets = standInTargets(objectItems);
+    for (std::size_t i = 0; i < objectItems.size(); ++i) {
+        if (targets[i] != 0) {
+            StandIns::Built built = StandIns::ready(objectItems[i].mesh, targets[i]);
+            objectItems[i].standIn = std::move(built.mesh);
+            objectItems[i].standInCullsBackFaces = built.cullsBackFaces;
         }
     }
+    const float step = arrayStep();
     for (std::uint32_t objectIndex = 0; objectIndex < objectCount; ++objectIndex) {
-        const glm::mat4 place = glm::translate(glm::mat4(1.0F), arrayOffset(objectIndex));
+        const glm::mat4 place = glm::translate(glm::mat4(1.0F), arrayOffset(objectIndex, step));
         if (frames_) {
             appendNodeAxes(place, frame.nodeAxes);
         }
@@ -732,21 +729,35 @@ Frame Viewer::buildFrame() const {
     return frame;
 }
 
-std::size_t Viewer::standInCopies() const {
-    return arrayMode_ ? static_cast<std::size_t>(arraySize_ * arraySize_) : 1;
+std::vector<std::size_t> Viewer::standInTargets(const std::vector<DrawItem>& items) const {
+    const std::size_t copies = arrayMode_ ? static_cast<std::size_t>(arraySize_ * arraySize_) : 1;
+    std::size_t total = 0;
+    for (const DrawItem& item : items) {
+        total += item.mesh ? item.mesh->triangleCount() : 0;
+    }
+    total *= copies;
+    std::vector<std::size_t> targets;
+    targets.reserve(items.size());
+    for (const DrawItem& item : items) {
+        targets.push_back(item.mesh ? standInTarget(item.mesh->triangleCount(), total) : 0);
+    }
+    return targets;
+}
+
+std::vector<StandIns::Wanted> Viewer::wantedStandIns() const {
+    const std::vector<DrawItem> items = currentObjectItems();
+    const std::vector<std::size_t> targets = standInTargets(items);
+    std::vector<StandIns::Wanted> wanted;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (targets[i] != 0) {
+            wanted.push_back(StandIns::Wanted{items[i].mesh, targets[i]});
+        }
+    }
+    return wanted;
 }
 
 void Viewer::requestStandIns() {
-    const std::size_t total = currentTriangleCount() * standInCopies();
-    for (const DrawItem& item : currentObjectItems()) {
-        if (!item.mesh) {
-            continue;
-        }
-        const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
-        if (target != 0) {
-            objects_->standIns.request(item.mesh, target);
-        }
-    }
+    objects_->standIns.want(wantedStandIns());
 }
 
 void Viewer::waitForStandIns() const {
@@ -754,13 +765,9 @@ void Viewer::waitForStandIns() const {
 }
 
 double Viewer::standInBuildSeconds() const {
-    const std::size_t total = currentTriangleCount() * standInCopies();
     double seconds = 0.0;
-    for (const DrawItem& item : currentObjectItems()) {
-        if (item.mesh) {
-            const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
-            seconds = std::max(seconds, objects_->standIns.buildingSeconds(item.mesh, target));
-        }
+    for (const StandIns::Wanted& one : wantedStandIns()) {
+        seconds = std::max(seconds, objects_->standIns.buildingSeconds(one.mesh, one.target));
     }
     return seconds;
 }

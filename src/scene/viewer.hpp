@@ -12,6 +12,7 @@
 #include "scene/camera.hpp"
 #include "scene/frame.hpp"
 #include "scene/input_event.hpp"
+#include "scene/stand_ins.hpp"
 #include "scene/up_axis.hpp"
 
 namespace igstudio {
@@ -74,12 +75,13 @@ class Viewer {
     void setDofSpeed(int index, double speed);
 
     // Each item of the frame carries its mesh's stand-in when one has been built (see
-    // requestStandIns); the frame is full detail unless the caller sets frame.moving.
+    // requestStandIns); the frame is full detail unless the caller sets frame.coarse.
     [[nodiscard]] Frame buildFrame() const;
 
     // Starts building the stand-ins the current object wants (its triangles, times the copies
-    // of the array, over kStandInThreshold), each on a worker thread. Only the window and
-    // `render --moving` ask: a still frame never needs one.
+    // of the array, over kStandInThreshold) on the viewer's one stand-in queue, and gives up
+    // the builds of anything else (another array size, a model no longer shown). Only the
+    // window and `render --moving` ask: a still frame never needs one.
     void requestStandIns();
     // Waits until the builds requestStandIns started have ended.
     void waitForStandIns() const;
@@ -155,10 +157,14 @@ class Viewer {
     // Distance between neighbours of the n x n array, and where copy `object` sits.
     [[nodiscard]] float arrayStep() const;
     [[nodiscard]] glm::vec3 arrayOffset(std::uint32_t object) const;
+    [[nodiscard]] glm::vec3 arrayOffset(std::uint32_t object, float step) const;
     // The frames view's axes of copy `place` of the current object.
     void appendNodeAxes(const glm::mat4& place, std::vector<NodeAxes>& out) const;
-    // How many copies of the current object are drawn (the n x n array's).
-    [[nodiscard]] std::size_t standInCopies() const;
+    // The stand-in size of each of `items` (the current object's), 0 where it wants none: the
+    // whole array's triangles decide (core/stand_in.hpp).
+    [[nodiscard]] std::vector<std::size_t> standInTargets(const std::vector<DrawItem>& items) const;
+    // The current object's meshes that want a stand-in, with its size.
+    [[nodiscard]] std::vector<StandIns::Wanted> wantedStandIns() const;
 
     std::unique_ptr<Objects> objects_;
     std::string loadedName_;

@@ -1,5 +1,7 @@
 // `igstudio render --moving` draws the frame the window draws while the view moves: a model
 // over 200k triangles from its stand-in, without anti-aliasing. Without --moving, full detail.
+// `--frames` reports the triangles the frame draws, so the stand-in is seen to be drawn, not
+// only the anti-aliasing to be off.
 #include <QImage>
 #include <cmath>
 #include <string>
@@ -16,13 +18,22 @@ const std::vector<std::string> kBigSphere = {"--sides", "500",     "--keys",   "
 
 class MovingRender : public CliTest {
   protected:
-    QImage render(const char* name, std::vector<std::string> extra) {
-        std::vector<std::string> args = {"render"};
+    // The image drawn, and the triangles the frame drew (from --frames' report; -1 if none).
+    QImage render(const char* name, std::vector<std::string> extra, long* triangles = nullptr) {
+        std::vector<std::string> args = {"render", "--frames", "1"};
         args.insert(args.end(), kBigSphere.begin(), kBigSphere.end());
         args.insert(args.end(), extra.begin(), extra.end());
         args.insert(args.end(), {"-o", path(name)});
         const ProcessResult run = igstudio(args);
         EXPECT_TRUE(run.exited && run.exitCode == 0) << run.err;
+        if (triangles != nullptr) {
+            *triangles = -1;
+            const std::size_t end = run.err.find(" triangles");
+            const std::size_t start = run.err.rfind(", ", end);
+            if (end != std::string::npos && start != std::string::npos) {
+                *triangles = std::stol(run.err.substr(start + 2, end - start - 2));
+            }
+        }
         return QImage(QString::fromStdString(path(name)));
     }
 };
@@ -32,10 +43,16 @@ bool isBackground(const QImage& image, int x, int y) {
 }
 
 TEST_F(MovingRender, WithoutMovingTheFrameIsFullDetailWithMovingTheStandInsClose) {
-    const QImage still = render("still.png", {});
+    long stillTriangles = 0;
+    long movingTriangles = 0;
+    const QImage still = render("still.png", {}, &stillTriangles);
     const QImage again = render("again.png", {});
-    const QImage moving = render("moving.png", {"--moving"});
+    const QImage moving = render("moving.png", {"--moving"}, &movingTriangles);
     ASSERT_FALSE(still.isNull());
+    // The full sphere still; its stand-in moving, of about kStandInTriangles (100,000).
+    EXPECT_EQ(stillTriangles, 249'000);
+    EXPECT_GT(movingTriangles, 50'000);
+    EXPECT_LT(movingTriangles, 150'000);
     ASSERT_EQ(moving.size(), still.size());
     EXPECT_EQ(still, again);   // full detail, as drawn before stand-ins existed: deterministic
     EXPECT_NE(moving, still);  // fewer triangles and no anti-aliasing
@@ -74,6 +91,7 @@ TEST_F(MovingRender, MovingTimesItsFramesAndIsRefusedByOtherCommands) {
         igstudio({"render", "--moving", "--frames", "2", "-o", path("timed.png")});
     EXPECT_TRUE(timed.exited && timed.exitCode == 0) << timed.err;
     EXPECT_EQ(timed.err.rfind("frames: 2 median ", 0), 0U) << timed.err;
+    EXPECT_NE(timed.err.find(" ms, "), std::string::npos) << timed.err;
     const ProcessResult exported = igstudio({"export", "--moving", "-o", path("x.ply")});
     EXPECT_TRUE(failedWith(exported, 2, {"--moving"}));
 }

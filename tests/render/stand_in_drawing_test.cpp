@@ -27,7 +27,7 @@ class StandInDrawing : public RenderTest {
     static Frame frame(bool moving) {
         Frame frame;
         frame.axes = false;
-        frame.moving = moving;
+        frame.coarse = moving;
         DrawItem item;
         item.mesh = quad(-0.9F, -0.1F);
         item.standIn = quad(0.1F, 0.9F);
