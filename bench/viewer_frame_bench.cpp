@@ -34,3 +34,5 @@ BENCHMARK(arrayFrame)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace igstudio
+
+BENCHMARK_MAIN();
