@@ -8,7 +8,7 @@ namespace {
 Frame pictureOf(Frame frame) {
     frame.helpOverlay = false;
     frame.inspectionBox = false;
-    if (!frame.moving) {
+    if (!frame.coarse) {
         for (DrawItem& item : frame.items) {
             item.standIn.reset();
             item.standInCullsBackFaces = false;
