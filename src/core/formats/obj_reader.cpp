@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -11,6 +12,7 @@
 #include "core/formats/span_stream.hpp"
 #include "core/formats/text_scanner.hpp"
 #include "core/load_error.hpp"
+#include "core/polygon_triangulation.hpp"
 
 namespace igstudio {
 namespace {
@@ -51,6 +53,33 @@ std::filesystem::path materialFolder(const std::string& source) {
     return parent.empty() ? std::filesystem::path(".") : parent;
 }
 
+// Files written on Windows name their images with '\' between folders ("map_Kd .\wall.jpg");
+// POSIX reads that as part of the name. No image name in an .mtl is expected to hold a real
+// backslash, so every one is a folder separator. (tinyobjloader itself already reads a '\' in
+// "mtllib" as an escape, which cannot be undone here.)
+std::string withForwardSlashes(std::string path) {
+    std::replace(path.begin(), path.end(), '\\', '/');
+    return path;
+}
+
+// tinyobjloader's .mtl reader, handing back image names with their folder separators mended.
+class SeparatorMendingMaterialReader : public tinyobj::MaterialReader {
+  public:
+    explicit SeparatorMendingMaterialReader(const std::string& folder) : files_(folder) {}
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* names, std::string* warnings,
+                    std::string* error) override {
+        const bool ok = files_(name, materials, names, warnings, error);
+        for (tinyobj::material_t& material : *materials) {
+            material.diffuse_texname = withForwardSlashes(material.diffuse_texname);
+        }
+        return ok;
+    }
+
+  private:
+    tinyobj::MaterialFileReader files_;
+};
+
 struct ObjData {
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -62,7 +91,7 @@ ObjData parse(std::span<const char> bytes, const std::string& source) {
     ObjData data;
     std::string error;
     SpanStream stream(bytes);
-    tinyobj::MaterialFileReader materials(materialFolder(source).string() + "/");
+    SeparatorMendingMaterialReader materials(materialFolder(source).string() + "/");
     // Polygons are split here, not by tinyobjloader, so that faces with bad indices can be
     // dropped before any of their corners is looked up.
     const bool ok = tinyobj::LoadObj(&data.attrib, &data.shapes, &data.materials, &data.warnings,
@@ -189,6 +218,7 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
     std::uint64_t firstDegenerate = 0;
     std::uint64_t face = 0;
     std::vector<std::uint32_t> corners;
+    std::vector<FannedPolygon> polygons;
     for (const tinyobj::shape_t& shape : data.shapes) {
         std::size_t next = 0;
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f, ++face) {
@@ -257,11 +287,24 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
                 }
                 continue;
             }
+            // Fanned here; the concave ones are ear-clipped below, as the PLY reader does. A
+            // file of quads is one run.
+            if (size > 3) {
+                if (!polygons.empty() && polygons.back().corners == size &&
+                    polygons.back().firstTriangle + polygons.back().count * (size - 2) ==
+                        mesh.triangles.size()) {
+                    ++polygons.back().count;
+                } else {
+                    polygons.push_back(
+                        {mesh.triangles.size(), static_cast<std::uint32_t>(size), 1});
+                }
+            }
             for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
                 mesh.triangles.emplace_back(corners[0], corners[k], corners[k + 1]);
             }
         }
     }
+    triangulateConcavePolygons(mesh.positions, mesh.triangles, polygons);
     result.faceCount = face;
     if (outOfRange > 0) {
         result.warnings.push_back(source + ": dropped " + std::to_string(outOfRange) +

@@ -1,6 +1,7 @@
 #include "core/formats/off_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <optional>
 #include <string_view>
 
@@ -28,6 +29,23 @@ std::optional<OffKind> parseKeyword(std::string_view word) {
         return OffKind{true, true};
     }
     return std::nullopt;
+}
+
+// The first word of the file: the keyword, and what follows it in the same word. ModelNet's
+// files put the vertex count right after it ("OFF3514 3546 0").
+struct OffHeaderWord {
+    std::optional<OffKind> kind;
+    std::string_view glued;
+};
+
+OffHeaderWord splitHeaderWord(std::string_view word) {
+    const std::size_t digits = std::min(word.find_first_of("0123456789"), word.size());
+    const std::optional<OffKind> kind = parseKeyword(word.substr(0, digits));
+    if (!kind || (digits < word.size() &&
+                  word.find_first_not_of("0123456789", digits) != std::string_view::npos)) {
+        return {};
+    }
+    return {kind, word.substr(digits)};
 }
 
 // Each value needs at least two bytes ("0 "): a count above that cannot be in the file.
@@ -105,19 +123,25 @@ void readVertices(TextScanner& scanner, std::size_t count, const OffKind& kind, 
 
 bool looksLikeOff(std::span<const char> bytes) {
     TextScanner scanner(bytes.first(std::min<std::size_t>(bytes.size(), 4096)), "", true);
-    // Only the first word: some writers put the counts on its line ("OFF 8 6 0").
-    return parseKeyword(scanner.next()).has_value();
+    // Only the first word: some writers put the counts on its line ("OFF 8 6 0"), or in it.
+    return splitHeaderWord(scanner.next()).kind.has_value();
 }
 
 ModelReadResult readOff(std::span<const char> bytes, const std::string& source) {
     TextScanner scanner(bytes, source, true);
     const std::string_view keyword = scanner.next();
-    const std::optional<OffKind> kind = parseKeyword(keyword);
+    const auto [kind, glued] = splitHeaderWord(keyword);
     if (!kind) {
         scanner.fail("not an OFF file: the first word must be OFF, COFF, NOFF or CNOFF, not " +
                      describeWord(keyword));
     }
-    const std::int64_t vertexCount = scanner.nextInteger("the vertex count");
+    std::int64_t vertexCount = 0;
+    if (glued.empty()) {
+        vertexCount = scanner.nextInteger("the vertex count");
+    } else if (std::from_chars(glued.data(), glued.data() + glued.size(), vertexCount).ec !=
+               std::errc()) {
+        scanner.fail("the vertex count " + describeWord(glued) + " is out of range");
+    }
     const std::int64_t faceCount = scanner.nextInteger("the face count");
     static_cast<void>(scanner.nextInteger("the edge count"));
     checkCount(scanner, vertexCount, 3, "vertex");

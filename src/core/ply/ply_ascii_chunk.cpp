@@ -62,7 +62,7 @@ AsciiChunk::AsciiChunk(const PlyBodyContext& context,
         const std::vector<PlyProperty>& face =
             context.header.elements[context.layout.faceElement].properties;
         const PlyScalarType type = face[0].type;
-        plainTriangles_ = face.size() == 1 && face[0].isList &&
+        plainTriangles_ = face.size() == 1 && face[0].isList && !context.layout.faceStrips &&
                           (type == PlyScalarType::Int32 || type == PlyScalarType::UInt32);
         indexLimit_ = static_cast<std::uint32_t>(maximumOf(type));
     }
@@ -174,7 +174,7 @@ void AsciiChunk::parseFaceLine() {
                  ")");
         }
         const auto items = static_cast<std::uint64_t>(count);
-        if (items == 3) {
+        if (items == 3 && !context_.layout.faceStrips) {
             const std::int64_t a = parseInteger(i, property.type, 3);
             const std::int64_t b = parseInteger(i, property.type, 2);
             const std::int64_t c = parseInteger(i, property.type, 1);
@@ -194,7 +194,11 @@ void AsciiChunk::parseFaceLine() {
         for (std::uint64_t k = 0; k < items; ++k) {
             polygon_.push_back(parseInteger(i, property.type, items - k));
         }
-        sink_.addPolygon(instance_, polygon_);
+        if (context_.layout.faceStrips) {
+            sink_.addStrips(instance_, polygon_, context_.layout.stripRestart);
+        } else {
+            sink_.addPolygon(instance_, polygon_);
+        }
     }
 }
 

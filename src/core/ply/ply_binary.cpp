@@ -337,7 +337,7 @@ class BinaryReader {
         const PlyProperty& indices = properties[context_.layout.faceIndexProperty];
         // The layout of nearly every file: only a uchar-counted list of 32-bit indices.
         const bool fastLists = properties.size() == 1 && scalarSize(indices.countType) == 1 &&
-                               scalarSize(indices.type) == 4;
+                               scalarSize(indices.type) == 4 && !context_.layout.faceStrips;
         const bool signedIndices = indices.type == PlyScalarType::Int32;
         const std::uint64_t count = element().count;
         std::array<std::int64_t, 255> corners{};
@@ -389,7 +389,11 @@ class BinaryReader {
                 polygon_.push_back(loadInteger<Swap>(bytesAt(position_, itemSize), list.type));
                 position_ += itemSize;
             }
-            sink_.addPolygon(instance_, polygon_);
+            if (context_.layout.faceStrips) {
+                sink_.addStrips(instance_, polygon_, context_.layout.stripRestart);
+            } else {
+                sink_.addPolygon(instance_, polygon_);
+            }
         }
     }
 
@@ -453,7 +457,8 @@ std::optional<std::pair<std::size_t, std::size_t>> packedTriangleRange(
         return std::nullopt;
     }
     const PlyElement& faces = context.header.elements[context.layout.faceElement];
-    if (faces.properties.size() != 1 || scalarSize(faces.properties[0].countType) != 1 ||
+    if (context.layout.faceStrips || faces.properties.size() != 1 ||
+        scalarSize(faces.properties[0].countType) != 1 ||
         scalarSize(faces.properties[0].type) != 4 || faces.count > *placement->bytes / 13 ||
         *placement->bytes != faces.count * 13) {
         return std::nullopt;

@@ -112,6 +112,44 @@ void TriangleSink::addPolygon(std::uint64_t face, std::span<const std::int64_t> 
     }
 }
 
+void TriangleSink::addStrips(std::uint64_t face, std::span<const std::int64_t> indices,
+                             std::int64_t restart) {
+    const auto count = static_cast<std::int64_t>(vertexCount_);
+    const auto base = static_cast<std::int64_t>(indexBase_);
+    std::size_t stripStart = 0;
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+        if (indices[i] == restart || indices[i] == -1) {
+            stripStart = i + 1;
+            continue;
+        }
+        if (i < stripStart + 2) {
+            continue;
+        }
+        std::int64_t a = indices[i - 2];
+        std::int64_t b = indices[i - 1];
+        const std::int64_t c = indices[i];
+        if ((i - stripStart) % 2 == 1) {
+            std::swap(a, b);
+        }
+        if (a == b || b == c || a == c) {
+            continue;
+        }
+        bool inRange = true;
+        for (const std::int64_t index : {a, b, c}) {
+            if (inRange && (index - base < 0 || index - base >= count)) {
+                // A strip is never read again from 1: its restarts are not vertices.
+                dropOutOfRange(face, index, false);
+                inRange = false;
+            }
+        }
+        if (inRange) {
+            push(face, glm::uvec3(static_cast<std::uint32_t>(a - base),
+                                  static_cast<std::uint32_t>(b - base),
+                                  static_cast<std::uint32_t>(c - base)));
+        }
+    }
+}
+
 void TriangleSink::recordPolygon(std::size_t corners) {
     const std::uint64_t first = written_ + overflow_.size();
     std::vector<FannedPolygon>& runs = stats_.polygons;

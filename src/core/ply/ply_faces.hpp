@@ -79,6 +79,11 @@ class TriangleSink {
     }
 
     void addPolygon(std::uint64_t face, std::span<const std::int64_t> indices);
+    // One list of a "tristrips" element: strips separated by `restart`, each triangle wound
+    // like the first (every second one has its first two corners swapped). The triangles that
+    // repeat a corner, which join strips, are left out without a word; one with a corner out
+    // of range is dropped and counted as a face of `face`.
+    void addStrips(std::uint64_t face, std::span<const std::int64_t> indices, std::int64_t restart);
 
     // What was dropped and fanned; call once, when the run is over.
     [[nodiscard]] FaceDropStats takeStats() {

@@ -145,26 +145,34 @@ void planFaces(const PlyHeader& header, const std::string& source, PlyMeshLayout
             continue;
         }
         if (!property.isList) {
-            failAt(source, face.headerLine, "face property '" + property.name + "' must be a list");
+            failAt(source, face.headerLine,
+                   face.name + " property '" + property.name + "' must be a list");
         }
         if (!isIntegerType(property.type)) {
             failAt(source, face.headerLine,
-                   "face property '" + property.name + "' has non-integer items (" +
+                   face.name + " property '" + property.name + "' has non-integer items (" +
                        scalarTypeName(property.type) + ")");
         }
         if (layout.faceIndexProperty != kNoIndex) {
             failAt(source, face.headerLine,
-                   "face element has both vertex_indices and vertex_index");
+                   face.name + " element has both vertex_indices and vertex_index");
         }
         layout.faceIndexProperty = i;
     }
     if (layout.faceIndexProperty == kNoIndex) {
         if (face.count > 0) {
             failAt(source, face.headerLine,
-                   "element face has no list property 'vertex_indices' or 'vertex_index'");
+                   "element " + face.name +
+                       " has no list property 'vertex_indices' or 'vertex_index'");
         }
         layout.faceElement = kNoIndex;
+        return;
     }
+    const PlyScalarType items = face.properties[layout.faceIndexProperty].type;
+    layout.stripRestart = items == PlyScalarType::UInt8    ? 0xFF
+                          : items == PlyScalarType::UInt16 ? 0xFFFF
+                          : items == PlyScalarType::UInt32 ? 0xFFFFFFFF
+                                                           : -1;
 }
 
 }  // namespace
@@ -219,6 +227,11 @@ PlyMeshLayout planMeshLayout(const PlyHeader& header, const std::string& sourceN
         layout.hasNormals = layout.hasColors = layout.hasTexcoords = false;
     } else {
         layout.faceElement = header.findElement("face");
+        // Scans of the 1990s (Stanford, Georgia Tech) store their faces as strips instead.
+        if (layout.faceElement == kNoIndex) {
+            layout.faceElement = header.findElement("tristrips");
+            layout.faceStrips = layout.faceElement != kNoIndex;
+        }
         if (layout.faceElement != kNoIndex) {
             planFaces(header, sourceName, layout);
         }

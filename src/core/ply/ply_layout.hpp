@@ -32,8 +32,13 @@ struct PlyMeshLayout {
     std::size_t vertexElement = kNoIndex;
     std::size_t faceElement = kNoIndex;        // kNoIndex: a point set
     std::size_t faceIndexProperty = kNoIndex;  // the vertex_indices list inside the face element
-    std::vector<VertexRole> vertexRoles;       // one per vertex property
-    std::vector<float> vertexDivisors;  // integer colours are divided by their maximum, else 1
+    // The face element is "tristrips" (with no "face" element): each list is triangle strips,
+    // a new one after each index that equals stripRestart (-1, or -1's bits for unsigned
+    // items).
+    bool faceStrips = false;
+    std::int64_t stripRestart = -1;
+    std::vector<VertexRole> vertexRoles;  // one per vertex property
+    std::vector<float> vertexDivisors;    // integer colours are divided by their maximum, else 1
     bool hasNormals = false;
     bool hasColors = false;
     bool hasTexcoords = false;

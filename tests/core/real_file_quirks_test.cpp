@@ -1,0 +1,139 @@
+// What real files of other programs do that the format descriptions do not: OFF counts glued to
+// the keyword (ModelNet), concave OBJ polygons, Windows folder separators in .mtl files.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <numbers>
+#include <vector>
+
+#include "core/formats/model_reader.hpp"
+#include "core/formats/off_reader.hpp"
+#include "core/load_error.hpp"
+
+namespace igstudio {
+namespace {
+
+std::span<const char> bytesOf(const std::string& text) {
+    return {text.data(), text.size()};
+}
+
+std::string errorOf(const std::string& text) {
+    try {
+        static_cast<void>(readOff(bytesOf(text), "m.off"));
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+    return {};
+}
+
+class QuirksFolder : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        char name[] = "/tmp/igstudio-quirks-XXXXXX";
+        ASSERT_NE(mkdtemp(name), nullptr);
+        dir_ = name;
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+    std::string write(const std::string& name, const std::string& bytes) const {
+        const std::filesystem::path file = dir_ / name;
+        std::filesystem::create_directories(file.parent_path());
+        std::ofstream(file, std::ios::binary) << bytes;
+        return file.string();
+    }
+    std::filesystem::path dir_;
+};
+
+double area(const Mesh& mesh) {
+    double total = 0.0;
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 a = mesh.positions[t.x];
+        total += 0.5 * glm::length(glm::cross(mesh.positions[t.y] - a, mesh.positions[t.z] - a));
+    }
+    return total;
+}
+
+TEST(OffQuirks, TheVertexCountMayBeGluedToTheKeyword) {
+    const ModelReadResult result =
+        readOff(bytesOf("OFF4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n"), "m.off");
+    EXPECT_EQ(result.mesh.positions.size(), 4U);
+    ASSERT_EQ(result.mesh.triangleCount(), 2U);
+    EXPECT_EQ(result.mesh.triangles[1], glm::uvec3(0, 2, 3));
+    EXPECT_TRUE(looksLikeOff(bytesOf("OFF4 2 0\n")));
+
+    const ModelReadResult colored = readOff(
+        bytesOf("COFF3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n"), "c.off");
+    ASSERT_EQ(colored.mesh.colors.size(), 3U);
+    EXPECT_EQ(colored.mesh.colors[2], glm::vec4(0, 0, 1, 1));
+    const ModelReadResult withNormals =
+        readOff(bytesOf("NOFF3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n"), "n.off");
+    EXPECT_EQ(withNormals.mesh.normals.size(), 3U);
+}
+
+TEST(OffQuirks, OnlyDigitsMayFollowTheKeyword) {
+    EXPECT_FALSE(looksLikeOff(bytesOf("OFFICE 4 2 0\n")));
+    EXPECT_EQ(errorOf("OFF4x 2 0\n"),
+              "m.off: line 1: not an OFF file: the first word must be OFF, COFF, NOFF or CNOFF, "
+              "not 'OFF4x'");
+    EXPECT_EQ(errorOf("OFF99999999999999999999 1 0\n"),
+              "m.off: line 1: the vertex count '99999999999999999999' is out of range");
+    EXPECT_EQ(errorOf("OFF999999 1 0\n0 0 0\n"),
+              "m.off: line 1: the header's vertex count 999999 is negative or more than the "
+              "file can hold");
+}
+
+// A ring as one polygon of 66 corners: the outer circle one way, a narrow slit, the inner circle
+// back. Fanned around its first corner it is a filled disc; ear-clipped it keeps its hole.
+TEST_F(QuirksFolder, ConcaveObjPolygonsAreEarClippedNotFanned) {
+    constexpr int kSide = 33;
+    constexpr double kSlit = 0.01;  // radians left open between the ring's two ends
+    std::vector<glm::dvec2> ring;
+    for (int i = 0; i < kSide; ++i) {
+        const double angle = kSlit + (2.0 * std::numbers::pi - 2.0 * kSlit) * i / (kSide - 1);
+        ring.emplace_back(2.0 * std::cos(angle), 2.0 * std::sin(angle));
+    }
+    for (int i = kSide - 1; i >= 0; --i) {
+        ring.push_back(0.5 * ring[static_cast<std::size_t>(i)]);
+    }
+    std::string text;
+    double ringArea = 0.0;  // the shoelace formula
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const glm::dvec2 a = ring[i];
+        const glm::dvec2 b = ring[(i + 1) % ring.size()];
+        ringArea += 0.5 * (a.x * b.y - b.x * a.y);
+        text += "v " + std::to_string(a.x) + " " + std::to_string(a.y) + " 0\n";
+    }
+    text += "f";
+    for (std::size_t i = 1; i <= ring.size(); ++i) {
+        text += " " + std::to_string(i);
+    }
+    // An L of area 3 given from a corner whose fan leaves the L.
+    text += "\nv 10 0 0\nv 12 0 0\nv 12 1 0\nv 11 1 0\nv 11 2 0\nv 10 2 0\n";
+    text += "f 69 70 71 72 67 68\n";
+    const ModelReadResult result = loadModel(write("ring.obj", text));
+    ASSERT_EQ(result.mesh.triangleCount(), ring.size() - 2 + 4);
+    // Triangles that overlap or leave the outline add up to more than the polygons' areas.
+    EXPECT_NEAR(area(result.mesh), ringArea + 3.0, 1e-3);
+    EXPECT_NEAR(ringArea, 0.75 * std::numbers::pi * 4.0, 0.1);
+}
+
+TEST_F(QuirksFolder, BackslashesInMtlFilesAreFolderSeparators) {
+    write("textures/wall.jpg", "not decoded here");
+    write("wall.mtl", "newmtl wall\nmap_Kd .\\textures\\wall.jpg\n");
+    const std::string obj =
+        write("wall.obj",
+              "mtllib wall.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+              "usemtl wall\nf 1/1 2/2 3/3\n");
+    const ModelReadResult result = loadModel(obj);
+    EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+    ASSERT_TRUE(result.textureFile.has_value());
+    EXPECT_EQ(std::filesystem::canonical(*result.textureFile),
+              std::filesystem::canonical(dir_ / "textures/wall.jpg"));
+}
+
+}  // namespace
+}  // namespace igstudio
