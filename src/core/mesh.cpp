@@ -71,7 +71,18 @@ std::string describeInvalidMesh(const Mesh& mesh) {
     if (auto error = checkSize(mesh.colors.size(), "colors"); !error.empty()) {
         return error;
     }
-    return checkSize(mesh.texcoords.size(), "texcoords");
+    if (auto error = checkSize(mesh.texcoords.size(), "texcoords"); !error.empty()) {
+        return error;
+    }
+    if (auto error = checkSize(mesh.topologyVertex.size(), "topologyVertex"); !error.empty()) {
+        return error;
+    }
+    for (std::size_t v = 0; v < mesh.topologyVertex.size(); ++v) {
+        if (mesh.topologyVertex[v] >= count) {
+            return "vertex " + std::to_string(v) + " was split from a vertex past the end";
+        }
+    }
+    return {};
 }
 
 }  // namespace igstudio

@@ -17,6 +17,10 @@ struct Mesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec4> colors;  // RGBA in [0, 1]
     std::vector<glm::vec2> texcoords;
+    // Where vertices were split so that normals can crease (splitAtCreases): for each vertex,
+    // the one it was split from, which the topology (edges, closedness, chess colouring) takes
+    // in its place. Empty when no vertex was split.
+    std::vector<std::uint32_t> topologyVertex;
 
     [[nodiscard]] std::size_t vertexCount() const { return positions.size(); }
     [[nodiscard]] std::size_t triangleCount() const { return triangles.size(); }

@@ -51,12 +51,21 @@ void sortGroup(std::uint64_t* begin, std::uint64_t* end) {
 
 enum class Degenerate { KeepTheirEdges, Skip };
 
+// The triangle's corners as the topology sees them: vertices split only for their normals are
+// one vertex (Mesh::topologyVertex).
+glm::uvec3 topologyCorners(const Mesh& mesh, const glm::uvec3& t) {
+    if (mesh.topologyVertex.empty()) {
+        return t;
+    }
+    return {mesh.topologyVertex[t.x], mesh.topologyVertex[t.y], mesh.topologyVertex[t.z]};
+}
+
 // Calls visit(from, to, triangle) for each edge of each triangle, skipping edges whose two ends
 // are the same vertex (they bound nothing) and, if asked, every triangle with a repeated index.
 template <class Visit>
 void forEachEdge(const Mesh& mesh, Degenerate degenerate, Visit&& visit) {
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-        const glm::uvec3& tri = mesh.triangles[t];
+        const glm::uvec3 tri = topologyCorners(mesh, mesh.triangles[t]);
         if (degenerate == Degenerate::Skip &&
             (tri.x == tri.y || tri.y == tri.z || tri.z == tri.x)) {
             continue;
@@ -139,7 +148,8 @@ std::uint64_t scrambled(std::uint32_t vertex) {
 // open, and this answers them. A triangle with a repeated index adds 0, as the grouping skips it.
 bool directedEdgesCancel(const Mesh& mesh) {
     std::uint64_t sum = 0;
-    for (const glm::uvec3& t : mesh.triangles) {
+    for (const glm::uvec3& corners : mesh.triangles) {
+        const glm::uvec3 t = topologyCorners(mesh, corners);
         const std::uint64_t a = scrambled(t.x);
         const std::uint64_t b = scrambled(t.y);
         const std::uint64_t c = scrambled(t.z);

@@ -34,9 +34,31 @@ TEST_F(ModelFormatsCli, EverySampleDrawsExactlyLikeThePly) {
     // Not an empty frame: another model looks different.
     const QImage other = render(IGSTUDIO_DATA_MODELS "/meshes/icosahedron_ascii.ply", "6");
     EXPECT_GT(test::differingPixels(ply, other), 100);
-    for (const char* name : {"ant.obj", "ant.stl", "ant.off", "ant.gltf", "ant.glb"}) {
+    for (const char* name : {"ant.obj", "ant.off", "ant.gltf", "ant.glb"}) {
         EXPECT_EQ(test::differingPixels(ply, render(kFormats + "/" + name, "6")), 0) << name;
     }
+    // STL's normals crease by default; without, it is the same mesh.
+    EXPECT_EQ(test::differingPixels(ply, render(kFormats + "/ant.stl", "6", {"--crease", "0"})), 0);
+}
+
+// STL parts are creased at 30 degrees unless told otherwise, and every format takes --crease.
+TEST_F(ModelFormatsCli, StlNormalsCreaseAt30DegreesAndEveryFormatTakesCrease) {
+    const QImage stl = render(kFormats + "/ant.stl", "6");
+    const QImage smooth = render(kAnt, "6");
+    EXPECT_GT(test::differingPixels(stl, smooth), 100);
+    for (const char* name : {"ant.obj", "ant.off", "ant.gltf", "ant.glb"}) {
+        EXPECT_EQ(
+            test::differingPixels(stl, render(kFormats + "/" + name, "6", {"--crease", "30"})), 0)
+            << name;
+    }
+    EXPECT_EQ(test::differingPixels(stl, render(kAnt, "6", {"--crease", "30"})), 0);
+    EXPECT_GT(test::differingPixels(stl, render(kAnt, "6", {"--crease", "10"})), 100);
+    const ProcessResult bad =
+        igstudio({"render", "--model", kAnt, "--crease", "200", "-o", path("bad.png")});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--crease takes an angle in degrees from 0 to 180, not '200'"),
+              std::string::npos)
+        << bad.err;
 }
 
 TEST_F(ModelFormatsCli, PlyIsAnAliasOfModel) {

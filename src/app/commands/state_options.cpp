@@ -147,6 +147,17 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             }
         } else if (arg == "--texture") {
             options.textureFile = value();
+        } else if (arg == "--crease") {
+            const std::string& text = value();
+            float degrees = 0.0F;
+            const auto [end, error] =
+                std::from_chars(text.data(), text.data() + text.size(), degrees);
+            if (error != std::errc() || end != text.data() + text.size() || text.empty() ||
+                !(degrees >= 0.0F && degrees <= 180.0F)) {
+                throw UsageError("--crease takes an angle in degrees from 0 to 180, not '" + text +
+                                 "'");
+            }
+            options.crease = degrees;
         } else if (arg == "--keys") {
             try {
                 const std::vector<InputEvent> events = parseInputEvents(value());
@@ -211,6 +222,9 @@ std::string stateOptionsHelp() {
            "  --axis x|y|z        axis of revolution (default y)\n"
            "  --sides N           sides of solids of revolution (default 32)\n"
            "  --texture IMAGE     image for the textured modes\n"
+           "  --crease DEG        split the model's vertex normals where faces meet at more\n"
+           "                      than DEG degrees, when its file has no normals (default:\n"
+           "                      30 for STL, 0 = the plain mean for the other formats)\n"
            "  --keys \"T1 T2 ..\"   events replayed from the default state: key names (p 1 F2\n"
            "                      Left PgUp Home + -), drag:DX,DY, pan:DX,DY, wheel:N,\n"
            "                      pick:X,Y, inspect:X,Y, wait:S\n"
@@ -223,7 +237,7 @@ std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {
     if (!options.modelFile) {
         return {};
     }
-    return loadViewerModelInBackground(*options.modelFile);
+    return loadViewerModelInBackground(*options.modelFile, options.crease);
 }
 
 std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options,
@@ -238,8 +252,8 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     viewer.setUpAxis(options.up);
     std::optional<RgbaImage> texture;
     if (options.modelFile) {
-        LoadedModel model =
-            loadedModel ? std::move(*loadedModel) : loadViewerModel(*options.modelFile);
+        LoadedModel model = loadedModel ? std::move(*loadedModel)
+                                        : loadViewerModel(*options.modelFile, options.crease);
         // Without a GL context (export) this is the usual limit, 16384.
         texture = readModelTexture(model, maxTextureSize());
         for (const std::string& warning : model.warnings) {

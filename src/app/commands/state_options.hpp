@@ -23,6 +23,7 @@ struct StateOptions {
     std::string axis = "y";
     int sides = 32;
     std::optional<std::string> textureFile;
+    std::optional<float> crease;  // --crease DEG; none: the format's default
     std::optional<glm::vec3> background;
     UpAxis up = UpAxis::PlusY;
     bool transparentBackground = false;

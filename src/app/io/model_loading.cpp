@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "core/crease_normals.hpp"
 #include "core/formats/model_reader.hpp"
 #include "core/load_error.hpp"
 #include "core/normals.hpp"
@@ -19,8 +20,13 @@ std::string displayName(const std::string& file) {
 
 }  // namespace
 
-LoadedModel loadViewerModel(const std::string& file) {
+LoadedModel loadViewerModel(const std::string& file, std::optional<float> creaseDegrees) {
     ModelReadResult result = loadModel(file);
+    const float crease =
+        creaseDegrees.value_or(result.format == ModelFormat::Stl ? kStlCreaseDegrees : 0.0F);
+    if (!result.mesh.hasNormals() && crease > 0.0F) {
+        splitAtCreases(result.mesh, crease);
+    }
     ensureVertexNormals(result.mesh);
     LoadedModel model;
     model.name = displayName(file);
@@ -35,9 +41,11 @@ LoadedModel loadViewerModel(const std::string& file) {
     return model;
 }
 
-std::future<LoadedModel> loadViewerModelInBackground(const std::string& file) {
+std::future<LoadedModel> loadViewerModelInBackground(const std::string& file,
+                                                     std::optional<float> creaseDegrees) {
     try {
-        return std::async(std::launch::async, [file] { return loadViewerModel(file); });
+        return std::async(std::launch::async,
+                          [file, creaseDegrees] { return loadViewerModel(file, creaseDegrees); });
     } catch (const std::system_error&) {
         return {};
     }

@@ -23,12 +23,16 @@ struct LoadedModel {
 
 // A model for object 6 in any format core's loadModel reads (PLY, OBJ, STL, OFF, glTF), with
 // the texture it carries or names (see readModelTexture). Throws LoadError with a located
-// message.
-[[nodiscard]] LoadedModel loadViewerModel(const std::string& file);
-// loadViewerModel(file) started on a worker thread, so that it runs while the caller starts a
-// window or a GL context; an invalid future where no thread can be started (the caller then
-// loads the model itself). The future throws the load's LoadError.
-[[nodiscard]] std::future<LoadedModel> loadViewerModelInBackground(const std::string& file);
+// message. A mesh whose file gives no normals gets them split at `creaseDegrees`
+// (splitAtCreases; 0: the seed's mean everywhere); without it, at kStlCreaseDegrees for STL
+// files and nowhere for the others.
+[[nodiscard]] LoadedModel loadViewerModel(const std::string& file,
+                                          std::optional<float> creaseDegrees = std::nullopt);
+// loadViewerModel(file, creaseDegrees) started on a worker thread, so that it runs while the
+// caller starts a window or a GL context; an invalid future where no thread can be started (the
+// caller then loads the model itself). The future throws the load's LoadError.
+[[nodiscard]] std::future<LoadedModel> loadViewerModelInBackground(
+    const std::string& file, std::optional<float> creaseDegrees = std::nullopt);
 // A profile PLY revolved about `axis` ("x", "y" or "z") with `sides` sides. Throws LoadError.
 [[nodiscard]] LoadedModel loadProfile(const std::string& file, const std::string& axis, int sides);
 
