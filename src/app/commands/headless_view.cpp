@@ -23,7 +23,9 @@ HeadlessView::HeadlessView(const StateOptions& options)
         applyStateOptions(viewer_, options, std::move(model));
     // --texture wins over the texture the model file names.
     if (options.textureFile) {
-        renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));
+        renderer_.setTexture(
+            loadImage(*options.textureFile, maxTextureSize(),
+                      textureBudget(options.width, options.height, maxTextureSize())));
     } else if (modelTexture) {
         renderer_.setTexture(*modelTexture);
     }

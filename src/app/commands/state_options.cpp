@@ -238,7 +238,8 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
         LoadedModel model =
             loadedModel ? std::move(*loadedModel) : loadViewerModel(*options.modelFile);
         // Without a GL context (export) this is the usual limit, 16384.
-        texture = readModelTexture(model, maxTextureSize());
+        texture = readModelTexture(model, maxTextureSize(),
+                                   textureBudget(options.width, options.height, maxTextureSize()));
         for (const std::string& warning : model.warnings) {
             std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
         }

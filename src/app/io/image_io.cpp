@@ -7,8 +7,10 @@
 #include <QImageWriter>
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "core/atomic_file.hpp"
 #include "core/load_error.hpp"
@@ -49,7 +51,16 @@ void saveImage(const RgbaImage& image, const std::string& file) {
     saveImage(view, file);
 }
 
-RgbaImage loadImage(const std::string& file, int maxTextureSide) {
+int textureBudget(int viewWidth, int viewHeight, int maxTextureSide) {
+    const long long wanted = 2LL * std::max({viewWidth, viewHeight, 128});
+    long long side = 256;
+    while (side < wanted && side < maxTextureSide) {
+        side *= 2;
+    }
+    return static_cast<int>(std::min<long long>(side, std::max(maxTextureSide, 1)));
+}
+
+RgbaImage loadImage(const std::string& file, int maxTextureSide, int budgetSide) {
     QImageReader reader(QString::fromStdString(file));
     // Course textures circulate as WEBP or PNG files named .jpeg: the bytes decide.
     reader.setDecideFormatFromContent(true);
@@ -68,15 +79,27 @@ RgbaImage loadImage(const std::string& file, int maxTextureSide) {
                         " MB allowed for the GPU's maximum texture size of " +
                         std::to_string(side) + " x " + std::to_string(side));
     }
+    const int longest = std::max(size.width(), size.height());
+    const int budget = std::max(budgetSide, 1);
+    if (size.isValid() && longest > budget) {
+        // JPEG decodes at 1/2, 1/4 or 1/8 in libjpeg itself, then Qt filters to this size;
+        // other formats are decoded whole and filtered down.
+        const double scale = static_cast<double>(budget) / longest;
+        reader.setScaledSize(
+            QSize(std::max(1, static_cast<int>(std::lround(size.width() * scale))),
+                  std::max(1, static_cast<int>(std::lround(size.height() * scale)))));
+    }
     QImage image = reader.read();
     if (image.isNull()) {
         throw LoadError(file + ": cannot read the image: " + reader.errorString().toStdString());
     }
-    return toRgbaImage(image);
+    return toRgbaImage(std::move(image));
 }
 
-RgbaImage toRgbaImage(const QImage& image) {
-    const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
+RgbaImage toRgbaImage(QImage image) {
+    // In place where Qt can (a JPEG's RGB32 is), so a big image is not held twice.
+    image.convertTo(QImage::Format_RGBA8888);
+    const QImage& rgba = image;
     RgbaImage result;
     result.width = rgba.width();
     result.height = rgba.height();
@@ -89,13 +112,13 @@ RgbaImage toRgbaImage(const QImage& image) {
     return result;
 }
 
-std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide) {
+std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide, int budgetSide) {
     if (model.texture) {
         return std::move(model.texture);
     }
     if (model.textureFile) {
         try {
-            return loadImage(*model.textureFile, maxTextureSide);
+            return loadImage(*model.textureFile, maxTextureSide, budgetSide);
         } catch (const LoadError& error) {
             model.warnings.push_back(std::string(error.what()) + " (the model's texture)");
         }

@@ -17,15 +17,25 @@ void saveImage(const RgbaImage& image, const std::string& file);
 void saveImage(const QImage& image, const std::string& file);
 
 // Any QImage as RGBA pixels, rows top-down.
-[[nodiscard]] RgbaImage toRgbaImage(const QImage& image);
+[[nodiscard]] RgbaImage toRgbaImage(QImage image);
 
-// Reads an image file into RGBA pixels. Throws LoadError naming the file and why. Images up to
-// maxTextureSide x maxTextureSide RGBA pixels are read (Qt's own limit is 256 MB); a larger one is
-// refused naming that limit, before it is decoded.
-[[nodiscard]] RgbaImage loadImage(const std::string& file, int maxTextureSide);
+// The longest side a texture is decoded at for a view of viewWidth x viewHeight pixels: the
+// power of two at or above twice the view's longer side (a map wrapped round a sphere that
+// fills the view shows half its width across it), at least 256 and at most maxTextureSide
+// (the GL limit). 2048 for the 800x600 of `render`; the window passes its screen's size.
+[[nodiscard]] int textureBudget(int viewWidth, int viewHeight, int maxTextureSide);
 
-// The texture `model` brings: the decoded one, or its texture file read; a file that cannot be
-// read adds a warning to the model and gives none.
-[[nodiscard]] std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide);
+// Reads an image file into RGBA pixels, chosen by its content whatever its suffix. Throws
+// LoadError naming the file and why. Images up to maxTextureSide x maxTextureSide RGBA pixels
+// are read (Qt's own limit is 256 MB); a larger one is refused naming that limit, before it is
+// decoded. An image with a side over budgetSide is decoded scaled down to fit it, its aspect
+// kept: a JPEG by libjpeg's DCT scaling (an 8192x4096 map never exists at full size), other
+// formats decoded and then filtered down.
+[[nodiscard]] RgbaImage loadImage(const std::string& file, int maxTextureSide, int budgetSide);
+
+// The texture `model` brings: the decoded one, or its texture file read (as loadImage); a file
+// that cannot be read adds a warning to the model and gives none.
+[[nodiscard]] std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide,
+                                                        int budgetSide);
 
 }  // namespace igstudio

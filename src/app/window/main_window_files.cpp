@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QImageReader>
 #include <QMimeData>
+#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QUrl>
@@ -85,11 +86,19 @@ void MainWindow::rememberDirectory(const QString& file) {
     QSettings().setValue(settings_keys::kLastDirectory, QFileInfo(file).absolutePath());
 }
 
+int MainWindow::windowTextureBudget() {
+    // The window may be made as large as its screen: the texture is decoded for that.
+    const QScreen* screen = view_->screen();
+    const QSize pixels = screen != nullptr ? screen->size() * screen->devicePixelRatio()
+                                           : QSize(view_->width(), view_->height());
+    return textureBudget(pixels.width(), pixels.height(), view_->maxTextureSize());
+}
+
 QString MainWindow::openModel(const QString& file, bool show, std::future<LoadedModel> loading) {
     try {
         LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
         if (const std::optional<RgbaImage> texture =
-                readModelTexture(model, view_->maxTextureSize())) {
+                readModelTexture(model, view_->maxTextureSize(), windowTextureBudget())) {
             view_->setTexture(*texture);
         }
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
@@ -137,7 +146,8 @@ QString MainWindow::openProfile(const QString& file, const QString& axis, int si
 
 QString MainWindow::openTexture(const QString& file) {
     try {
-        view_->setTexture(loadImage(file.toStdString(), view_->maxTextureSize()));
+        view_->setTexture(
+            loadImage(file.toStdString(), view_->maxTextureSize(), windowTextureBudget()));
         showMessage("texture " + file + " (F5-F7 show it)");
         rememberDirectory(file);
         return {};
