@@ -18,6 +18,10 @@ namespace {
 // meshopt_simplify stops where collapsing more would change the topology or pass this error
 // (relative to the mesh's extent); a stand-in drawn while moving may move its surface by 1%.
 constexpr float kTargetError = 0.01F;
+// The sloppy pass that brings a big mesh to twice the target clusters it on a grid no coarser
+// than this error allows: with the whole 1%, the contours of a wavy grid 400 pixels wide
+// moved by pixels (0.7% of its pixels off the still frame).
+constexpr float kClusterError = 0.002F;
 // Stopping above this share of the target counts as stalling.
 constexpr double kStallFactor = 1.5;
 // Meshes over this many times the target are first brought to it by the sloppy simplifier
@@ -84,6 +88,29 @@ void turnFoldedTriangles(Mesh& mesh) {
     }
 }
 
+// Each vertex's normal as the mean of the full mesh's normals over the stand-in triangles
+// around it, weighted by their areas: on a smooth surface that is the surface's own normal
+// (the stand-in's face normals, averaged, vary from vertex to vertex with the shapes of the
+// clustered triangles, and shaded a sphere with shards), and where the full mesh has detail
+// finer than the stand-in it is the mean over the patch each vertex stands for.
+std::vector<glm::vec3> patchNormals(const Mesh& standIn, const std::vector<glm::vec3>& kept) {
+    std::vector<glm::vec3> normals(standIn.vertexCount(), glm::vec3(0.0F));
+    for (const glm::uvec3& triangle : standIn.triangles) {
+        const glm::vec3& a = standIn.positions[triangle.x];
+        const float area = glm::length(
+            glm::cross(standIn.positions[triangle.y] - a, standIn.positions[triangle.z] - a));
+        const glm::vec3 mean = (kept[triangle.x] + kept[triangle.y] + kept[triangle.z]) * area;
+        for (int c = 0; c < 3; ++c) {
+            normals[triangle[c]] += mean;
+        }
+    }
+    for (std::size_t v = 0; v < normals.size(); ++v) {
+        const float length = glm::length(normals[v]);
+        normals[v] = length > 0.0F ? normals[v] / length : kept[v];
+    }
+    return normals;
+}
+
 }  // namespace
 
 bool wantsStandIn(const Mesh& mesh) {
@@ -127,7 +154,7 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
         const std::unique_ptr<unsigned[]> coarse = indexRoom(indexCount);
         const std::size_t kept = meshopt_simplifySloppy(
             coarse.get(), flatIndices(mesh), indexCount, positions, mesh.positions.size(), kStride,
-            kSloppyFirstFactor * targetIndices, kTargetError, nullptr);
+            kSloppyFirstFactor * targetIndices, kClusterError, nullptr);
         indices.assign(coarse.get(), coarse.get() + kept);
         original = compactVertices(indices, mesh.positions.size());
     } else {
@@ -178,7 +205,7 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
     }
     turnFoldedTriangles(standIn);
     if (clusteredFirst || stalled) {
-        standIn.normals = vertexNormals(standIn);
+        standIn.normals = patchNormals(standIn, standIn.normals);
         // A sliver's own normal counts little in its vertices' means: it may face against
         // them again, and is turned to the surface around it as before.
         turnFoldedTriangles(standIn);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <limits>
 
 #include "bench_meshes.hpp"
@@ -123,7 +125,7 @@ TEST(StandIn, AGridIsSimplifiedToAboutTheTargetAndStaysCloseToIt) {
 
 // Simplified on the real course model with texture coordinates: every kept vertex is an
 // original vertex with its own attributes; the frog is clustered first (8x the target), so
-// its normals are the stand-in's own.
+// its normals are means over the patches its vertices stand for (unit vectors).
 TEST(StandIn, KeepsEachVertexWithItsOwnAttributes) {
     const Mesh frog = readPly(IGSTUDIO_DATA_MODELS "/meshes/rana.ply").mesh;  // 64,698 triangles
     ASSERT_TRUE(frog.hasTexcoords());
@@ -131,7 +133,10 @@ TEST(StandIn, KeepsEachVertexWithItsOwnAttributes) {
     EXPECT_EQ(describeInvalidMesh(standIn), "");
     EXPECT_LE(standIn.triangleCount(), 12000U);
     ASSERT_EQ(standIn.texcoords.size(), standIn.vertexCount());
-    EXPECT_EQ(standIn.normals, vertexNormals(standIn));
+    ASSERT_EQ(standIn.normals.size(), standIn.vertexCount());
+    for (const glm::vec3& normal : standIn.normals) {
+        EXPECT_NEAR(glm::length(normal), 1.0F, 1e-5F);
+    }
     std::size_t matched = 0;
     for (std::size_t v = 0; v < standIn.vertexCount(); ++v) {
         const auto found =
@@ -176,6 +181,26 @@ TEST(StandIn, NoTriangleFacesAgainstItsVertexNormals) {
     }
     EXPECT_EQ(folded, 0U);
     EXPECT_LT(hausdorff(sphere, standIn, 100), 0.01F * diagonal(sphere));
+}
+
+// A sphere clustered first (2.5x the target) keeps a sphere's normals: each vertex's is the
+// mean of the full mesh's around it, within 3 degrees of the radius there. The stand-in's own
+// vertex normals, from the clustered triangles, were up to 90 degrees off, and shaded shards.
+TEST(StandIn, AClusteredSphereKeepsTheSpheresNormals) {
+    Mesh sphere = makeClosedSphere(250000);
+    ensureVertexNormals(sphere);
+    const Mesh standIn = buildStandIn(sphere, 100000);
+    ASSERT_EQ(standIn.normals.size(), standIn.vertexCount());
+    const std::vector<glm::vec3> own = vertexNormals(standIn);
+    float worst = 1.0F;
+    float worstOwn = 1.0F;
+    for (std::size_t v = 0; v < standIn.vertexCount(); ++v) {
+        const glm::vec3 radius = glm::normalize(standIn.positions[v]);
+        worst = std::min(worst, glm::dot(standIn.normals[v], radius));
+        worstOwn = std::min(worstOwn, glm::dot(own[v], radius));
+    }
+    EXPECT_GT(worst, std::cos(glm::radians(3.0F)));
+    EXPECT_GT(worst, worstOwn) << "own " << glm::degrees(std::acos(worstOwn)) << " degrees";
 }
 
 // Under twice the target only the topology-keeping pass runs: each vertex keeps its normal.

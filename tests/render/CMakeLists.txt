@@ -22,3 +22,6 @@ add_test(NAME cli_render_pick_in_pick_buffer_view
                  -o ${CMAKE_CURRENT_BINARY_DIR}/cli_pick_buffer_cube.png)
 set_tests_properties(cli_render_pick_in_pick_buffer_view PROPERTIES
                      PASS_REGULAR_EXPRESSION "^pick: object 0 triangle 2\npick: none\n$")
+# The stand-in shading test draws the benchmarks' generated meshes (plain C++ on core).
+target_sources(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/bench_meshes.cpp)
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
