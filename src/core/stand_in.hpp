@@ -27,8 +27,9 @@ inline constexpr std::size_t kMinStandInTriangles = 500;
 // (a mesh without normals gets the original's vertex normals, computed on the full mesh),
 // except where the sloppy pass clustered the mesh: a kept vertex then stands for a patch whose
 // fine detail its own normal samples unevenly (a finely waved 4M-triangle grid came out 7%
-// darker on average), so the normals are the stand-in's own vertex normals, the mean over
-// the patch it keeps (3.6% on that grid, 0.05% on a sphere). A mesh over twice the
+// darker on average), so each normal is the area-weighted mean of the original's normals
+// over the stand-in triangles around the vertex (the stand-in's own face normals, on the
+// clustered triangles, shaded smooth spheres with shards). A mesh over twice the
 // target is first brought to twice it by meshopt_simplifySloppy, which clusters vertices by
 // position and is far cheaper (so a texture seam may shift by a cluster); then
 // meshopt_simplify, which keeps the topology, takes it to the target: on the mesh's own
