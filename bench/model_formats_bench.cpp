@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bench_meshes.hpp"
+#include "core/atomic_file.hpp"
 #include "core/formats/mesh_writers.hpp"
 #include "core/formats/model_reader.hpp"
 #include "core/ply/ply_writer.hpp"
@@ -27,7 +28,7 @@ std::filesystem::path benchFile(const std::string& suffix) {
 }
 
 void writeOff(const Mesh& mesh, const std::filesystem::path& file) {
-    writeFileThrough(file, [&](std::ostream& out) {
+    writeFileAtomically(file, [&](std::ostream& out) {
         out << "OFF\n" << mesh.vertexCount() << ' ' << mesh.triangleCount() << " 0\n";
         for (const glm::vec3& p : mesh.positions) {
             out << p.x << ' ' << p.y << ' ' << p.z << '\n';
@@ -64,8 +65,8 @@ void writeGltfFiles(const Mesh& mesh) {
                 mesh.triangles.size() * sizeof(glm::uvec3));
     const std::size_t indexBytes = blob.size() - positionBytes;
     const std::string binName = benchFile(".bin").filename().string();
-    writeFileThrough(benchFile(".bin"), [&](std::ostream& out) { out << blob; });
-    writeFileThrough(benchFile(".gltf"), [&](std::ostream& out) {
+    writeFileAtomically(benchFile(".bin"), [&](std::ostream& out) { out << blob; });
+    writeFileAtomically(benchFile(".gltf"), [&](std::ostream& out) {
         out << gltfJson(mesh, positionBytes, indexBytes, binName);
     });
     std::string json = gltfJson(mesh, positionBytes, indexBytes, "");
@@ -75,7 +76,7 @@ void writeGltfFiles(const Mesh& mesh) {
         "glTF" + u32(2) + u32(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + blob.size())) +
         u32(static_cast<std::uint32_t>(json.size())) + "JSON" + json +
         u32(static_cast<std::uint32_t>(blob.size())) + std::string("BIN\0", 4) + blob;
-    writeFileThrough(benchFile(".glb"), [&](std::ostream& out) { out << glb; });
+    writeFileAtomically(benchFile(".glb"), [&](std::ostream& out) { out << glb; });
 }
 
 void makeFilesOnce() {

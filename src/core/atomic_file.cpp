@@ -6,10 +6,12 @@
 
 #include <cerrno>
 #include <cstring>
+#include <streambuf>
 #include <string>
 #include <utility>
+#include <vector>
 
-#include "core/load_error.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 namespace {
@@ -25,6 +27,37 @@ mode_t modeForTarget(const std::filesystem::path& target) {
     umask(mask);
     return 0666 & ~mask;
 }
+
+// A stream buffer that hands full blocks to an AtomicFileWriter.
+class WriterBuffer : public std::streambuf {
+  public:
+    explicit WriterBuffer(AtomicFileWriter& writer) : writer_(writer), block_(1U << 16U) {
+        setp(block_.data(), block_.data() + block_.size());
+    }
+
+    void flushBlock() {
+        writer_.write(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+        setp(block_.data(), block_.data() + block_.size());
+    }
+
+  protected:
+    int_type overflow(int_type c) override {
+        flushBlock();
+        if (!traits_type::eq_int_type(c, traits_type::eof())) {
+            *pptr() = traits_type::to_char_type(c);
+            pbump(1);
+        }
+        return traits_type::not_eof(c);
+    }
+    int sync() override {
+        flushBlock();
+        return 0;
+    }
+
+  private:
+    AtomicFileWriter& writer_;
+    std::vector<char> block_;
+};
 
 }  // namespace
 
@@ -74,7 +107,7 @@ void AtomicFileWriter::discard() noexcept {
 }
 
 void AtomicFileWriter::fail(int error) const {
-    throw LoadError(target_.string() + ": cannot write: " + std::strerror(error));
+    throw WriteError(target_.string() + ": cannot write: " + std::strerror(error));
 }
 
 void AtomicFileWriter::write(const char* data, std::size_t size) {
@@ -91,22 +124,24 @@ void AtomicFileWriter::write(const char* data, std::size_t size) {
     }
 }
 
-void AtomicFileWriter::commit() {
-    if (temporary_.empty()) {
-        const int closed = close(fd_);
-        fd_ = -1;
-        if (closed != 0) {
-            fail(errno);
-        }
+void AtomicFileWriter::complete() {
+    if (fd_ < 0) {
         return;
     }
-    if (fchmod(fd_, modeForTarget(target_)) != 0 || fsync(fd_) != 0) {
+    if (!temporary_.empty() && (fchmod(fd_, modeForTarget(target_)) != 0 || fsync(fd_) != 0)) {
         fail(errno);
     }
     const int closed = close(fd_);
     fd_ = -1;
     if (closed != 0) {
         fail(errno);
+    }
+}
+
+void AtomicFileWriter::commit() {
+    complete();
+    if (temporary_.empty()) {
+        return;
     }
     if (rename(temporary_.c_str(), target_.c_str()) != 0) {
         fail(errno);
@@ -126,6 +161,18 @@ void AtomicFileWriter::commit() {
 void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes) {
     AtomicFileWriter writer(file);
     writer.write(bytes);
+    writer.commit();
+}
+
+void writeFileAtomically(const std::filesystem::path& file,
+                         const std::function<void(std::ostream&)>& write) {
+    AtomicFileWriter writer(file);
+    WriterBuffer buffer(writer);
+    std::ostream out(&buffer);
+    // The writer's WriteError leaves the stream with badbit set, and is rethrown from there.
+    out.exceptions(std::ios::badbit);
+    write(out);
+    buffer.flushBlock();
     writer.commit();
 }
 

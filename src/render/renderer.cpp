@@ -86,10 +86,50 @@ const std::shared_ptr<const Mesh>& drawnMesh(const Frame& frame, const DrawItem&
     return frame.moving && item.standIn ? item.standIn : item.mesh;
 }
 
-const char* passName(int pass) {
-    static const char* kNames[] = {"fill",    "lines",   "points",  "axes",   "pick",
-                                   "overlay", "resolve", "normals", "frames", "pick buffer"};
-    return kNames[pass];
+// What the renderer was doing when GL reported an error.
+enum class RenderPass {
+    Setup,
+    Fill,
+    Lines,
+    Points,
+    Axes,
+    Pick,
+    HelpOverlay,
+    InspectionBox,
+    Resolve,
+    Normals,
+    NodeFrames,
+    PickBuffer
+};
+
+std::string passName(RenderPass pass) {
+    switch (pass) {
+        case RenderPass::Setup:
+            return "setting up";
+        case RenderPass::Fill:
+            return "the fill pass";
+        case RenderPass::Lines:
+            return "the lines pass";
+        case RenderPass::Points:
+            return "the points pass";
+        case RenderPass::Axes:
+            return "the axes pass";
+        case RenderPass::Pick:
+            return "the pick pass";
+        case RenderPass::HelpOverlay:
+            return "the help overlay pass";
+        case RenderPass::InspectionBox:
+            return "the inspection box pass";
+        case RenderPass::Resolve:
+            return "the resolve pass";
+        case RenderPass::Normals:
+            return "the normals pass";
+        case RenderPass::NodeFrames:
+            return "the frames pass";
+        case RenderPass::PickBuffer:
+            return "the pick buffer pass";
+    }
+    return "an unknown pass";
 }
 
 }  // namespace
@@ -137,7 +177,7 @@ struct Renderer::State {
         glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(AxesVertex),
                               reinterpret_cast<const void*>(offsetof(AxesVertex, colour)));
         glBindVertexArray(0);
-        checkErrors(-1);
+        checkErrors(RenderPass::Setup);
     }
 
     ~State() {
@@ -148,7 +188,7 @@ struct Renderer::State {
     State(const State&) = delete;
     State& operator=(const State&) = delete;
 
-    void checkErrors(int pass) {
+    void checkErrors(RenderPass pass) {
         for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError()) {
             errors.push_back("GL error 0x" +
                              [&] {
@@ -156,8 +196,7 @@ struct Renderer::State {
                                  std::snprintf(text, sizeof(text), "%04X", error);
                                  return std::string(text);
                              }() +
-                             (pass < 0 ? std::string(" while setting up")
-                                       : std::string(" after the ") + passName(pass) + " pass"));
+                             (pass == RenderPass::Setup ? " while " : " after ") + passName(pass));
         }
     }
 
@@ -264,7 +303,7 @@ struct Renderer::State {
         }
         stopCulling();
         glDisable(GL_POLYGON_OFFSET_FILL);
-        checkErrors(0);
+        checkErrors(RenderPass::Fill);
         return edgesDrawn;
     }
 
@@ -295,7 +334,7 @@ struct Renderer::State {
                                             height, gpu.vertexCount()));
             gpu.drawPoints();
         }
-        checkErrors(2);
+        checkErrors(RenderPass::Points);
     }
 
     // The points or lines layer of the items; `skipped`: items whose layer is already drawn.
@@ -330,7 +369,7 @@ struct Renderer::State {
                 gpu.drawEdges(*mesh);
             }
         }
-        checkErrors(points ? 2 : 1);
+        checkErrors(points ? RenderPass::Points : RenderPass::Lines);
     }
 
     void drawNormals(const Frame& frame, const glm::mat4& viewProjection) {
@@ -345,7 +384,7 @@ struct Renderer::State {
             normalProgram.set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(item.model))));
             gpuMesh(item.mesh).drawNormalLines(*item.mesh, faces);
         }
-        checkErrors(7);
+        checkErrors(RenderPass::Normals);
     }
 
     // The ID pass as the pick reads it, in the seed's colours: the same matrices, depth test and
@@ -364,7 +403,7 @@ struct Renderer::State {
             firstId += gpu.triangleCount();
         }
         stopCulling();
-        checkErrors(9);
+        checkErrors(RenderPass::PickBuffer);
     }
 
     void drawAxes(const Frame& frame, const glm::mat4& viewProjection) {
@@ -375,7 +414,7 @@ struct Renderer::State {
         lineProgram.set("uRoundPoints", false);
         glBindVertexArray(axesVao);
         glDrawArrays(GL_LINES, 0, 6);
-        checkErrors(3);
+        checkErrors(RenderPass::Axes);
     }
 
     void drawScene(const Frame& frame, const glm::mat4& viewProjection, int width, int height) {
@@ -398,7 +437,7 @@ struct Renderer::State {
         }
         if (!frame.nodeAxes.empty()) {
             nodeAxes.draw(frame, width, height, lineProgram);
-            checkErrors(8);
+            checkErrors(RenderPass::NodeFrames);
         }
     }
 };
@@ -443,16 +482,16 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
     if (multisampled != 0) {
         s.multisampled->resolveInto(framebuffer);
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-        s.checkErrors(6);
+        s.checkErrors(RenderPass::Resolve);
     }
     // Over the resolved frame: the text stays one texel per pixel.
     if (frame.helpOverlay) {
         s.overlay.draw(width, height);
-        s.checkErrors(5);
+        s.checkErrors(RenderPass::HelpOverlay);
     }
     if (frame.inspectionBox) {
         s.inspectionBox.draw(width, height);
-        s.checkErrors(5);
+        s.checkErrors(RenderPass::InspectionBox);
     }
     glBindVertexArray(0);
 }
@@ -524,7 +563,7 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
     s.pickTarget->readIds(0, 0, ids);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, restoreFramebuffer);
-    s.checkErrors(4);
+    s.checkErrors(RenderPass::Pick);
     if (ids[0] == 0 || ids[0] > frame.items.size()) {
         return std::nullopt;
     }

@@ -149,6 +149,9 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     if (inFd >= 0) {
         close(inFd);
     }
+    if (options.whileRunning) {
+        options.whileRunning(child);
+    }
     int status = 0;
     while (waitpid(child, &status, 0) < 0) {
         if (errno != EINTR) {

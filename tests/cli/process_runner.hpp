@@ -1,5 +1,8 @@
 #pragma once
 
+#include <sys/types.h>
+
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -35,6 +38,8 @@ struct ProcessOptions {
     std::string stdinFiller;
     std::vector<std::pair<std::string, std::string>> environment;  // set in the child
     bool asNobodyIfRoot = false;  // run as the user nobody when the tests run as root
+    // Called with the child's pid once it runs, before it is waited for (to signal it).
+    std::function<void(pid_t)> whileRunning;
 };
 [[nodiscard]] ProcessResult runProcess(const std::string& program,
                                        const std::vector<std::string>& args,

@@ -82,7 +82,8 @@ class Record : public CliTest {
     }
     [[nodiscard]] bool leftoverPartials() const {
         for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
-            if (entry.path().filename().string().find(".partial-") != std::string::npos) {
+            // The one writer's unfinished files are hidden: ".NAME.XXXXXX".
+            if (entry.path().filename().string().starts_with(".")) {
                 return true;
             }
         }

@@ -9,4 +9,4 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 target_link_libraries(core_tests PRIVATE igstudio_info)
 # Tests of big files use the benchmarks' generated meshes (plain C++ on core).
 target_sources(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/bench_meshes.cpp)
-target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench ${PROJECT_SOURCE_DIR}/tests)

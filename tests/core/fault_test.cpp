@@ -19,34 +19,26 @@
 
 #include "bench_meshes.hpp"
 #include "core/atomic_file.hpp"
+#include "core/formats/mesh_writers.hpp"
+#include "core/formats/output_formats.hpp"
 #include "core/load_error.hpp"
 #include "core/ply/ply_reader.hpp"
 #include "core/ply/ply_writer.hpp"
+#include "core/write_error.hpp"
+#include "folder_contents.hpp"
+#include "small_filesystem.hpp"
 
 namespace igstudio {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string contents(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 void put(const fs::path& file, const std::string& bytes) {
     std::ofstream(file, std::ios::binary) << bytes;
 }
 
-std::vector<std::string> entries(const fs::path& folder) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder)) {
-        names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-}
+using test::contents;
+using test::entries;
 
 class FaultTest : public ::testing::Test {
   protected:
@@ -69,7 +61,7 @@ struct ChildResult {
 };
 
 // Runs `work` in a forked child (a size limit or another user must not touch the test
-// process); the child exits 0 when `work` returns, 1 with the LoadError's text when it throws.
+// process); the child exits 0 when `work` returns, 1 with the WriteError's text when it throws.
 template <class Work>
 ChildResult inChild(Work work) {
     int channel[2];
@@ -81,7 +73,7 @@ ChildResult inChild(Work work) {
         std::string text;
         try {
             work();
-        } catch (const LoadError& error) {
+        } catch (const WriteError& error) {
             text = error.what();
             code = 1;
         }
@@ -180,6 +172,71 @@ TEST_F(FaultTest, AReadOnlyFolderRefusesTheExportAndKeepsTheOldFile) {
     EXPECT_EQ(result.message, file.string() + ": cannot write: Permission denied");
     EXPECT_EQ(contents(file), "the good model");
     EXPECT_EQ(entries(dir_), std::vector<std::string>{"model.ply"});
+}
+
+// Every format `export` writes, from the table it picks its writer from: a new format is
+// fault-tested the day it is added.
+std::vector<OutputFormat> exportFormats() {
+    std::vector<OutputFormat> formats;
+    for (const OutputFormat& format : kOutputFormats) {
+        if (format.command == OutputCommand::Export) {
+            formats.push_back(format);
+        }
+    }
+    return formats;
+}
+
+TEST_F(FaultTest, EveryExportFormatUnderASizeLimitKeepsTheOldFileAndLeavesNothing) {
+    const Mesh big = makeWavyGrid(100);  // each format far over the limit
+    ASSERT_FALSE(exportFormats().empty());
+    for (const OutputFormat& format : exportFormats()) {
+        SCOPED_TRACE(std::string(format.suffix));
+        const fs::path file = dir_ / ("model" + std::string(format.suffix));
+        put(file, "the good file");
+        const ChildResult result = inChild([&] {
+            limitFileSize(65536);
+            writeMeshFile(big, file, false);
+        });
+        EXPECT_EQ(result.status, 1);
+        EXPECT_EQ(result.message, file.string() + ": cannot write: File too large");
+        EXPECT_EQ(contents(file), "the good file");
+        EXPECT_EQ(entries(dir_), std::vector<std::string>{file.filename().string()});
+        fs::remove(file);
+        const ChildResult fresh = inChild([&] {
+            limitFileSize(65536);
+            writeMeshFile(big, dir_ / ("new" + std::string(format.suffix)), false);
+        });
+        EXPECT_EQ(fresh.status, 1);
+        EXPECT_TRUE(entries(dir_).empty());
+    }
+}
+
+TEST_F(FaultTest, EveryExportFormatOnAFullFilesystemKeepsTheOldFileAndLeavesNothing) {
+    const fs::path folder = dir_ / "small";
+    const test::SmallFilesystem small(folder, 512 * 1024);
+    if (!small.mounted()) {
+        GTEST_SKIP() << "no small filesystem to fill: " << small.whyNot();
+    }
+    small.fillLeaving("filler", 16384);
+    const Mesh big = makeWavyGrid(100);
+    for (const OutputFormat& format : exportFormats()) {
+        SCOPED_TRACE(std::string(format.suffix));
+        const fs::path file = folder / ("model" + std::string(format.suffix));
+        const fs::path fresh = folder / ("new" + std::string(format.suffix));
+        put(file, "the good file");
+        for (const fs::path& target : {file, fresh}) {
+            try {
+                writeMeshFile(big, target, false);
+                ADD_FAILURE() << "wrote " << target << " on a full filesystem";
+            } catch (const WriteError& error) {
+                EXPECT_EQ(std::string(error.what()),
+                          target.string() + ": cannot write: No space left on device");
+            }
+        }
+        EXPECT_EQ(contents(file), "the good file");
+        EXPECT_EQ(entries(folder), (std::vector<std::string>{"filler", file.filename().string()}));
+        fs::remove(file);
+    }
 }
 
 TEST_F(FaultTest, DevZeroIsRefusedOnItsFirstBytes) {

@@ -15,6 +15,7 @@
 #include "core/formats/off_reader.hpp"
 #include "core/formats/stl_reader.hpp"
 #include "core/load_error.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 namespace {
@@ -58,6 +59,8 @@ std::string errorOf(Read read) {
     try {
         static_cast<void>(read());
     } catch (const LoadError& error) {
+        return error.what();
+    } catch (const WriteError& error) {
         return error.what();
     }
     return {};

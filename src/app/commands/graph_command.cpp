@@ -1,36 +1,25 @@
 #include "app/commands/graph_command.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <exception>
-#include <filesystem>
 #include <iostream>
 #include <optional>
-#include <string_view>
+#include <string>
 #include <system_error>
+#include <vector>
 
+#include "app/io/child_process.hpp"
 #include "core/atomic_file.hpp"
-#include "core/load_error.hpp"
+#include "core/formats/output_formats.hpp"
 #include "core/primitives.hpp"
+#include "core/write_error.hpp"
 #include "scene/crane/crane.hpp"
 #include "scene/primitive_meshes.hpp"
 
-extern char** environ;
-
 namespace igstudio {
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
     "usage: igstudio graph -o OUT.dot|OUT.svg|OUT.pdf\n"
@@ -60,22 +49,22 @@ struct GraphFailure {
 };
 
 std::optional<Format> formatOf(const std::string& path) {
-    std::string extension = fs::path(path).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (extension == ".dot" || extension == ".gv") {
-        return Format::dot;
+    const std::optional<OutputFormat> format = outputFormatOf(path, OutputCommand::Graph);
+    if (!format) {
+        return std::nullopt;
     }
-    if (extension == ".svg") {
-        return Format::svg;
+    switch (format->writer) {
+        case OutputWriter::DotText:
+            return Format::dot;
+        case OutputWriter::GraphvizSvg:
+            return Format::svg;
+        case OutputWriter::GraphvizPdf:
+            return Format::pdf;
+        case OutputWriter::GraphvizPng:
+            return Format::png;
+        default:
+            return std::nullopt;
     }
-    if (extension == ".pdf") {
-        return Format::pdf;
-    }
-    if (extension == ".png") {
-        return Format::png;
-    }
-    return std::nullopt;
 }
 
 const char* graphvizType(Format format) {
@@ -118,130 +107,29 @@ Options parse(const std::vector<std::string>& args) {
     }
     const std::optional<Format> format = formatOf(*output);
     if (!format) {
-        throw BadCommandLine{"cannot tell the format of '" + *output +
-                             "': use .dot, .gv, .svg, .pdf or .png"};
+        throw BadCommandLine{"cannot tell the format of '" + *output + "': use " +
+                             outputSuffixList(OutputCommand::Graph, " or ")};
     }
     return {*output, *format};
-}
-
-// A pipe's two ends, closed when it goes out of scope.
-class Pipe {
-  public:
-    Pipe() {
-        if (::pipe2(ends_, O_CLOEXEC) != 0) {
-            throw GraphFailure{std::string("cannot make a pipe for Graphviz: ") +
-                               std::strerror(errno)};
-        }
-    }
-    ~Pipe() {
-        closeRead();
-        closeWrite();
-    }
-    Pipe(const Pipe&) = delete;
-    Pipe& operator=(const Pipe&) = delete;
-
-    [[nodiscard]] int read() const { return ends_[0]; }
-    [[nodiscard]] int write() const { return ends_[1]; }
-    void closeRead() { closeEnd(0); }
-    void closeWrite() { closeEnd(1); }
-
-  private:
-    void closeEnd(int which) {
-        if (ends_[which] >= 0) {
-            ::close(ends_[which]);
-            ends_[which] = -1;
-        }
-    }
-    int ends_[2] = {-1, -1};
-};
-
-// SIGPIPE ignored while it lives: a 'dot' that dies early makes write() fail with EPIPE
-// instead of killing igstudio.
-class IgnoredSigpipe {
-  public:
-    IgnoredSigpipe() {
-        struct sigaction ignore {};
-        ignore.sa_handler = SIG_IGN;
-        ::sigaction(SIGPIPE, &ignore, &previous_);
-    }
-    ~IgnoredSigpipe() { ::sigaction(SIGPIPE, &previous_, nullptr); }
-    IgnoredSigpipe(const IgnoredSigpipe&) = delete;
-    IgnoredSigpipe& operator=(const IgnoredSigpipe&) = delete;
-
-  private:
-    struct sigaction previous_ {};
-};
-
-void writeAll(int fd, const std::string& bytes) {
-    for (std::size_t done = 0; done < bytes.size();) {
-        const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (wrote < 0 && errno == EINTR) {
-            continue;
-        }
-        if (wrote < 0) {
-            return;  // dot stopped reading; its exit status says why
-        }
-        done += static_cast<std::size_t>(wrote);
-    }
-}
-
-std::string readAll(int fd) {
-    std::string bytes;
-    char block[65536];
-    for (;;) {
-        const ssize_t got = ::read(fd, block, sizeof(block));
-        if (got < 0 && errno == EINTR) {
-            continue;
-        }
-        if (got <= 0) {
-            return bytes;
-        }
-        bytes.append(block, static_cast<std::size_t>(got));
-    }
 }
 
 // Runs Graphviz without a shell and without files of its own: the DOT text goes in on its
 // standard input and the drawing comes back on its standard output, so the only file written
 // is the destination, through writeFileAtomically.
 std::string runDot(Format format, const std::string& dotText, const std::string& output) {
-    std::string program = "dot";
-    std::string type = graphvizType(format);
-    char* argv[] = {program.data(), type.data(), nullptr};
-    Pipe input;
-    Pipe drawing;
-    posix_spawn_file_actions_t actions;
-    ::posix_spawn_file_actions_init(&actions);
-    ::posix_spawn_file_actions_adddup2(&actions, input.read(), STDIN_FILENO);
-    ::posix_spawn_file_actions_adddup2(&actions, drawing.write(), STDOUT_FILENO);
-    posix_spawnattr_t attributes;
-    ::posix_spawnattr_init(&attributes);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGPIPE);
-    ::posix_spawnattr_setsigdefault(&attributes, &defaults);
-    ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
-    const IgnoredSigpipe ignored;
-    pid_t pid = 0;
-    const int spawned = ::posix_spawnp(&pid, "dot", &actions, &attributes, argv, environ);
-    ::posix_spawn_file_actions_destroy(&actions);
-    ::posix_spawnattr_destroy(&attributes);
-    if (spawned != 0) {
+    std::optional<ChildProcess> dot;
+    try {
+        dot.emplace(std::vector<std::string>{"dot", graphvizType(format)}, true);
+    } catch (const std::system_error& error) {
         throw GraphFailure{std::string("cannot run Graphviz 'dot' (is graphviz installed?): ") +
-                           std::strerror(spawned)};
+                           error.code().message()};
     }
-    input.closeRead();
-    drawing.closeWrite();
-    // dot reads the whole graph before it draws, so writing all of it first cannot deadlock.
-    writeAll(input.write(), dotText);
-    input.closeWrite();
-    std::string drawn = readAll(drawing.read());
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            throw GraphFailure{std::string("lost track of Graphviz 'dot': ") +
-                               std::strerror(errno)};
-        }
-    }
+    // dot reads the whole graph before it draws, so writing all of it first cannot deadlock;
+    // a dot that stopped reading says why through its exit status.
+    static_cast<void>(dot->write(dotText.data(), dotText.size()));
+    dot->closeInput();
+    std::string drawn = dot->readOutput();
+    const int status = dot->wait();
     if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
         throw GraphFailure{"cannot run Graphviz 'dot' (is graphviz installed?)"};
     }
@@ -286,7 +174,7 @@ int runGraphCommand(const std::vector<std::string>& args) {
     } catch (const GraphFailure& error) {
         std::cerr << "igstudio: " << error.message << "\n";
         return 1;
-    } catch (const LoadError& error) {
+    } catch (const WriteError& error) {
         std::cerr << "igstudio: " << error.what() << "\n";
         return 1;
     } catch (const std::exception& error) {

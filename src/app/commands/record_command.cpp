@@ -10,6 +10,7 @@
 
 #include "app/commands/command_failure.hpp"
 #include "app/commands/headless_view.hpp"
+#include "app/commands/interruption.hpp"
 #include "app/commands/state_options.hpp"
 #include "app/commands/usage_error.hpp"
 #include "app/io/video_encoder.hpp"
@@ -131,7 +132,8 @@ int runRecordCommand(const std::vector<std::string>& args) {
         std::cerr << "igstudio: " << usageError << "\n" << kUsage;
         return 2;
     }
-    return exitStatusOf([&] {
+    const InterruptionWatch interruption;
+    const int status = exitStatusOf([&] {
         HeadlessView view(options);
         Viewer& viewer = view.viewer();
         const int frames = std::max(1, static_cast<int>(frameCount));
@@ -146,13 +148,18 @@ int runRecordCommand(const std::vector<std::string>& args) {
                 }
             }
             view.draw(viewer.buildFrame());
+            interruption.throwIfRequested();
             encoder.addFrame(view.read());
             progress.frameDone(k + 1);
         }
+        interruption.throwIfRequested();
         encoder.finish();
         view.reportGlErrors();
         return 0;
     });
+    // The encoder is gone, and with it ffmpeg and every unfinished file.
+    interruption.endIfRequested();
+    return status;
 }
 
 }  // namespace igstudio

@@ -12,32 +12,50 @@
 
 #include "core/atomic_file.hpp"
 #include "core/load_error.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 
-void saveImage(const QImage& image, const std::string& file) {
+namespace {
+
+QByteArray encoded(const QImage& image, const std::string& file) {
     const QByteArray format = QFileInfo(QString::fromStdString(file)).suffix().toLower().toLatin1();
     if (!QImageWriter::supportedImageFormats().contains(format)) {
-        throw LoadError(file + ": cannot write: '." + format.toStdString() +
-                        "' is not an image format igstudio can write (use .png)");
+        throw WriteError(file + ": cannot write: '." + format.toStdString() +
+                         "' is not an image format igstudio can write (use .png)");
     }
     // Encoded in memory, then written by the one atomic writer: QSaveFile was tried and
     // committed a truncated PNG under a file size limit (QImageWriter misses the short write).
-    QByteArray encoded;
-    QBuffer buffer(&encoded);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
     QImageWriter writer(&buffer, format);
     if (!writer.write(image)) {
-        throw LoadError(file + ": cannot write: " + writer.errorString().toStdString());
+        throw WriteError(file + ": cannot write: " + writer.errorString().toStdString());
     }
+    return bytes;
+}
+
+QImage viewOf(const RgbaImage& image) {
+    return {image.pixels.data(), image.width, image.height, image.width * 4,
+            QImage::Format_RGBA8888};
+}
+
+}  // namespace
+
+void saveImage(const QImage& image, const std::string& file) {
+    const QByteArray bytes = encoded(image, file);
     writeFileAtomically(
-        file, std::string_view(encoded.constData(), static_cast<std::size_t>(encoded.size())));
+        file, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
 }
 
 void saveImage(const RgbaImage& image, const std::string& file) {
-    const QImage view(image.pixels.data(), image.width, image.height, image.width * 4,
-                      QImage::Format_RGBA8888);
-    saveImage(view, file);
+    saveImage(viewOf(image), file);
+}
+
+std::string encodeImage(const RgbaImage& image, const std::string& file) {
+    const QByteArray bytes = encoded(viewOf(image), file);
+    return {bytes.constData(), static_cast<std::size_t>(bytes.size())};
 }
 
 RgbaImage loadImage(const std::string& file, int maxTextureSide) {

@@ -10,11 +10,15 @@ class QImage;
 
 namespace igstudio {
 
-// Writes a PNG (or any format Qt knows by the file's suffix) atomically: on failure the old
-// file is untouched and no temporary file is left. Throws LoadError "FILE: cannot write:
-// REASON".
+// Writes a PNG (or any format Qt knows by the file's suffix) through the one writer
+// (core/atomic_file.hpp): on failure the old file is untouched and no temporary file is left.
+// Throws WriteError "FILE: cannot write: REASON".
 void saveImage(const RgbaImage& image, const std::string& file);
 void saveImage(const QImage& image, const std::string& file);
+
+// The bytes of `image` in the format `file`'s suffix names, for a writer of its own (the
+// frames of a PNG sequence). Throws WriteError as saveImage does.
+[[nodiscard]] std::string encodeImage(const RgbaImage& image, const std::string& file);
 
 // Any QImage as RGBA pixels, rows top-down.
 [[nodiscard]] RgbaImage toRgbaImage(const QImage& image);

@@ -1,41 +1,23 @@
 #include "app/io/video_encoder.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cctype>
 #include <cerrno>
-#include <csignal>
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
+#include "app/io/child_process.hpp"
 #include "app/io/image_io.hpp"
-#include "core/load_error.hpp"
-
-extern char** environ;  // NOLINT: POSIX gives the environment only this way
+#include "core/formats/output_formats.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 
 namespace {
-
-bool endsWith(const std::string& text, const std::string& suffix) {
-    if (text.size() < suffix.size()) {
-        return false;
-    }
-    for (std::size_t i = 0; i < suffix.size(); ++i) {
-        const char c = text[text.size() - suffix.size() + i];
-        if (std::tolower(static_cast<unsigned char>(c)) != suffix[i]) {
-            return false;
-        }
-    }
-    return true;
-}
 
 // Where the single %d, %Nd or %0Nd of a pattern is: its start, length and width.
 struct Conversion {
@@ -65,11 +47,26 @@ std::optional<Conversion> findConversion(const std::string& pattern) {
     return found;
 }
 
-std::string lastLines(const std::string& file) {
-    std::ifstream in(file);
+// What ffmpeg wrote to `log`, an unlinked temporary file.
+std::string messagesIn(int log) {
+    std::string text;
+    char block[4096];
+    for (off_t at = 0;;) {
+        const ssize_t got = pread(log, block, sizeof(block), at);
+        if (got <= 0) {
+            return text;
+        }
+        text.append(block, static_cast<std::size_t>(got));
+        at += got;
+    }
+}
+
+// The last non-empty line ffmpeg wrote to `log`.
+std::string lastLine(int log) {
+    std::istringstream lines(messagesIn(log));
     std::string line;
     std::string last;
-    while (std::getline(in, line)) {
+    while (std::getline(lines, line)) {
         if (!line.empty()) {
             last = line;
         }
@@ -77,22 +74,16 @@ std::string lastLines(const std::string& file) {
     return last.empty() ? std::string("ffmpeg gave no reason") : last;
 }
 
-// SIGPIPE would kill the process when ffmpeg exits early; the failed write says so instead.
-class IgnoredSigpipe {
-  public:
-    IgnoredSigpipe() {
-        struct sigaction ignore {};
-        ignore.sa_handler = SIG_IGN;
-        sigemptyset(&ignore.sa_mask);
-        sigaction(SIGPIPE, &ignore, &previous_);
+// A file for ffmpeg's messages that is unlinked at once: nothing to remove afterwards, even
+// when igstudio is killed.
+int anonymousLogFile() {
+    char name[] = "/tmp/igstudio-ffmpeg-XXXXXX";
+    const int fd = mkostemp(name, O_CLOEXEC);
+    if (fd >= 0) {
+        unlink(name);
     }
-    ~IgnoredSigpipe() { sigaction(SIGPIPE, &previous_, nullptr); }
-    IgnoredSigpipe(const IgnoredSigpipe&) = delete;
-    IgnoredSigpipe& operator=(const IgnoredSigpipe&) = delete;
-
-  private:
-    struct sigaction previous_ {};
-};
+    return fd;
+}
 
 std::vector<std::string> encoderArguments(VideoFormat format) {
     switch (format) {
@@ -126,22 +117,28 @@ std::vector<std::string> encoderArguments(VideoFormat format) {
 }  // namespace
 
 std::optional<VideoFormat> videoFormatOf(const std::string& output) {
-    if (output.find('%') != std::string::npos) {
-        if (findConversion(output) && endsWith(output, ".png")) {
-            return VideoFormat::PngSequence;
-        }
+    const std::optional<OutputFormat> format = outputFormatOf(output, OutputCommand::Record);
+    if (!format) {
         return std::nullopt;
     }
-    if (endsWith(output, ".mp4")) {
-        return VideoFormat::Mp4;
+    const bool pattern = output.find('%') != std::string::npos;
+    if (format->writer == OutputWriter::PngSequence) {
+        return pattern && findConversion(output) ? std::optional(VideoFormat::PngSequence)
+                                                 : std::nullopt;
     }
-    if (endsWith(output, ".webm")) {
-        return VideoFormat::Webm;
+    if (pattern) {
+        return std::nullopt;
     }
-    if (endsWith(output, ".gif")) {
-        return VideoFormat::Gif;
+    switch (format->writer) {
+        case OutputWriter::Mp4:
+            return VideoFormat::Mp4;
+        case OutputWriter::Webm:
+            return VideoFormat::Webm;
+        case OutputWriter::Gif:
+            return VideoFormat::Gif;
+        default:
+            return std::nullopt;
     }
-    return std::nullopt;
 }
 
 std::string sequenceFrameName(const std::string& pattern, int index) {
@@ -161,9 +158,9 @@ VideoEncoder::VideoEncoder(std::string output, int width, int height, double fps
     : output_(std::move(output)), width_(width), height_(height), fps_(fps) {
     const std::optional<VideoFormat> format = videoFormatOf(output_);
     if (!format) {
-        throw LoadError(output_ +
-                        ": cannot write: the name must end in .mp4, .webm or .gif, or be a PNG "
-                        "sequence pattern such as frames-%04d.png");
+        throw WriteError(output_ +
+                         ": cannot write: the name must end in .mp4, .webm or .gif, or be a PNG "
+                         "sequence pattern such as frames-%04d.png");
     }
     format_ = *format;
     if (format_ != VideoFormat::PngSequence) {
@@ -172,28 +169,19 @@ VideoEncoder::VideoEncoder(std::string output, int width, int height, double fps
 }
 
 VideoEncoder::~VideoEncoder() {
-    abandon();
+    if (log_ >= 0) {
+        close(log_);
+    }
 }
 
 void VideoEncoder::startFfmpeg() {
-    const std::filesystem::path target(output_);
-    // Hidden, beside the output (so the rename stays on one filesystem).
-    std::string partialName(".");
-    partialName += target.filename().string();
-    partialName += ".partial-";
-    partialName += std::to_string(getpid());
-    partial_ = (target.parent_path() / partialName).string();
-    char logName[] = "/tmp/igstudio-ffmpeg-XXXXXX";
-    const int logFile = mkstemp(logName);
-    if (logFile < 0) {
-        throw LoadError(output_ + ": cannot write: no temporary file for ffmpeg's messages: " +
-                        std::strerror(errno));
-    }
-    log_ = logName;
-    int ends[2] = {-1, -1};
-    if (pipe2(ends, O_CLOEXEC) != 0) {
-        close(logFile);
-        throw LoadError(output_ + ": cannot write: " + std::strerror(errno));
+    // ffmpeg writes into the one writer's temporary file (beside the output, so the rename
+    // stays on one filesystem), which replaces the output only once ffmpeg has finished it.
+    file_ = std::make_unique<AtomicFileWriter>(output_);
+    log_ = anonymousLogFile();
+    if (log_ < 0) {
+        throw WriteError(output_ + ": cannot write: no temporary file for ffmpeg's messages: " +
+                         std::strerror(errno));
     }
     const std::string size = std::to_string(width_) + "x" + std::to_string(height_);
     std::ostringstream rate;
@@ -205,113 +193,59 @@ void VideoEncoder::startFfmpeg() {
     for (std::string& word : encoderArguments(format_)) {
         words.push_back(std::move(word));
     }
-    words.push_back(partial_);
-    std::vector<char*> argv;
-    for (std::string& word : words) {
-        argv.push_back(word.data());
+    words.push_back(file_->writablePath().string());
+    try {
+        ffmpeg_ = std::make_unique<ChildProcess>(std::move(words), false, log_);
+    } catch (const std::system_error& error) {
+        throw WriteError(output_ + ": cannot write: recording a video needs the ffmpeg program " +
+                         "(Debian package ffmpeg), and it " +
+                         (error.code().value() == ENOENT
+                              ? std::string("is not on the PATH")
+                              : "could not be started: " + error.code().message()));
     }
-    argv.push_back(nullptr);
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, ends[0], STDIN_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, logFile, STDERR_FILENO);
-    pid_t pid = -1;
-    const int spawned = posix_spawnp(&pid, "ffmpeg", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    close(ends[0]);
-    close(logFile);
-    if (spawned != 0) {
-        close(ends[1]);
-        std::remove(log_.c_str());
-        log_.clear();
-        throw LoadError(output_ + ": cannot write: recording a video needs the ffmpeg program " +
-                        "(Debian package ffmpeg), and it " +
-                        (spawned == ENOENT
-                             ? std::string("is not on the PATH")
-                             : "could not be started: " + std::string(std::strerror(spawned))));
-    }
-    pid_ = pid;
-    pipe_ = ends[1];
 }
 
 void VideoEncoder::addFrame(const RgbaImage& frame) {
     if (frame.width != width_ || frame.height != height_) {
-        throw LoadError(output_ + ": cannot write: frame " + std::to_string(frames_) + " is " +
-                        std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-                        ", the recording " + std::to_string(width_) + "x" +
-                        std::to_string(height_));
+        throw WriteError(output_ + ": cannot write: frame " + std::to_string(frames_) + " is " +
+                         std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                         ", the recording " + std::to_string(width_) + "x" +
+                         std::to_string(height_));
     }
     if (format_ == VideoFormat::PngSequence) {
-        saveImage(frame, sequenceFrameName(output_, frames_));
+        // Every frame waits, complete, in its temporary file: the old frames are replaced
+        // only when the whole sequence is there.
+        auto file = std::make_unique<AtomicFileWriter>(sequenceFrameName(output_, frames_));
+        file->write(encodeImage(frame, file->target().string()));
+        file->complete();
+        sequence_.push_back(std::move(file));
         ++frames_;
         return;
     }
-    const IgnoredSigpipe quiet;
-    const auto* bytes = frame.pixels.data();
-    std::size_t left = frame.pixels.size();
-    while (left > 0) {
-        const ssize_t written = write(pipe_, bytes, left);
-        if (written < 0 && errno == EINTR) {
-            continue;
-        }
-        if (written <= 0) {
-            const std::string reason = std::strerror(errno);
-            close(pipe_);
-            pipe_ = -1;
-            int status = 0;
-            waitpid(pid_, &status, 0);
-            pid_ = -1;
-            throw LoadError(output_ + ": cannot write: ffmpeg stopped at frame " +
-                            std::to_string(frames_) + " (" + reason + "): " + lastLines(log_));
-        }
-        bytes += written;
-        left -= static_cast<std::size_t>(written);
+    if (!ffmpeg_->write(frame.pixels.data(), frame.pixels.size())) {
+        const std::string reason = std::strerror(errno);
+        static_cast<void>(ffmpeg_->wait());
+        throw WriteError(output_ + ": cannot write: ffmpeg stopped at frame " +
+                         std::to_string(frames_) + " (" + reason + "): " + lastLine(log_));
     }
     ++frames_;
 }
 
 void VideoEncoder::finish() {
-    if (format_ == VideoFormat::PngSequence || pid_ < 0) {
+    if (format_ == VideoFormat::PngSequence) {
+        for (const auto& file : sequence_) {
+            file->commit();
+        }
+        sequence_.clear();
         return;
     }
-    close(pipe_);
-    pipe_ = -1;
-    int status = 0;
-    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    const int status = ffmpeg_->wait();
+    // ffmpeg runs at -loglevel error, so anything it says is an error; and it says some without
+    // failing: a full disk or a size limit while it writes the trailer still exits 0.
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !messagesIn(log_).empty()) {
+        throw WriteError(output_ + ": cannot write: ffmpeg failed: " + lastLine(log_));
     }
-    pid_ = -1;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        throw LoadError(output_ + ": cannot write: ffmpeg failed: " + lastLines(log_));
-    }
-    std::error_code error;
-    std::filesystem::rename(partial_, output_, error);
-    if (error) {
-        throw LoadError(output_ + ": cannot write: " + error.message());
-    }
-    partial_.clear();
-}
-
-void VideoEncoder::abandon() {
-    if (pipe_ >= 0) {
-        close(pipe_);
-        pipe_ = -1;
-    }
-    if (pid_ > 0) {
-        kill(pid_, SIGTERM);
-        int status = 0;
-        waitpid(pid_, &status, 0);
-        pid_ = -1;
-    }
-    if (!partial_.empty()) {
-        std::remove(partial_.c_str());
-        partial_.clear();
-    }
-    if (!log_.empty()) {
-        std::remove(log_.c_str());
-        log_.clear();
-    }
+    file_->commit();
 }
 
 }  // namespace igstudio

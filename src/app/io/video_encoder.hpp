@@ -1,8 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "app/io/child_process.hpp"
+#include "core/atomic_file.hpp"
 #include "render/image.hpp"
 
 namespace igstudio {
@@ -18,13 +22,15 @@ enum class VideoFormat { Mp4, Webm, Gif, PngSequence };
 [[nodiscard]] std::string sequenceFrameName(const std::string& pattern, int index);
 
 // Writes frames of one size as a video through the ffmpeg program (raw RGBA on a pipe, no
-// temporary images) or as PNG files. A video goes to a temporary file beside the output and
-// is renamed over it only once ffmpeg has finished it, so a failed recording leaves an
-// existing file as it was. Errors throw LoadError naming the output and the reason.
+// temporary images) or as PNG files, through the one writer (core/atomic_file.hpp): ffmpeg
+// writes into its temporary file, which replaces the output only once ffmpeg has finished it;
+// a PNG sequence replaces its old frames only once every frame is complete. So a failed or
+// abandoned recording leaves existing files as they were and nothing else. Errors throw
+// WriteError naming the output and the reason.
 class VideoEncoder {
   public:
     VideoEncoder(std::string output, int width, int height, double fps);
-    ~VideoEncoder();  // without finish(): stops ffmpeg and removes the unfinished file
+    ~VideoEncoder();  // without finish(): stops ffmpeg and removes the unfinished files
     VideoEncoder(const VideoEncoder&) = delete;
     VideoEncoder& operator=(const VideoEncoder&) = delete;
 
@@ -37,18 +43,17 @@ class VideoEncoder {
 
   private:
     void startFfmpeg();
-    void abandon();
 
     std::string output_;
-    std::string partial_;
-    std::string log_;
     VideoFormat format_;
     int width_;
     int height_;
     double fps_;
     int frames_ = 0;
-    int pipe_ = -1;
-    int pid_ = -1;
+    std::unique_ptr<AtomicFileWriter> file_;  // the video; ffmpeg writes into it
+    std::unique_ptr<ChildProcess> ffmpeg_;    // destroyed (stopped) before file_
+    int log_ = -1;                            // ffmpeg's standard error, an unlinked file
+    std::vector<std::unique_ptr<AtomicFileWriter>> sequence_;  // complete PNG frames
 };
 
 }  // namespace igstudio

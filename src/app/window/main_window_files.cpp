@@ -12,6 +12,7 @@
 #include <QStandardPaths>
 #include <QUrl>
 #include <cstdio>
+#include <optional>
 
 #include "app/io/image_io.hpp"
 #include "app/io/model_loading.hpp"
@@ -21,8 +22,10 @@
 #include "app/window/viewer_widget.hpp"
 #include "app/window/window_recorder.hpp"
 #include "core/formats/mesh_writers.hpp"
+#include "core/formats/model_reader.hpp"
 #include "core/load_error.hpp"
 #include "core/ply/ply_writer.hpp"
+#include "core/write_error.hpp"
 #include "scene/flatten.hpp"
 
 namespace igstudio {
@@ -30,15 +33,34 @@ namespace igstudio {
 namespace {
 
 constexpr const char* kPlyFilter = "PLY files (*.ply)";
-constexpr const char* kModelFilter =
-    "Models (*.ply *.obj *.stl *.off *.gltf *.glb);;PLY (*.ply);;OBJ (*.obj);;STL (*.stl);;"
-    "OFF (*.off);;glTF (*.gltf *.glb);;All files (*)";
 constexpr const char* kExportFilter = "PLY (*.ply);;OBJ (*.obj);;STL, binary (*.stl)";
+
+// "*.ply *.obj ..." for the suffixes of `format`, or of every model format.
+QString patternsOf(std::optional<ModelFormat> format) {
+    QStringList patterns;
+    for (const ModelSuffix& known : kModelSuffixes) {
+        if (!format || known.format == *format) {
+            patterns << "*" + QString::fromLatin1(known.suffix.data(),
+                                                  static_cast<qsizetype>(known.suffix.size()));
+        }
+    }
+    return patterns.join(' ');
+}
+
+// "Models (*.ply ...);;PLY (*.ply);;...;;All files (*)", from the one suffix table.
+QString modelFilter() {
+    QString filter = "Models (" + patternsOf(std::nullopt) + ")";
+    for (const ModelFormat format : {ModelFormat::Ply, ModelFormat::Obj, ModelFormat::Stl,
+                                     ModelFormat::Off, ModelFormat::Gltf}) {
+        filter += QString(";;") + modelFormatName(format) + " (" + patternsOf(format) + ")";
+    }
+    return filter + ";;All files (*)";
+}
 
 // By suffix: a dropped file is not read before the drop is accepted.
 bool isModel(const QString& file) {
-    static const QStringList suffixes{"ply", "obj", "stl", "off", "gltf", "glb"};
-    return suffixes.contains(QFileInfo(file).suffix().toLower());
+    const QString suffix = QFileInfo(file).suffix();
+    return !suffix.isEmpty() && modelFormatOfSuffix(("." + suffix).toStdString()).has_value();
 }
 
 // By content, as the texture reader decides: a WEBP named .jpeg is an image.
@@ -153,8 +175,8 @@ QString MainWindow::openDroppedFile(const QString& file) {
     if (isImage(file)) {
         return openTexture(file);
     }
-    return fail(file +
-                ": not a model (.ply .obj .stl .off .gltf .glb) or an image igstudio can read");
+    return fail(file + ": not a model (" + patternsOf(std::nullopt).remove('*') +
+                ") or an image igstudio can read");
 }
 
 QString MainWindow::exportPly(const QString& file) {
@@ -182,7 +204,7 @@ QString MainWindow::saveScreenshot(const QString& directory) {
     }
     try {
         saveImage(view_->grabStillFrame(), file.toStdString());
-    } catch (const LoadError& error) {
+    } catch (const WriteError& error) {
         fail(QString::fromStdString(error.what()) + " (screenshot not saved; the scene is kept)");
         return {};
     }
@@ -237,7 +259,7 @@ void MainWindow::chooseBackground() {
 
 void MainWindow::chooseModel() {
     const QString file =
-        QFileDialog::getOpenFileName(this, "Open a model", lastDirectory(), kModelFilter);
+        QFileDialog::getOpenFileName(this, "Open a model", lastDirectory(), modelFilter());
     if (!file.isEmpty()) {
         openModel(file);
     }

@@ -4,7 +4,7 @@
 #include <QOpenGLWidget>
 
 #include "app/io/image_io.hpp"
-#include "core/load_error.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 
@@ -26,7 +26,7 @@ QString WindowRecorder::start(const QString& file) {
     try {
         encoder_ =
             std::make_unique<VideoEncoder>(file.toStdString(), width_, height_, kFramesPerSecond);
-    } catch (const LoadError& error) {
+    } catch (const WriteError& error) {
         return QString::fromStdString(error.what());
     }
     file_ = file;
@@ -45,7 +45,7 @@ QString WindowRecorder::stop() {
     QString problem;
     try {
         encoder_->finish();
-    } catch (const LoadError& error) {
+    } catch (const WriteError& error) {
         problem = QString::fromStdString(error.what());
     }
     encoder_.reset();
@@ -63,7 +63,7 @@ void WindowRecorder::captureFrame() {
     const RgbaImage frame = toRgbaImage(image);
     try {
         encoder_->addFrame(frame);
-    } catch (const LoadError& error) {
+    } catch (const WriteError& error) {
         timer_.stop();
         frames_ = encoder_->framesWritten();
         encoder_.reset();

@@ -1,17 +1,15 @@
 #include "core/formats/mesh_writers.hpp"
 
-#include <algorithm>
 #include <bit>
-#include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 
-#include "core/load_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/formats/output_formats.hpp"
 #include "core/normals.hpp"
 #include "core/ply/ply_writer.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 namespace {
@@ -127,33 +125,25 @@ void writeStl(const Mesh& mesh, std::ostream& out) {
     }
 }
 
-void writeFileThrough(const std::filesystem::path& file,
-                      const std::function<void(std::ostream&)>& write) {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        throw LoadError(file.string() + ": cannot create: " + std::strerror(errno));
-    }
-    write(out);
-    out.close();
-    if (!out) {
-        throw LoadError(file.string() + ": cannot write: " + std::strerror(errno));
-    }
-}
-
 void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asciiPly) {
-    std::string suffix = file.extension().string();
-    std::transform(suffix.begin(), suffix.end(), suffix.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (suffix == ".ply") {
-        writePly(mesh, file, asciiPly ? PlyFormat::Ascii : PlyFormat::BinaryLittleEndian);
-    } else if (suffix == ".obj") {
-        writeFileThrough(file, [&](std::ostream& out) { writeObj(mesh, out); });
-    } else if (suffix == ".stl") {
-        writeFileThrough(file, [&](std::ostream& out) { writeStl(mesh, out); });
-    } else {
-        throw LoadError(file.string() + ": cannot export to '" + suffix +
-                        "': the suffix must be .ply, .obj or .stl");
+    const std::optional<OutputFormat> format = outputFormatOf(file.string(), OutputCommand::Export);
+    if (format) {
+        switch (format->writer) {
+            case OutputWriter::Ply:
+                writePly(mesh, file, asciiPly ? PlyFormat::Ascii : PlyFormat::BinaryLittleEndian);
+                return;
+            case OutputWriter::Obj:
+                writeFileAtomically(file, [&](std::ostream& out) { writeObj(mesh, out); });
+                return;
+            case OutputWriter::Stl:
+                writeFileAtomically(file, [&](std::ostream& out) { writeStl(mesh, out); });
+                return;
+            default:
+                break;  // the table's export rows are the three above
+        }
     }
+    throw WriteError(file.string() + ": cannot export to '" + file.extension().string() +
+                     "': the suffix must be " + outputSuffixList(OutputCommand::Export, " or "));
 }
 
 }  // namespace igstudio

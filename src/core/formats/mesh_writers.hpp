@@ -1,7 +1,6 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <ostream>
 
 #include "core/mesh.hpp"
@@ -16,14 +15,9 @@ void writeObj(const Mesh& mesh, std::ostream& out);
 // corners and a zero attribute (little endian). std::invalid_argument for an invalid mesh.
 void writeStl(const Mesh& mesh, std::ostream& out);
 
-// Opens `file`, lets `write` fill it and closes it; the one place the non-PLY writers reach
-// the file system. Throws LoadError "FILE: cannot create|write: reason".
-void writeFileThrough(const std::filesystem::path& file,
-                      const std::function<void(std::ostream&)>& write);
-
-// Writes `mesh` in the format `file`'s suffix names: .ply (binary little endian, or ascii when
-// `asciiPly`), .obj or .stl. Throws LoadError for any other suffix or a file that cannot be
-// written.
+// Writes `mesh` in the format `file`'s suffix names in kOutputFormats (output_formats.hpp):
+// .ply (binary little endian, or ascii when `asciiPly`), .obj or .stl, through the one writer
+// (atomic_file.hpp). Throws WriteError for any other suffix or a file that cannot be written.
 void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asciiPly);
 
 }  // namespace igstudio

@@ -53,9 +53,21 @@ const char* modelFormatName(ModelFormat format) {
     return "?";
 }
 
+std::optional<ModelFormat> modelFormatOfSuffix(std::string_view suffix) {
+    for (const ModelSuffix& known : kModelSuffixes) {
+        if (std::equal(
+                known.suffix.begin(), known.suffix.end(), suffix.begin(), suffix.end(),
+                [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); })) {
+            return known.format;
+        }
+    }
+    return std::nullopt;
+}
+
 ModelFormat detectModelFormat(std::span<const char> bytes, const std::string& suffixHint,
                               const std::string& sourceName) {
     const std::string suffix = lowerSuffix(suffixHint);
+    const std::optional<ModelFormat> named = modelFormatOfSuffix(suffix);
     // Magic numbers and sizes first: they cannot be mistaken.
     if (startsWithPly(bytes)) {
         return ModelFormat::Ply;
@@ -64,8 +76,7 @@ ModelFormat detectModelFormat(std::span<const char> bytes, const std::string& su
         return ModelFormat::Gltf;
     }
     // A binary STL has no magic number: its size decides, unless the suffix names another format.
-    const bool otherSuffix = suffix == ".ply" || suffix == ".obj" || suffix == ".off" ||
-                             suffix == ".gltf" || suffix == ".glb";
+    const bool otherSuffix = named && *named != ModelFormat::Stl;
     if (hasBinaryStlSize(bytes) && !otherSuffix) {
         return ModelFormat::Stl;
     }
@@ -73,23 +84,17 @@ ModelFormat detectModelFormat(std::span<const char> bytes, const std::string& su
     if (text.starts_with("{")) {
         return ModelFormat::Gltf;
     }
-    if (text.starts_with("solid") || suffix == ".stl") {
+    if (text.starts_with("solid") || named == ModelFormat::Stl) {
         return ModelFormat::Stl;
     }
     if (looksLikeOff(bytes)) {
         return ModelFormat::Off;
     }
-    if (suffix == ".obj" || looksLikeObj(bytes)) {
+    if (named == ModelFormat::Obj || looksLikeObj(bytes)) {
         return ModelFormat::Obj;
     }
-    if (suffix == ".ply") {
-        return ModelFormat::Ply;  // the PLY reader says what is wrong with its first line
-    }
-    if (suffix == ".off") {
-        return ModelFormat::Off;
-    }
-    if (suffix == ".gltf" || suffix == ".glb") {
-        return ModelFormat::Gltf;
+    if (named) {
+        return *named;  // its reader says what is wrong with the start of the file
     }
     throw LoadError(sourceName +
                     ": not a model file igstudio reads: neither PLY, OBJ, STL, OFF nor glTF by "

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/mesh.hpp"
@@ -13,6 +15,22 @@
 namespace igstudio {
 
 enum class ModelFormat { Ply, Obj, Stl, Off, Gltf };
+
+// The suffixes of the model files igstudio reads, lower case with the dot: the one list the
+// file dialogs, drops, messages and the content detection below use.
+struct ModelSuffix {
+    std::string_view suffix;
+    ModelFormat format;
+};
+inline constexpr std::array<ModelSuffix, 6> kModelSuffixes = {{{".ply", ModelFormat::Ply},
+                                                               {".obj", ModelFormat::Obj},
+                                                               {".stl", ModelFormat::Stl},
+                                                               {".off", ModelFormat::Off},
+                                                               {".gltf", ModelFormat::Gltf},
+                                                               {".glb", ModelFormat::Gltf}}};
+
+// The format a suffix (".OBJ", ".glb", in either case) names; nullopt for any other.
+[[nodiscard]] std::optional<ModelFormat> modelFormatOfSuffix(std::string_view suffix);
 
 // 8-bit RGBA pixels, rows from the top of the image down (a texture a glTF file carries).
 struct ModelImage {
