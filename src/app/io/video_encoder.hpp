@@ -27,9 +27,14 @@ enum class VideoFormat { Mp4, Webm, Gif, PngSequence };
 // a PNG sequence replaces its old frames only once every frame is complete. So a failed or
 // abandoned recording leaves existing files as they were and nothing else. Errors throw
 // WriteError naming the output and the reason.
+// An MP4 of an odd width or height gets one more column or row repeating the last (H.264 in
+// yuv420p has even sides). A GIF over 50 frames a second is written at 50 (its delays are
+// hundredths, and players show 10 ms as 100 ms); `frames`, the count to come when known,
+// makes a GIF's length the nearest hundredth to frames / fps.
 class VideoEncoder {
   public:
-    VideoEncoder(std::string output, int width, int height, double fps);
+    VideoEncoder(std::string output, int width, int height, double fps,
+                 std::optional<int> frames = std::nullopt);
     ~VideoEncoder();  // without finish(): stops ffmpeg and removes the unfinished files
     VideoEncoder(const VideoEncoder&) = delete;
     VideoEncoder& operator=(const VideoEncoder&) = delete;
@@ -43,12 +48,16 @@ class VideoEncoder {
 
   private:
     void startFfmpeg();
+    // `frame`, or a copy with the sides the format needs.
+    const RgbaImage& padded(const RgbaImage& frame);
 
     std::string output_;
     VideoFormat format_;
     int width_;
     int height_;
     double fps_;
+    std::optional<int> expected_;
+    RgbaImage padded_;
     int frames_ = 0;
     std::unique_ptr<AtomicFileWriter> file_;  // the video; ffmpeg writes into it
     std::unique_ptr<ChildProcess> ffmpeg_;    // destroyed (stopped) before file_

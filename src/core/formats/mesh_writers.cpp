@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/formats/output_formats.hpp"
+#include "core/load_error.hpp"
 #include "core/normals.hpp"
 #include "core/ply/ply_writer.hpp"
 #include "core/write_error.hpp"
@@ -136,6 +137,13 @@ void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asc
                 writeFileAtomically(file, [&](std::ostream& out) { writeObj(mesh, out); });
                 return;
             case OutputWriter::Stl:
+                if (mesh.triangles.empty()) {
+                    // An empty STL would load as nothing, not as the points it was meant to keep.
+                    throw LoadError(file.string() +
+                                    ": cannot export: an STL holds only triangles and " +
+                                    "this mesh has none (" + std::to_string(mesh.vertexCount()) +
+                                    " vertices, a point cloud): export it as .ply or .obj");
+                }
                 writeFileAtomically(file, [&](std::ostream& out) { writeStl(mesh, out); });
                 return;
             default:

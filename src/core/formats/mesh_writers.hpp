@@ -17,7 +17,8 @@ void writeStl(const Mesh& mesh, std::ostream& out);
 
 // Writes `mesh` in the format `file`'s suffix names in kOutputFormats (output_formats.hpp):
 // .ply (binary little endian, or ascii when `asciiPly`), .obj or .stl, through the one writer
-// (atomic_file.hpp). Throws WriteError for any other suffix or a file that cannot be written.
+// (atomic_file.hpp). Throws LoadError for an STL of a mesh without triangles (before the file
+// is touched), WriteError for any other suffix or a file that cannot be written.
 void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asciiPly);
 
 }  // namespace igstudio
