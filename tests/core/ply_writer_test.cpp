@@ -11,6 +11,7 @@
 #include "core/load_error.hpp"
 #include "core/ply/ply_reader.hpp"
 #include "core/primitives.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 namespace {
@@ -95,7 +96,7 @@ TEST(PlyWriter, AsciiHeaderAndLines) {
 }
 
 TEST(PlyWriter, FailuresAreReported) {
-    EXPECT_THROW(writePly(makeCube(), "/nonexistent-dir/x.ply", PlyFormat::Ascii), LoadError);
+    EXPECT_THROW(writePly(makeCube(), "/nonexistent-dir/x.ply", PlyFormat::Ascii), WriteError);
     Mesh broken = makeCube();
     broken.triangles.emplace_back(0, 1, 99);
     EXPECT_THROW(static_cast<void>(writePlyToString(broken, PlyFormat::Ascii)),

@@ -14,10 +14,13 @@
 
 #include "core/atomic_file.hpp"
 #include "core/load_error.hpp"
+#include "core/write_error.hpp"
 
 namespace igstudio {
 
-void saveImage(const QImage& image, const std::string& file) {
+namespace {
+
+QByteArray encoded(const QImage& image, const std::string& file) {
     const QByteArray format = QFileInfo(QString::fromStdString(file)).suffix().toLower().toLatin1();
     const QList<QByteArray> formats = QImageWriter::supportedImageFormats();
     if (!formats.contains(format)) {
@@ -25,30 +28,45 @@ void saveImage(const QImage& image, const std::string& file) {
         for (const QByteArray& each : formats) {
             known += (known.empty() ? "." : ", .") + each.toStdString();
         }
-        throw LoadError(file + ": cannot write: " +
-                        (format.isEmpty() ? std::string("the name has no suffix to say the image "
-                                                        "format")
-                                          : "'." + format.toStdString() +
-                                                "' is not an image format igstudio writes") +
-                        "; it writes " + known + " (.png keeps every pixel exactly)");
+        throw WriteError(file + ": cannot write: " +
+                         (format.isEmpty() ? std::string("the name has no suffix to say the image "
+                                                         "format")
+                                           : "'." + format.toStdString() +
+                                                 "' is not an image format igstudio writes") +
+                         "; it writes " + known + " (.png keeps every pixel exactly)");
     }
     // Encoded in memory, then written by the one atomic writer: QSaveFile was tried and
     // committed a truncated PNG under a file size limit (QImageWriter misses the short write).
-    QByteArray encoded;
-    QBuffer buffer(&encoded);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
     QImageWriter writer(&buffer, format);
     if (!writer.write(image)) {
-        throw LoadError(file + ": cannot write: " + writer.errorString().toStdString());
+        throw WriteError(file + ": cannot write: " + writer.errorString().toStdString());
     }
+    return bytes;
+}
+
+QImage viewOf(const RgbaImage& image) {
+    return {image.pixels.data(), image.width, image.height, image.width * 4,
+            QImage::Format_RGBA8888};
+}
+
+}  // namespace
+
+void saveImage(const QImage& image, const std::string& file) {
+    const QByteArray bytes = encoded(image, file);
     writeFileAtomically(
-        file, std::string_view(encoded.constData(), static_cast<std::size_t>(encoded.size())));
+        file, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
 }
 
 void saveImage(const RgbaImage& image, const std::string& file) {
-    const QImage view(image.pixels.data(), image.width, image.height, image.width * 4,
-                      QImage::Format_RGBA8888);
-    saveImage(view, file);
+    saveImage(viewOf(image), file);
+}
+
+std::string encodeImage(const RgbaImage& image, const std::string& file) {
+    const QByteArray bytes = encoded(viewOf(image), file);
+    return {bytes.constData(), static_cast<std::size_t>(bytes.size())};
 }
 
 int textureBudget(int viewWidth, int viewHeight, int maxTextureSide) {
