@@ -15,24 +15,26 @@ models=$here/data/models
 size=640x480
 mkdir -p "$out"
 
-# picture NAME KEYS [STATE OPTIONS...]
+# picture NAME KEYS [STATE OPTIONS...]; with a model file the keys start from the look it opens
+# in (object 6, Gouraud lit, light 1 off), and "" is no keys at all.
 picture() {
   local name=$1 keys=$2
   shift 2
-  "$binary" render --size "$size" "$@" --keys "$keys" -o "$out/$name.png" >/dev/null
+  "$binary" render --size "$size" "$@" ${keys:+--keys "$keys"} -o "$out/$name.png" >/dev/null
   echo "$out/$name.png"
 }
 
 
+picture first-render "" --model "$models/meshes/cow.ply"
 picture p1-cube-chess "2 F2 Left Left Up"
 picture p1-layers "2 p l Left Left Up"
 picture p1-tetrahedron-lines "1 f l p"
 picture p2-sphere-wireframe "5 l F4"
 picture p2-cone-cylinder-lit "4 F3 Up Up"
-picture p2-ply-beethoven "6 F4" --ply "$models/meshes/beethoven.ply"
-picture p2-point-cloud "6" --model "$models/clouds/frog_points.ply"
-picture p2-obj-textured "6 F5 Up Left" --model "$models/formats/chess_cube.obj"
-picture p2-revolved-pawn "6 l F4" --profile "$models/profiles/peon.ply" --sides 24
+picture p2-ply-beethoven "" --ply "$models/meshes/beethoven.ply"
+picture p2-point-cloud "" --model "$models/clouds/frog_points.ply"
+picture p2-obj-textured "F5 Up Left" --model "$models/formats/chess_cube.obj"
+picture p2-revolved-pawn "l" --profile "$models/profiles/peon.ply" --sides 24
 picture p3-crane "7 F4 q q q q q q s s s s z z z z Up"
 picture p4-flat-shading "5 F3"
 picture p4-gouraud-shading "5 F4"
@@ -41,15 +43,15 @@ picture p4-phong "5 F8 m m"
 picture p4-inspect-a-pixel "5 F8 k inspect:300,185"
 picture p4-textured-board "8 F5 Up Up" --texture "$models/textures/chess.jpg"
 picture p4-textured-sphere "5 F7" --texture "$models/textures/UV.jpg"
-picture p4-vertex-colours "6 F4 Up Left" --model "$models/formats/kd_cube.obj"
+picture p4-vertex-colours "Up Left" --model "$models/formats/kd_cube.obj"
 picture p4-transparent-background "5 F7" --no-axes --no-background --texture "$models/textures/UV.jpg"
 picture p5-parallel-projection "2 v Left Up"
 picture p5-array-pick "2 9 pick:320,240 Left"
-picture p5-panned "6 F4 pan:150,40" --model "$models/meshes/cow.ply"
+picture p5-panned "pan:150,40" --model "$models/meshes/cow.ply"
 picture viewer-help-overlay "7 F4 h"
 picture views-face-normals "5 F3 n Up"
 picture views-vertex-normals "2 F3 n n PgDown"
-picture views-pick-buffer "6 b" --model "$models/meshes/rana.ply"
+picture views-pick-buffer "b" --model "$models/meshes/rana.ply"
 picture views-frames "7 F4 q q q q q q s s s s z z z z Up g"
 
 # A turntable of the working crane, as a looping GIF (igstudio record, encoded by ffmpeg).

@@ -14,7 +14,7 @@ constexpr const char* kUsage =
     "\n"
     "usage:\n"
     "  igstudio [FILE]                      open the viewer; FILE (PLY, OBJ, STL, OFF, glTF)\n"
-    "                                       becomes object 6\n"
+    "                                       becomes object 6, shown lit, light 1 off\n"
     "  igstudio render [STATE] -o OUT.png   draw one frame off-screen (no window, no X)\n"
     "  igstudio record [STATE] -o OUT       the state's animation as OUT.mp4|.webm|.gif or a PNG\n"
     "                                       sequence (OUT with %04d); --seconds S --fps F\n"

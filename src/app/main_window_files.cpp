@@ -88,12 +88,13 @@ void MainWindow::rememberDirectory(const QString& file) {
 QString MainWindow::openModel(const QString& file, bool show, std::future<LoadedModel> loading) {
     try {
         LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
-        if (const std::optional<RgbaImage> texture =
-                readModelTexture(model, view_->maxTextureSize())) {
+        const std::optional<RgbaImage> texture = readModelTexture(model, view_->maxTextureSize());
+        if (texture) {
             view_->setTexture(*texture);
         }
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
+        viewer_.useOpenedModelLook(texture.has_value());
         if (show) {
             viewer_.apply(Action::ShowLoadedModel);
         }
@@ -124,6 +125,7 @@ QString MainWindow::openProfile(const QString& file, const QString& axis, int si
         LoadedModel model = loadProfile(file.toStdString(), axis.toStdString(), sides);
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
+        viewer_.useOpenedModelLook(false);
         viewer_.apply(Action::ShowLoadedModel);
         showMessage(model.warnings.empty() ? "revolved " + file
                                            : QString::fromStdString(model.warnings.front()));

@@ -208,12 +208,16 @@ std::string stateOptionsHelp() {
            "  --model FILE        mesh for object 6: PLY, OBJ (+ .mtl), STL, OFF, glTF\n"
            "                      (.gltf/.glb); --ply FILE is the same\n"
            "  --profile FILE      a profile PLY revolved into object 6\n"
+           "                      A file named so is what is shown: object 6, Gouraud lit\n"
+           "                      (F4, F7 with its own texture), light 0 on, light 1 off\n"
            "  --axis x|y|z        axis of revolution (default y)\n"
            "  --sides N           sides of solids of revolution (default 32)\n"
            "  --texture IMAGE     image for the textured modes\n"
-           "  --keys \"T1 T2 ..\"   events replayed from the default state: key names (p 1 F2\n"
-           "                      Left PgUp Home + -), drag:DX,DY, pan:DX,DY, wheel:N,\n"
-           "                      pick:X,Y, inspect:X,Y, wait:S\n";
+           "  --keys \"T1 T2 ..\"   events replayed from the state the options set up (the\n"
+           "                      default state, or the model's above; \"F1 k\" gives the\n"
+           "                      seed's look): key names (p 1 F2 Left PgUp Home + -),\n"
+           "                      drag:DX,DY, pan:DX,DY, wheel:N, pick:X,Y, inspect:X,Y,\n"
+           "                      wait:S\n";
 }
 
 std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {
@@ -248,6 +252,12 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
         LoadedModel model = loadProfile(*options.profileFile, options.axis, options.sides);
         viewer.setLoadedModel(std::move(model.mesh), std::move(model.name),
                               std::move(model.texturedMesh));
+    }
+    // A file named on the command line is what is shown, in the look a file opens in; --keys
+    // start from there.
+    if (options.modelFile || options.profileFile) {
+        viewer.useOpenedModelLook(texture.has_value() || options.textureFile.has_value());
+        viewer.apply(Action::ShowLoadedModel);
     }
     return texture;
 }

@@ -38,6 +38,23 @@ std::string dofText(const Dof& dof) {
     return text.str();
 }
 
+std::string seedLookKeys(const Viewer& viewer) {
+    std::string keys;
+    const auto add = [&keys](const char* key) {
+        keys += (keys.empty() ? "" : " ") + std::string(key);
+    };
+    if (viewer.fillStyle() != kSeedLook.style) {
+        add("F1");
+    }
+    if (viewer.lightEnabled(0) != kSeedLook.lights[0]) {
+        add("j");
+    }
+    if (viewer.lightEnabled(1) != kSeedLook.lights[1]) {
+        add("k");
+    }
+    return keys;
+}
+
 std::string statusText(const Viewer& viewer) {
     std::ostringstream text;
     text << viewer.object() << " " << viewer.objectName() << " (" << viewer.currentVertexCount()
@@ -58,6 +75,10 @@ std::string statusText(const Viewer& viewer) {
     text << " | lights " << (viewer.lightEnabled(0) ? "0" : "-")
          << (viewer.lightEnabled(1) ? "1" : "-") << " | material "
          << materials()[static_cast<std::size_t>(viewer.materialIndex())].name;
+    // A model opened from a file has a look of its own; the way back to the seed's is a key or two.
+    if (const std::string keys = seedLookKeys(viewer); viewer.showsOpenedModel() && !keys.empty()) {
+        text << " | " << keys << ": the seed's look";
+    }
     text << " | "
          << (viewer.camera().projection() == Projection::Perspective ? "perspective" : "parallel");
     if (viewer.normalsView() != NormalsView::Off) {
@@ -103,7 +124,8 @@ std::string helpText() {
     }
     text << "\n  drag    turn the camera\n  Shift+drag, middle drag  pan\n  wheel   closer / "
             "farther\n  right click  pick a triangle\n  Ctrl+right click  inspect the pixel "
-            "(the lighting equation)\n";
+            "(the lighting equation)\n  F1 k    the seed's look: solid, both lights (a file opens "
+            "lit)\n";
     return text.str();
 }
 

@@ -14,6 +14,10 @@ namespace igstudio {
 [[nodiscard]] std::string statusText(const Viewer& viewer);
 inline constexpr double kStandInNoticeSeconds = 0.5;
 
+// The keys that take the current look to the seed's (kSeedLook), e.g. "F1 k" for the look a
+// model opened from a file starts in; "" when it is the seed's.
+[[nodiscard]] std::string seedLookKeys(const Viewer& viewer);
+
 // The help overlay: every key of the key table, grouped by practical.
 [[nodiscard]] std::string helpText();
 

@@ -137,11 +137,37 @@ void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
     }
 }
 
+void Viewer::useOpenedModelLook(bool hasTexture) {
+    const Look opened = openedModelLook(hasTexture && objects_->texturedMeshes[6] &&
+                                        objects_->texturedMeshes[6]->hasTexcoords());
+    if (object_ == 6) {
+        if (!openedModelLook_) {
+            setAsideLook_ = look();  // the built-in objects'
+        }
+        setLook(opened);
+    } else {
+        setAsideLook_ = opened;
+    }
+    openedModelLook_ = true;
+}
+
+void Viewer::setLook(const Look& look) {
+    style_ = look.style;
+    lightOn_[0] = look.lights[0];
+    lightOn_[1] = look.lights[1];
+}
+
 void Viewer::showObject(int object) {
     if (object_ != object) {
         selection_.reset();
     }
+    const bool ownLookBefore = showsOpenedModel();
     object_ = object;
+    if (showsOpenedModel() != ownLookBefore) {
+        const Look shown = look();
+        setLook(setAsideLook_);
+        setAsideLook_ = shown;
+    }
     showPointsOfACloud();
     refit();
 }

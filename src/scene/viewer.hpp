@@ -12,6 +12,7 @@
 #include "scene/camera.hpp"
 #include "scene/frame.hpp"
 #include "scene/input_event.hpp"
+#include "scene/opened_model_look.hpp"
 #include "scene/up_axis.hpp"
 
 namespace igstudio {
@@ -49,6 +50,15 @@ class Viewer {
     // `texturedMesh`, if given, is drawn in the textured modes (a revolved profile's seam variant).
     void setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
                         std::shared_ptr<const Mesh> texturedMesh = nullptr);
+
+    // Object 6 now holds a model opened from a file: it takes kOpenedModelLook, textured when
+    // `hasTexture` (the file brought an image, or --texture gave one) and the model has texture
+    // coordinates. From then on object 6 keeps a look of its own, apart from the one the
+    // built-in objects share: showing 6 or another object switches to that side's look as the
+    // keys last left it. Does not show object 6 (ShowLoadedModel does).
+    void useOpenedModelLook(bool hasTexture);
+    // Whether the current object is a model opened from a file, in its own look.
+    [[nodiscard]] bool showsOpenedModel() const { return object_ == 6 && openedModelLook_; }
 
     // Objects 3, 4 and 5 (cone, cylinder, sphere) with `sides` wedges, the sphere with half as
     // many rings: they are solids of revolution like a revolved profile, so --sides applies.
@@ -143,6 +153,8 @@ class Viewer {
     struct Objects;
 
     void showObject(int object);
+    [[nodiscard]] Look look() const { return {style_, {lightOn_[0], lightOn_[1]}}; }
+    void setLook(const Look& look);
     // Turns the points layer on if the current object is a point cloud (vertices, no triangles).
     void showPointsOfACloud();
     // Frames the current object from the camera's present angles, which Home then returns to.
@@ -164,7 +176,7 @@ class Viewer {
     std::string loadedName_;
     int object_ = 1;
     Layers layers_;
-    FillStyle style_ = FillStyle::Solid;
+    FillStyle style_ = kSeedLook.style;
     bool axes_ = true;
     glm::vec3 background_{0.93F, 0.93F, 0.91F};
     bool transparentBackground_ = false;
@@ -176,7 +188,11 @@ class Viewer {
     bool frames_ = false;
     bool arrayMode_ = false;
     int arraySize_ = 3;
-    bool lightOn_[2] = {true, true};
+    bool lightOn_[2] = {kSeedLook.lights[0], kSeedLook.lights[1]};
+    // Whether object 6 has a look of its own (useOpenedModelLook), and the look of the side not
+    // shown: object 6's own while a built-in object is shown, the built-in objects' while 6 is.
+    bool openedModelLook_ = false;
+    Look setAsideLook_ = kSeedLook;
     int material_ = 0;
     // The angles the current object was framed from, and whether the camera is still as framed.
     double homeYaw_ = 35.0;

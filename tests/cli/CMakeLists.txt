@@ -2,7 +2,7 @@
 # hostile files and arguments: exit status and message, never a signal.
 file(GLOB IGSTUDIO_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(cli_tests ${IGSTUDIO_CLI_TEST_SOURCES})
-target_link_libraries(cli_tests PRIVATE Qt6::Gui GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE Qt6::Gui GTest::gtest_main igstudio_scene)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cli_tests PRIVATE IGSTUDIO_BINARY="$<TARGET_FILE:igstudio>"
                                              IGSTUDIO_VERSION="${PROJECT_VERSION}"
