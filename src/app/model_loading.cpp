@@ -21,7 +21,14 @@ std::string displayName(const std::string& file) {
 
 LoadedModel loadViewerModel(const std::string& file) {
     ModelReadResult result = loadModel(file);
-    ensureVertexNormals(result.mesh);
+    if (result.mesh.triangles.empty() && !result.mesh.hasNormals()) {
+        // A cloud's normals can only come from its file. Without them it gets zero ones, which
+        // the cloud shader draws unlit in every style, in the file's colours, instead of the
+        // fallback normal lighting every point as if it faced the same way.
+        result.mesh.normals.assign(result.mesh.positions.size(), glm::vec3(0.0F));
+    } else {
+        ensureVertexNormals(result.mesh);
+    }
     LoadedModel model;
     model.name = displayName(file);
     model.warnings = std::move(result.warnings);

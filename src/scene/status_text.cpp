@@ -124,8 +124,7 @@ std::string helpText() {
     }
     text << "\n  drag    turn the camera\n  Shift+drag, middle drag  pan\n  wheel   closer / "
             "farther\n  right click  pick a triangle\n  Ctrl+right click  inspect the pixel "
-            "(the lighting equation)\n  F1 k    the seed's look: solid, both lights (a file opens "
-            "lit)\n";
+            "(the lighting equation)\n  F1 k    back to the seed's look (solid, both lights)\n";
     return text.str();
 }
 

@@ -144,8 +144,11 @@ TEST_F(FirstContactCli, EverySampleIsShownLitWithTheMaterialsHue) {
         EXPECT_GT(test::differingPixels(shown, tetrahedron), 500) << name;
         const ModelPixels pixels = modelPixels(shown);
         EXPECT_GT(pixels.count, shown.width() * shown.height() / 50) << name;
-        // Lit: the seed's unlit look (F1, both lights) is another picture.
-        EXPECT_GT(test::differingPixels(shown, render(model, {"--keys", "F1 k"})), 200) << name;
+        // Lit: the seed's unlit look (F1, both lights) is another picture (but for a cloud
+        // without normals, which has nothing to light it by: see OwnColoursAndTexturesShowLit).
+        if (name != "frog_points.ply") {
+            EXPECT_GT(test::differingPixels(shown, render(model, {"--keys", "F1 k"})), 200) << name;
+        }
         if (!kOwnColours.contains(name)) {
             EXPECT_LT(hueDistance(pixels.hue, material), kHueTolerance)
                 << name << ": mean hue " << pixels.hue << ", the material's " << material;
@@ -187,9 +190,11 @@ TEST_F(FirstContactCli, OwnColoursAndTexturesShowLit) {
     EXPECT_GT(medianHueDistance(render(icosahedron, {"--keys", "k"}),
                                 render(icosahedron, {"--keys", "F1"})),
               kHueTolerance);
-    // A point cloud still shows its points.
+    // A point cloud still shows its points; without normals in its file they cannot be lit,
+    // and show the file's colours as they are.
     const fs::path cloud = kModels / "clouds" / "frog_points.ply";
     EXPECT_GT(modelPixels(render(cloud)).count, 1000);
+    EXPECT_EQ(test::differingPixels(render(cloud), render(cloud, {"--keys", "F1"})), 0);
 }
 
 }  // namespace

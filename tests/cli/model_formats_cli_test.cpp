@@ -68,7 +68,7 @@ TEST_F(ModelFormatsCli, AGltfShowsItsBaseColourTexture) {
 }
 
 TEST_F(ModelFormatsCli, KdColoursShowInTheFilledMode) {
-    const QImage cube = render(kFormats + "/kd_cube.obj", "6 drag:40,30", {"--no-axes"});
+    const QImage cube = render(kFormats + "/kd_cube.obj", "F1 drag:40,30", {"--no-axes"});
     bool red = false;
     bool blue = false;
     for (int y = 0; y < cube.height(); ++y) {

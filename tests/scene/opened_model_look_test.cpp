@@ -156,7 +156,8 @@ TEST(OpenedModelLook, TheStatusLineSaysTheKeysBackToTheSeedsLook) {
 }
 
 TEST(OpenedModelLook, TheHelpOverlaySaysTheKeysBackToTheSeedsLook) {
-    EXPECT_NE(helpText().find("F1 k    the seed's look: solid, both lights"), std::string::npos);
+    EXPECT_NE(helpText().find("F1 k    back to the seed's look (solid, both lights)"),
+              std::string::npos);
 }
 
 }  // namespace
