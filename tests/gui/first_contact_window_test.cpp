@@ -7,9 +7,9 @@
 #include <thread>
 
 #include "../common/differing_pixels.hpp"
-#include "app/headless_view.hpp"
-#include "app/model_loading.hpp"
-#include "app/viewer_app.hpp"
+#include "app/commands/headless_view.hpp"
+#include "app/io/model_loading.hpp"
+#include "app/window/viewer_app.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
