@@ -217,7 +217,9 @@ std::string stateOptionsHelp() {
            "                      default state, or the model's above; \"F1 k\" gives the\n"
            "                      seed's look): key names (p 1 F2 Left PgUp Home + -),\n"
            "                      drag:DX,DY, pan:DX,DY, wheel:N, pick:X,Y, inspect:X,Y,\n"
-           "                      wait:S\n";
+           "                      wait:S (inspect prints 'inspect: object I triangle T ...',\n"
+           "                      'inspect: axis X|Y|Z' over an axis line, or\n"
+           "                      'inspect: none')\n";
 }
 
 std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {
