@@ -22,12 +22,19 @@ std::string displayName(const std::string& file) {
 
 LoadedModel loadViewerModel(const std::string& file, std::optional<float> creaseDegrees) {
     ModelReadResult result = loadModel(file);
-    const float crease =
-        creaseDegrees.value_or(result.format == ModelFormat::Stl ? kStlCreaseDegrees : 0.0F);
-    if (!result.mesh.hasNormals() && crease > 0.0F) {
-        splitAtCreases(result.mesh, crease);
+    if (result.mesh.triangles.empty() && !result.mesh.hasNormals()) {
+        // A cloud's normals can only come from its file. Without them it gets zero ones, which
+        // the cloud shader draws unlit in every style, in the file's colours, instead of the
+        // fallback normal lighting every point as if it faced the same way.
+        result.mesh.normals.assign(result.mesh.positions.size(), glm::vec3(0.0F));
+    } else {
+        const float crease =
+            creaseDegrees.value_or(result.format == ModelFormat::Stl ? kStlCreaseDegrees : 0.0F);
+        if (!result.mesh.hasNormals() && crease > 0.0F) {
+            splitAtCreases(result.mesh, crease);
+        }
+        ensureVertexNormals(result.mesh);
     }
-    ensureVertexNormals(result.mesh);
     LoadedModel model;
     model.name = displayName(file);
     model.warnings = std::move(result.warnings);
