@@ -75,7 +75,7 @@ class StandInShading : public RenderTest {
             item.standIn = std::make_shared<const Mesh>(buildStandIn(*item.mesh));
             EXPECT_LT(item.standIn->triangleCount(), item.mesh->triangleCount() / 2);
         }
-        frame.moving = true;
+        frame.coarse = true;
         const RgbaImage moving = drawFrame(frame);
         renderer_->setAntialiasing(true);
         return {still, moving};
