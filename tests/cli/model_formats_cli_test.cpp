@@ -66,7 +66,9 @@ TEST_F(ModelFormatsCli, PlyIsAnAliasOfModel) {
     const ProcessResult result = igstudio(
         {"render", "--ply", kFormats + "/ant.stl", "--size", "160x120", "--keys", "6", "-o", out});
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    EXPECT_EQ(test::differingPixels(QImage(QString::fromStdString(out)), render(kAnt, "6")), 0);
+    EXPECT_EQ(test::differingPixels(QImage(QString::fromStdString(out)),
+                                    render(kFormats + "/ant.stl", "6")),
+              0);
 }
 
 TEST_F(ModelFormatsCli, AnObjShowsItsMapKdTextureInTheTexturedModes) {
