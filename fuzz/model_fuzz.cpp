@@ -24,7 +24,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string source = kNames[data[0] % kNames.size()];
     const std::span<const char> bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
     ModelReadResult result;
-    static_cast<void>(fuzz::loadsOrFailsCleanly([&] { return loadModelFromMemory(bytes, source); },
-                                                source, result));
+    if (fuzz::loadsOrFailsCleanly([&] { return loadModelFromMemory(bytes, source); }, source,
+                                  result)) {
+        // What is kept matches what is left: every face kept gives a triangle, and triangles
+        // come only from kept faces.
+        fuzz::check(result.droppedFaces <= result.faceCount);
+        const bool facesKept = result.faceCount > result.droppedFaces;
+        fuzz::check(facesKept == (result.mesh.triangleCount() > 0) ||
+                    result.format == ModelFormat::Stl);
+    }
     return 0;
 }

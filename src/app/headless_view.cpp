@@ -19,13 +19,14 @@ HeadlessView::HeadlessView(const StateOptions& options)
     if (model && model->mesh) {
         renderer_.upload(model->mesh);
     }
+    const TextureSampler modelSampler = model ? model->textureSampler : TextureSampler{};
     const std::optional<RgbaImage> modelTexture =
         applyStateOptions(viewer_, options, std::move(model));
     // --texture wins over the texture the model file names.
     if (options.textureFile) {
         renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));
     } else if (modelTexture) {
-        renderer_.setTexture(*modelTexture);
+        renderer_.setTexture(*modelTexture, modelSampler);
     }
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());

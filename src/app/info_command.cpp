@@ -51,7 +51,11 @@ void printReport(const std::string& file, const ModelReadResult& result, double 
     appendLine(out, "type: ", modelFormatName(result.format));
     appendLine(out, "format: ", encodingName(result));
     appendLine(out, "vertices: ", std::to_string(mesh.vertexCount()));
-    appendLine(out, "faces: ", std::to_string(result.faceCount));
+    // Faces the reader dropped (with a warning) are counted apart, so that the faces kept and
+    // the triangles they give agree.
+    appendLine(out, "faces: ", std::to_string(result.faceCount),
+               result.droppedFaces == 0 ? std::string()
+                                        : " (" + std::to_string(result.droppedFaces) + " dropped)");
     appendLine(out, "triangles: ", std::to_string(mesh.triangleCount()));
     const Bounds bounds = computeBounds(mesh);
     std::string box;

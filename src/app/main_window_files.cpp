@@ -90,7 +90,7 @@ QString MainWindow::openModel(const QString& file, bool show, std::future<Loaded
         LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
         if (const std::optional<RgbaImage> texture =
                 readModelTexture(model, view_->maxTextureSize())) {
-            view_->setTexture(*texture);
+            view_->setTexture(*texture, model.textureSampler);
         }
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));

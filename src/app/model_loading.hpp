@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
+#include "core/texture_sampler.hpp"
 #include "render/image.hpp"
 
 namespace igstudio {
@@ -19,6 +20,7 @@ struct LoadedModel {
     std::vector<std::string> warnings;         // e.g. dropped faces
     std::optional<RgbaImage> texture;          // the texture a glTF file carries, decoded
     std::optional<std::string> textureFile;    // the image an OBJ's map_Kd names (read with Qt)
+    TextureSampler textureSampler;             // how either is sampled
 };
 
 // A model for object 6 in any format core's loadModel reads (PLY, OBJ, STL, OFF, glTF), with

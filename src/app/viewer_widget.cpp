@@ -83,8 +83,9 @@ void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handl
     applicationActions_ = std::move(handler);
 }
 
-void ViewerWidget::setTexture(const RgbaImage& image) {
+void ViewerWidget::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
     pendingTexture_ = image;
+    pendingSampler_ = sampler;
     update();
 }
 
@@ -149,7 +150,7 @@ void ViewerWidget::paintGL() {
     }
     const auto start = std::chrono::steady_clock::now();
     if (pendingTexture_) {
-        renderer_->setTexture(*pendingTexture_);
+        renderer_->setTexture(*pendingTexture_, pendingSampler_);
         pendingTexture_.reset();
     }
     viewer_.setViewportSize(width, height);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/texture_sampler.hpp"
 #include "render/image.hpp"
 #include "scene/actions.hpp"
 #include "scene/viewer.hpp"
@@ -27,7 +28,7 @@ class ViewerWidget : public QOpenGLWidget {
 
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
-    void setTexture(const RgbaImage& image);
+    void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
     // The largest texture side this widget's GL context takes (loadImage's size limit).
     [[nodiscard]] int maxTextureSize();
     // Applies a scene action as its key would (menus and the panel use it).
@@ -90,6 +91,7 @@ class ViewerWidget : public QOpenGLWidget {
     Viewer& viewer_;
     std::unique_ptr<Renderer> renderer_;
     std::optional<RgbaImage> pendingTexture_;
+    TextureSampler pendingSampler_;
     QSize overlaySize_;                       // of the help overlay image the renderer holds
     std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
     std::function<void(Action)> applicationActions_;

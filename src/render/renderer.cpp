@@ -552,8 +552,8 @@ bool Renderer::hasOverlay() const {
     return state_->overlay.hasImage();
 }
 
-void Renderer::setTexture(const RgbaImage& image) {
-    state_->texture = Texture(image);
+void Renderer::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
+    state_->texture = Texture(image, sampler);
 }
 
 std::vector<std::string> Renderer::takeErrors() {

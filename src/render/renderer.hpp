@@ -36,7 +36,8 @@ class Renderer {
     [[nodiscard]] std::optional<PickHit> pick(const Frame& frame, int width, int height, int x,
                                               int y, unsigned restoreFramebuffer);
 
-    void setTexture(const RgbaImage& image);
+    // The texture of the textured styles, sampled as `sampler` says.
+    void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
     // The image drawn over frames whose helpOverlay is on (top-left aligned, alpha-blended,
     // one image pixel per framebuffer pixel). Uploaded once per call.
     void setOverlay(const RgbaImage& image);

@@ -9,6 +9,7 @@
 
 #include "core/mesh.hpp"
 #include "core/ply/ply_header.hpp"
+#include "core/texture_sampler.hpp"
 
 namespace igstudio {
 
@@ -27,12 +28,17 @@ struct ModelReadResult {
     ModelFormat format = ModelFormat::Ply;
     bool binary = false;
     std::uint64_t faceCount = 0;  // faces in the file, before triangulation and dropping
+    // How many of those were dropped (a vertex out of range, fewer than 3 corners): every
+    // face kept gives at least one triangle, and only those reach the mesh.
+    std::uint64_t droppedFaces = 0;
     std::vector<std::string> warnings;
     std::optional<PlyHeader> plyHeader;  // PLY files only
     // The image for the textured modes the file names (an OBJ's map_Kd, relative to the .obj).
     std::optional<std::filesystem::path> textureFile;
     // The base colour texture a glTF file carries, decoded.
     std::optional<ModelImage> textureImage;
+    // How the texture is sampled: the glTF sampler's, else repeat (formats without samplers).
+    TextureSampler textureSampler;
 };
 
 [[nodiscard]] const char* modelFormatName(ModelFormat format);

@@ -263,6 +263,7 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
         }
     }
     result.faceCount = face;
+    result.droppedFaces = outOfRange + degenerate;
     if (outOfRange > 0) {
         result.warnings.push_back(source + ": dropped " + std::to_string(outOfRange) +
                                   (outOfRange == 1 ? " face" : " faces") +
