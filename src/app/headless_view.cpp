@@ -19,14 +19,13 @@ HeadlessView::HeadlessView(const StateOptions& options)
     if (model && model->mesh) {
         renderer_.upload(model->mesh);
     }
-    const TextureSampler modelSampler = model ? model->textureSampler : TextureSampler{};
-    const std::optional<RgbaImage> modelTexture =
-        applyStateOptions(viewer_, options, std::move(model));
-    // --texture wins over the texture the model file names.
+    ModelTextures textures = applyStateOptions(viewer_, options, std::move(model));
+    // --texture wins over the textures the model file names, which are decoded only if a frame
+    // shows them.
     if (options.textureFile) {
         renderer_.setTexture(loadImage(*options.textureFile, maxTextureSize()));
-    } else if (modelTexture) {
-        renderer_.setTexture(*modelTexture, modelSampler);
+    } else if (!textures.textures.empty()) {
+        pendingTextures_ = std::move(textures);
     }
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
@@ -45,6 +44,16 @@ void HeadlessView::draw(const Frame& frame) {
             inspected->line, inspected->x, inspected->y, target_.width(), target_.height());
         renderer_.setInspectionBox(box.image, box.left, box.top);
         boxShown_ = inspected;
+    }
+    if (pendingTextures_ && isTextured(frame.style)) {
+        std::vector<std::string> warnings;
+        showModelTextures(renderer_,
+                          decodeModelTextures(pendingTextures_->textures, pendingTextures_->file,
+                                              maxTextureSize(), warnings));
+        for (const std::string& warning : warnings) {
+            std::cerr << "igstudio: warning: " << warning << "\n";
+        }
+        pendingTextures_.reset();
     }
     // As the window draws: a moving frame without anti-aliasing, a still one with it.
     renderer_.setAntialiasing(!frame.moving);

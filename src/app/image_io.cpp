@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/load_error.hpp"
+#include "render/renderer.hpp"
 
 namespace igstudio {
 
@@ -40,8 +41,11 @@ void saveImage(const RgbaImage& image, const std::string& file) {
     saveImage(view, file);
 }
 
-RgbaImage loadImage(const std::string& file, int maxTextureSide) {
-    QImageReader reader(QString::fromStdString(file));
+namespace {
+
+// An image read through `reader`, from a file or from bytes in memory; `file` names it in
+// messages.
+RgbaImage readImage(QImageReader& reader, const std::string& file, int maxTextureSide) {
     // Course textures circulate as WEBP or PNG files named .jpeg: the bytes decide.
     reader.setDecideFormatFromContent(true);
     const long long side = std::max(maxTextureSide, 1);
@@ -66,6 +70,13 @@ RgbaImage loadImage(const std::string& file, int maxTextureSide) {
     return toRgbaImage(image);
 }
 
+}  // namespace
+
+RgbaImage loadImage(const std::string& file, int maxTextureSide) {
+    QImageReader reader(QString::fromStdString(file));
+    return readImage(reader, file, maxTextureSide);
+}
+
 RgbaImage toRgbaImage(const QImage& image) {
     const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
     RgbaImage result;
@@ -80,18 +91,38 @@ RgbaImage toRgbaImage(const QImage& image) {
     return result;
 }
 
-std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide) {
-    if (model.texture) {
-        return std::move(model.texture);
-    }
-    if (model.textureFile) {
+std::vector<std::optional<SampledImage>> decodeModelTextures(
+    const std::vector<ModelTexture>& textures, const std::string& model, int maxTextureSide,
+    std::vector<std::string>& warnings) {
+    std::vector<std::optional<SampledImage>> images;
+    for (const ModelTexture& texture : textures) {
         try {
-            return loadImage(*model.textureFile, maxTextureSide);
+            if (texture.file) {
+                images.emplace_back(SampledImage{loadImage(texture.file->string(), maxTextureSide),
+                                                 texture.sampler});
+                continue;
+            }
+            QByteArray bytes =
+                QByteArray::fromRawData(reinterpret_cast<const char*>(texture.encoded.data()),
+                                        static_cast<qsizetype>(texture.encoded.size()));
+            QBuffer buffer(&bytes);
+            buffer.open(QIODevice::ReadOnly);
+            QImageReader reader(&buffer);
+            images.emplace_back(SampledImage{
+                readImage(reader, model + ": " + texture.origin, maxTextureSide), texture.sampler});
         } catch (const LoadError& error) {
-            model.warnings.push_back(std::string(error.what()) + " (the model's texture)");
+            warnings.push_back(std::string(error.what()) + " (the model's texture)");
+            images.emplace_back(std::nullopt);
         }
     }
-    return std::nullopt;
+    return images;
+}
+
+void showModelTextures(Renderer& renderer, const std::vector<std::optional<SampledImage>>& images) {
+    if (!images.empty() && images.front()) {
+        renderer.setTexture(images.front()->image, images.front()->sampler);
+    }
+    renderer.setMaterialTextures(images);
 }
 
 }  // namespace igstudio

@@ -2,13 +2,17 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/model_loading.hpp"
+#include "core/formats/model_reader.hpp"
 #include "render/image.hpp"
 
 class QImage;
 
 namespace igstudio {
+
+class Renderer;
 
 // Writes a PNG (or any format Qt knows by the file's suffix) atomically: on failure the old
 // file is untouched and no temporary file is left. Throws LoadError "FILE: cannot write:
@@ -24,8 +28,13 @@ void saveImage(const QImage& image, const std::string& file);
 // refused naming that limit, before it is decoded.
 [[nodiscard]] RgbaImage loadImage(const std::string& file, int maxTextureSide);
 
-// The texture `model` brings: the decoded one, or its texture file read; a file that cannot be
-// read adds a warning to the model and gives none.
-[[nodiscard]] std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide);
+// The images of a model's textures (see loadImage), each with its sampler; one that cannot be
+// read is none, with a warning naming it (and `model`, the model file, for images inside it).
+[[nodiscard]] std::vector<std::optional<SampledImage>> decodeModelTextures(
+    const std::vector<ModelTexture>& textures, const std::string& model, int maxTextureSide,
+    std::vector<std::string>& warnings);
+// Gives `renderer` a model's decoded textures: the first one is the texture (that of objects
+// without material ranges, as --texture's), all of them the material ranges'.
+void showModelTextures(Renderer& renderer, const std::vector<std::optional<SampledImage>>& images);
 
 }  // namespace igstudio

@@ -88,10 +88,7 @@ void MainWindow::rememberDirectory(const QString& file) {
 QString MainWindow::openModel(const QString& file, bool show, std::future<LoadedModel> loading) {
     try {
         LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
-        if (const std::optional<RgbaImage> texture =
-                readModelTexture(model, view_->maxTextureSize())) {
-            view_->setTexture(*texture, model.textureSampler);
-        }
+        view_->setModelTextures(std::move(model.textures), model.file);
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
         if (show) {

@@ -26,13 +26,8 @@ LoadedModel loadViewerModel(const std::string& file) {
     model.name = displayName(file);
     model.warnings = std::move(result.warnings);
     model.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
-    model.textureSampler = result.textureSampler;
-    if (result.textureImage) {
-        model.texture = RgbaImage{result.textureImage->width, result.textureImage->height,
-                                  std::move(result.textureImage->rgba)};
-    } else if (result.textureFile) {
-        model.textureFile = result.textureFile->string();
-    }
+    model.textures = std::move(result.textures);
+    model.file = file;
     return model;
 }
 

@@ -7,24 +7,31 @@
 #include <string>
 #include <vector>
 
+#include "core/formats/model_reader.hpp"
 #include "core/mesh.hpp"
-#include "core/texture_sampler.hpp"
 #include "render/image.hpp"
 
 namespace igstudio {
+
+// A loaded model's textures, undecoded, and its file (see decodeModelTextures).
+struct ModelTextures {
+    std::vector<ModelTexture> textures;
+    std::string file;
+};
 
 struct LoadedModel {
     std::shared_ptr<const Mesh> mesh;
     std::shared_ptr<const Mesh> texturedMesh;  // for the textured modes; null: use `mesh`
     std::string name;                          // shown in the status line
     std::vector<std::string> warnings;         // e.g. dropped faces
-    std::optional<RgbaImage> texture;          // the texture a glTF file carries, decoded
-    std::optional<std::string> textureFile;    // the image an OBJ's map_Kd names (read with Qt)
-    TextureSampler textureSampler;             // how either is sampled
+    // The images of its materials, not decoded yet: they are when a frame first shows them
+    // (decodeModelTextures).
+    std::vector<ModelTexture> textures;
+    std::string file;  // the model file, for messages about the images inside it
 };
 
 // A model for object 6 in any format core's loadModel reads (PLY, OBJ, STL, OFF, glTF), with
-// the texture it carries or names (see readModelTexture). Throws LoadError with a located
+// the textures it carries or names, undecoded. Throws LoadError with a located
 // message.
 [[nodiscard]] LoadedModel loadViewerModel(const std::string& file);
 // loadViewerModel(file) started on a worker thread, so that it runs while the caller starts a

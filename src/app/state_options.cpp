@@ -223,8 +223,8 @@ std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {
     return loadViewerModelInBackground(*options.modelFile);
 }
 
-std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options,
-                                           std::optional<LoadedModel> loadedModel) {
+ModelTextures applyStateOptions(Viewer& viewer, const StateOptions& options,
+                                std::optional<LoadedModel> loadedModel) {
     viewer.setAxesVisible(options.axes);
     viewer.setViewportSize(options.width, options.height);
     if (options.background) {
@@ -233,12 +233,11 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     viewer.setTransparentBackground(options.transparentBackground);
     viewer.setSolidSides(options.sides);
     viewer.setUpAxis(options.up);
-    std::optional<RgbaImage> texture;
+    ModelTextures textures;
     if (options.modelFile) {
         LoadedModel model =
             loadedModel ? std::move(*loadedModel) : loadViewerModel(*options.modelFile);
-        // Without a GL context (export) this is the usual limit, 16384.
-        texture = readModelTexture(model, maxTextureSize());
+        textures = {std::move(model.textures), model.file};
         for (const std::string& warning : model.warnings) {
             std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
         }
@@ -249,7 +248,7 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
         viewer.setLoadedModel(std::move(model.mesh), std::move(model.name),
                               std::move(model.texturedMesh));
     }
-    return texture;
+    return textures;
 }
 
 }  // namespace igstudio

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "app/help_overlay.hpp"
+#include "app/image_io.hpp"
 #include "app/inspection_box.hpp"
 #include "app/qt_key_names.hpp"
 #include "render/render_sync.hpp"
@@ -86,6 +87,12 @@ void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handl
 void ViewerWidget::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
     pendingTexture_ = image;
     pendingSampler_ = sampler;
+    pendingModelTextures_.reset();
+    update();
+}
+
+void ViewerWidget::setModelTextures(std::vector<ModelTexture> textures, std::string file) {
+    pendingModelTextures_ = ModelTextures{std::move(textures), std::move(file)};
     update();
 }
 
@@ -151,7 +158,18 @@ void ViewerWidget::paintGL() {
     const auto start = std::chrono::steady_clock::now();
     if (pendingTexture_) {
         renderer_->setTexture(*pendingTexture_, pendingSampler_);
+        renderer_->setMaterialTextures({});
         pendingTexture_.reset();
+    }
+    if (pendingModelTextures_ && isTextured(viewer_.fillStyle())) {
+        std::vector<std::string> warnings;
+        showModelTextures(*renderer_, decodeModelTextures(pendingModelTextures_->textures,
+                                                          pendingModelTextures_->file,
+                                                          igstudio::maxTextureSize(), warnings));
+        pendingModelTextures_.reset();
+        for (const std::string& warning : warnings) {
+            emit textureWarning(QString::fromStdString(warning));
+        }
     }
     viewer_.setViewportSize(width, height);
     if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {

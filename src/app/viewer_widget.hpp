@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/model_loading.hpp"
 #include "core/texture_sampler.hpp"
 #include "render/image.hpp"
 #include "scene/actions.hpp"
@@ -28,7 +29,11 @@ class ViewerWidget : public QOpenGLWidget {
 
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
+    // The texture of the textured styles; it replaces a model's textures.
     void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
+    // A loaded model's textures (`file` the model's), decoded when a frame first shows a
+    // textured style; a texture that cannot be read is named in textureWarning.
+    void setModelTextures(std::vector<ModelTexture> textures, std::string file);
     // The largest texture side this widget's GL context takes (loadImage's size limit).
     [[nodiscard]] int maxTextureSize();
     // Applies a scene action as its key would (menus and the panel use it).
@@ -69,6 +74,7 @@ class ViewerWidget : public QOpenGLWidget {
     void stateChanged();
     void pickReported(const QString& line);
     void inspectReported(const QString& line);
+    void textureWarning(const QString& message);
 
   protected:
     void initializeGL() override;
@@ -92,6 +98,7 @@ class ViewerWidget : public QOpenGLWidget {
     std::unique_ptr<Renderer> renderer_;
     std::optional<RgbaImage> pendingTexture_;
     TextureSampler pendingSampler_;
+    std::optional<ModelTextures> pendingModelTextures_;
     QSize overlaySize_;                       // of the help overlay image the renderer holds
     std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
     std::function<void(Action)> applicationActions_;

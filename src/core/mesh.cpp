@@ -71,6 +71,19 @@ std::string describeInvalidMesh(const Mesh& mesh) {
     if (auto error = checkSize(mesh.colors.size(), "colors"); !error.empty()) {
         return error;
     }
+    std::uint64_t next = 0;
+    for (std::size_t i = 0; i < mesh.materialRanges.size(); ++i) {
+        if (mesh.materialRanges[i].firstTriangle != next) {
+            return "material range " + std::to_string(i) + " starts at triangle " +
+                   std::to_string(mesh.materialRanges[i].firstTriangle) + ", not " +
+                   std::to_string(next);
+        }
+        next += mesh.materialRanges[i].triangleCount;
+    }
+    if (!mesh.materialRanges.empty() && next != mesh.triangles.size()) {
+        return "the material ranges cover " + std::to_string(next) + " of " +
+               std::to_string(mesh.triangles.size()) + " triangles";
+    }
     return checkSize(mesh.texcoords.size(), "texcoords");
 }
 

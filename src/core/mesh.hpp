@@ -9,6 +9,17 @@
 
 namespace igstudio {
 
+// A run of a mesh's triangles drawn with one material's base colour texture: triangles
+// [firstTriangle, firstTriangle + triangleCount), and `texture` an index into the model's
+// textures (ModelReadResult::textures), -1 for none (the material's colour alone).
+struct MaterialRange {
+    std::uint32_t firstTriangle = 0;
+    std::uint32_t triangleCount = 0;
+    int texture = -1;
+
+    friend bool operator==(const MaterialRange&, const MaterialRange&) = default;
+};
+
 // An indexed triangle mesh: shared vertices, counter-clockwise triangles seen from outside.
 // The optional per-vertex arrays are either empty or exactly as long as `positions`.
 struct Mesh {
@@ -17,6 +28,9 @@ struct Mesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec4> colors;  // RGBA in [0, 1]
     std::vector<glm::vec2> texcoords;
+    // Empty (one texture for all), or runs that cover the triangles in order: the materials of
+    // a glTF or OBJ file whose materials have different textures.
+    std::vector<MaterialRange> materialRanges;
 
     [[nodiscard]] std::size_t vertexCount() const { return positions.size(); }
     [[nodiscard]] std::size_t triangleCount() const { return triangles.size(); }

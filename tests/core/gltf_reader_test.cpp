@@ -16,6 +16,10 @@ namespace {
 
 using testing::GltfBuilder;
 
+// A 1 x 1 white PNG.
+const std::string kPng =
+    "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAIAAACQd1PeAAAADElEQVR4nGP4//8/AAX+Av4N70a4AAAAAElFTkSuQmCC";
+
 class GltfFiles : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -82,7 +86,7 @@ TEST_F(GltfFiles, ASingularNodeMatrixGivesFiniteNormalsAlongTheFlattenedPlane) {
 TEST_F(GltfFiles, HugeScalesKeepUnitNormalsAndMirrorsTurnThem) {
     GltfBuilder gltf;
     const std::string file =
-        write("huge.gltf", gltf.gltf(triangleUnder(gltf, R"(,"scale":[1e19,1e19,-1e19])")));
+        write("huge.gltf", gltf.gltf(triangleUnder(gltf, R"(,"scale":[1e25,1e25,-1e25])")));
     const ModelReadResult result = loadModel(file);
     ASSERT_EQ(result.mesh.normals.size(), 3U);
     EXPECT_EQ(result.mesh.normals[0], glm::vec3(0, 0, -1));
@@ -247,18 +251,19 @@ TEST_F(GltfFiles, TheBaseColourTexturesSamplerIsTaken) {
     const ModelReadResult given = loadModel(
         write("sampled.gltf", fileWith(R"(,"sampler":0}],"samplers":[{"wrapS":33071,"wrapT":33648,)"
                                        R"("magFilter":9728,"minFilter":9984)")));
-    ASSERT_TRUE(given.textureImage.has_value());
-    EXPECT_EQ(given.textureSampler.wrapS, TextureWrap::ClampToEdge);
-    EXPECT_EQ(given.textureSampler.wrapT, TextureWrap::MirroredRepeat);
-    EXPECT_EQ(given.textureSampler.magnify, TextureFilter::Nearest);
-    EXPECT_EQ(given.textureSampler.minify, TextureFilter::Nearest);
-    EXPECT_TRUE(given.textureSampler.mipmaps);
-    EXPECT_EQ(given.textureSampler.betweenMipmaps, TextureFilter::Nearest);
+    ASSERT_EQ(given.textures.size(), 1U);
+    const TextureSampler& sampler = given.textures[0].sampler;
+    EXPECT_EQ(sampler.wrapS, TextureWrap::ClampToEdge);
+    EXPECT_EQ(sampler.wrapT, TextureWrap::MirroredRepeat);
+    EXPECT_EQ(sampler.magnify, TextureFilter::Nearest);
+    EXPECT_EQ(sampler.minify, TextureFilter::Nearest);
+    EXPECT_TRUE(sampler.mipmaps);
+    EXPECT_EQ(sampler.betweenMipmaps, TextureFilter::Nearest);
     // No sampler: glTF's default, repeat, and igstudio's trilinear filtering.
     const ModelReadResult plain = loadModel(write("plain.gltf", fileWith("")));
-    ASSERT_TRUE(plain.textureImage.has_value());
-    EXPECT_EQ(plain.textureSampler, TextureSampler{});
-    EXPECT_EQ(plain.textureSampler.wrapT, TextureWrap::Repeat);
+    ASSERT_EQ(plain.textures.size(), 1U);
+    EXPECT_EQ(plain.textures[0].sampler, TextureSampler{});
+    EXPECT_EQ(plain.textures[0].sampler.wrapT, TextureWrap::Repeat);
 }
 
 TEST(GltfSampler, MinificationFiltersWithoutMipmapsTurnThemOff) {
@@ -270,6 +275,92 @@ TEST(GltfSampler, MinificationFiltersWithoutMipmapsTurnThemOff) {
     EXPECT_EQ(linear.wrapT, TextureWrap::ClampToEdge);
     EXPECT_EQ(gltfSampler(-1, -1, -1, 9986).minify, TextureFilter::Nearest);
     EXPECT_EQ(gltfSampler(-1, -1, -1, 9986).betweenMipmaps, TextureFilter::Linear);
+}
+
+// Three primitives, one triangle each: material 0 textured (image 0) with a pink factor,
+// material 1 untextured grey, material 2 textured (image 1) over green COLOR_0; material 2's
+// normal map is image 2, which igstudio does not show.
+std::string threeMaterials(GltfBuilder& gltf, bool vertexColours) {
+    const std::vector<float> corners{0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const std::vector<float> uv{0, 0, 1, 0, 0, 1};
+    std::string primitives;
+    for (int m = 0; m < 3; ++m) {
+        const int positions = gltf.floats(corners, "VEC3");
+        const int texcoords = gltf.floats(uv, "VEC2");
+        std::string attributes = R"("POSITION":)" + std::to_string(positions) +
+                                 R"(,"TEXCOORD_0":)" + std::to_string(texcoords);
+        if (m == 2 && vertexColours) {
+            attributes += R"(,"COLOR_0":)" +
+                          std::to_string(gltf.floats({0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1}, "VEC4"));
+        }
+        primitives += std::string(m == 0 ? "" : ",") + R"({"material":)" + std::to_string(m) +
+                      R"(,"attributes":{)" + attributes + "}}";
+    }
+    const std::string image = R"({"uri":"data:image/png;base64,)" + kPng + "\"}";
+    return R"("meshes":[{"primitives":[)" + primitives + "]}]," +
+           R"("materials":[)"
+           R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0},"baseColorFactor":[1,0.5,1,1]}},)"
+           R"({"pbrMetallicRoughness":{"baseColorFactor":[0.5,0.5,0.5,1]}},)"
+           R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":1}},"normalTexture":{"index":2}}],)"
+           R"("textures":[{"source":0},{"source":1},{"source":2}],"images":[)" +
+           image + "," + image + "," + image + "],";
+}
+
+TEST_F(GltfFiles, EachMaterialIsARangeWithItsOwnTextureAndColour) {
+    GltfBuilder gltf;
+    const ModelReadResult result =
+        loadModel(write("three.gltf", gltf.gltf(threeMaterials(gltf, true))));
+    // Only the base colour images, in the order they are first used.
+    ASSERT_EQ(result.textures.size(), 2U);
+    EXPECT_EQ(result.textures[0].origin, "images[0]");
+    EXPECT_EQ(result.textures[1].origin, "images[1]");
+    EXPECT_FALSE(result.textures[0].encoded.empty());
+    const Mesh& mesh = result.mesh;
+    ASSERT_EQ(mesh.triangleCount(), 3U);
+    EXPECT_EQ(mesh.materialRanges, (std::vector<MaterialRange>{{0, 1, 0}, {1, 1, -1}, {2, 1, 1}}));
+    EXPECT_TRUE(describeInvalidMesh(mesh).empty());
+    // COLOR_0 times the factor: the textured pink, the grey, the vertex green.
+    ASSERT_EQ(mesh.colors.size(), 9U);
+    EXPECT_EQ(mesh.colors[mesh.triangles[0].x], glm::vec4(1, 0.5F, 1, 1));
+    EXPECT_EQ(mesh.colors[mesh.triangles[1].x], glm::vec4(0.5F, 0.5F, 0.5F, 1));
+    EXPECT_EQ(mesh.colors[mesh.triangles[2].x], glm::vec4(0, 1, 0, 1));
+    EXPECT_FALSE(result.materialColours);
+    // Without COLOR_0 the colours are only the materials'.
+    GltfBuilder plain;
+    EXPECT_TRUE(
+        loadModel(write("plain.gltf", plain.gltf(threeMaterials(plain, false)))).materialColours);
+}
+
+TEST_F(GltfFiles, RangesThatDisagreeWithTheTrianglesAreAnInvalidMesh) {
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    mesh.triangles = {{0, 1, 2}, {0, 2, 1}};
+    mesh.materialRanges = {{0, 1, 0}, {1, 1, -1}};
+    EXPECT_EQ(describeInvalidMesh(mesh), "");
+    mesh.materialRanges = {{0, 1, 0}, {2, 1, -1}};
+    EXPECT_EQ(describeInvalidMesh(mesh), "material range 1 starts at triangle 2, not 1");
+    mesh.materialRanges = {{0, 1, 0}};
+    EXPECT_EQ(describeInvalidMesh(mesh), "the material ranges cover 1 of 2 triangles");
+}
+
+TEST_F(GltfFiles, AnObjWithTwoImagesHasARangePerMaterialRun) {
+    write("a.png", "not decoded here");
+    write("b.png", "nor this");
+    write("two.mtl",
+          "newmtl a\nmap_Kd a.png\nnewmtl b\nmap_Kd b.png\nnewmtl grey\nKd 0.5 0.5 0.5\n");
+    const std::string obj =
+        write("two.obj",
+              "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+              "usemtl a\nf 1/1 2/2 3/3 4/4\nusemtl grey\nf 1/1 3/3 2/2\nusemtl b\nf 1/1 2/2 3/3\n"
+              "usemtl a\nf 1/1 3/3 4/4\n");
+    const ModelReadResult result = loadModel(obj);
+    ASSERT_EQ(result.textures.size(), 2U);
+    EXPECT_EQ(std::filesystem::path(result.textures[0].origin).filename(), "a.png");
+    EXPECT_EQ(result.textures[1].file->filename(), "b.png");
+    EXPECT_EQ(result.mesh.materialRanges,
+              (std::vector<MaterialRange>{{0, 2, 0}, {2, 1, -1}, {3, 1, 1}, {4, 1, 0}}));
+    EXPECT_TRUE(describeInvalidMesh(result.mesh).empty());
+    EXPECT_TRUE(result.materialColours);
 }
 
 }  // namespace

@@ -58,6 +58,21 @@ TEST(InfoCommand, DroppedFacesAreCountedApartFromTheFacesKept) {
     EXPECT_NE(run.err.find("dropped 7 triangles"), std::string::npos) << run.err;
 }
 
+TEST(InfoCommand, AGltfNamesItsTexturesAndCountsItsOtherFilesInTheRate) {
+    const CommandRun run = runInfo({kModels + "/formats/quarters_quad.gltf"});
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_NE(run.out.find("\ntexture: images[0] (quarters.png)\n"), std::string::npos) << run.out;
+    EXPECT_EQ(run.out.find(" (0 MB/s)"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find(" MB/s)\n"), std::string::npos) << run.out;
+}
+
+TEST(InfoCommand, MaterialColoursAreNotTheFilesVertexColours) {
+    const CommandRun run = runInfo({kModels + "/formats/kd_cube.obj"});
+    EXPECT_NE(run.out.find("\ncolors: no (the materials' colours, per vertex)\n"),
+              std::string::npos)
+        << run.out;
+}
+
 TEST(InfoCommand, BadInputIsStatusOneWithTheLocatedMessage) {
     const std::filesystem::path file =
         std::filesystem::temp_directory_path() / "igstudio_info_bad.ply";

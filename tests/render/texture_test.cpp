@@ -297,5 +297,69 @@ TEST_F(Textures, TheMagnificationFilterIsTheSamplers) {
     renderer_->setTexture(checkerImage());
 }
 
+// Two squares side by side, the left one's material textured, the right one's not: a mesh
+// with material ranges as a glTF or OBJ of two materials gives.
+std::shared_ptr<const Mesh> twoMaterialSquares() {
+    Mesh mesh;
+    mesh.positions = {{-2, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-2, 1, 0},
+                      {0, -1, 0},  {2, -1, 0}, {2, 1, 0}, {0, 1, 0}};
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
+    mesh.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const glm::vec4 blue(0.2F, 0.4F, 0.8F, 1.0F);
+    mesh.colors = {glm::vec4(1), glm::vec4(1), glm::vec4(1), glm::vec4(1), blue, blue, blue, blue};
+    mesh.materialRanges = {{0, 2, 0}, {2, 2, -1}};
+    ensureVertexNormals(mesh);
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
+
+TEST_F(Textures, EachMaterialRangeIsDrawnWithItsOwnTextureAndColours) {
+    const auto mesh = twoMaterialSquares();
+    renderer_->setMaterialTextures({SampledImage{uniform(kRed), {}}});
+    Viewer viewer;
+    viewer.setLoadedModel(mesh, "two materials");
+    replay(prepared(viewer), std::string("6 F5 ") + kFaceOn);
+    const RgbaImage image = draw(viewer);
+    const PixelBox box = objectBox(image);
+    const int middle = (box.top + box.bottom) / 2;
+    const int quarter = (box.right - box.left) / 4;
+    // The textured one red, the other its vertex colour (times white): never the texture.
+    EXPECT_EQ(pixel(image, box.left + quarter, middle), kRed);
+    EXPECT_EQ(pixel(image, box.right - quarter, middle), (Rgb{51, 102, 204}));
+    // Without material textures the mesh takes the texture, as every other mesh does.
+    renderer_->setMaterialTextures({});
+    renderer_->setTexture(uniform(kGreen));
+    const RgbaImage plain = draw(viewer);
+    EXPECT_EQ(pixel(plain, box.left + quarter, middle), kGreen);
+    renderer_->setTexture(checkerImage());
+}
+
+// Drawn range by range, a mesh's triangles keep their numbers: the flat style's face normals,
+// the selected triangle and the lines layer drawn in the fill are those of the whole mesh.
+TEST_F(Textures, RangesDrawnOneByOneKeepTheTrianglesNumbers) {
+    const auto mesh = twoMaterialSquares();
+    const RgbaImage white = uniform({255, 255, 255});
+    for (const char* keys : {"6 F6 l", "6 F7", "6 F5"}) {
+        Viewer viewer;
+        viewer.setLoadedModel(mesh, "two materials");
+        replay(prepared(viewer), keys);
+        Frame frame = viewer.buildFrame();
+        frame.selection = Selection{0, 3};  // in the second range
+        const auto drawFrame = [&] {
+            Framebuffer target(Framebuffer::Kind::Colour, kWidth, kHeight);
+            renderer_->render(frame, kWidth, kHeight, target.id());
+            return target.readColour();
+        };
+        renderer_->setTexture(white);
+        renderer_->setMaterialTextures({});
+        const RgbaImage whole = drawFrame();
+        renderer_->setMaterialTextures({SampledImage{white, {}}});
+        const RgbaImage ranges = drawFrame();
+        EXPECT_EQ(differingPixels(whole, ranges), 0) << keys;
+        EXPECT_GT(coverage(whole), kWidth * kHeight / 20) << keys;
+    }
+    renderer_->setMaterialTextures({});
+    renderer_->setTexture(checkerImage());
+}
+
 }  // namespace
 }  // namespace igstudio

@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <map>
 #include <memory>
 
 #include "core/load_error.hpp"
@@ -56,6 +57,7 @@ class GltfFlattener {
         std::vector<glm::vec2> texcoords;
         std::vector<glm::vec4> colors;
         std::vector<glm::uvec3> triangles;
+        int texture = -1;  // in result_.textures
     };
 
     [[noreturn]] void fail(const std::string& object, const std::string& message) const {
@@ -443,63 +445,37 @@ class GltfFlattener {
         return out;
     }
 
-    const tinygltf::Image* baseColorImage(const tinygltf::Material& material) const {
+    // The model texture of a material's base colour image, added when first named; -1 where
+    // it has none that could be read. The image stays encoded (see keepEncodedImage).
+    int textureSlot(const tinygltf::Material& material) {
         const int texture = material.pbrMetallicRoughness.baseColorTexture.index;
         if (texture < 0 || static_cast<std::size_t>(texture) >= model_.textures.size()) {
-            return nullptr;
+            return -1;
         }
-        const int source = model_.textures[static_cast<std::size_t>(texture)].source;
-        if (source < 0 || static_cast<std::size_t>(source) >= model_.images.size()) {
-            return nullptr;
+        const auto [found, added] = textureSlots_.try_emplace(texture, -1);
+        if (!added) {
+            return found->second;
         }
-        const tinygltf::Image& image = model_.images[static_cast<std::size_t>(source)];
-        if (image.width <= 0 || image.height <= 0 || image.bits != 8 || image.component < 1 ||
-            image.component > 4 ||
-            image.image.size() != static_cast<std::size_t>(image.width) *
-                                      static_cast<std::size_t>(image.height) *
-                                      static_cast<std::size_t>(image.component)) {
-            return nullptr;
+        const tinygltf::Texture& entry = model_.textures[static_cast<std::size_t>(texture)];
+        if (entry.source < 0 || static_cast<std::size_t>(entry.source) >= model_.images.size()) {
+            return -1;
         }
-        return &image;
-    }
-
-    TextureSampler samplerOf(const tinygltf::Material& material) const {
-        const int texture = material.pbrMetallicRoughness.baseColorTexture.index;
-        const int sampler = model_.textures[static_cast<std::size_t>(texture)].sampler;
-        if (sampler < 0 || static_cast<std::size_t>(sampler) >= model_.samplers.size()) {
-            return {};
+        const tinygltf::Image& image = model_.images[static_cast<std::size_t>(entry.source)];
+        if (image.image.empty()) {
+            return -1;  // an image file that is not there: tinygltf warned
         }
-        const tinygltf::Sampler& s = model_.samplers[static_cast<std::size_t>(sampler)];
-        return gltfSampler(s.wrapS, s.wrapT, s.magFilter, s.minFilter);
-    }
-
-    void takeTexture(const tinygltf::Image& image) {
-        ModelImage out;
-        out.width = image.width;
-        out.height = image.height;
-        const std::size_t pixels = image.image.size() / static_cast<std::size_t>(image.component);
-        out.rgba.resize(pixels * 4);
-        for (std::size_t p = 0; p < pixels; ++p) {
-            const unsigned char* in =
-                image.image.data() + p * static_cast<std::size_t>(image.component);
-            std::uint8_t* px = out.rgba.data() + p * 4;
-            switch (image.component) {
-                case 1:
-                    px[0] = px[1] = px[2] = in[0];
-                    px[3] = 255;
-                    break;
-                case 2:
-                    px[0] = px[1] = px[2] = in[0];
-                    px[3] = in[1];
-                    break;
-                default:
-                    px[0] = in[0];
-                    px[1] = in[1];
-                    px[2] = in[2];
-                    px[3] = image.component == 4 ? in[3] : 255;
-            }
+        ModelTexture out;
+        out.origin = where("images", static_cast<std::size_t>(entry.source)) +
+                     (image.uri.empty() ? std::string() : " (" + image.uri + ")");
+        out.encoded = image.image;
+        if (entry.sampler >= 0 &&
+            static_cast<std::size_t>(entry.sampler) < model_.samplers.size()) {
+            const tinygltf::Sampler& s = model_.samplers[static_cast<std::size_t>(entry.sampler)];
+            out.sampler = gltfSampler(s.wrapS, s.wrapT, s.magFilter, s.minFilter);
         }
-        result_.textureImage = std::move(out);
+        found->second = static_cast<int>(result_.textures.size());
+        result_.textures.push_back(std::move(out));
+        return found->second;
     }
 
     void addMesh(int meshIndex, const glm::mat4& transform) {
@@ -557,22 +533,25 @@ class GltfFlattener {
                     readVectors<glm::vec4>(attribute("COLOR_0"), TINYGLTF_TYPE_VEC4, "COLOR_0");
                 sameCount(part.colors, "COLOR_0");
             }
-            bool textured = false;
+            vertexColours_ = vertexColours_ || !part.colors.empty();
             if (primitive.material >= 0 &&
                 static_cast<std::size_t>(primitive.material) < model_.materials.size()) {
                 const tinygltf::Material& material =
                     model_.materials[static_cast<std::size_t>(primitive.material)];
-                const tinygltf::Image* image = baseColorImage(material);
-                textured = image != nullptr && !part.texcoords.empty();
-                if (textured && !result_.textureImage) {
-                    takeTexture(*image);
-                    result_.textureSampler = samplerOf(material);
+                if (!part.texcoords.empty()) {
+                    part.texture = textureSlot(material);
                 }
                 const std::vector<double>& factor = material.pbrMetallicRoughness.baseColorFactor;
                 const glm::vec4 color = factor.size() == 4
                                             ? glm::vec4(factor[0], factor[1], factor[2], factor[3])
                                             : glm::vec4(1.0F);
-                if (part.colors.empty() && !textured && color != glm::vec4(1.0F)) {
+                // COLOR_0 times the factor, per vertex; the textured styles multiply in the
+                // texture, as the glTF spec's base colour is.
+                if (!part.colors.empty()) {
+                    for (glm::vec4& vertex : part.colors) {
+                        vertex *= color;
+                    }
+                } else if (color != glm::vec4(1.0F)) {
                     part.colors.assign(count, color);
                 }
             }
@@ -679,6 +658,27 @@ class GltfFlattener {
                                                   : (indices.size() >= 3 ? indices.size() - 2 : 0);
     }
 
+    // One range per run of parts with the same texture; none when no part has one.
+    std::vector<MaterialRange> materialRanges() const {
+        std::vector<MaterialRange> ranges;
+        bool textured = false;
+        std::uint32_t first = 0;
+        for (const Part& part : parts_) {
+            const auto count = static_cast<std::uint32_t>(part.triangles.size());
+            if (count == 0) {
+                continue;
+            }
+            if (!ranges.empty() && ranges.back().texture == part.texture) {
+                ranges.back().triangleCount += count;
+            } else {
+                ranges.push_back({first, count, part.texture});
+            }
+            first += count;
+            textured = textured || part.texture >= 0;
+        }
+        return textured ? ranges : std::vector<MaterialRange>{};
+    }
+
     // Merges the parts: an optional array is kept when any part has it, filled where another
     // lacks it (normals only when every part has them; the rest are computed).
     void finish() {
@@ -691,6 +691,8 @@ class GltfFlattener {
             colors = colors || !part.colors.empty();
         }
         Mesh& mesh = result_.mesh;
+        mesh.materialRanges = materialRanges();
+        result_.materialColours = colors && !vertexColours_;
         if (parts_.size() == 1) {
             // One primitive, the common case: its arrays become the mesh's.
             Part& part = parts_.front();
@@ -757,6 +759,8 @@ class GltfFlattener {
     std::uint32_t firstDroppedIndex_ = 0;
     std::size_t firstDroppedCount_ = 0;
     std::uint64_t skippedPrimitives_ = 0;
+    bool vertexColours_ = false;       // some primitive has COLOR_0
+    std::map<int, int> textureSlots_;  // glTF texture index to result_.textures index
 };
 
 std::string firstLine(const std::string& text) {
@@ -765,6 +769,31 @@ std::string firstLine(const std::string& text) {
         line.pop_back();
     }
     return line;
+}
+
+// tinygltf's image callback: the bytes are kept as they are in the file (PNG, JPEG), for the
+// images a material shows to be decoded when a frame first shows them; decoding all of them
+// here took 0.6 s and 114 MB for a model (DamagedHelmet) of five 2048 x 2048 maps, four of
+// which igstudio never shows.
+bool keepEncodedImage(tinygltf::Image* image, int /*index*/, std::string* /*error*/,
+                      std::string* /*warning*/, int /*width*/, int /*height*/,
+                      const unsigned char* bytes, int size, void* /*user*/) {
+    image->image.assign(bytes, bytes + size);
+    return true;
+}
+
+// The bytes of the other files a .gltf names (buffers and images not in data: URIs).
+std::uint64_t externalBytes(const tinygltf::Model& model) {
+    std::uint64_t total = 0;
+    for (const tinygltf::Buffer& buffer : model.buffers) {
+        if (!buffer.uri.empty() && buffer.uri.rfind("data:", 0) != 0) {
+            total += buffer.data.size();
+        }
+    }
+    for (const tinygltf::Image& image : model.images) {
+        total += image.uri.empty() ? 0 : image.image.size();
+    }
+    return total;
 }
 
 std::uint32_t read32(std::span<const char> bytes, std::size_t at) {
@@ -836,6 +865,7 @@ ModelReadResult readGltf(std::span<const char> bytes, const std::string& source)
         throw LoadError(source + ": larger than the 4 GB a glTF file can be");
     }
     tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(keepEncodedImage, nullptr);
     tinygltf::Model model;
     std::string error;
     std::string warning;
@@ -865,6 +895,7 @@ ModelReadResult readGltf(std::span<const char> bytes, const std::string& source)
     if (!warning.empty()) {
         result.warnings.push_back(source + ": " + firstLine(warning));
     }
+    result.externalBytes = externalBytes(model);
     GltfFlattener(model, source, result).flatten();
     return result;
 }
