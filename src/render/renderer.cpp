@@ -585,6 +585,13 @@ void Renderer::setMaterialTextures(const std::vector<std::optional<SampledImage>
     }
 }
 
+void Renderer::setModelTextures(const std::vector<std::optional<SampledImage>>& textures) {
+    if (!textures.empty() && textures.front()) {
+        setTexture(textures.front()->image, textures.front()->sampler);
+    }
+    setMaterialTextures(textures);
+}
+
 void Renderer::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
     state_->texture = Texture(image, sampler);
 }

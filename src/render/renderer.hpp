@@ -43,6 +43,9 @@ class Renderer {
     // texture, or whose image is none, in white, so that its colours alone show. Empty (the
     // default): every mesh is drawn with setTexture's.
     void setMaterialTextures(const std::vector<std::optional<SampledImage>>& textures);
+    // A loaded model's textures: the first one (when it could be read) becomes the texture,
+    // as setTexture, and all of them the material textures.
+    void setModelTextures(const std::vector<std::optional<SampledImage>>& textures);
     // The image drawn over frames whose helpOverlay is on (top-left aligned, alpha-blended,
     // one image pixel per framebuffer pixel). Uploaded once per call.
     void setOverlay(const RgbaImage& image);

@@ -1,0 +1,124 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QTimer>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "app/io/model_loading.hpp"
+#include "core/texture_sampler.hpp"
+#include "render/image.hpp"
+#include "scene/actions.hpp"
+#include "scene/viewer.hpp"
+
+namespace igstudio {
+
+class Renderer;
+
+// The 3D view. It owns only GL-side state (the Renderer); the scene lives in the Viewer, and
+// every key and mouse event is forwarded to it.
+class ViewerWidget : public QOpenGLWidget {
+    Q_OBJECT
+
+  public:
+    explicit ViewerWidget(Viewer& viewer, QWidget* parent = nullptr);
+    ~ViewerWidget() override;
+
+    // Application actions (open, screenshot) that the viewer does not carry out itself.
+    void setApplicationActionHandler(std::function<void(Action)> handler);
+    // The texture of the textured styles; it replaces a model's textures.
+    void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
+    // A loaded model's textures (`file` the model's), decoded when a frame first shows a
+    // textured style; a texture that cannot be read is named in textureWarning.
+    void setModelTextures(std::vector<ModelTexture> textures, std::string file);
+    // The largest texture side this widget's GL context takes (loadImage's size limit).
+    [[nodiscard]] int maxTextureSize();
+    // Applies a scene action as its key would (menus and the panel use it).
+    void apply(Action action);
+    // The Viewer was changed from outside (the panel, a loaded file): redraw, restart or stop
+    // the animation clock, and emit stateChanged.
+    void sceneChanged();
+    // Right-button release at a widget pixel (logical coordinates): the pick.
+    void pickAt(const QPoint& position);
+    // Ctrl + right-button release there: inspect the pixel (scene/pixel_inspection.hpp). The
+    // line goes to stdout, to inspectReported and into a box over the view.
+    void inspectAt(const QPoint& position);
+    // Frames drawn so far (for tests and the status line).
+    [[nodiscard]] int framesDrawn() const { return framesDrawn_; }
+    [[nodiscard]] double lastFrameMilliseconds() const { return lastFrameMilliseconds_; }
+    [[nodiscard]] QStringList glErrors() const { return glErrors_; }
+    // Whether the clock is running: animation on, or the camera gliding to a picked object.
+    [[nodiscard]] bool clockRunning() const { return animationTimer_.isActive(); }
+    // Whether the view is still, so frames are drawn anti-aliased: no drag in progress, no wheel
+    // turned and no held key repeated in the last 150 ms, no animation or camera glide.
+    // Anti-aliasing costs 2-6x a frame on llvmpipe (docs/performance.md), so moving frames are
+    // drawn without it and the view is redrawn anti-aliased as soon as it is still.
+    [[nodiscard]] bool viewStill() const;
+    // The current frame drawn anti-aliased whatever the view does (screenshots).
+    [[nodiscard]] QImage grabStillFrame();
+    // Whether the last frame was drawn anti-aliased.
+    [[nodiscard]] bool lastFrameAntialiased() const { return lastFrameAntialiased_; }
+    // Whether the last frame drew a stand-in: frames drawn while the view is not still, after
+    // a full-detail frame that took longer than the frame budget, draw each big mesh's
+    // simplified stand-in once it is built (Frame::moving).
+    [[nodiscard]] bool lastFrameUsedStandIn() const { return lastFrameUsedStandIn_; }
+    // The time of the last frame drawn in full detail, which decides the next moving frame.
+    [[nodiscard]] double lastFullFrameMilliseconds() const { return lastFullFrameMilliseconds_; }
+    // 30 ms by default; tests set 0 so that any model with a stand-in uses it when moving.
+    void setFrameBudgetMilliseconds(double budget) { frameBudgetMilliseconds_ = budget; }
+
+  signals:
+    void stateChanged();
+    void pickReported(const QString& line);
+    void inspectReported(const QString& line);
+    void textureWarning(const QString& message);
+
+  protected:
+    void initializeGL() override;
+    void resizeEvent(QResizeEvent* event) override;
+    void paintGL() override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+  private:
+    // Replays one pick or inspect event at a widget pixel, as `--keys` would; returns its line.
+    QString replayAt(InputEvent::Kind kind, const QPoint& position);
+    void releaseGl();
+    void updateAnimationTimer();
+    void changed();
+    void advanceClock();
+
+    Viewer& viewer_;
+    std::unique_ptr<Renderer> renderer_;
+    std::optional<RgbaImage> pendingTexture_;
+    TextureSampler pendingSampler_;
+    std::optional<ModelTextures> pendingModelTextures_;
+    QSize overlaySize_;                       // of the help overlay image the renderer holds
+    std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
+    std::function<void(Action)> applicationActions_;
+    QTimer animationTimer_;
+    QElapsedTimer clock_;
+    // Runs from a wheel notch or a held key's repeat until the view counts as still again.
+    QTimer wheelSettle_;
+    QTimer standInPoll_;  // runs while a stand-in builds, for the status line's progress
+    std::optional<QPointF> dragFrom_;
+    bool lastFrameAntialiased_ = false;
+    bool grabbingStill_ = false;
+    bool resizing_ = false;  // within resizeEvent, which paints at once
+    Qt::MouseButton dragButton_ = Qt::NoButton;
+    bool panning_ = false;  // the drag under way pans instead of orbiting
+    int framesDrawn_ = 0;
+    double lastFrameMilliseconds_ = 0.0;
+    double lastFullFrameMilliseconds_ = 0.0;
+    double frameBudgetMilliseconds_ = 30.0;
+    bool lastFrameUsedStandIn_ = false;
+    QStringList glErrors_;
+};
+
+}  // namespace igstudio
