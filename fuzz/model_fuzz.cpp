@@ -26,12 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ModelReadResult result;
     if (fuzz::loadsOrFailsCleanly([&] { return loadModelFromMemory(bytes, source); }, source,
                                   result)) {
-        // What is kept matches what is left: every face kept gives a triangle, and triangles
-        // come only from kept faces.
+        // What is kept matches what is left: no more faces dropped than read, and triangles
+        // only where some face was kept. (A kept face may give none: a PLY strip that only
+        // joins others.)
         fuzz::check(result.droppedFaces <= result.faceCount);
-        const bool facesKept = result.faceCount > result.droppedFaces;
-        fuzz::check(facesKept == (result.mesh.triangleCount() > 0) ||
-                    result.format == ModelFormat::Stl);
+        fuzz::check(result.mesh.triangleCount() == 0 || result.faceCount > result.droppedFaces);
     }
     return 0;
 }
