@@ -88,11 +88,13 @@ void ViewerWidget::setTexture(const RgbaImage& image, const TextureSampler& samp
     pendingTexture_ = image;
     pendingSampler_ = sampler;
     pendingModelTextures_.reset();
+    viewer_.textureChanged();
     update();
 }
 
 void ViewerWidget::setModelTextures(std::vector<ModelTexture> textures, std::string file) {
     pendingModelTextures_ = ModelTextures{std::move(textures), std::move(file)};
+    viewer_.textureChanged();
     update();
 }
 
