@@ -24,7 +24,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string source = kNames[data[0] % kNames.size()];
     const std::span<const char> bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
     ModelReadResult result;
-    static_cast<void>(fuzz::loadsOrFailsCleanly([&] { return loadModelFromMemory(bytes, source); },
-                                                source, result));
+    if (fuzz::loadsOrFailsCleanly([&] { return loadModelFromMemory(bytes, source); }, source,
+                                  result)) {
+        // What is kept matches what is left: no more faces dropped than read, and triangles
+        // only where some face was kept. (A kept face may give none: a PLY strip that only
+        // joins others.)
+        fuzz::check(result.droppedFaces <= result.faceCount);
+        fuzz::check(result.mesh.triangleCount() == 0 || result.faceCount > result.droppedFaces);
+    }
     return 0;
 }

@@ -82,6 +82,19 @@ std::string describeInvalidMesh(const Mesh& mesh) {
             return "vertex " + std::to_string(v) + " was split from a vertex past the end";
         }
     }
+    std::uint64_t next = 0;
+    for (std::size_t i = 0; i < mesh.materialRanges.size(); ++i) {
+        if (mesh.materialRanges[i].firstTriangle != next) {
+            return "material range " + std::to_string(i) + " starts at triangle " +
+                   std::to_string(mesh.materialRanges[i].firstTriangle) + ", not " +
+                   std::to_string(next);
+        }
+        next += mesh.materialRanges[i].triangleCount;
+    }
+    if (!mesh.materialRanges.empty() && next != mesh.triangles.size()) {
+        return "the material ranges cover " + std::to_string(next) + " of " +
+               std::to_string(mesh.triangles.size()) + " triangles";
+    }
     return {};
 }
 

@@ -32,6 +32,17 @@ class MeshCacheSlot {
     mutable std::atomic<MeshCache*> cache_{nullptr};
 };
 
+// A run of a mesh's triangles drawn with one material's base colour texture: triangles
+// [firstTriangle, firstTriangle + triangleCount), and `texture` an index into the model's
+// textures (ModelReadResult::textures), -1 for none (the material's colour alone).
+struct MaterialRange {
+    std::uint32_t firstTriangle = 0;
+    std::uint32_t triangleCount = 0;
+    int texture = -1;
+
+    friend bool operator==(const MaterialRange&, const MaterialRange&) = default;
+};
+
 // An indexed triangle mesh: shared vertices, counter-clockwise triangles seen from outside.
 // The optional per-vertex arrays are either empty or exactly as long as `positions`.
 struct Mesh {
@@ -44,6 +55,9 @@ struct Mesh {
     // the one it was split from, which the topology (edges, closedness, chess colouring) takes
     // in its place. Empty when no vertex was split.
     std::vector<std::uint32_t> topologyVertex;
+    // Empty (one texture for all), or runs that cover the triangles in order: the materials of
+    // a glTF or OBJ file whose materials have different textures.
+    std::vector<MaterialRange> materialRanges;
 
     [[nodiscard]] std::size_t vertexCount() const { return positions.size(); }
     [[nodiscard]] std::size_t triangleCount() const { return triangles.size(); }

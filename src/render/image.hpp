@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/texture_sampler.hpp"
+
 namespace igstudio {
 
 // 8-bit RGBA pixels, rows from the top of the image down.
@@ -16,6 +18,12 @@ struct RgbaImage {
                                 static_cast<std::size_t>(x)) *
                                    4U;
     }
+};
+
+// An image and how it is to be sampled as a texture.
+struct SampledImage {
+    RgbaImage image;
+    TextureSampler sampler;
 };
 
 }  // namespace igstudio

@@ -23,7 +23,7 @@ std::vector<std::string_view> definesOf(FillStyle style) {
         case FillStyle::GouraudLit:
             return {"GOURAUD_LIT"};
         case FillStyle::TextureUnlit:
-            return {"TEXTURED"};
+            return {"TEXTURED", "TEXTURED_UNLIT"};
         case FillStyle::TextureFlatLit:
             return {"FLAT_LIT", "TEXTURED"};
         case FillStyle::TextureGouraudLit:

@@ -148,6 +148,8 @@ struct Renderer::State {
     NodeAxesPass nodeAxes;
     std::unordered_map<const Mesh*, CachedMesh> meshes;
     Texture texture{checkerImage()};
+    std::vector<std::optional<Texture>> materialTextures;
+    Texture white{RgbaImage{1, 1, {255, 255, 255, 255}}};
     unsigned axesVao = 0;
     unsigned axesBuffer = 0;
     // The ID pass's targets, the view's size, single-sampled, with the same depth buffer: the
@@ -301,12 +303,34 @@ struct Renderer::State {
                 gpu.bindFaceNormals(*mesh, kFaceNormalUnit);
             }
             cullBackFacesIfClosed(culls, item.model);
-            gpu.drawTriangles();
+            program.set("uFirstTriangle", 0);
+            if (isTextured(frame.style) && !materialTextures.empty() && mesh == item.mesh &&
+                !mesh->materialRanges.empty() && gpu.hasTexcoords()) {
+                drawMaterialRanges(program, *mesh, gpu);
+            } else {
+                gpu.drawTriangles();
+            }
         }
         stopCulling();
         glDisable(GL_POLYGON_OFFSET_FILL);
         checkErrors(RenderPass::Fill);
         return edgesDrawn;
+    }
+
+    // Each material range with its own texture. gl_PrimitiveID restarts at 0 in each draw: the
+    // fill shader adds uFirstTriangle to it.
+    void drawMaterialRanges(ShaderProgram& program, const Mesh& mesh, const GpuMesh& gpu) {
+        gpu.bindTriangles();
+        for (const MaterialRange& range : mesh.materialRanges) {
+            const bool known = range.texture >= 0 &&
+                               static_cast<std::size_t>(range.texture) < materialTextures.size() &&
+                               materialTextures[static_cast<std::size_t>(range.texture)];
+            (known ? *materialTextures[static_cast<std::size_t>(range.texture)] : white)
+                .bind(kTextureUnit);
+            program.set("uFirstTriangle", static_cast<int>(range.firstTriangle));
+            gpu.drawTriangleRange({range.firstTriangle, range.triangleCount});
+        }
+        texture.bind(kTextureUnit);
     }
 
     // The points of meshes without triangles, in their own colours, lit where the style is
@@ -620,8 +644,24 @@ bool Renderer::hasOverlay() const {
     return state_->overlay.hasImage();
 }
 
-void Renderer::setTexture(const RgbaImage& image) {
-    state_->texture = Texture(image);
+void Renderer::setMaterialTextures(const std::vector<std::optional<SampledImage>>& textures) {
+    state_->materialTextures.clear();
+    for (const std::optional<SampledImage>& texture : textures) {
+        state_->materialTextures.push_back(
+            texture ? std::optional<Texture>(std::in_place, texture->image, texture->sampler)
+                    : std::nullopt);
+    }
+}
+
+void Renderer::setModelTextures(const std::vector<std::optional<SampledImage>>& textures) {
+    if (!textures.empty() && textures.front()) {
+        setTexture(textures.front()->image, textures.front()->sampler);
+    }
+    setMaterialTextures(textures);
+}
+
+void Renderer::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
+    state_->texture = Texture(image, sampler);
 }
 
 std::vector<std::string> Renderer::takeErrors() {

@@ -36,7 +36,16 @@ class Renderer {
     [[nodiscard]] std::optional<PickHit> pick(const Frame& frame, int width, int height, int x,
                                               int y, unsigned restoreFramebuffer);
 
-    void setTexture(const RgbaImage& image);
+    // The texture of the textured styles, sampled as `sampler` says.
+    void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
+    // The textures that meshes' material ranges name (Mesh::materialRanges), uploaded once.
+    // The textured styles draw each range with its own, one draw per range; a range without
+    // texture, or whose image is none, in white, so that its colours alone show. Empty (the
+    // default): every mesh is drawn with setTexture's.
+    void setMaterialTextures(const std::vector<std::optional<SampledImage>>& textures);
+    // A loaded model's textures: the first one (when it could be read) becomes the texture,
+    // as setTexture, and all of them the material textures.
+    void setModelTextures(const std::vector<std::optional<SampledImage>>& textures);
     // The image drawn over frames whose helpOverlay is on (top-left aligned, alpha-blended,
     // one image pixel per framebuffer pixel). Uploaded once per call.
     void setOverlay(const RgbaImage& image);

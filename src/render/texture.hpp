@@ -1,15 +1,17 @@
 #pragma once
 
+#include "core/texture_sampler.hpp"
 #include "render/image.hpp"
 
 namespace igstudio {
 
-// A 2D texture with mipmaps, uploaded once. Image rows come top-down; they are flipped on upload
-// so that v = 0 is the image's bottom row, as OpenGL and modelling tools expect. Images larger
-// than GL_MAX_TEXTURE_SIZE are scaled down first.
+// A 2D texture, uploaded once, sampled as `sampler` says (mipmaps only where it uses them).
+// Image rows come top-down; they are flipped on upload so that v = 0 is the image's bottom row,
+// as OpenGL and modelling tools expect. Images larger than GL_MAX_TEXTURE_SIZE are scaled down
+// first.
 class Texture {
   public:
-    explicit Texture(const RgbaImage& image);
+    explicit Texture(const RgbaImage& image, const TextureSampler& sampler = {});
     ~Texture();
     Texture(Texture&& other) noexcept;
     Texture& operator=(Texture&& other) noexcept;

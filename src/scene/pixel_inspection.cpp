@@ -181,7 +181,9 @@ void shadeInspection(const Frame& frame, const DrawItem& item, std::size_t t,
             inspection.total = chessColours()[(*mesh.derived().chessColouring(mesh))[t] & 1U];
             break;
         case FillStyle::TextureUnlit:
-            inspection.total = glm::vec3(1.0F);
+            // The vertex colours tint the texture (mesh.frag), white without any.
+            inspection.total =
+                mesh.hasColors() ? interpolate(weights, corners.colour) : glm::vec3(1.0F);
             break;
     }
     inspection.shading = InspectedShading::Unlit;

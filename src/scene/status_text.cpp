@@ -41,7 +41,10 @@ std::string dofText(const Dof& dof) {
 std::string seedLookKeys(const Viewer& viewer) {
     std::string keys;
     const auto add = [&keys](const char* key) {
-        keys += (keys.empty() ? "" : " ") + std::string(key);
+        if (!keys.empty()) {
+            keys += ' ';
+        }
+        keys += key;
     };
     if (viewer.fillStyle() != kSeedLook.style) {
         add("F1");

@@ -3,7 +3,8 @@ add_executable(core_tests ${IGSTUDIO_CORE_TEST_SOURCES})
 target_link_libraries(core_tests PRIVATE igstudio_core GTest::gtest_main)
 # Tests read the real models of data/models through this path.
 target_compile_definitions(core_tests PRIVATE
-  IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
+  IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}"
+  IGSTUDIO_CORPUS="${PROJECT_SOURCE_DIR}/tests/corpus")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 # `igstudio info` is plain C++ on core: tested here so that core-only builds cover it too.
 target_link_libraries(core_tests PRIVATE igstudio_info)

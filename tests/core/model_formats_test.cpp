@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/formats/mesh_writers.hpp"
@@ -355,17 +356,16 @@ TEST_F(ScratchFolder, GltfErrorsNameTheJsonPositionOrTheObject) {
                   "buffer view 0 (12 bytes) of a 12-byte buffer");
 }
 
-TEST(Gltf, TheBaseColourTextureIsDecodedAndVRunsUp) {
+TEST(Gltf, TheBaseColourImageIsKeptAsInTheFileAndVRunsUp) {
     const ModelReadResult result = loadModel(kFormats + "/quarters_quad.gltf");
-    ASSERT_TRUE(result.textureImage.has_value());
-    EXPECT_EQ(result.textureImage->width, 8);
-    EXPECT_EQ(result.textureImage->height, 8);
-    ASSERT_EQ(result.textureImage->rgba.size(), 8U * 8 * 4);
-    // Top-left pixel red, bottom-right blue, rows from the top.
-    EXPECT_EQ(std::vector<std::uint8_t>(result.textureImage->rgba.begin(),
-                                        result.textureImage->rgba.begin() + 4),
-              (std::vector<std::uint8_t>{220, 30, 30, 255}));
-    EXPECT_EQ(result.textureImage->rgba[(7 * 8 + 7) * 4 + 2], 220);
+    // Not decoded: its bytes, decoded when a frame first shows them.
+    ASSERT_EQ(result.textures.size(), 1U);
+    EXPECT_EQ(result.textures[0].origin, "images[0] (quarters.png)");
+    std::ifstream png(kFormats + "/quarters.png", std::ios::binary);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(png)),
+                                          std::istreambuf_iterator<char>());
+    EXPECT_EQ(result.textures[0].encoded, bytes);
+    EXPECT_EQ(result.externalBytes, bytes.size());
     ASSERT_EQ(result.mesh.texcoords.size(), 4U);
     EXPECT_EQ(result.mesh.texcoords[0], glm::vec2(0, 0));  // glTF (0, 1): the image's bottom
     EXPECT_EQ(result.mesh.texcoords[2], glm::vec2(1, 1));

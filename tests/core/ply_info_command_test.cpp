@@ -40,6 +40,39 @@ TEST(InfoCommand, DescribesAModel) {
         << run.out;
 }
 
+TEST(InfoCommand, DroppedFacesAreCountedApartFromTheFacesKept) {
+    // The fuzz finding: a GLB 7 of whose 12 triangles point past its vertices.
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / "igstudio_info_dropped.glb";
+    {
+        std::ifstream in(IGSTUDIO_CORPUS "/model/glb_singular_node_matrix_indices_past_vertices",
+                         std::ios::binary);
+        in.ignore(1);  // the fuzz input's first byte picks the suffix
+        std::ofstream(file, std::ios::binary) << in.rdbuf();
+    }
+    const CommandRun run = runInfo({file.string()});
+    std::filesystem::remove(file);
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_NE(run.out.find("\nfaces: 12 (7 dropped)\ntriangles: 5\n"), std::string::npos)
+        << run.out;
+    EXPECT_NE(run.err.find("dropped 7 triangles"), std::string::npos) << run.err;
+}
+
+TEST(InfoCommand, AGltfNamesItsTexturesAndCountsItsOtherFilesInTheRate) {
+    const CommandRun run = runInfo({kModels + "/formats/quarters_quad.gltf"});
+    EXPECT_EQ(run.status, 0) << run.err;
+    EXPECT_NE(run.out.find("\ntexture: images[0] (quarters.png)\n"), std::string::npos) << run.out;
+    EXPECT_EQ(run.out.find(" (0 MB/s)"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find(" MB/s)\n"), std::string::npos) << run.out;
+}
+
+TEST(InfoCommand, MaterialColoursAreNotTheFilesVertexColours) {
+    const CommandRun run = runInfo({kModels + "/formats/kd_cube.obj"});
+    EXPECT_NE(run.out.find("\ncolors: no (the materials' colours, per vertex)\n"),
+              std::string::npos)
+        << run.out;
+}
+
 TEST(InfoCommand, BadInputIsStatusOneWithTheLocatedMessage) {
     const std::filesystem::path file =
         std::filesystem::temp_directory_path() / "igstudio_info_bad.ply";

@@ -109,7 +109,8 @@ TEST_F(QuirksFolder, ConcaveObjPolygonsAreEarClippedNotFanned) {
     }
     text += "f";
     for (std::size_t i = 1; i <= ring.size(); ++i) {
-        text += " " + std::to_string(i);
+        text += ' ';
+        text += std::to_string(i);
     }
     // An L of area 3 given from a corner whose fan leaves the L.
     text += "\nv 10 0 0\nv 12 0 0\nv 12 1 0\nv 11 1 0\nv 11 2 0\nv 10 2 0\n";

@@ -1,10 +1,12 @@
 #include "render/texture.hpp"
 
 #include <array>
+#include <cmath>
 #include <glm/ext/matrix_transform.hpp>
 #include <set>
 #include <vector>
 
+#include "core/normals.hpp"
 #include "lit_pixels.hpp"
 #include "render_fixture.hpp"
 
@@ -209,6 +211,154 @@ TEST_F(Textures, AFrameMixingMeshesWithAndWithoutTextureCoordinatesDrawsEachAsAl
         EXPECT_GT(spherePixels, kWidth * kHeight / 100) << style;
         EXPECT_GT(cubePixels, kWidth * kHeight / 100) << style;
     }
+}
+
+// A square of texture coordinates 0-2 in u and v, seen face-on in F5: each quarter of it shows
+// the image's quadrant that its sampler's wrap mode gives.
+TEST_F(Textures, TheSamplersWrapModesDecideWhatLiesPastTheImage) {
+    Mesh square;
+    square.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    square.triangles = {{0, 1, 2}, {0, 2, 3}};
+    square.texcoords = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+    ensureVertexNormals(square);
+    const auto mesh = std::make_shared<const Mesh>(std::move(square));
+    // Which image coordinate a wrap mode gives a coordinate in 0-2.
+    const auto wrapped = [](TextureWrap wrap, float t) {
+        switch (wrap) {
+            case TextureWrap::Repeat:
+                return t - std::floor(t);
+            case TextureWrap::MirroredRepeat:
+                return t < 1.0F ? t : 2.0F - t;
+            case TextureWrap::ClampToEdge:
+                break;
+        }
+        return std::min(t, 1.0F);
+    };
+    const std::array<TextureWrap, 3> wraps{TextureWrap::Repeat, TextureWrap::MirroredRepeat,
+                                           TextureWrap::ClampToEdge};
+    for (const TextureWrap wrapS : wraps) {
+        for (const TextureWrap wrapT : wraps) {
+            TextureSampler sampler;
+            sampler.wrapS = wrapS;
+            sampler.wrapT = wrapT;
+            renderer_->setTexture(quadrants(kRed, kGreen, kBlue, kYellow), sampler);
+            Viewer viewer;
+            viewer.setLoadedModel(mesh, "square");
+            replay(prepared(viewer), std::string("6 F5 ") + kFaceOn);
+            const RgbaImage image = draw(viewer);
+            const PixelBox box = objectBox(image);
+            ASSERT_GT(box.right - box.left, kWidth / 4);
+            for (int i = 0; i < 4; ++i) {
+                for (int j = 0; j < 4; ++j) {
+                    // The centre of quarter (i, j), j counted from the bottom; v = 0 is the
+                    // image's bottom row.
+                    const float u = wrapped(wrapS, (static_cast<float>(i) + 0.5F) / 2.0F);
+                    const float v = wrapped(wrapT, (static_cast<float>(j) + 0.5F) / 2.0F);
+                    const Rgb expected =
+                        v > 0.5F ? (u < 0.5F ? kRed : kGreen) : (u < 0.5F ? kBlue : kYellow);
+                    const int x = box.left + (box.right - box.left) * (2 * i + 1) / 8;
+                    const int y = box.bottom - (box.bottom - box.top) * (2 * j + 1) / 8;
+                    EXPECT_EQ(pixel(image, x, y), expected)
+                        << "wrap " << static_cast<int>(wrapS) << " " << static_cast<int>(wrapT)
+                        << " quarter " << i << ", " << j;
+                }
+            }
+        }
+    }
+    renderer_->setTexture(checkerImage());
+}
+
+// Magnified far, a 2 x 2 image's texels are flat squares with nearest filtering and blend into
+// each other with linear filtering.
+TEST_F(Textures, TheMagnificationFilterIsTheSamplers) {
+    RgbaImage image;
+    image.width = 2;
+    image.height = 2;
+    image.pixels = {230, 20, 20, 255, 20, 200, 40, 255, 30, 40, 220, 255, 240, 220, 30, 255};
+    for (const TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Linear}) {
+        TextureSampler sampler;
+        sampler.magnify = filter;
+        sampler.wrapS = sampler.wrapT = TextureWrap::ClampToEdge;
+        renderer_->setTexture(image, sampler);
+        Viewer viewer;
+        replay(prepared(viewer), std::string("8 F5 ") + kFaceOn);
+        const RgbaImage drawn = draw(viewer);
+        const PixelBox box = objectBox(drawn);
+        // A third of the way in along the top: inside the red texel, halfway to green's centre.
+        const Rgb colour = pixel(drawn, box.left + (box.right - box.left) * 3 / 8,
+                                 box.top + (box.bottom - box.top) / 4);
+        if (filter == TextureFilter::Nearest) {
+            EXPECT_EQ(colour, kRed);
+        } else {
+            EXPECT_NE(colour, kRed);
+            EXPECT_GT(colour[1], 40);  // some of the green texel in it
+        }
+    }
+    renderer_->setTexture(checkerImage());
+}
+
+// Two squares side by side, the left one's material textured, the right one's not: a mesh
+// with material ranges as a glTF or OBJ of two materials gives.
+std::shared_ptr<const Mesh> twoMaterialSquares() {
+    Mesh mesh;
+    mesh.positions = {{-2, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-2, 1, 0},
+                      {0, -1, 0},  {2, -1, 0}, {2, 1, 0}, {0, 1, 0}};
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
+    mesh.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const glm::vec4 blue(0.2F, 0.4F, 0.8F, 1.0F);
+    mesh.colors = {glm::vec4(1), glm::vec4(1), glm::vec4(1), glm::vec4(1), blue, blue, blue, blue};
+    mesh.materialRanges = {{0, 2, 0}, {2, 2, -1}};
+    ensureVertexNormals(mesh);
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
+
+TEST_F(Textures, EachMaterialRangeIsDrawnWithItsOwnTextureAndColours) {
+    const auto mesh = twoMaterialSquares();
+    renderer_->setMaterialTextures({SampledImage{uniform(kRed), {}}});
+    Viewer viewer;
+    viewer.setLoadedModel(mesh, "two materials");
+    replay(prepared(viewer), std::string("6 F5 ") + kFaceOn);
+    const RgbaImage image = draw(viewer);
+    const PixelBox box = objectBox(image);
+    const int middle = (box.top + box.bottom) / 2;
+    const int quarter = (box.right - box.left) / 4;
+    // The textured one red, the other its vertex colour (times white): never the texture.
+    EXPECT_EQ(pixel(image, box.left + quarter, middle), kRed);
+    EXPECT_EQ(pixel(image, box.right - quarter, middle), (Rgb{51, 102, 204}));
+    // Without material textures the mesh takes the texture, as every other mesh does.
+    renderer_->setMaterialTextures({});
+    renderer_->setTexture(uniform(kGreen));
+    const RgbaImage plain = draw(viewer);
+    EXPECT_EQ(pixel(plain, box.left + quarter, middle), kGreen);
+    renderer_->setTexture(checkerImage());
+}
+
+// Drawn range by range, a mesh's triangles keep their numbers: the flat style's face normals,
+// the selected triangle and the lines layer drawn in the fill are those of the whole mesh.
+TEST_F(Textures, RangesDrawnOneByOneKeepTheTrianglesNumbers) {
+    const auto mesh = twoMaterialSquares();
+    const RgbaImage white = uniform({255, 255, 255});
+    for (const char* keys : {"6 F6 l", "6 F7", "6 F5"}) {
+        Viewer viewer;
+        viewer.setLoadedModel(mesh, "two materials");
+        replay(prepared(viewer), keys);
+        Frame frame = viewer.buildFrame();
+        frame.selection = Selection{0, 3};  // in the second range
+        const auto drawFrame = [&] {
+            Framebuffer target(Framebuffer::Kind::Colour, kWidth, kHeight);
+            renderer_->render(frame, kWidth, kHeight, target.id());
+            return target.readColour();
+        };
+        renderer_->setTexture(white);
+        renderer_->setMaterialTextures({});
+        const RgbaImage whole = drawFrame();
+        renderer_->setMaterialTextures({SampledImage{white, {}}});
+        const RgbaImage ranges = drawFrame();
+        EXPECT_EQ(differingPixels(whole, ranges), 0) << keys;
+        EXPECT_GT(coverage(whole), kWidth * kHeight / 20) << keys;
+    }
+    renderer_->setMaterialTextures({});
+    renderer_->setTexture(checkerImage());
 }
 
 }  // namespace

@@ -19,15 +19,15 @@ HeadlessView::HeadlessView(const StateOptions& options)
     if (model && model->mesh) {
         renderer_.upload(model->mesh);
     }
-    const std::optional<RgbaImage> modelTexture =
-        applyStateOptions(viewer_, options, std::move(model));
-    // --texture wins over the texture the model file names.
+    ModelTextures textures = applyStateOptions(viewer_, options, std::move(model));
+    // --texture wins over the textures the model file names, which are decoded only if a frame
+    // shows them.
     if (options.textureFile) {
         renderer_.setTexture(
             loadImage(*options.textureFile, maxTextureSize(),
                       textureBudget(options.width, options.height, maxTextureSize())));
-    } else if (modelTexture) {
-        renderer_.setTexture(*modelTexture);
+    } else if (!textures.textures.empty()) {
+        pendingTextures_ = std::move(textures);
     }
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
@@ -46,6 +46,16 @@ void HeadlessView::draw(const Frame& frame) {
             inspected->line, inspected->x, inspected->y, target_.width(), target_.height());
         renderer_.setInspectionBox(box.image, box.left, box.top);
         boxShown_ = inspected;
+    }
+    if (pendingTextures_ && isTextured(frame.style)) {
+        std::vector<std::string> warnings;
+        renderer_.setModelTextures(decodeModelTextures(
+            pendingTextures_->textures, pendingTextures_->file, maxTextureSize(),
+            textureBudget(target_.width(), target_.height(), maxTextureSize()), warnings));
+        for (const std::string& warning : warnings) {
+            std::cerr << "igstudio: warning: " << warning << "\n";
+        }
+        pendingTextures_.reset();
     }
     // As the window draws: a coarse frame without anti-aliasing, a full one with it.
     renderer_.setAntialiasing(!frame.coarse);

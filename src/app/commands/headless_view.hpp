@@ -39,7 +39,8 @@ class HeadlessView {
     Renderer renderer_;
     Framebuffer target_;
     bool overlayShown_ = false;
-    std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
+    std::optional<InspectedPixel> boxShown_;        // the inspection the renderer's box shows
+    std::optional<ModelTextures> pendingTextures_;  // the model's, until a frame shows them
 };
 
 // Divides colour by alpha where alpha is partial: the renderer's transparent clear leaves

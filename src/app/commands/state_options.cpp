@@ -243,8 +243,8 @@ std::future<LoadedModel> loadModelOfOptions(const StateOptions& options) {
     return loadViewerModelInBackground(*options.modelFile, options.crease);
 }
 
-std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& options,
-                                           std::optional<LoadedModel> loadedModel) {
+ModelTextures applyStateOptions(Viewer& viewer, const StateOptions& options,
+                                std::optional<LoadedModel> loadedModel) {
     viewer.setAxesVisible(options.axes);
     viewer.setViewportSize(options.width, options.height);
     if (options.background) {
@@ -253,13 +253,11 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     viewer.setTransparentBackground(options.transparentBackground);
     viewer.setSolidSides(options.sides);
     viewer.setUpAxis(options.up);
-    std::optional<RgbaImage> texture;
+    ModelTextures textures;
     if (options.modelFile) {
         LoadedModel model = loadedModel ? std::move(*loadedModel)
                                         : loadViewerModel(*options.modelFile, options.crease);
-        // Without a GL context (export) this is the usual limit, 16384.
-        texture = readModelTexture(model, maxTextureSize(),
-                                   textureBudget(options.width, options.height, maxTextureSize()));
+        textures = {std::move(model.textures), model.file};
         for (const std::string& warning : model.warnings) {
             std::fprintf(stderr, "igstudio: warning: %s\n", warning.c_str());
         }
@@ -273,10 +271,11 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     // A file named on the command line is what is shown, in the look a file opens in; --keys
     // start from there.
     if (options.modelFile || options.profileFile) {
-        viewer.useOpenedModelLook(texture.has_value() || options.textureFile.has_value());
+        viewer.useOpenedModelLook(hasUsableTexture(textures.textures) ||
+                                  options.textureFile.has_value());
         viewer.apply(Action::ShowLoadedModel);
     }
-    return texture;
+    return textures;
 }
 
 }  // namespace igstudio

@@ -55,12 +55,11 @@ struct StateOptions {
 [[nodiscard]] std::string stateOptionsHelp();
 
 // Puts the viewer in the state the options describe, before any --keys are replayed: object 6's
-// model or profile, axes. Returns the texture the model file brings (an OBJ's map_Kd, a glTF's
-// base colour), if any. Throws LoadError for files that cannot be used. `loadedModel`, if
-// given, is options.modelFile already loaded (see loadModelOfOptions).
-[[nodiscard]] std::optional<RgbaImage> applyStateOptions(
-    Viewer& viewer, const StateOptions& options,
-    std::optional<LoadedModel> loadedModel = std::nullopt);
+// model or profile, axes. Returns the textures the model file brings (an OBJ's map_Kd, a glTF's
+// base colours), if any, not decoded. Throws LoadError for files that cannot be used.
+// `loadedModel`, if given, is options.modelFile already loaded (see loadModelOfOptions).
+ModelTextures applyStateOptions(Viewer& viewer, const StateOptions& options,
+                                std::optional<LoadedModel> loadedModel = std::nullopt);
 
 // Starts loading options.modelFile (read and vertex normals) on a worker thread, so that it
 // runs while the caller starts its GL context; none without a model file. The future throws

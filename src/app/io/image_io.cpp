@@ -78,8 +78,12 @@ int textureBudget(int viewWidth, int viewHeight, int maxTextureSide) {
     return static_cast<int>(std::min<long long>(side, std::max(maxTextureSide, 1)));
 }
 
-RgbaImage loadImage(const std::string& file, int maxTextureSide, int budgetSide) {
-    QImageReader reader(QString::fromStdString(file));
+namespace {
+
+// An image read through `reader`, from a file or from bytes in memory; `file` names it in
+// messages.
+RgbaImage readImage(QImageReader& reader, const std::string& file, int maxTextureSide,
+                    int budgetSide) {
     // Course textures circulate as WEBP or PNG files named .jpeg: the bytes decide.
     reader.setDecideFormatFromContent(true);
     const long long side = std::max(maxTextureSide, 1);
@@ -114,6 +118,13 @@ RgbaImage loadImage(const std::string& file, int maxTextureSide, int budgetSide)
     return toRgbaImage(std::move(image));
 }
 
+}  // namespace
+
+RgbaImage loadImage(const std::string& file, int maxTextureSide, int budgetSide) {
+    QImageReader reader(QString::fromStdString(file));
+    return readImage(reader, file, maxTextureSide, budgetSide);
+}
+
 RgbaImage toRgbaImage(QImage image) {
     // In place where Qt can (a JPEG's RGB32 is), so a big image is not held twice.
     image.convertTo(QImage::Format_RGBA8888);
@@ -130,18 +141,33 @@ RgbaImage toRgbaImage(QImage image) {
     return result;
 }
 
-std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide, int budgetSide) {
-    if (model.texture) {
-        return std::move(model.texture);
-    }
-    if (model.textureFile) {
+std::vector<std::optional<SampledImage>> decodeModelTextures(
+    const std::vector<ModelTexture>& textures, const std::string& model, int maxTextureSide,
+    int budgetSide, std::vector<std::string>& warnings) {
+    std::vector<std::optional<SampledImage>> images;
+    for (const ModelTexture& texture : textures) {
         try {
-            return loadImage(*model.textureFile, maxTextureSide, budgetSide);
+            if (texture.file) {
+                images.emplace_back(
+                    SampledImage{loadImage(texture.file->string(), maxTextureSide, budgetSide),
+                                 texture.sampler});
+                continue;
+            }
+            QByteArray bytes =
+                QByteArray::fromRawData(reinterpret_cast<const char*>(texture.encoded.data()),
+                                        static_cast<qsizetype>(texture.encoded.size()));
+            QBuffer buffer(&bytes);
+            buffer.open(QIODevice::ReadOnly);
+            QImageReader reader(&buffer);
+            images.emplace_back(SampledImage{
+                readImage(reader, model + ": " + texture.origin, maxTextureSide, budgetSide),
+                texture.sampler});
         } catch (const LoadError& error) {
-            model.warnings.push_back(std::string(error.what()) + " (the model's texture)");
+            warnings.push_back(std::string(error.what()) + " (the model's texture)");
+            images.emplace_back(std::nullopt);
         }
     }
-    return std::nullopt;
+    return images;
 }
 
 }  // namespace igstudio

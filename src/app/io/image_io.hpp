@@ -2,8 +2,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/io/model_loading.hpp"
+#include "core/formats/model_reader.hpp"
 #include "render/image.hpp"
 
 class QImage;
@@ -37,9 +39,10 @@ void saveImage(const QImage& image, const std::string& file);
 // formats decoded and then filtered down.
 [[nodiscard]] RgbaImage loadImage(const std::string& file, int maxTextureSide, int budgetSide);
 
-// The texture `model` brings: the decoded one, or its texture file read (as loadImage); a file
-// that cannot be read adds a warning to the model and gives none.
-[[nodiscard]] std::optional<RgbaImage> readModelTexture(LoadedModel& model, int maxTextureSide,
-                                                        int budgetSide);
+// The images of a model's textures (see loadImage), each with its sampler; one that cannot be
+// read is none, with a warning naming it (and `model`, the model file, for images inside it).
+[[nodiscard]] std::vector<std::optional<SampledImage>> decodeModelTextures(
+    const std::vector<ModelTexture>& textures, const std::string& model, int maxTextureSide,
+    int budgetSide, std::vector<std::string>& warnings);
 
 }  // namespace igstudio

@@ -1,5 +1,6 @@
 #include "app/io/model_loading.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -20,6 +21,14 @@ std::string displayName(const std::string& file) {
 
 }  // namespace
 
+bool hasUsableTexture(const std::vector<ModelTexture>& textures) {
+    return std::any_of(textures.begin(), textures.end(), [](const ModelTexture& texture) {
+        std::error_code error;
+        return !texture.encoded.empty() ||
+               (texture.file && std::filesystem::is_regular_file(*texture.file, error));
+    });
+}
+
 LoadedModel loadViewerModel(const std::string& file, std::optional<float> creaseDegrees) {
     ModelReadResult result = loadModel(file);
     if (result.mesh.triangles.empty() && !result.mesh.hasNormals()) {
@@ -39,12 +48,8 @@ LoadedModel loadViewerModel(const std::string& file, std::optional<float> crease
     model.name = displayName(file);
     model.warnings = std::move(result.warnings);
     model.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
-    if (result.textureImage) {
-        model.texture = RgbaImage{result.textureImage->width, result.textureImage->height,
-                                  std::move(result.textureImage->rgba)};
-    } else if (result.textureFile) {
-        model.textureFile = result.textureFile->string();
-    }
+    model.textures = std::move(result.textures);
+    model.file = file;
     return model;
 }
 

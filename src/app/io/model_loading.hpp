@@ -7,23 +7,36 @@
 #include <string>
 #include <vector>
 
+#include "core/formats/model_reader.hpp"
 #include "core/mesh.hpp"
 #include "render/image.hpp"
 
 namespace igstudio {
+
+// A loaded model's textures, undecoded, and its file (see decodeModelTextures).
+struct ModelTextures {
+    std::vector<ModelTexture> textures;
+    std::string file;
+};
 
 struct LoadedModel {
     std::shared_ptr<const Mesh> mesh;
     std::shared_ptr<const Mesh> texturedMesh;  // for the textured modes; null: use `mesh`
     std::string name;                          // shown in the status line
     std::vector<std::string> warnings;         // e.g. dropped faces
-    std::optional<RgbaImage> texture;          // the texture a glTF file carries, decoded
-    std::optional<std::string> textureFile;    // the image an OBJ's map_Kd names (read with Qt)
+    // The images of its materials, not decoded yet: they are when a frame first shows them
+    // (decodeModelTextures).
+    std::vector<ModelTexture> textures;
+    std::string file;  // the model file, for messages about the images inside it
 };
 
+// Whether one of `textures` can give an image: it is inside the model file, or its image file
+// exists (the textured look is chosen before anything is decoded).
+[[nodiscard]] bool hasUsableTexture(const std::vector<ModelTexture>& textures);
+
 // A model for object 6 in any format core's loadModel reads (PLY, OBJ, STL, OFF, glTF), with
-// the texture it carries or names (see readModelTexture). Throws LoadError with a located
-// message. A mesh whose file gives no normals gets them split at `creaseDegrees`
+// the textures it carries or names, undecoded (see decodeModelTextures). Throws LoadError with
+// a located message. A mesh whose file gives no normals gets them split at `creaseDegrees`
 // (splitAtCreases; 0: the seed's mean everywhere); without it, at kStlCreaseDegrees for STL
 // files and nowhere for the others.
 [[nodiscard]] LoadedModel loadViewerModel(const std::string& file,

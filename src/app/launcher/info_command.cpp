@@ -51,7 +51,11 @@ void printReport(const std::string& file, const ModelReadResult& result, double 
     appendLine(out, "type: ", modelFormatName(result.format));
     appendLine(out, "format: ", encodingName(result));
     appendLine(out, "vertices: ", std::to_string(mesh.vertexCount()));
-    appendLine(out, "faces: ", std::to_string(result.faceCount));
+    // Faces the reader dropped (with a warning) are counted apart, so that the faces kept and
+    // the triangles they give agree.
+    appendLine(out, "faces: ", std::to_string(result.faceCount),
+               result.droppedFaces == 0 ? std::string()
+                                        : " (" + std::to_string(result.droppedFaces) + " dropped)");
     appendLine(out, "triangles: ", std::to_string(mesh.triangleCount()));
     const Bounds bounds = computeBounds(mesh);
     std::string box;
@@ -63,13 +67,18 @@ void printReport(const std::string& file, const ModelReadResult& result, double 
     }
     appendLine(out, "bbox:", box);
     appendLine(out, "normals: ", mesh.hasNormals() ? "yes" : "no");
-    appendLine(out, "colors: ", mesh.hasColors() ? "yes" : "no");
+    // Colours spread from the materials are the mesh's, but not the file's vertex colours.
+    appendLine(out, "colors: ",
+               !mesh.hasColors()        ? "no"
+               : result.materialColours ? "no (the materials' colours, per vertex)"
+                                        : "yes");
     appendLine(out, "texcoords: ", mesh.hasTexcoords() ? "yes" : "no");
-    if (result.textureFile) {
-        appendLine(out, "texture: ", result.textureFile->string());
-    } else if (result.textureImage) {
-        appendLine(out, "texture: embedded ", std::to_string(result.textureImage->width), "x",
-                   std::to_string(result.textureImage->height));
+    // Named, not decoded: info reads no image.
+    for (const ModelTexture& texture : result.textures) {
+        appendLine(out, "texture: ", texture.origin);
+    }
+    if (result.mesh.materialRanges.size() > 1) {
+        appendLine(out, "material ranges: ", std::to_string(result.mesh.materialRanges.size()));
     }
     const PlyHeader noHeader;
     const PlyHeader& header = result.plyHeader ? *result.plyHeader : noHeader;
@@ -92,7 +101,8 @@ void printReport(const std::string& file, const ModelReadResult& result, double 
     }
     const double megabytes = static_cast<double>(bytes) / 1e6;
     char timing[96];
-    std::snprintf(timing, sizeof(timing), "load: %.1f ms (%.0f MB/s)", seconds * 1e3,
+    // Three significant digits: a small file read fast is a fraction of a MB/s, not 0.
+    std::snprintf(timing, sizeof(timing), "load: %.1f ms (%.3g MB/s)", seconds * 1e3,
                   seconds > 0 ? megabytes / seconds : 0.0);
     appendLine(out, timing);
     std::cout << out;
@@ -119,7 +129,8 @@ int runInfoCommand(const std::vector<std::string>& args) {
         }
         std::error_code error;
         const std::uintmax_t size = std::filesystem::file_size(file, error);
-        printReport(file, result, elapsed.count(), error ? 0 : size);
+        // A .gltf's buffers and images are read too: the rate counts them.
+        printReport(file, result, elapsed.count(), (error ? 0 : size) + result.externalBytes);
     } catch (const LoadError& error) {
         std::cerr << "igstudio: " << error.what() << "\n";
         return 1;

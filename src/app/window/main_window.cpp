@@ -55,6 +55,7 @@ MainWindow::MainWindow() {
     connect(view_, &QOpenGLWidget::frameSwapped, this, &MainWindow::refreshStatus);
     connect(view_, &ViewerWidget::pickReported, this, &MainWindow::showMessage);
     connect(view_, &ViewerWidget::inspectReported, this, &MainWindow::showMessage);
+    connect(view_, &ViewerWidget::textureWarning, this, &MainWindow::showMessage);
     connect(panel_, &ControlPanel::changed, view_, &ViewerWidget::sceneChanged);
     connect(recorder_, &WindowRecorder::frameRecorded, this, [this] {
         showMessage(QString("recording %1 s to %2")

@@ -67,8 +67,6 @@ class MainWindow : public QMainWindow {
     void dropEvent(QDropEvent* event) override;
 
   private:
-    // The longest side textures opened here are decoded at (textureBudget for the screen).
-    int windowTextureBudget();
     void buildMenus();
     void buildFileMenu();
     void buildViewMenu();

@@ -8,7 +8,6 @@
 #include <QFileInfo>
 #include <QImageReader>
 #include <QMimeData>
-#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QUrl>
@@ -108,25 +107,14 @@ void MainWindow::rememberDirectory(const QString& file) {
     QSettings().setValue(settings_keys::kLastDirectory, QFileInfo(file).absolutePath());
 }
 
-int MainWindow::windowTextureBudget() {
-    // The window may be made as large as its screen: the texture is decoded for that.
-    const QScreen* screen = view_->screen();
-    const QSize pixels = screen != nullptr ? screen->size() * screen->devicePixelRatio()
-                                           : QSize(view_->width(), view_->height());
-    return textureBudget(pixels.width(), pixels.height(), view_->maxTextureSize());
-}
-
 QString MainWindow::openModel(const QString& file, bool show, std::future<LoadedModel> loading) {
     try {
         LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
-        const std::optional<RgbaImage> texture =
-            readModelTexture(model, view_->maxTextureSize(), windowTextureBudget());
-        if (texture) {
-            view_->setTexture(*texture);
-        }
+        const bool textured = hasUsableTexture(model.textures);
+        view_->setModelTextures(std::move(model.textures), model.file);
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
-        viewer_.useOpenedModelLook(texture.has_value());
+        viewer_.useOpenedModelLook(textured);
         if (show) {
             viewer_.apply(Action::ShowLoadedModel);
         }
@@ -172,7 +160,7 @@ QString MainWindow::openProfile(const QString& file, const QString& axis, int si
 QString MainWindow::openTexture(const QString& file) {
     try {
         view_->setTexture(
-            loadImage(file.toStdString(), view_->maxTextureSize(), windowTextureBudget()));
+            loadImage(file.toStdString(), view_->maxTextureSize(), view_->textureBudget()));
         showMessage("texture " + file + " (F5-F7 show it)");
         rememberDirectory(file);
         return {};

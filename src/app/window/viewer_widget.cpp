@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QResizeEvent>
+#include <QScreen>
 #include <QWheelEvent>
 #include <algorithm>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "app/io/image_io.hpp"
 #include "app/overlays/help_overlay.hpp"
 #include "app/overlays/inspection_box.hpp"
 #include "app/window/qt_key_names.hpp"
@@ -83,10 +85,29 @@ void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handl
     applicationActions_ = std::move(handler);
 }
 
-void ViewerWidget::setTexture(const RgbaImage& image) {
+void ViewerWidget::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
     pendingTexture_ = image;
+    pendingSampler_ = sampler;
+    pendingModelTextures_.reset();
     viewer_.textureChanged();
     update();
+}
+
+void ViewerWidget::setModelTextures(std::vector<ModelTexture> textures, std::string file) {
+    pendingModelTextures_ = ModelTextures{std::move(textures), std::move(file)};
+    viewer_.textureChanged();
+    update();
+}
+
+int ViewerWidget::textureBudget() {
+    return textureBudget(maxTextureSize());
+}
+
+int ViewerWidget::textureBudget(int maxTextureSide) const {
+    const QScreen* shown = screen();
+    const QSize pixels =
+        shown != nullptr ? shown->size() * shown->devicePixelRatio() : QSize(width(), height());
+    return igstudio::textureBudget(pixels.width(), pixels.height(), maxTextureSide);
 }
 
 int ViewerWidget::maxTextureSize() {
@@ -150,8 +171,19 @@ void ViewerWidget::paintGL() {
     }
     const auto start = std::chrono::steady_clock::now();
     if (pendingTexture_) {
-        renderer_->setTexture(*pendingTexture_);
+        renderer_->setTexture(*pendingTexture_, pendingSampler_);
+        renderer_->setMaterialTextures({});
         pendingTexture_.reset();
+    }
+    if (pendingModelTextures_ && isTextured(viewer_.fillStyle())) {
+        std::vector<std::string> warnings;
+        renderer_->setModelTextures(decodeModelTextures(
+            pendingModelTextures_->textures, pendingModelTextures_->file,
+            igstudio::maxTextureSize(), textureBudget(igstudio::maxTextureSize()), warnings));
+        pendingModelTextures_.reset();
+        for (const std::string& warning : warnings) {
+            emit textureWarning(QString::fromStdString(warning));
+        }
     }
     viewer_.setViewportSize(width, height);
     if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {

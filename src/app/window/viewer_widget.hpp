@@ -8,6 +8,8 @@
 #include <memory>
 #include <optional>
 
+#include "app/io/model_loading.hpp"
+#include "core/texture_sampler.hpp"
 #include "render/image.hpp"
 #include "scene/actions.hpp"
 #include "scene/viewer.hpp"
@@ -27,9 +29,16 @@ class ViewerWidget : public QOpenGLWidget {
 
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
-    void setTexture(const RgbaImage& image);
+    // The texture of the textured styles; it replaces a model's textures.
+    void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
+    // A loaded model's textures (`file` the model's), decoded when a frame first shows a
+    // textured style; a texture that cannot be read is named in textureWarning.
+    void setModelTextures(std::vector<ModelTexture> textures, std::string file);
     // The largest texture side this widget's GL context takes (loadImage's size limit).
     [[nodiscard]] int maxTextureSize();
+    // The longest side a texture is decoded at here (textureBudget for the screen's size: the
+    // window may be made as large as its screen).
+    [[nodiscard]] int textureBudget();
     // Applies a scene action as its key would (menus and the panel use it).
     void apply(Action action);
     // The Viewer was changed from outside (the panel, a loaded file): redraw, restart or stop
@@ -68,6 +77,7 @@ class ViewerWidget : public QOpenGLWidget {
     void stateChanged();
     void pickReported(const QString& line);
     void inspectReported(const QString& line);
+    void textureWarning(const QString& message);
 
   protected:
     void initializeGL() override;
@@ -80,6 +90,8 @@ class ViewerWidget : public QOpenGLWidget {
     void wheelEvent(QWheelEvent* event) override;
 
   private:
+    // textureBudget() for a known GL limit: asking the context would make it current.
+    [[nodiscard]] int textureBudget(int maxTextureSide) const;
     // Replays one pick or inspect event at a widget pixel, as `--keys` would; returns its line.
     QString replayAt(InputEvent::Kind kind, const QPoint& position);
     void releaseGl();
@@ -90,6 +102,8 @@ class ViewerWidget : public QOpenGLWidget {
     Viewer& viewer_;
     std::unique_ptr<Renderer> renderer_;
     std::optional<RgbaImage> pendingTexture_;
+    TextureSampler pendingSampler_;
+    std::optional<ModelTextures> pendingModelTextures_;
     QSize overlaySize_;                       // of the help overlay image the renderer holds
     std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
     std::function<void(Action)> applicationActions_;

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <map>
+#include <memory>
 
 #include "core/load_error.hpp"
 
@@ -17,6 +19,9 @@ namespace igstudio {
 namespace {
 
 constexpr int kMaxNodeDepth = 256;
+// An accessor without a buffer view is zeros (and its sparse elements): its count is not bound
+// by the file's size, so it is bound here (2^24 elements: 16M vertices).
+constexpr std::size_t kMaxViewlessElements = std::size_t{1} << 24;
 
 std::string where(const char* array, std::size_t index) {
     return std::string(array) + "[" + std::to_string(index) + "]";
@@ -52,6 +57,7 @@ class GltfFlattener {
         std::vector<glm::vec2> texcoords;
         std::vector<glm::vec4> colors;
         std::vector<glm::uvec3> triangles;
+        int texture = -1;  // in result_.textures
     };
 
     [[noreturn]] void fail(const std::string& object, const std::string& message) const {
@@ -100,6 +106,13 @@ class GltfFlattener {
         }
         const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(index)];
         const glm::mat4 transform = parent * localTransform(node);
+        for (int i = 0; i < 16; ++i) {
+            if (!std::isfinite(glm::value_ptr(transform)[i])) {
+                fail(where("nodes", static_cast<std::size_t>(index)),
+                     "its transform (with its parents') is not finite or is out of the float "
+                     "range");
+            }
+        }
         if (node.mesh >= 0) {
             addMesh(node.mesh, transform);
         }
@@ -229,6 +242,8 @@ class GltfFlattener {
     // Where an accessor's elements are, once checked to lie inside its view and buffer.
     struct Located {
         const unsigned char* base = nullptr;
+        std::shared_ptr<const std::vector<unsigned char>>
+            owned;  // what `base` points into, if ours
         std::size_t stride = 0;
         std::size_t elementBytes = 0;
         int components = 0;
@@ -279,10 +294,89 @@ class GltfFlattener {
         return out;
     }
 
+    // A sparse accessor's elements: its buffer view's (zeros without one), with the listed
+    // elements replaced, in an array of its own.
     Located locate(const tinygltf::Accessor& accessor, const std::string& name) const {
-        if (accessor.sparse.isSparse) {
-            fail(name, "sparse accessors are not supported");
+        Located at = locateDense(accessor, name);
+        if (!accessor.sparse.isSparse && (accessor.count == 0 || at.base != nullptr)) {
+            return at;
         }
+        auto dense = std::make_shared<std::vector<unsigned char>>(accessor.count * at.elementBytes);
+        for (std::size_t e = 0; e < accessor.count && at.base != nullptr; ++e) {
+            std::memcpy(dense->data() + e * at.elementBytes, at.base + e * at.stride,
+                        at.elementBytes);
+        }
+        if (accessor.sparse.isSparse) {
+            replaceSparseElements(accessor, name, at.elementBytes, *dense);
+        }
+        at.base = dense->data();
+        at.stride = at.elementBytes;
+        at.owned = std::move(dense);
+        return at;
+    }
+
+    void replaceSparseElements(const tinygltf::Accessor& accessor, const std::string& name,
+                               std::size_t elementBytes, std::vector<unsigned char>& dense) const {
+        const auto& sparse = accessor.sparse;
+        if (sparse.count <= 0 || static_cast<std::size_t>(sparse.count) > accessor.count) {
+            fail(name, "its sparse count " + std::to_string(sparse.count) +
+                           " is not between 1 and its count " + std::to_string(accessor.count));
+        }
+        const auto count = static_cast<std::size_t>(sparse.count);
+        const int indexBytes =
+            sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+            : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+            : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                                     : 0;
+        if (indexBytes == 0) {
+            fail(name, "its sparse indices must be unsigned bytes, shorts or ints");
+        }
+        const unsigned char* indices =
+            viewBytes(sparse.indices.bufferView, sparse.indices.byteOffset,
+                      count * static_cast<std::size_t>(indexBytes), name, "its sparse indices");
+        const unsigned char* values = viewBytes(sparse.values.bufferView, sparse.values.byteOffset,
+                                                count * elementBytes, name, "its sparse values");
+        for (std::size_t i = 0; i < count; ++i) {
+            std::uint32_t index = 0;
+            std::memcpy(&index, indices + i * static_cast<std::size_t>(indexBytes),
+                        static_cast<std::size_t>(indexBytes));  // little endian, as glTF is
+            if (index >= accessor.count) {
+                fail(name, "sparse index " + std::to_string(i) + " is " + std::to_string(index) +
+                               ", past its " + std::to_string(accessor.count) + " elements");
+            }
+            std::memcpy(dense.data() + index * elementBytes, values + i * elementBytes,
+                        elementBytes);
+        }
+    }
+
+    // `size` bytes from `offset` in buffer view `viewIndex`, checked to be there.
+    const unsigned char* viewBytes(int viewIndex, int offset, std::size_t size,
+                                   const std::string& name, const std::string& what) const {
+        if (viewIndex < 0 || static_cast<std::size_t>(viewIndex) >= model_.bufferViews.size()) {
+            fail(name, what + " name buffer view " + std::to_string(viewIndex) +
+                           ", which does not exist");
+        }
+        const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(viewIndex)];
+        if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size()) {
+            fail(where("bufferViews", static_cast<std::size_t>(viewIndex)),
+                 "names buffer " + std::to_string(view.buffer) + ", which does not exist");
+        }
+        const std::vector<unsigned char>& buffer =
+            model_.buffers[static_cast<std::size_t>(view.buffer)].data;
+        if (offset < 0 || view.byteOffset > buffer.size() ||
+            view.byteLength > buffer.size() - view.byteOffset ||
+            static_cast<std::size_t>(offset) > view.byteLength ||
+            size > view.byteLength - static_cast<std::size_t>(offset)) {
+            fail(name, what + ", " + std::to_string(size) + " bytes from byte " +
+                           std::to_string(offset) + ", do not fit in buffer view " +
+                           std::to_string(viewIndex) + " (" + std::to_string(view.byteLength) +
+                           " bytes) of a " + std::to_string(buffer.size()) + "-byte buffer");
+        }
+        return buffer.data() + view.byteOffset + static_cast<std::size_t>(offset);
+    }
+
+    // Where the accessor's own buffer view has its elements; a null base when it has none.
+    Located locateDense(const tinygltf::Accessor& accessor, const std::string& name) const {
         const int componentBytes =
             tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
         const int components =
@@ -293,11 +387,20 @@ class GltfFlattener {
         Located at;
         at.components = components;
         at.componentBytes = componentBytes;
+        at.elementBytes =
+            static_cast<std::size_t>(componentBytes) * static_cast<std::size_t>(components);
         if (accessor.count == 0) {
             return at;
         }
-        if (accessor.bufferView < 0 ||
-            static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size()) {
+        if (accessor.bufferView < 0) {
+            // No buffer view: zeros (the spec's default, which sparse elements may replace).
+            if (accessor.count > kMaxViewlessElements) {
+                fail(name, std::to_string(accessor.count) +
+                               " elements without a buffer view: more than igstudio makes up");
+            }
+            return at;
+        }
+        if (static_cast<std::size_t>(accessor.bufferView) >= model_.bufferViews.size()) {
             fail(name, "names buffer view " + std::to_string(accessor.bufferView) +
                            ", which does not exist");
         }
@@ -342,53 +445,37 @@ class GltfFlattener {
         return out;
     }
 
-    const tinygltf::Image* baseColorImage(const tinygltf::Material& material) const {
+    // The model texture of a material's base colour image, added when first named; -1 where
+    // it has none that could be read. The image stays encoded (see keepEncodedImage).
+    int textureSlot(const tinygltf::Material& material) {
         const int texture = material.pbrMetallicRoughness.baseColorTexture.index;
         if (texture < 0 || static_cast<std::size_t>(texture) >= model_.textures.size()) {
-            return nullptr;
+            return -1;
         }
-        const int source = model_.textures[static_cast<std::size_t>(texture)].source;
-        if (source < 0 || static_cast<std::size_t>(source) >= model_.images.size()) {
-            return nullptr;
+        const auto [found, added] = textureSlots_.try_emplace(texture, -1);
+        if (!added) {
+            return found->second;
         }
-        const tinygltf::Image& image = model_.images[static_cast<std::size_t>(source)];
-        if (image.width <= 0 || image.height <= 0 || image.bits != 8 || image.component < 1 ||
-            image.component > 4 ||
-            image.image.size() != static_cast<std::size_t>(image.width) *
-                                      static_cast<std::size_t>(image.height) *
-                                      static_cast<std::size_t>(image.component)) {
-            return nullptr;
+        const tinygltf::Texture& entry = model_.textures[static_cast<std::size_t>(texture)];
+        if (entry.source < 0 || static_cast<std::size_t>(entry.source) >= model_.images.size()) {
+            return -1;
         }
-        return &image;
-    }
-
-    void takeTexture(const tinygltf::Image& image) {
-        ModelImage out;
-        out.width = image.width;
-        out.height = image.height;
-        const std::size_t pixels = image.image.size() / static_cast<std::size_t>(image.component);
-        out.rgba.resize(pixels * 4);
-        for (std::size_t p = 0; p < pixels; ++p) {
-            const unsigned char* in =
-                image.image.data() + p * static_cast<std::size_t>(image.component);
-            std::uint8_t* px = out.rgba.data() + p * 4;
-            switch (image.component) {
-                case 1:
-                    px[0] = px[1] = px[2] = in[0];
-                    px[3] = 255;
-                    break;
-                case 2:
-                    px[0] = px[1] = px[2] = in[0];
-                    px[3] = in[1];
-                    break;
-                default:
-                    px[0] = in[0];
-                    px[1] = in[1];
-                    px[2] = in[2];
-                    px[3] = image.component == 4 ? in[3] : 255;
-            }
+        const tinygltf::Image& image = model_.images[static_cast<std::size_t>(entry.source)];
+        if (image.image.empty()) {
+            return -1;  // an image file that is not there: tinygltf warned
         }
-        result_.textureImage = std::move(out);
+        ModelTexture out;
+        out.origin = where("images", static_cast<std::size_t>(entry.source)) +
+                     (image.uri.empty() ? std::string() : " (" + image.uri + ")");
+        out.encoded = image.image;
+        if (entry.sampler >= 0 &&
+            static_cast<std::size_t>(entry.sampler) < model_.samplers.size()) {
+            const tinygltf::Sampler& s = model_.samplers[static_cast<std::size_t>(entry.sampler)];
+            out.sampler = gltfSampler(s.wrapS, s.wrapT, s.magFilter, s.minFilter);
+        }
+        found->second = static_cast<int>(result_.textures.size());
+        result_.textures.push_back(std::move(out));
+        return found->second;
     }
 
     void addMesh(int meshIndex, const glm::mat4& transform) {
@@ -397,15 +484,16 @@ class GltfFlattener {
                  "a node names mesh " + std::to_string(meshIndex) + ", which does not exist");
         }
         const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(meshIndex)];
-        const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(transform));
+        const glm::mat3 normalMatrix = normalTransform(glm::mat3(transform));
         const bool mirrored = glm::determinant(glm::mat3(transform)) < 0.0F;
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const tinygltf::Primitive& primitive = mesh.primitives[p];
             const std::string name =
                 where("meshes", static_cast<std::size_t>(meshIndex)) + "." + where("primitives", p);
             const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+            const bool points = mode == TINYGLTF_MODE_POINTS;
             if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-                mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+                mode != TINYGLTF_MODE_TRIANGLE_FAN && !points) {
                 ++skippedPrimitives_;
                 continue;
             }
@@ -445,36 +533,36 @@ class GltfFlattener {
                     readVectors<glm::vec4>(attribute("COLOR_0"), TINYGLTF_TYPE_VEC4, "COLOR_0");
                 sameCount(part.colors, "COLOR_0");
             }
-            bool textured = false;
+            vertexColours_ = vertexColours_ || !part.colors.empty();
             if (primitive.material >= 0 &&
                 static_cast<std::size_t>(primitive.material) < model_.materials.size()) {
                 const tinygltf::Material& material =
                     model_.materials[static_cast<std::size_t>(primitive.material)];
-                const tinygltf::Image* image = baseColorImage(material);
-                textured = image != nullptr && !part.texcoords.empty();
-                if (textured && !result_.textureImage) {
-                    takeTexture(*image);
+                if (!part.texcoords.empty()) {
+                    part.texture = textureSlot(material);
                 }
                 const std::vector<double>& factor = material.pbrMetallicRoughness.baseColorFactor;
                 const glm::vec4 color = factor.size() == 4
                                             ? glm::vec4(factor[0], factor[1], factor[2], factor[3])
                                             : glm::vec4(1.0F);
-                if (part.colors.empty() && !textured && color != glm::vec4(1.0F)) {
+                // COLOR_0 times the factor, per vertex; the textured styles multiply in the
+                // texture, as the glTF spec's base colour is.
+                if (!part.colors.empty()) {
+                    for (glm::vec4& vertex : part.colors) {
+                        vertex *= color;
+                    }
+                } else if (color != glm::vec4(1.0F)) {
                     part.colors.assign(count, color);
                 }
             }
-            std::vector<std::uint32_t> indices;
-            if (primitive.indices >= 0) {
-                indices = readIndices(primitive.indices);
-            } else {
-                indices.resize(count);
-                for (std::size_t i = 0; i < count; ++i) {
-                    indices[i] = static_cast<std::uint32_t>(i);
-                }
+            // A points primitive gives its vertices and no triangles: a model of points only
+            // is a point cloud, drawn as a PLY one is; beside triangles they are the points
+            // layer's.
+            if (!points) {
+                addTriangles(part, primitiveIndices(primitive, count), mode, name);
             }
-            addTriangles(part, indices, mode, name);
             if (transform != glm::mat4(1.0F)) {
-                transformPart(part, transform, normalMatrix);
+                transformPart(part, transform, normalMatrix, name);
             }
             if (mirrored) {
                 for (glm::uvec3& triangle : part.triangles) {
@@ -485,15 +573,51 @@ class GltfFlattener {
         }
     }
 
-    static void transformPart(Part& part, const glm::mat4& transform,
-                              const glm::mat3& normalMatrix) {
+    std::vector<std::uint32_t> primitiveIndices(const tinygltf::Primitive& primitive,
+                                                std::size_t count) const {
+        if (primitive.indices >= 0) {
+            return readIndices(primitive.indices);
+        }
+        std::vector<std::uint32_t> indices(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            indices[i] = static_cast<std::uint32_t>(i);
+        }
+        return indices;
+    }
+
+    // The matrix that carries normals: the cofactor matrix, which is the inverse transpose
+    // times the determinant, signed so that normals keep their side. Unlike the inverse it
+    // exists for singular transforms too (a zero scale hides a node; a flattening one maps
+    // every normal to the plane's), so no normal becomes NaN.
+    // It is taken of the matrix divided by its largest entry (which changes no direction), so
+    // that huge or tiny scales neither overflow nor underflow.
+    static glm::mat3 normalTransform(const glm::mat3& transform) {
+        float largest = 0.0F;
+        for (int c = 0; c < 3; ++c) {
+            for (int r = 0; r < 3; ++r) {
+                largest = std::max(largest, std::abs(transform[c][r]));
+            }
+        }
+        const glm::mat3 linear = largest > 0.0F ? transform / largest : transform;
+        const glm::mat3 cofactor(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
+                                 glm::cross(linear[0], linear[1]));
+        return glm::determinant(linear) < 0.0F ? -cofactor : cofactor;
+    }
+
+    void transformPart(Part& part, const glm::mat4& transform, const glm::mat3& normalMatrix,
+                       const std::string& name) const {
         for (glm::vec3& position : part.positions) {
             position = glm::vec3(transform * glm::vec4(position, 1.0F));
+            if (!std::isfinite(position.x) || !std::isfinite(position.y) ||
+                !std::isfinite(position.z)) {
+                fail(name, "a position moved by its node's transform is out of the float range");
+            }
         }
         for (glm::vec3& normal : part.normals) {
             normal = normalMatrix * normal;
             const float length = glm::length(normal);
-            normal = length > 0.0F && std::isfinite(length) ? normal / length : normal;
+            // A normal a singular transform collapses stays zero: its triangles have no area.
+            normal = length > 0.0F && std::isfinite(length) ? normal / length : glm::vec3(0.0F);
         }
     }
 
@@ -534,6 +658,27 @@ class GltfFlattener {
                                                   : (indices.size() >= 3 ? indices.size() - 2 : 0);
     }
 
+    // One range per run of parts with the same texture; none when no part has one.
+    std::vector<MaterialRange> materialRanges() const {
+        std::vector<MaterialRange> ranges;
+        bool textured = false;
+        std::uint32_t first = 0;
+        for (const Part& part : parts_) {
+            const auto count = static_cast<std::uint32_t>(part.triangles.size());
+            if (count == 0) {
+                continue;
+            }
+            if (!ranges.empty() && ranges.back().texture == part.texture) {
+                ranges.back().triangleCount += count;
+            } else {
+                ranges.push_back({first, count, part.texture});
+            }
+            first += count;
+            textured = textured || part.texture >= 0;
+        }
+        return textured ? ranges : std::vector<MaterialRange>{};
+    }
+
     // Merges the parts: an optional array is kept when any part has it, filled where another
     // lacks it (normals only when every part has them; the rest are computed).
     void finish() {
@@ -546,6 +691,8 @@ class GltfFlattener {
             colors = colors || !part.colors.empty();
         }
         Mesh& mesh = result_.mesh;
+        mesh.materialRanges = materialRanges();
+        result_.materialColours = colors && !vertexColours_;
         if (parts_.size() == 1) {
             // One primitive, the common case: its arrays become the mesh's.
             Part& part = parts_.front();
@@ -586,6 +733,7 @@ class GltfFlattener {
             }
         }
         result_.faceCount = faces_;
+        result_.droppedFaces = droppedTriangles_;
         if (droppedTriangles_ > 0) {
             result_.warnings.push_back(source_ + ": dropped " + std::to_string(droppedTriangles_) +
                                        (droppedTriangles_ == 1 ? " triangle" : " triangles") +
@@ -596,7 +744,8 @@ class GltfFlattener {
         }
         if (skippedPrimitives_ > 0) {
             result_.warnings.push_back(source_ + ": skipped " + std::to_string(skippedPrimitives_) +
-                                       " primitives of points or lines (igstudio draws triangles)");
+                                       " primitives of lines (igstudio draws triangles and "
+                                       "points)");
         }
     }
 
@@ -610,6 +759,8 @@ class GltfFlattener {
     std::uint32_t firstDroppedIndex_ = 0;
     std::size_t firstDroppedCount_ = 0;
     std::uint64_t skippedPrimitives_ = 0;
+    bool vertexColours_ = false;       // some primitive has COLOR_0
+    std::map<int, int> textureSlots_;  // glTF texture index to result_.textures index
 };
 
 std::string firstLine(const std::string& text) {
@@ -618,6 +769,89 @@ std::string firstLine(const std::string& text) {
         line.pop_back();
     }
     return line;
+}
+
+// tinygltf's image callback: the bytes are kept as they are in the file (PNG, JPEG), for the
+// images a material shows to be decoded when a frame first shows them; decoding all of them
+// here took 0.6 s and 114 MB for a model (DamagedHelmet) of five 2048 x 2048 maps, four of
+// which igstudio never shows.
+bool keepEncodedImage(tinygltf::Image* image, int /*index*/, std::string* /*error*/,
+                      std::string* /*warning*/, int /*width*/, int /*height*/,
+                      const unsigned char* bytes, int size, void* /*user*/) {
+    image->image.assign(bytes, bytes + size);
+    return true;
+}
+
+// The bytes of the other files a .gltf names (buffers and images not in data: URIs).
+std::uint64_t externalBytes(const tinygltf::Model& model) {
+    std::uint64_t total = 0;
+    for (const tinygltf::Buffer& buffer : model.buffers) {
+        if (!buffer.uri.empty() && buffer.uri.rfind("data:", 0) != 0) {
+            total += buffer.data.size();
+        }
+    }
+    for (const tinygltf::Image& image : model.images) {
+        total += image.uri.empty() ? 0 : image.image.size();
+    }
+    return total;
+}
+
+std::uint32_t read32(std::span<const char> bytes, std::size_t at) {
+    std::uint32_t value = 0;
+    for (int b = 3; b >= 0; --b) {
+        value = (value << 8U) | static_cast<std::uint8_t>(bytes[at + static_cast<std::size_t>(b)]);
+    }
+    return value;
+}
+
+// The lengths of a GLB's header and chunks against each other and the file, each error naming
+// the length that is wrong and where it is.
+void checkGlbLayout(std::span<const char> bytes, const std::string& source) {
+    const auto failGlb = [&](const std::string& message) {
+        throw LoadError(source + ": GLB: " + message);
+    };
+    const std::uint64_t size = bytes.size();
+    if (size < 20) {
+        failGlb("the file is " + std::to_string(size) +
+                " bytes, shorter than the 12-byte header and a chunk header");
+    }
+    const std::uint64_t length = read32(bytes, 8);
+    if (length != size) {
+        failGlb("the header's length (bytes 8-11) is " + std::to_string(length) +
+                " bytes, but the file is " + std::to_string(size));
+    }
+    const std::uint64_t jsonLength = read32(bytes, 12);
+    if (std::memcmp(bytes.data() + 16, "JSON", 4) != 0) {
+        failGlb("the first chunk (bytes 16-19) is not the JSON chunk");
+    }
+    if (20 + jsonLength > length) {
+        failGlb("the JSON chunk's length (bytes 12-15) is " + std::to_string(jsonLength) +
+                " bytes, past the end of the " + std::to_string(length) + "-byte file");
+    }
+    const std::uint64_t binAt = 20 + jsonLength;
+    if (binAt + 8 <= length) {
+        const std::uint64_t binLength = read32(bytes, binAt);
+        if (binAt + 8 + binLength > length) {
+            failGlb("the second chunk's length (bytes " + std::to_string(binAt) + "-" +
+                    std::to_string(binAt + 3) + ") is " + std::to_string(binLength) +
+                    " bytes, past the end of the " + std::to_string(length) + "-byte file");
+        }
+    }
+}
+
+// glTF says a reader must refuse a file whose required extensions it does not implement;
+// igstudio implements none.
+void refuseRequiredExtensions(const tinygltf::Model& model, const std::string& source) {
+    if (model.extensionsRequired.empty()) {
+        return;
+    }
+    std::string names;
+    for (const std::string& name : model.extensionsRequired) {
+        names += (names.empty() ? "" : ", ") + name;
+    }
+    throw LoadError(source + ": extensionsRequired: " + names +
+                    (model.extensionsRequired.size() == 1 ? " is" : " are") +
+                    " not supported (igstudio reads core glTF 2.0)");
 }
 
 }  // namespace
@@ -631,18 +865,25 @@ ModelReadResult readGltf(std::span<const char> bytes, const std::string& source)
         throw LoadError(source + ": larger than the 4 GB a glTF file can be");
     }
     tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(keepEncodedImage, nullptr);
     tinygltf::Model model;
     std::string error;
     std::string warning;
     const std::filesystem::path folder = std::filesystem::path(source).parent_path();
     const std::string baseDir = folder.empty() ? std::string(".") : folder.string();
     const bool binary = isGlb(bytes);
+    if (binary) {
+        checkGlbLayout(bytes, source);
+    }
     const bool ok =
         binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
                                              reinterpret_cast<const unsigned char*>(bytes.data()),
                                              static_cast<unsigned int>(bytes.size()), baseDir)
                : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
                                             static_cast<unsigned int>(bytes.size()), baseDir);
+    // Read before tinygltf's own checks fail on what an extension changes (a Draco mesh's
+    // accessors have no buffer views).
+    refuseRequiredExtensions(model, source);
     if (!ok) {
         // tinygltf's JSON errors carry the parser's position ("at line 3, column 7").
         throw LoadError(source + ": " + (binary ? "GLB: " : "JSON: ") +
@@ -654,6 +895,7 @@ ModelReadResult readGltf(std::span<const char> bytes, const std::string& source)
     if (!warning.empty()) {
         result.warnings.push_back(source + ": " + firstLine(warning));
     }
+    result.externalBytes = externalBytes(model);
     GltfFlattener(model, source, result).flatten();
     return result;
 }

@@ -12,11 +12,13 @@ namespace igstudio {
 
 // glTF 2.0, .gltf (JSON, buffers and images beside `source` or in data: URIs) or .glb, through
 // tinygltf. Every triangle primitive of the default scene (the first scene when none is named)
-// with its node's transform applied: positions, normals, TEXCOORD_0, COLOR_0, and the base
-// colour texture of the first primitive that has one (decoded); a primitive without texture or
-// vertex colours gets its base colour factor as vertex colour when that is not white. Throws
-// LoadError "SOURCE: JSON ...: ..." (tinygltf's parse position) or naming the object at fault
-// ("SOURCE: accessors[3]: ...").
+// with its node's transform applied, and the vertices of points primitives: positions,
+// normals, TEXCOORD_0, and COLOR_0 times the material's base colour factor (the factor alone
+// where there is no COLOR_0 and it is not white). Materials with a base colour texture make
+// the mesh's material ranges; their images are kept encoded, in result.textures (the model's
+// other images are dropped). Sparse accessors are read. Throws LoadError "SOURCE: JSON ...: ..."
+// (tinygltf's parse position), "SOURCE: GLB: ..." (a length that disagrees with the file),
+// "SOURCE: extensionsRequired: ..." or naming the object at fault ("SOURCE: accessors[3]: ...").
 [[nodiscard]] ModelReadResult readGltf(std::span<const char> bytes, const std::string& source);
 
 }  // namespace igstudio

@@ -109,6 +109,7 @@ ModelReadResult fromPly(PlyReadResult ply) {
     result.mesh = std::move(ply.mesh);
     result.binary = ply.header.format != PlyFormat::Ascii;
     result.faceCount = ply.faceCount;
+    result.droppedFaces = ply.droppedFaces;
     result.warnings = std::move(ply.warnings);
     result.plyHeader = std::move(ply.header);
     return result;

@@ -11,6 +11,7 @@
 
 #include "core/mesh.hpp"
 #include "core/ply/ply_header.hpp"
+#include "core/texture_sampler.hpp"
 
 namespace igstudio {
 
@@ -32,11 +33,13 @@ inline constexpr std::array<ModelSuffix, 6> kModelSuffixes = {{{".ply", ModelFor
 // The format a suffix (".OBJ", ".glb", in either case) names; nullopt for any other.
 [[nodiscard]] std::optional<ModelFormat> modelFormatOfSuffix(std::string_view suffix);
 
-// 8-bit RGBA pixels, rows from the top of the image down (a texture a glTF file carries).
-struct ModelImage {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint8_t> rgba;
+// A material's base colour image, not decoded: decoding waits until a frame shows it (and a
+// model's other images, normal or occlusion maps, are never kept).
+struct ModelTexture {
+    std::string origin;  // for messages and `info`: the image file, or "images[2]" of a glTF
+    std::optional<std::filesystem::path> file;  // an image file (an OBJ's map_Kd) ...
+    std::vector<std::uint8_t> encoded;          // ... or the image's bytes (PNG, JPEG)
+    TextureSampler sampler;  // the glTF sampler's; repeat where the format has none
 };
 
 // What any model file gives: the same Mesh as the PLY reader, and what came with it.
@@ -44,13 +47,22 @@ struct ModelReadResult {
     Mesh mesh;
     ModelFormat format = ModelFormat::Ply;
     bool binary = false;
+    // Bytes read from other files the model file names (a .gltf's buffers and images).
+    std::uint64_t externalBytes = 0;
     std::uint64_t faceCount = 0;  // faces in the file, before triangulation and dropping
+    // How many of those were dropped (a vertex out of range, fewer than 3 corners): every
+    // face kept gives at least one triangle, and only those reach the mesh.
+    std::uint64_t droppedFaces = 0;
     std::vector<std::string> warnings;
     std::optional<PlyHeader> plyHeader;  // PLY files only
     // The image for the textured modes the file names (an OBJ's map_Kd, relative to the .obj).
     std::optional<std::filesystem::path> textureFile;
-    // The base colour texture a glTF file carries, decoded.
-    std::optional<ModelImage> textureImage;
+    // The base colour textures of the materials (glTF, OBJ), named by the mesh's
+    // materialRanges; the first is the model's texture where the mesh has no ranges.
+    std::vector<ModelTexture> textures;
+    // The mesh's colours are only its materials' (glTF baseColorFactor, OBJ Kd) spread over
+    // the vertices: the file has no vertex colours.
+    bool materialColours = false;
 };
 
 [[nodiscard]] const char* modelFormatName(ModelFormat format);

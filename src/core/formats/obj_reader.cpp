@@ -147,17 +147,23 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
     ModelReadResult result;
     result.format = ModelFormat::Obj;
     const std::filesystem::path folder = materialFolder(source);
-    for (const tinyobj::material_t& material : data.materials) {
+    // Each material's image is a model texture (the first is also result.textureFile).
+    std::vector<int> textureOfMaterial(data.materials.size(), -1);
+    for (std::size_t m = 0; m < data.materials.size(); ++m) {
+        const tinyobj::material_t& material = data.materials[m];
         if (!material.diffuse_texname.empty()) {
             const std::filesystem::path image = folder / material.diffuse_texname;
             if (std::filesystem::exists(image)) {
-                result.textureFile = image;
+                if (!result.textureFile) {
+                    result.textureFile = image;
+                }
+                textureOfMaterial[m] = static_cast<int>(result.textures.size());
+                result.textures.push_back({image.string(), image, {}, {}});
             } else {
                 result.warnings.push_back(source + ": the texture " + image.string() +
                                           " (map_Kd of material '" + material.name +
                                           "') does not exist");
             }
-            break;
         }
     }
     const auto hasImage = [&](int material) {
@@ -219,6 +225,7 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
     std::uint64_t face = 0;
     std::vector<std::uint32_t> corners;
     std::vector<FannedPolygon> polygons;
+    std::vector<MaterialRange> ranges;
     for (const tinyobj::shape_t& shape : data.shapes) {
         std::size_t next = 0;
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f, ++face) {
@@ -302,6 +309,17 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
             for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
                 mesh.triangles.emplace_back(corners[0], corners[k], corners[k + 1]);
             }
+            // One range per run of faces whose materials have the same image.
+            const int texture = inRange(material, data.materials.size())
+                                    ? textureOfMaterial[static_cast<std::size_t>(material)]
+                                    : -1;
+            const auto added = static_cast<std::uint32_t>(corners.size() - 2);
+            if (!ranges.empty() && ranges.back().texture == texture) {
+                ranges.back().triangleCount += added;
+            } else {
+                ranges.push_back(
+                    {static_cast<std::uint32_t>(mesh.triangles.size()) - added, added, texture});
+            }
         }
     }
     triangulateConcavePolygons(mesh.positions, mesh.triangles, polygons);
@@ -335,7 +353,14 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
             mesh.colors.emplace_back(1.0F);
         }
     }
+    // Ranges only where some material has an image: the rest is one colour per vertex.
+    if (std::any_of(ranges.begin(), ranges.end(),
+                    [](const MaterialRange& range) { return range.texture >= 0; })) {
+        mesh.materialRanges = std::move(ranges);
+    }
+    result.materialColours = kdColors && !vertexColors;
     result.faceCount = face;
+    result.droppedFaces = outOfRange + degenerate;
     if (outOfRange > 0) {
         result.warnings.push_back(source + ": dropped " + std::to_string(outOfRange) +
                                   (outOfRange == 1 ? " face" : " faces") +

@@ -195,6 +195,7 @@ ModelReadResult readOff(std::span<const char> bytes, const std::string& source) 
             mesh.triangles.emplace_back(corners[0], corners[k], corners[k + 1]);
         }
     }
+    result.droppedFaces = outOfRange + degenerate;
     if (outOfRange > 0) {
         result.warnings.push_back(source + ": dropped " + std::to_string(outOfRange) +
                                   (outOfRange == 1 ? " face" : " faces") +

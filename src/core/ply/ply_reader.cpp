@@ -131,6 +131,7 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
     if (layout.faceElement != kNoIndex) {
         result.faceCount = header.elements[layout.faceElement].count;
     }
+    result.droppedFaces = dropped.outOfRange + dropped.degenerate;
     for (std::string warning : {dropped.outOfRangeWarning(sourceName, layout.vertexCount),
                                 dropped.degenerateWarning(sourceName)}) {
         if (!warning.empty()) {

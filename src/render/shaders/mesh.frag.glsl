@@ -3,7 +3,7 @@
 // a uniform branch per style made every style's frame 1.4-1.65x as long on llvmpipe: code
 // behind a branch not taken still costs much of its time there, and the linker keeps every
 // output that any branch reads (docs/performance.md).
-#ifdef SOLID
+#if defined(SOLID) || defined(TEXTURED_UNLIT)
 in vec4 vColour;
 #endif
 #ifdef CHESS
@@ -43,6 +43,11 @@ uniform vec3 uEdgeColour;
 #endif
 
 uniform int uSelectedTriangle;  // -1: none in this item
+// The first triangle of this draw: a mesh's material ranges are drawn one by one (see
+// Renderer::setMaterialTextures), and gl_PrimitiveID restarts at 0 in each.
+uniform int uFirstTriangle;
+
+int triangleId() { return gl_PrimitiveID + uFirstTriangle; }
 uniform bool uHighlighted;      // the selected object of an array
 
 out vec4 fragColour;
@@ -54,10 +59,10 @@ vec3 styleColour() {
 #if defined(SOLID)
     return vColour.rgb;
 #elif defined(CHESS)
-    return uChessColours[texelFetch(uChessClasses, gl_PrimitiveID).r & 1u];
+    return uChessColours[texelFetch(uChessClasses, triangleId()).r & 1u];
 #elif defined(FLAT_LIT)
     // Every input is constant over the triangle, so is the colour.
-    vec3 normal = uNormalMatrix * texelFetch(uFaceNormals, gl_PrimitiveID).xyz;
+    vec3 normal = uNormalMatrix * texelFetch(uFaceNormals, triangleId()).xyz;
     return shade(vFlatPosition, towardsViewer(normal), vFlatDiffuse);
 #elif defined(GOURAUD_LIT)
 #ifdef FRONT_ONLY
@@ -67,6 +72,10 @@ vec3 styleColour() {
 #endif
 #elif defined(PHONG_LIT)
     return shade(vPosition, towardsViewer(vNormal), vDiffuse);
+#elif defined(TEXTURED)
+    // The unlit texture times the vertex colours, where there are any (a glTF's COLOR_0 and
+    // base colour factor, an OBJ's Kd); white otherwise.
+    return vColour.rgb;
 #else
     return vec3(1.0);
 #endif
@@ -92,7 +101,7 @@ float edgeDistance(vec3 a, vec3 b, vec3 fragment) {
 // a pixel away. The triangles on both sides of an edge each draw their half, so the line is
 // one pixel wide in all, anti-aliased without blending.
 float edgeCoverage() {
-    uvec3 corners = texelFetch(uTriangleIndices, gl_PrimitiveID).xyz;
+    uvec3 corners = texelFetch(uTriangleIndices, triangleId()).xyz;
     vec3 a = windowCorner(corners.x);
     vec3 b = windowCorner(corners.y);
     vec3 c = windowCorner(corners.z);
@@ -105,7 +114,7 @@ float edgeCoverage() {
 
 void main() {
     vec3 colour;
-    if (gl_PrimitiveID == uSelectedTriangle) {
+    if (triangleId() == uSelectedTriangle) {
         colour = vec3(1.0, 1.0, 0.0);
     } else {
         colour = styleColour();

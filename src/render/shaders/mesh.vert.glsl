@@ -11,7 +11,7 @@ uniform mat3 uNormalMatrix;
 uniform bool uUseVertexColour;
 uniform vec3 uColour;
 
-#ifdef SOLID
+#if defined(SOLID) || defined(TEXTURED_UNLIT)
 out vec4 vColour;
 #endif
 #ifdef FLAT_LIT
@@ -41,6 +41,9 @@ void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
 #ifdef SOLID
     vColour = uUseVertexColour ? aColour : vec4(uColour, 1.0);
+#endif
+#ifdef TEXTURED_UNLIT
+    vColour = uUseVertexColour ? aColour : vec4(1.0);
 #endif
 #ifdef FLAT_LIT
     vFlatPosition = world.xyz;
