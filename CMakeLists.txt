@@ -18,14 +18,16 @@ option(IGSTUDIO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(IGSTUDIO_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies the sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The sanitizer and fuzz trees keep line tables only (-g1 after the build type's -g): the reports'
+# stacks still name each function, file and line, and the trees build faster.
 if(IGSTUDIO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(IGSTUDIO_FUZZ)
   # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -33,6 +35,14 @@ find_package(glm REQUIRED)
 find_package(GTest REQUIRED)
 include(CTest)
 include(GoogleTest)
+# `ctest -j` starts the tests of higher COST first. A fresh build has no timings of its own, so
+# each test folder says how heavy its tests are: the window's few long processes first, then
+# the command line's (each test starts igstudio), the renders, and the quick core and scene
+# tests last, to fill the gaps; no long test is left to start at the end alone.
+set(IGSTUDIO_TEST_COST_WINDOW 1000)
+set(IGSTUDIO_TEST_COST_COMMAND_LINE 100)
+set(IGSTUDIO_TEST_COST_RENDER 10)
+set(IGSTUDIO_TEST_COST_QUICK 1)
 # The real models and textures the tests read, inside the source tree (data/models/README.md).
 set(IGSTUDIO_DATA_MODELS_DIR ${PROJECT_SOURCE_DIR}/data/models)
 

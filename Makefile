@@ -40,9 +40,13 @@ run: build
 # Every test: each fuzz target for FUZZ_SECONDS; the whole suite under ASan + UBSan; then the
 # whole suite of the Release build: core, scene, render (off-screen EGL), the command line and
 # the window (under a virtual X server), whose CTest summary line ends the output.
-test: build sanitize-build
-	./scripts/fuzz.sh $(FUZZ_SECONDS) $(FUZZ_BUILD)
-	$(XVFB) env $(SANITIZER_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+# Each phase but the last says how long it took (docs/performance.md has the times).
+test: deps
+	@./scripts/timed.sh "the Release build" $(MAKE) --no-print-directory build
+	@./scripts/timed.sh "the sanitizer build" $(MAKE) --no-print-directory sanitize-build
+	@./scripts/timed.sh "fuzzing" ./scripts/fuzz.sh $(FUZZ_SECONDS) $(FUZZ_BUILD)
+	@./scripts/timed.sh "the sanitizer suite" $(XVFB) env $(SANITIZER_ENV) \
+		ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 	$(XVFB) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The libFuzzer targets alone (clang, ASan + UBSan), FUZZ_SECONDS each.

@@ -82,6 +82,11 @@ std::string describeInvalidMesh(const Mesh& mesh) {
             return "vertex " + std::to_string(v) + " was split from a vertex past the end";
         }
     }
+    for (std::size_t i = 0; i < mesh.lines.size(); ++i) {
+        if (mesh.lines[i].x >= count || mesh.lines[i].y >= count) {
+            return "line " + std::to_string(i) + " references a vertex past the end";
+        }
+    }
     std::uint64_t next = 0;
     for (std::size_t i = 0; i < mesh.materialRanges.size(); ++i) {
         if (mesh.materialRanges[i].firstTriangle != next) {

@@ -58,6 +58,9 @@ struct Mesh {
     // Empty (one texture for all), or runs that cover the triangles in order: the materials of
     // a glTF or OBJ file whose materials have different textures.
     std::vector<MaterialRange> materialRanges;
+    // Segments the file draws as lines (a glTF lines primitive), shown in every style beside
+    // the triangles; no part of the surface (edges, closedness and picking see triangles only).
+    std::vector<glm::uvec2> lines;
 
     [[nodiscard]] std::size_t vertexCount() const { return positions.size(); }
     [[nodiscard]] std::size_t triangleCount() const { return triangles.size(); }

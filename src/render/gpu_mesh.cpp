@@ -129,13 +129,23 @@ GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared)
         glVertexAttrib2f(kTexcoordAttribute, 0.0F, 0.0F);
     }
     triangleBuffer_ = uploadBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles);
+    if (!mesh.lines.empty()) {
+        fileLineCount_ = mesh.lines.size();
+        glGenVertexArrays(1, &fileLinesVao_);
+        glBindVertexArray(fileLinesVao_);
+        attribute(kPositionAttribute, positionBuffer_, 3);
+        if (hasColours_) {
+            attribute(kColourAttribute, colourBuffer_, 4);
+        }
+        fileLineBuffer_ = uploadBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.lines);
+    }
     glBindVertexArray(0);
 }
 
 GpuMesh::~GpuMesh() {
-    const GLuint buffers[] = {positionBuffer_,      normalBuffer_,      colourBuffer_,
-                              texcoordBuffer_,      triangleBuffer_,    edgeBuffer_,
-                              chessClasses_.buffer, faceNormals_.buffer};
+    const GLuint buffers[] = {positionBuffer_,      normalBuffer_,       colourBuffer_,
+                              texcoordBuffer_,      triangleBuffer_,     edgeBuffer_,
+                              chessClasses_.buffer, faceNormals_.buffer, fileLineBuffer_};
     glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
     const GLuint lineBuffers[] = {faceNormalLines_.origins, faceNormalLines_.directions,
                                   vertexNormalLines_.origins, vertexNormalLines_.directions};
@@ -143,8 +153,8 @@ GpuMesh::~GpuMesh() {
     const GLuint textures[] = {chessClasses_.texture, faceNormals_.texture, triangleIndexTexture_,
                                positionTexture_};
     glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
-    const GLuint arrays[] = {trianglesVao_, edgesVao_, faceNormalLines_.vao,
-                             vertexNormalLines_.vao};
+    const GLuint arrays[] = {trianglesVao_, edgesVao_, faceNormalLines_.vao, vertexNormalLines_.vao,
+                             fileLinesVao_};
     glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
 }
 
@@ -194,6 +204,14 @@ void GpuMesh::drawTriangleRange(const TriangleRange& range) const {
 void GpuMesh::drawPoints() const {
     glBindVertexArray(trianglesVao_);
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(vertexCount_));
+}
+
+void GpuMesh::drawFileLines() const {
+    if (fileLineCount_ == 0) {
+        return;
+    }
+    glBindVertexArray(fileLinesVao_);
+    glDrawElements(GL_LINES, static_cast<GLsizei>(fileLineCount_ * 2), GL_UNSIGNED_INT, nullptr);
 }
 
 void GpuMesh::drawEdges(const Mesh& mesh) {

@@ -57,6 +57,8 @@ class GpuMesh {
     void drawTriangleRange(const TriangleRange& range) const;
     void drawPoints() const;
     void drawEdges(const Mesh& mesh);
+    // The segments the file gives (Mesh::lines), uploaded with the mesh.
+    void drawFileLines() const;
     // The normals view's lines (core/normal_lines.hpp), face or vertex ones: built and uploaded
     // the first time each is drawn, then kept. Instanced GL_LINES, two vertices per normal (see
     // normal_line.vert).
@@ -74,6 +76,7 @@ class GpuMesh {
     [[nodiscard]] bool hasColours() const { return hasColours_; }
     [[nodiscard]] bool hasTexcoords() const { return hasTexcoords_; }
     [[nodiscard]] std::size_t triangleCount() const { return triangleCount_; }
+    [[nodiscard]] std::size_t fileLineCount() const { return fileLineCount_; }
     // Whether back faces may be culled; the first call waits for the closedness test.
     [[nodiscard]] bool cullsBackFaces();
     // The runs of kTrianglesPerChunk triangles with their boxes, for the pick pass.
@@ -97,6 +100,8 @@ class GpuMesh {
     unsigned texcoordBuffer_ = 0;
     unsigned triangleBuffer_ = 0;
     unsigned edgeBuffer_ = 0;
+    unsigned fileLinesVao_ = 0;
+    unsigned fileLineBuffer_ = 0;
     struct LineSet {
         unsigned vao = 0;
         unsigned origins = 0;
@@ -114,6 +119,7 @@ class GpuMesh {
     std::size_t vertexCount_ = 0;
     std::size_t triangleCount_ = 0;
     std::size_t edgeCount_ = 0;
+    std::size_t fileLineCount_ = 0;
     bool edgesBuilt_ = false;
     bool hasColours_ = false;
     bool hasTexcoords_ = false;

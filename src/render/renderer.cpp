@@ -489,10 +489,36 @@ struct Renderer::State {
         checkErrors(RenderPass::Axes);
     }
 
+    // The segments a model file gives (a glTF lines primitive): what the model is, so drawn
+    // with the fill or the lines layer, in the model's colours or the item's.
+    void drawFileLines(const Frame& frame, const glm::mat4& viewProjection) {
+        bool prepared = false;
+        for (const DrawItem& item : frame.items) {
+            GpuMesh& gpu = gpuMesh(item.mesh);
+            if (gpu.fileLineCount() == 0) {
+                continue;
+            }
+            if (!prepared) {
+                lineProgram.use();
+                lineProgram.set("uViewProjection", viewProjection);
+                prepared = true;
+            }
+            lineProgram.set("uModel", item.model);
+            lineProgram.set("uUseVertexColour", gpu.hasColours());
+            lineProgram.set("uColour", item.colour);
+            lineProgram.set("uRoundPoints", false);
+            gpu.drawFileLines();
+        }
+        checkErrors(RenderPass::Lines);
+    }
+
     void drawScene(const Frame& frame, const glm::mat4& viewProjection, int width, int height) {
         std::vector<bool> edgesDrawn;
         if (frame.layers.fill) {
             edgesDrawn = drawFill(frame, width, height);
+        }
+        if (frame.layers.fill || frame.layers.lines) {
+            drawFileLines(frame, viewProjection);
         }
         if (frame.layers.lines) {
             drawWire(frame, viewProjection, false, width, height, edgesDrawn);

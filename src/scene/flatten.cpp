@@ -47,6 +47,9 @@ Mesh flattenItems(const std::vector<DrawItem>& items) {
         for (const glm::uvec3& t : mesh.triangles) {
             flat.triangles.push_back(mirrored ? glm::uvec3(t.x, t.z, t.y) + base : t + base);
         }
+        for (const glm::uvec2& segment : mesh.lines) {
+            flat.lines.push_back(segment + glm::uvec2(base));
+        }
     }
     return flat;
 }

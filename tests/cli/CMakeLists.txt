@@ -8,7 +8,8 @@ target_compile_definitions(cli_tests PRIVATE IGSTUDIO_BINARY="$<TARGET_FILE:igst
                                              IGSTUDIO_VERSION="${PROJECT_VERSION}"
   IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
 add_dependencies(cli_tests igstudio)
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES COST ${IGSTUDIO_TEST_COST_COMMAND_LINE})
 
 add_test(NAME install_puts_the_desktop_files_in_place
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}

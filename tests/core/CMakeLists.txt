@@ -5,7 +5,7 @@ target_link_libraries(core_tests PRIVATE igstudio_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE
   IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}"
   IGSTUDIO_CORPUS="${PROJECT_SOURCE_DIR}/tests/corpus")
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST ${IGSTUDIO_TEST_COST_QUICK})
 # `igstudio info` is plain C++ on core: tested here so that core-only builds cover it too.
 target_link_libraries(core_tests PRIVATE igstudio_info)
 # Tests of big files use the benchmarks' generated meshes (plain C++ on core).

@@ -169,5 +169,31 @@ TEST_F(ExportRoundTrip, EveryObjectReadsBackAsWrittenInEveryFormat) {
     }
 }
 
+// Line segments (a glTF lines primitive) are kept by OBJ's `l` lines: beside triangles, and
+// alone over vertices no face uses.
+TEST_F(ExportRoundTrip, LinesReadBackFromAnObj) {
+    Mesh withLines = makeCube();
+    withLines.lines = {{0, 1}, {1, 6}, {7, 2}};
+    Mesh linesOnly = pointsOf(makeSphere(7, 4));
+    linesOnly.lines = {{0, 5}, {5, 9}, {3, 2}};
+    for (const Mesh& mesh : {withLines, linesOnly}) {
+        const std::filesystem::path file = dir_ / "lines.obj";
+        writeMeshFile(mesh, file, false);
+        const Mesh back = loadModel(file).mesh;
+        EXPECT_EQ(describeInvalidMesh(back), "");
+        EXPECT_EQ(sortedTriangles(back, false), sortedTriangles(mesh, false));
+        const auto segments = [](const Mesh& of) {
+            std::vector<std::array<Record, 2>> all;
+            for (const glm::uvec2& line : of.lines) {
+                all.push_back({recordOf(of, line.x, false), recordOf(of, line.y, false)});
+            }
+            std::sort(all.begin(), all.end());
+            return all;
+        };
+        ASSERT_EQ(back.lines.size(), mesh.lines.size());
+        EXPECT_EQ(segments(back), segments(mesh));
+    }
+}
+
 }  // namespace
 }  // namespace igstudio

@@ -10,6 +10,7 @@
 #include "../common/gltf_builder.hpp"
 #include "core/formats/model_reader.hpp"
 #include "core/load_error.hpp"
+#include "core/mesh.hpp"
 
 namespace igstudio {
 namespace {
@@ -230,6 +231,53 @@ TEST_F(GltfFiles, APointsPrimitiveIsAPointCloud) {
     EXPECT_EQ(result.mesh.triangleCount(), 0U);
     EXPECT_EQ(result.faceCount, 0U);
     EXPECT_TRUE(result.warnings.empty());
+}
+
+// LINES pairs the indices, LINE_STRIP joins neighbours, LINE_LOOP closes the strip; segments
+// past the vertices are dropped with a warning naming the primitive.
+TEST_F(GltfFiles, LinesPrimitivesGiveSegments) {
+    const auto linesOf = [&](int mode, const std::vector<std::uint16_t>& indices) {
+        GltfBuilder gltf;
+        const int positions = gltf.floats({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, "VEC3");
+        const int index = gltf.indices16(indices);
+        return loadModel(write(
+            "lines" + std::to_string(mode) + ".gltf",
+            gltf.gltf(R"("meshes":[{"primitives":[{"mode":)" + std::to_string(mode) +
+                      R"(,"indices":)" + std::to_string(index) + R"(,"attributes":{"POSITION":)" +
+                      std::to_string(positions) + "}}]}],")));
+    };
+    using Lines = std::vector<glm::uvec2>;
+    const ModelReadResult pairs = linesOf(1, {0, 1, 2, 3});
+    EXPECT_EQ(pairs.mesh.lines, (Lines{{0, 1}, {2, 3}}));
+    EXPECT_EQ(pairs.mesh.triangleCount(), 0U);
+    EXPECT_EQ(pairs.mesh.vertexCount(), 4U);
+    EXPECT_TRUE(pairs.warnings.empty());
+    EXPECT_EQ(linesOf(3, {0, 1, 2, 3}).mesh.lines, (Lines{{0, 1}, {1, 2}, {2, 3}}));
+    EXPECT_EQ(linesOf(2, {0, 1, 2, 3}).mesh.lines, (Lines{{0, 1}, {1, 2}, {2, 3}, {3, 0}}));
+    const ModelReadResult past = linesOf(1, {0, 1, 2, 9});
+    EXPECT_EQ(past.mesh.lines, (Lines{{0, 1}}));
+    ASSERT_EQ(past.warnings.size(), 1U);
+    EXPECT_NE(past.warnings[0].find("dropped 1 line referencing a vertex out of range; the "
+                                    "first is in meshes[0].primitives[0] with vertex index 9"),
+              std::string::npos)
+        << past.warnings[0];
+    EXPECT_EQ(describeInvalidMesh(past.mesh), "");
+}
+
+// Lines beside triangles, in two primitives: the second's segments are numbered after the
+// first's vertices.
+TEST_F(GltfFiles, LinesBesideTrianglesKeepTheirVertices) {
+    GltfBuilder gltf;
+    const int triangle = gltf.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int segment = gltf.floats({0, 0, 1, 1, 1, 1}, "VEC3");
+    const ModelReadResult result = loadModel(
+        write("mixed.gltf",
+              gltf.gltf(R"("meshes":[{"primitives":[{"attributes":{"POSITION":)" +
+                        std::to_string(triangle) + R"(}},{"mode":1,"attributes":{"POSITION":)" +
+                        std::to_string(segment) + "}}]}],")));
+    EXPECT_EQ(result.mesh.triangleCount(), 1U);
+    EXPECT_EQ(result.mesh.lines, (std::vector<glm::uvec2>{{3, 4}}));
+    EXPECT_EQ(describeInvalidMesh(result.mesh), "");
 }
 
 TEST_F(GltfFiles, TheBaseColourTexturesSamplerIsTaken) {

@@ -7,7 +7,7 @@ function(igstudio_gui_test name)
   target_compile_definitions(${name} PRIVATE
     IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW})
 endfunction()
 
 # window_features_test.cpp, mouse_camera_test.cpp, lighting_window_test.cpp,
@@ -35,18 +35,18 @@ igstudio_gui_test(fault_window_tests fault_window_test.cpp)
 # Inspect a pixel: Ctrl + right click, its line, the box and Escape; again at a pixel ratio of 2.
 igstudio_gui_test(inspect_window_tests inspect_window_test.cpp)
 add_test(NAME inspect_window_tests_hidpi COMMAND inspect_window_tests)
-set_tests_properties(inspect_window_tests_hidpi PROPERTIES TIMEOUT 300
+set_tests_properties(inspect_window_tests_hidpi PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW}
                      ENVIRONMENT "QT_SCALE_FACTOR=2")
 
 # HiDPI: the same window at a device pixel ratio of 2 (pixels, picking and the overlay).
 add_test(NAME window_features_tests_hidpi
          COMMAND window_features_tests pickingUsesDevicePixels helpOverlayAppearsWithHAndGoesWithASecondH
                  helpOverlayInTheWindowEqualsTheHeadlessOne)
-set_tests_properties(window_features_tests_hidpi PROPERTIES TIMEOUT 300
+set_tests_properties(window_features_tests_hidpi PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW}
                      ENVIRONMENT "QT_SCALE_FACTOR=2")
 
 # Mouse camera and picking, at the screen's pixel ratio and again at 2 (HiDPI).
 igstudio_gui_test(mouse_camera_tests mouse_camera_test.cpp)
 add_test(NAME mouse_camera_tests_hidpi COMMAND mouse_camera_tests)
-set_tests_properties(mouse_camera_tests_hidpi PROPERTIES TIMEOUT 300
+set_tests_properties(mouse_camera_tests_hidpi PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW}
                      ENVIRONMENT "QT_SCALE_FACTOR=2;IGSTUDIO_EXPECT_PIXEL_RATIO=2")

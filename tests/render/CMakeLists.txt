@@ -4,7 +4,8 @@ target_link_libraries(render_tests PRIVATE igstudio_render GTest::gtest_main)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(render_tests PRIVATE
   IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES COST ${IGSTUDIO_TEST_COST_RENDER})
 
 # The command line's pick lines (CLI.md), from the built program itself.
 add_test(NAME cli_render_pick_cube

@@ -76,6 +76,12 @@ int runExportCommand(const std::vector<std::string>& args) {
             viewer, options.events,
             [&picker](const Frame& frame, int x, int y) { return picker(frame, x, y); }, std::cout);
         const Mesh mesh = flattenItems(viewer.currentObjectItems());
+        if (!mesh.lines.empty() && exportSuffixOf(*options.output) != std::string(".obj")) {
+            std::cerr << "igstudio: warning: " << *options.output << ": the model's "
+                      << mesh.lines.size()
+                      << " line segments are not written (of the formats igstudio writes, only "
+                         ".obj holds lines)\n";
+        }
         writeMeshFile(mesh, *options.output, options.ascii);
         return 0;
     });

@@ -57,6 +57,9 @@ void printReport(const std::string& file, const ModelReadResult& result, double 
                result.droppedFaces == 0 ? std::string()
                                         : " (" + std::to_string(result.droppedFaces) + " dropped)");
     appendLine(out, "triangles: ", std::to_string(mesh.triangleCount()));
+    if (!mesh.lines.empty()) {
+        appendLine(out, "lines: ", std::to_string(mesh.lines.size()));
+    }
     const Bounds bounds = computeBounds(mesh);
     std::string box;
     for (const glm::vec3& corner : {bounds.min, bounds.max}) {

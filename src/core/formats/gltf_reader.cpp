@@ -56,6 +56,7 @@ class GltfFlattener {
         std::vector<glm::vec3> positions, normals;
         std::vector<glm::vec2> texcoords;
         std::vector<glm::vec4> colors;
+        std::vector<glm::uvec2> lines;
         std::vector<glm::uvec3> triangles;
         int texture = -1;  // in result_.textures
     };
@@ -492,8 +493,10 @@ class GltfFlattener {
                 where("meshes", static_cast<std::size_t>(meshIndex)) + "." + where("primitives", p);
             const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
             const bool points = mode == TINYGLTF_MODE_POINTS;
+            const bool lines = mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
+                               mode == TINYGLTF_MODE_LINE_STRIP;
             if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-                mode != TINYGLTF_MODE_TRIANGLE_FAN && !points) {
+                mode != TINYGLTF_MODE_TRIANGLE_FAN && !points && !lines) {
                 ++skippedPrimitives_;
                 continue;
             }
@@ -557,8 +560,10 @@ class GltfFlattener {
             }
             // A points primitive gives its vertices and no triangles: a model of points only
             // is a point cloud, drawn as a PLY one is; beside triangles they are the points
-            // layer's.
-            if (!points) {
+            // layer's. A lines primitive gives segments (Mesh::lines), drawn in every style.
+            if (lines) {
+                addLines(part, primitiveIndices(primitive, count), mode, name);
+            } else if (!points) {
                 addTriangles(part, primitiveIndices(primitive, count), mode, name);
             }
             if (transform != glm::mat4(1.0F)) {
@@ -658,6 +663,36 @@ class GltfFlattener {
                                                   : (indices.size() >= 3 ? indices.size() - 2 : 0);
     }
 
+    // LINES pairs its indices; LINE_STRIP joins each to the next, LINE_LOOP the last to the
+    // first as well. A segment past the vertices is dropped and counted as a triangle is.
+    void addLines(Part& part, const std::vector<std::uint32_t>& indices, int mode,
+                  const std::string& name) {
+        const std::size_t count = part.positions.size();
+        const auto add = [&](std::uint32_t a, std::uint32_t b) {
+            if (a >= count || b >= count) {
+                if (droppedLines_++ == 0) {
+                    firstDroppedLine_ = name;
+                    firstDroppedLineIndex_ = std::max(a, b);
+                    firstDroppedLineCount_ = count;
+                }
+                return;
+            }
+            part.lines.emplace_back(a, b);
+        };
+        if (mode == TINYGLTF_MODE_LINE) {
+            for (std::size_t i = 0; i + 1 < indices.size(); i += 2) {
+                add(indices[i], indices[i + 1]);
+            }
+            return;
+        }
+        for (std::size_t i = 0; i + 1 < indices.size(); ++i) {
+            add(indices[i], indices[i + 1]);
+        }
+        if (mode == TINYGLTF_MODE_LINE_LOOP && indices.size() > 2) {
+            add(indices.back(), indices.front());
+        }
+    }
+
     // One range per run of parts with the same texture; none when no part has one.
     std::vector<MaterialRange> materialRanges() const {
         std::vector<MaterialRange> ranges;
@@ -701,6 +736,7 @@ class GltfFlattener {
             mesh.texcoords = std::move(part.texcoords);
             mesh.colors = std::move(part.colors);
             mesh.triangles = std::move(part.triangles);
+            mesh.lines = std::move(part.lines);
             parts_.clear();
         }
         for (const Part& part : parts_) {
@@ -731,6 +767,9 @@ class GltfFlattener {
             for (const glm::uvec3& triangle : part.triangles) {
                 mesh.triangles.push_back(triangle + glm::uvec3(base));
             }
+            for (const glm::uvec2& line : part.lines) {
+                mesh.lines.push_back(line + glm::uvec2(base));
+            }
         }
         result_.faceCount = faces_;
         result_.droppedFaces = droppedTriangles_;
@@ -742,10 +781,17 @@ class GltfFlattener {
                                        std::to_string(firstDroppedIndex_) + " (it has " +
                                        std::to_string(firstDroppedCount_) + " vertices)");
         }
+        if (droppedLines_ > 0) {
+            result_.warnings.push_back(source_ + ": dropped " + std::to_string(droppedLines_) +
+                                       (droppedLines_ == 1 ? " line" : " lines") +
+                                       " referencing a vertex out of range; the first is in " +
+                                       firstDroppedLine_ + " with vertex index " +
+                                       std::to_string(firstDroppedLineIndex_) + " (it has " +
+                                       std::to_string(firstDroppedLineCount_) + " vertices)");
+        }
         if (skippedPrimitives_ > 0) {
             result_.warnings.push_back(source_ + ": skipped " + std::to_string(skippedPrimitives_) +
-                                       " primitives of lines (igstudio draws triangles and "
-                                       "points)");
+                                       " primitives of an unknown mode (glTF has 0-6)");
         }
     }
 
@@ -758,6 +804,10 @@ class GltfFlattener {
     std::string firstDropped_;
     std::uint32_t firstDroppedIndex_ = 0;
     std::size_t firstDroppedCount_ = 0;
+    std::uint64_t droppedLines_ = 0;
+    std::string firstDroppedLine_;
+    std::uint32_t firstDroppedLineIndex_ = 0;
+    std::size_t firstDroppedLineCount_ = 0;
     std::uint64_t skippedPrimitives_ = 0;
     bool vertexColours_ = false;       // some primitive has COLOR_0
     std::map<int, int> textureSlots_;  // glTF texture index to result_.textures index

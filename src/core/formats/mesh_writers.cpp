@@ -99,6 +99,15 @@ void writeObj(const Mesh& mesh, std::ostream& out) {
         line += '\n';
         out << line;
     }
+    for (const glm::uvec2& segment : mesh.lines) {
+        line.clear();
+        line.append("l ");
+        line += std::to_string(std::uint64_t{segment.x} + 1);
+        line += ' ';
+        line += std::to_string(std::uint64_t{segment.y} + 1);
+        line += '\n';
+        out << line;
+    }
 }
 
 void writeStl(const Mesh& mesh, std::ostream& out) {

@@ -333,6 +333,7 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
         if (firstVertex[p] != kNone) {
             continue;
         }
+        firstVertex[p] = static_cast<std::uint32_t>(mesh.positions.size());
         mesh.positions.emplace_back(attrib.vertices[3 * p], attrib.vertices[3 * p + 1],
                                     attrib.vertices[3 * p + 2]);
         if (withNormals) {
@@ -352,6 +353,32 @@ ModelReadResult readObj(std::span<const char> bytes, const std::string& source) 
         } else if (kdColors) {
             mesh.colors.emplace_back(1.0F);
         }
+    }
+    // `l` polylines, one segment per pair of neighbours, at their positions' first vertices.
+    std::uint64_t droppedLines = 0;
+    for (const tinyobj::shape_t& shape : data.shapes) {
+        std::size_t next = 0;
+        for (const int size : shape.lines.num_line_vertices) {
+            const auto count = static_cast<std::size_t>(std::max(size, 0));
+            for (std::size_t k = 0; k + 1 < count && next + k + 1 < shape.lines.indices.size();
+                 ++k) {
+                const int a = shape.lines.indices[next + k].vertex_index;
+                const int b = shape.lines.indices[next + k + 1].vertex_index;
+                if (!inRange(a, positionCount) || !inRange(b, positionCount)) {
+                    ++droppedLines;
+                    continue;
+                }
+                mesh.lines.emplace_back(firstVertex[static_cast<std::size_t>(a)],
+                                        firstVertex[static_cast<std::size_t>(b)]);
+            }
+            next += count;
+        }
+    }
+    if (droppedLines > 0) {
+        result.warnings.push_back(source + ": dropped " + std::to_string(droppedLines) +
+                                  (droppedLines == 1 ? " line segment" : " line segments") +
+                                  " referencing a vertex out of range (the file has " +
+                                  std::to_string(positionCount) + " vertices)");
     }
     // Ranges only where some material has an image: the rest is one colour per vertex.
     if (std::any_of(ranges.begin(), ranges.end(),
