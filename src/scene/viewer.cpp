@@ -3,23 +3,19 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
-#include <glm/ext/matrix_transform.hpp>
 #include <limits>
 #include <numbers>
 
-#include "core/mesh_cache.hpp"
 #include "core/normal_lines.hpp"
 #include "core/normals.hpp"
 #include "core/primitives.hpp"
 #include "core/solids.hpp"
 #include "core/stand_in.hpp"
-#include "scene/crane/crane.hpp"
+#include "scene/crane/shown_crane.hpp"
 #include "scene/default_model.hpp"
-#include "scene/dof_colours.hpp"
-#include "scene/framing.hpp"
 #include "scene/key_table.hpp"
-#include "scene/primitive_meshes.hpp"
+#include "scene/shown_array.hpp"
+#include "scene/shown_mesh.hpp"
 #include "scene/stand_ins.hpp"
 
 namespace igstudio {
@@ -30,45 +26,7 @@ constexpr double kOrbitStepDegrees = 5.0;
 constexpr double kDollyStep = 0.9;               // PgUp and one wheel notch: 10% closer
 constexpr double kDragDegreesPerHeight = 180.0;  // a drag over the full view height turns 180
 constexpr double kLightOrbitSpeed = 0.8;         // radians per second while animating
-// Array neighbours are this many bounding radii apart: 2 would let their bounding spheres
-// touch, and an oblique view foreshortens the gap, so 3 keeps them apart on screen.
-constexpr float kArraySpacing = 3.0F;
-constexpr double kTargetGlideSeconds = 0.5;  // the camera turning to a picked array object
-constexpr double kCraneEnvelopeFill = 0.94;
-constexpr double kCraneEnvelopeReach = 0.98;
-constexpr double kCranePoseFill = 0.86;
-// The normals and the frames' axes, as fractions of the diagonal of the box the camera frames:
-// long enough to read, short enough not to cover the model.
-constexpr float kNormalLengthFraction = 0.04F;
-// The crane's members are thin (its lattice's chords are 0.028 wide, its framed box's diagonal
-// about 5: the whole slewing envelope); a quarter of that length keeps its normals readable.
-constexpr float kCraneNormalLengthFraction = 0.01F;
-constexpr float kNodeAxesLengthFraction = 0.05F;
-
-const glm::vec3 kObjectColour(0.55F, 0.62F, 0.78F);
-
-// The crane's envelope of poses is a cylinder about the tower (slewing turns the jib all the
-// way round) that `box` holds: polygons around its top and bottom circles that contain them. The
-// framing is as tight as the cylinder and does not change as the crane moves.
-std::vector<glm::vec3> craneEnvelopePoints(const Bounds& box) {
-    constexpr int kSides = 64;
-    const double radius =
-        0.5 * static_cast<double>(box.max.x - box.min.x) / std::cos(std::numbers::pi / kSides);
-    const glm::dvec3 axis = glm::dvec3(box.min) * 0.5 + glm::dvec3(box.max) * 0.5;
-    std::vector<glm::vec3> points;
-    for (int side = 0; side < kSides; ++side) {
-        const double angle = 2.0 * std::numbers::pi * side / kSides;
-        const auto x = static_cast<float>(axis.x + radius * std::cos(angle));
-        const auto z = static_cast<float>(axis.z + radius * std::sin(angle));
-        points.emplace_back(x, box.min.y, z);
-        points.emplace_back(x, box.max.y, z);
-    }
-    return points;
-}
-
-}  // namespace
-
-namespace {
+constexpr double kTargetGlideSeconds = 0.5;      // the camera turning to a picked array object
 
 constexpr int kSolidSides = 32;
 constexpr int kMaxSphereVertices = 2'000'000;
@@ -81,25 +39,26 @@ std::shared_ptr<const Mesh> withNormals(Mesh mesh) {
 }  // namespace
 
 struct Viewer::Objects {
-    // Object i's mesh; the textured modes draw texturedMeshes[i] instead (the same mesh where
-    // no seam variant exists). Object 7 is the crane, drawn from its own parts.
-    std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> meshes{};
-    std::array<std::shared_ptr<const Mesh>, kObjectCount + 1> texturedMeshes{};
-    Crane crane{makePrimitiveMeshes()};
-    int solidSides = 0;  // the wedges of objects 3 to 5
+    ShownMesh tetrahedron{"tetrahedron", withNormals(makeTetrahedron())};
+    ShownMesh cube{"cube", withNormals(makeCube())};
+    // Made with their sides by setSolidSides.
+    ShownMesh cone{"cone", nullptr};
+    ShownMesh cylinder{"cylinder", nullptr};
+    ShownMesh sphere{"sphere", nullptr};
+    // A loaded model or a revolved profile (setLoadedModel); the trefoil knot until one is given.
+    ShownMesh loaded{"trefoil knot", withNormals(makeTrefoilKnot())};
+    ShownCrane crane;
+    ShownMesh board{"chess board", withNormals(makeChessBoard())};
+    // The object each key 1 to kObjectCount shows.
+    std::array<const ShownObject*, kObjectCount + 1> byKey{
+        nullptr, &tetrahedron, &cube, &cone, &cylinder, &sphere, &loaded, &crane, &board};
+    int solidSides = 0;  // the wedges of the cone, the cylinder and the sphere
     // Last, so that it goes first: its destructor waits for builds that read the meshes.
     StandIns standIns;
 };
 
 Viewer::Viewer() : objects_(std::make_unique<Objects>()) {
-    auto& meshes = objects_->meshes;
-    meshes[1] = withNormals(makeTetrahedron());
-    meshes[2] = withNormals(makeCube());
-    meshes[6] = withNormals(makeTrefoilKnot());
-    meshes[8] = withNormals(makeChessBoard());
-    objects_->texturedMeshes = meshes;
     setSolidSides(kSolidSides);
-    loadedName_ = "trefoil knot";
     refit();
 }
 
@@ -111,14 +70,13 @@ void Viewer::setSolidSides(int sides) {
     // Half as many rings as sides, but not a sphere of billions of vertices for --sides 100000.
     const int rings =
         std::clamp(sides / 2, 2, std::max(2, kMaxSphereVertices / std::max(sides, 1)));
-    auto& meshes = objects_->meshes;
-    auto& textured = objects_->texturedMeshes;
-    meshes[3] = textured[3] = withNormals(makeCone(sides));
-    meshes[4] = withNormals(makeCylinder(sides));
-    meshes[5] = withNormals(makeSphere(sides, rings));
-    textured[4] = withNormals(makeTexturedCylinder(sides));
-    textured[5] = withNormals(makeTexturedSphere(sides, rings));
-    if (object_ >= 3 && object_ <= 5) {
+    objects_->cone.setMeshes(withNormals(makeCone(sides)));
+    objects_->cylinder.setMeshes(withNormals(makeCylinder(sides)),
+                                 withNormals(makeTexturedCylinder(sides)));
+    objects_->sphere.setMeshes(withNormals(makeSphere(sides, rings)),
+                               withNormals(makeTexturedSphere(sides, rings)));
+    const ShownObject* shown = &selected();
+    if (shown == &objects_->cone || shown == &objects_->cylinder || shown == &objects_->sphere) {
         selection_.reset();
         reframe();
     }
@@ -126,12 +84,35 @@ void Viewer::setSolidSides(int sides) {
 
 Viewer::~Viewer() = default;
 
+const ShownObject& Viewer::selected() const {
+    return *objects_->byKey[static_cast<std::size_t>(object_)];
+}
+
+ShownArray Viewer::shown() const {
+    return ShownArray(selected(), arrayMode_ ? arraySize_ : 1);
+}
+
+Showing Viewer::showing() const {
+    return Showing{upAxisRotation(upAxis_), style_};
+}
+
+bool Viewer::showsLoadedModel() const {
+    return &selected() == &objects_->loaded;
+}
+
+bool Viewer::showsOpenedModel() const {
+    return showsLoadedModel() && openedModelLook_;
+}
+
+const std::string& Viewer::loadedModelName() const {
+    return objects_->loaded.name();
+}
+
 void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
                             std::shared_ptr<const Mesh> texturedMesh) {
-    objects_->texturedMeshes[6] = texturedMesh ? std::move(texturedMesh) : mesh;
-    objects_->meshes[6] = std::move(mesh);
-    loadedName_ = std::move(name);
-    if (object_ == 6) {
+    objects_->loaded.setMeshes(std::move(mesh), std::move(texturedMesh));
+    objects_->loaded.setName(std::move(name));
+    if (showsLoadedModel()) {
         selection_.reset();
         showPointsOfACloud();
         refit();
@@ -139,9 +120,9 @@ void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
 }
 
 void Viewer::useOpenedModelLook(bool hasTexture) {
-    const Look opened = openedModelLook(hasTexture && objects_->texturedMeshes[6] &&
-                                        objects_->texturedMeshes[6]->hasTexcoords());
-    if (object_ == 6) {
+    const std::shared_ptr<const Mesh>& textured = objects_->loaded.texturedMesh();
+    const Look opened = openedModelLook(hasTexture && textured && textured->hasTexcoords());
+    if (showsLoadedModel()) {
         if (!openedModelLook_) {
             setAsideLook_ = look();  // the built-in objects'
         }
@@ -180,27 +161,6 @@ void Viewer::showPointsOfACloud() {
     }
 }
 
-Bounds Viewer::framingBounds() const {
-    // The crane is framed by the box of all its poses, so animating it never moves the camera.
-    if (object_ != 7) {
-        return currentObjectBounds();
-    }
-    const Bounds envelope = objects_->crane.envelope();
-    if (envelope.empty) {
-        return envelope;
-    }
-    // The turn is a signed permutation of the axes, so the turned box's corners bound it exactly.
-    const glm::mat4 turn = upAxisRotation(upAxis_);
-    Bounds bounds;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::vec3 p((corner & 1) != 0 ? envelope.max.x : envelope.min.x,
-                          (corner & 2) != 0 ? envelope.max.y : envelope.min.y,
-                          (corner & 4) != 0 ? envelope.max.z : envelope.min.z);
-        bounds.extend(glm::vec3(turn * glm::vec4(p, 1.0F)));
-    }
-    return bounds;
-}
-
 void Viewer::setUpAxis(UpAxis axis) {
     if (axis == upAxis_) {
         return;
@@ -208,26 +168,6 @@ void Viewer::setUpAxis(UpAxis axis) {
     upAxis_ = axis;
     selection_.reset();
     refit();
-}
-
-float Viewer::arrayStep() const {
-    // From the framing bounds, so the crane's array keeps its spacing whatever its pose.
-    const Bounds bounds = framingBounds();
-    const float radius = bounds.radius();
-    return kArraySpacing * (radius > 0.0F ? radius : 1.0F);
-}
-
-glm::vec3 Viewer::arrayOffset(std::uint32_t object) const {
-    return arrayOffset(object, arrayStep());
-}
-
-glm::vec3 Viewer::arrayOffset(std::uint32_t object, float step) const {
-    const int rows = arrayMode_ ? arraySize_ : 1;
-    const auto row = static_cast<int>(object) / rows;
-    const auto column = static_cast<int>(object) % rows;
-    const float half = 0.5F * step * static_cast<float>(rows - 1);
-    // Row 0 at the top, as the array is read; the array lies in the XY plane.
-    return {static_cast<float>(column) * step - half, half - static_cast<float>(row) * step, 0.0F};
 }
 
 void Viewer::refit() {
@@ -238,111 +178,26 @@ void Viewer::refit() {
 
 void Viewer::reframe() {
     camera_.setAngles(homeYaw_, homePitch_);
-    Bounds bounds = framingBounds();
-    const bool array = arrayMode_ && arraySize_ > 1 && !bounds.empty;
-    if (array) {
-        const float span = arrayStep() * static_cast<float>(arraySize_ - 1);
-        bounds.min -= glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
-        bounds.max += glm::vec3(span * 0.5F, span * 0.5F, 0.0F);
-    }
+    const ShownArray shown = this->shown();
+    const Showing showing = this->showing();
+    const Bounds bounds = shown.framingBounds(showing);
     const glm::dvec3 centre = glm::dvec3(bounds.min) * 0.5 + glm::dvec3(bounds.max) * 0.5;
-    // The envelope's cylinder stands along the crane's own tower; it is turned with the crane.
-    const Bounds envelope = objects_->crane.envelope();
-    const glm::dmat4 turn(upAxisRotation(upAxis_));
-    // The copies at the array's corners: the outline of n x n translated copies is the outline
-    // of those four, so their points frame the whole array.
-    std::vector<glm::dvec3> offsets{glm::dvec3(0.0)};
-    if (array) {
-        const int last = arraySize_ - 1;
-        offsets.clear();
-        for (const int copy : {0, last, last * arraySize_, last * arraySize_ + last}) {
-            offsets.emplace_back(arrayOffset(static_cast<std::uint32_t>(copy)));
-        }
-    }
-    const std::vector<glm::vec3> envelopePoints = craneEnvelopePoints(envelope);
-    // Every vertex of every copy: a sphere fills the view as a sphere, not as the box around it.
-    const std::vector<DrawItem> items = currentObjectItems();
-    const PointVisitor vertices = [&](const std::function<void(const PointBatch&)>& visit) {
-        for (const glm::dvec3& offset : offsets) {
-            for (const DrawItem& item : items) {
-                if (item.mesh) {
-                    visit(PointBatch{item.mesh->positions, glm::dmat4(item.model), offset});
-                }
-            }
-        }
-    };
-    const PointVisitor envelopeCorners = [&](const std::function<void(const PointBatch&)>& visit) {
-        for (const glm::dvec3& offset : offsets) {
-            visit(PointBatch{envelopePoints, turn, offset});
-        }
-    };
-    const PointVisitor& points = object_ == 7 ? envelopeCorners : vertices;
+    const std::array<glm::dvec3, 1> atOrigin{glm::dvec3(0.0)};
     const double aspect =
         static_cast<double>(viewportWidth_) / static_cast<double>(viewportHeight_);
-    const ViewAxes axes = camera_.axes();
-    // The crane's envelope is much wider than any one pose, so it is framed to reach nearly to
-    // the border (it cannot be cut while it moves) and then moved back only as far as keeps the
-    // pose itself within the usual fill.
-    std::optional<Framed> framed = frameFor(
-        points, centre, axes, aspect,
-        object_ == 7 ? FramingGoal{kCraneEnvelopeFill, kCraneEnvelopeReach} : FramingGoal{});
-    if (framed && object_ == 7) {
-        for (int step = 0; step < 8; ++step) {
-            const double fill = framedFill(vertices, *framed, axes, aspect);
-            if (!(fill > kCranePoseFill)) {
-                break;
-            }
-            framed->distance *= fill / kCranePoseFill;
-        }
-    }
+    const std::optional<Framed> framed =
+        shown.frame(showing, FramingRequest{atOrigin, centre, camera_.axes(), aspect});
     camera_.frame(bounds, framed ? framed->distance : 0.0,
                   framed ? std::optional<glm::dvec3>(framed->target) : std::nullopt);
     atHome_ = true;
 }
 
 std::vector<DrawItem> Viewer::currentObjectItems() const {
-    const glm::mat4 turn = upAxisRotation(upAxis_);
-    std::vector<DrawItem> items;
-    if (object_ == 7) {
-        objects_->crane.appendDrawItems(items);
-        for (DrawItem& part : items) {
-            part.litInOwnColour = true;
-            part.model = turn * part.model;
-        }
-        return items;
-    }
-    DrawItem item;
-    item.model = turn;
-    const auto index = static_cast<std::size_t>(object_);
-    item.mesh = isTextured(style_) ? objects_->texturedMeshes[index] : objects_->meshes[index];
-    item.colour = kObjectColour;
-    items.push_back(item);
-    return items;
+    return selected().items(showing());
 }
 
 const Crane& Viewer::crane() const {
-    return objects_->crane;
-}
-
-Bounds Viewer::currentObjectBounds() const {
-    Bounds bounds;
-    for (const DrawItem& item : currentObjectItems()) {
-        if (!item.mesh) {
-            continue;
-        }
-        // From the mesh's cache: a frame asks for these bounds once per copy of an array.
-        const Bounds local = item.mesh->derived().bounds(*item.mesh);
-        if (local.empty) {
-            continue;
-        }
-        for (int corner = 0; corner < 8; ++corner) {
-            const glm::vec3 p((corner & 1) != 0 ? local.max.x : local.min.x,
-                              (corner & 2) != 0 ? local.max.y : local.min.y,
-                              (corner & 4) != 0 ? local.max.z : local.min.z);
-            bounds.extend(glm::vec3(item.model * glm::vec4(p, 1.0F)));
-        }
-    }
-    return bounds;
+    return objects_->crane.crane();
 }
 
 std::size_t Viewer::currentVertexCount() const {
@@ -375,12 +230,7 @@ bool Viewer::currentObjectHasColours() const {
 }
 
 std::string Viewer::objectName() const {
-    static constexpr std::array<const char*, kObjectCount + 1> kNames = {
-        "", "tetrahedron", "cube", "cone", "cylinder", "sphere", "", "crane", "chess board"};
-    if (object_ == 6) {
-        return loadedName_;
-    }
-    return kNames[static_cast<std::size_t>(object_)];
+    return selected().name();
 }
 
 bool Viewer::pressKey(std::string_view keyName) {
@@ -530,40 +380,40 @@ void Viewer::apply(Action action) {
             frames_ = !frames_;
             break;
         case Action::Dof1Up:
-            objects_->crane.dof(0).stepUp();
+            objects_->crane.crane().dof(0).stepUp();
             break;
         case Action::Dof1Down:
-            objects_->crane.dof(0).stepDown();
+            objects_->crane.crane().dof(0).stepDown();
             break;
         case Action::Dof2Up:
-            objects_->crane.dof(1).stepUp();
+            objects_->crane.crane().dof(1).stepUp();
             break;
         case Action::Dof2Down:
-            objects_->crane.dof(1).stepDown();
+            objects_->crane.crane().dof(1).stepDown();
             break;
         case Action::Dof3Up:
-            objects_->crane.dof(2).stepUp();
+            objects_->crane.crane().dof(2).stepUp();
             break;
         case Action::Dof3Down:
-            objects_->crane.dof(2).stepDown();
+            objects_->crane.crane().dof(2).stepDown();
             break;
         case Action::Dof1Faster:
-            objects_->crane.dof(0).speedUp();
+            objects_->crane.crane().dof(0).speedUp();
             break;
         case Action::Dof1Slower:
-            objects_->crane.dof(0).speedDown();
+            objects_->crane.crane().dof(0).speedDown();
             break;
         case Action::Dof2Faster:
-            objects_->crane.dof(1).speedUp();
+            objects_->crane.crane().dof(1).speedUp();
             break;
         case Action::Dof2Slower:
-            objects_->crane.dof(1).speedDown();
+            objects_->crane.crane().dof(1).speedDown();
             break;
         case Action::Dof3Faster:
-            objects_->crane.dof(2).speedUp();
+            objects_->crane.crane().dof(2).speedUp();
             break;
         case Action::Dof3Slower:
-            objects_->crane.dof(2).speedDown();
+            objects_->crane.crane().dof(2).speedDown();
             break;
         case Action::HideInspection:
             inspected_.reset();
@@ -601,7 +451,7 @@ void Viewer::advanceTime(double seconds) {
     camera_.advance(seconds);
     if (animating_) {
         lightAngle_ = std::fmod(lightAngle_ + kLightOrbitSpeed * seconds, 2.0 * std::numbers::pi);
-        objects_->crane.advance(seconds);
+        objects_->crane.crane().advance(seconds);
     }
 }
 
@@ -615,11 +465,9 @@ void Viewer::applyPick(const std::optional<PickHit>& hit, const Frame& pickedFra
     const DrawItem& item = pickedFrame.items[hit->item];
     inspected_.reset();
     selection_ = Selection{item.pickObject, item.firstTriangle + hit->triangle};
-    if (arrayMode_ && arraySize_ > 1) {
-        // Orbit around the picked object from now on (P5.5).
-        const Bounds bounds = framingBounds();
-        const glm::vec3 centre = bounds.empty ? glm::vec3(0.0F) : bounds.center();
-        camera_.glideTargetTo(centre + arrayOffset(item.pickObject), kTargetGlideSeconds);
+    // In an array, orbit around the picked object from now on (P5.5).
+    if (const std::optional<glm::vec3> centre = shown().pickedCentre(showing(), item.pickObject)) {
+        camera_.glideTargetTo(*centre, kTargetGlideSeconds);
         atHome_ = false;
     }
 }
@@ -637,11 +485,11 @@ std::optional<InspectedPixel> Viewer::inspectedPixel() const {
 }
 
 void Viewer::setDofValue(int index, double value) {
-    objects_->crane.dof(index).setValue(value);
+    objects_->crane.crane().dof(index).setValue(value);
 }
 
 void Viewer::setDofSpeed(int index, double speed) {
-    objects_->crane.dof(index).setSpeed(speed);
+    objects_->crane.crane().dof(index).setSpeed(speed);
 }
 
 void Viewer::turnCamera(double yawDegrees) {
@@ -683,21 +531,6 @@ std::size_t Viewer::normalLineStride() const {
     return stride;
 }
 
-void Viewer::appendNodeAxes(const glm::mat4& place, std::vector<NodeAxes>& out) const {
-    if (object_ != 7) {
-        // A single mesh is one node: its frame is the model's origin and axes.
-        out.push_back(NodeAxes{place * upAxisRotation(upAxis_), std::nullopt});
-        return;
-    }
-    std::vector<NodeFrame> frames;
-    objects_->crane.appendNodeFrames(frames, place * upAxisRotation(upAxis_));
-    for (const NodeFrame& frame : frames) {
-        out.push_back(NodeAxes{frame.world, frame.dof
-                                                ? std::optional<glm::vec3>(dofColour(*frame.dof))
-                                                : std::nullopt});
-    }
-}
-
 Frame Viewer::buildFrame() const {
     Frame frame;
     const float aspect =
@@ -715,8 +548,9 @@ Frame Viewer::buildFrame() const {
     frame.normals = normals_;
     frame.pickBuffer = pickBuffer_;
 
-    std::vector<DrawItem> objectItems = currentObjectItems();
-    const Bounds bounds = currentObjectBounds();
+    const Showing showing = this->showing();
+    // The current pose of one copy, which the lights and the axes are sized to.
+    const Bounds bounds = boundsOfItems(currentObjectItems());
     const float radius = bounds.radius() > 0.0F ? bounds.radius() : 1.0F;
     // Long enough to stick out of the object wherever it sits.
     const glm::vec3 reach =
@@ -729,40 +563,23 @@ Frame Viewer::buildFrame() const {
                                            static_cast<float>(lightAngle_));
     frame.lights[1].enabled = lightOn_[1];
     frame.material = materials()[static_cast<std::size_t>(material_)];
-    // From the framed box, so that the crane's lines keep their length whatever its pose.
-    const Bounds framed = framingBounds();
-    const float diagonal = framed.empty ? 2.0F : 2.0F * std::max(framed.radius(), 1e-6F);
-    frame.normalLength =
-        (object_ == 7 ? kCraneNormalLengthFraction : kNormalLengthFraction) * diagonal;
-    frame.nodeAxesLength = kNodeAxesLengthFraction * diagonal;
 
-    const int rows = arrayMode_ ? arraySize_ : 1;
-    const auto objectCount = static_cast<std::uint32_t>(rows * rows);
-    const std::vector<std::size_t> targets = standInTargets(objectItems);
-    for (std::size_t i = 0; i < objectItems.size(); ++i) {
-        if (targets[i] != 0) {
-            StandIns::Built built = StandIns::ready(objectItems[i].mesh, targets[i]);
-            objectItems[i].standIn = std::move(built.mesh);
-            objectItems[i].standInCullsBackFaces = built.cullsBackFaces;
+    const ShownArray shown = this->shown();
+    frame.normalLength = shown.normalLength(showing);
+    frame.nodeAxesLength = shown.nodeAxesLength(showing);
+    frame.items = shown.items(showing);
+    const std::vector<StandIns::Wanted> wanted = wantedStandIns(frame.items);
+    for (const StandIns::Wanted& one : wanted) {
+        const StandIns::Built built = StandIns::ready(one.mesh, one.target);
+        for (DrawItem& item : frame.items) {
+            if (item.mesh == one.mesh) {
+                item.standIn = built.mesh;
+                item.standInCullsBackFaces = built.cullsBackFaces;
+            }
         }
     }
-    const float step = arrayStep();
-    for (std::uint32_t objectIndex = 0; objectIndex < objectCount; ++objectIndex) {
-        const glm::mat4 place = glm::translate(glm::mat4(1.0F), arrayOffset(objectIndex, step));
-        if (frames_) {
-            appendNodeAxes(place, frame.nodeAxes);
-        }
-        std::uint32_t firstTriangle = 0;
-        for (DrawItem item : objectItems) {
-            if (!item.mesh) {
-                continue;
-            }
-            item.model = place * item.model;
-            item.pickObject = objectIndex;
-            item.firstTriangle = firstTriangle;
-            firstTriangle += static_cast<std::uint32_t>(item.mesh->triangleCount());
-            frame.items.push_back(std::move(item));
-        }
+    if (frames_) {
+        shown.appendNodeAxes(showing, glm::mat4(1.0F), frame.nodeAxes);
     }
     frame.inspectionBox =
         inspected_ && samePicture(frame, inspectedFrame_) && inspectedWidth_ == viewportWidth_ &&
@@ -770,35 +587,28 @@ Frame Viewer::buildFrame() const {
     return frame;
 }
 
-std::vector<std::size_t> Viewer::standInTargets(const std::vector<DrawItem>& items) const {
-    const std::size_t copies = arrayMode_ ? static_cast<std::size_t>(arraySize_ * arraySize_) : 1;
+std::vector<StandIns::Wanted> Viewer::wantedStandIns(const std::vector<DrawItem>& frameItems) {
+    // The whole frame's triangles decide (core/stand_in.hpp): an array wants smaller stand-ins.
     std::size_t total = 0;
-    for (const DrawItem& item : items) {
+    for (const DrawItem& item : frameItems) {
         total += item.mesh ? item.mesh->triangleCount() : 0;
     }
-    total *= copies;
-    std::vector<std::size_t> targets;
-    targets.reserve(items.size());
-    for (const DrawItem& item : items) {
-        targets.push_back(item.mesh ? standInTarget(item.mesh->triangleCount(), total) : 0);
-    }
-    return targets;
-}
-
-std::vector<StandIns::Wanted> Viewer::wantedStandIns() const {
-    const std::vector<DrawItem> items = currentObjectItems();
-    const std::vector<std::size_t> targets = standInTargets(items);
     std::vector<StandIns::Wanted> wanted;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-        if (targets[i] != 0) {
-            wanted.push_back(StandIns::Wanted{items[i].mesh, targets[i]});
+    for (const DrawItem& item : frameItems) {
+        if (!item.mesh || std::any_of(wanted.begin(), wanted.end(),
+                                      [&item](const auto& one) { return one.mesh == item.mesh; })) {
+            continue;
+        }
+        if (const std::size_t target = standInTarget(item.mesh->triangleCount(), total);
+            target != 0) {
+            wanted.push_back(StandIns::Wanted{item.mesh, target});
         }
     }
     return wanted;
 }
 
 void Viewer::requestStandIns() {
-    objects_->standIns.want(wantedStandIns());
+    objects_->standIns.want(wantedStandIns(shown().items(showing())));
 }
 
 void Viewer::waitForStandIns() const {
@@ -807,7 +617,7 @@ void Viewer::waitForStandIns() const {
 
 double Viewer::standInBuildSeconds() const {
     double seconds = 0.0;
-    for (const StandIns::Wanted& one : wantedStandIns()) {
+    for (const StandIns::Wanted& one : wantedStandIns(shown().items(showing()))) {
         seconds = std::max(seconds, objects_->standIns.buildingSeconds(one.mesh, one.target));
     }
     return seconds;

@@ -19,6 +19,9 @@
 namespace igstudio {
 
 class Crane;
+class ShownArray;
+class ShownObject;
+struct Showing;
 
 // What the pick pass found under a pixel: which draw item of the frame and which of its triangles.
 struct PickHit {
@@ -59,7 +62,7 @@ class Viewer {
     // keys last left it. Does not show object 6 (ShowLoadedModel does).
     void useOpenedModelLook(bool hasTexture);
     // Whether the current object is a model opened from a file, in its own look.
-    [[nodiscard]] bool showsOpenedModel() const { return object_ == 6 && openedModelLook_; }
+    [[nodiscard]] bool showsOpenedModel() const;
 
     // Objects 3, 4 and 5 (cone, cylinder, sphere) with `sides` wedges, the sphere with half as
     // many rings: they are solids of revolution like a revolved profile, so --sides applies.
@@ -144,7 +147,7 @@ class Viewer {
     [[nodiscard]] double clock() const { return clock_; }
     [[nodiscard]] int viewportWidth() const { return viewportWidth_; }
     [[nodiscard]] int viewportHeight() const { return viewportHeight_; }
-    [[nodiscard]] const std::string& loadedModelName() const { return loadedName_; }
+    [[nodiscard]] const std::string& loadedModelName() const;
     // Vertex and triangle counts of the current object (all its parts, one copy).
     [[nodiscard]] std::size_t currentVertexCount() const;
     [[nodiscard]] std::size_t currentTriangleCount() const;
@@ -172,24 +175,18 @@ class Viewer {
     void refit();
     // Frames the current object from the angles it was shown at (Home, a new view size).
     void reframe();
-    [[nodiscard]] Bounds currentObjectBounds() const;
-    // What the camera frames for one copy of the current object.
-    [[nodiscard]] Bounds framingBounds() const;
-    // Distance between neighbours of the n x n array, and where copy `object` sits.
-    [[nodiscard]] float arrayStep() const;
-    [[nodiscard]] glm::vec3 arrayOffset(std::uint32_t object) const;
-    [[nodiscard]] glm::vec3 arrayOffset(std::uint32_t object, float step) const;
-    // The frames view's axes of copy `place` of the current object.
-    void appendNodeAxes(const glm::mat4& place, std::vector<NodeAxes>& out) const;
-    // The stand-in size of each of `items` (the current object's), 0 where it wants none: the
-    // whole array's triangles decide (core/stand_in.hpp).
-    [[nodiscard]] std::vector<std::size_t> standInTargets(const std::vector<DrawItem>& items) const;
-    // The current object's meshes that want a stand-in, with its size.
-    [[nodiscard]] std::vector<StandIns::Wanted> wantedStandIns() const;
+    // The object the last number key chose, and what the view shows of it: the n x n array of
+    // it, of one copy when the array is off.
+    [[nodiscard]] const ShownObject& selected() const;
+    [[nodiscard]] ShownArray shown() const;
+    [[nodiscard]] Showing showing() const;
+    [[nodiscard]] bool showsLoadedModel() const;
+    // The meshes of `frameItems` that want a stand-in, each once, with its size.
+    [[nodiscard]] static std::vector<StandIns::Wanted> wantedStandIns(
+        const std::vector<DrawItem>& frameItems);
 
     std::unique_ptr<Objects> objects_;
-    std::string loadedName_;
-    int object_ = 1;
+    int object_ = 1;  // the number key that chose the object shown, 1 to kObjectCount
     Layers layers_;
     FillStyle style_ = kSeedLook.style;
     bool axes_ = true;
