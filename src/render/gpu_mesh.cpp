@@ -95,7 +95,8 @@ void bindBufferTexture(unsigned texture, int unit) {
 
 }  // namespace
 
-GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared)
+GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared,
+                 BeforeClosednessTest beforeClosednessTest)
     : vertexCount_(shared->positions.size()),
       triangleCount_(shared->triangles.size()),
       hasColours_(shared->hasColors()),
@@ -103,9 +104,14 @@ GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared)
     if (shared->triangles.empty()) {
         culling_ = false;
     } else {
-        cullingTest_ = BackgroundTask<bool>([shared](const std::stop_token& stop) {
-            return shared->derived().closedAndFacingOutward(*shared, stop);
-        });
+        cullingTest_ =
+            BackgroundTask<bool>([shared, beforeClosednessTest = std::move(beforeClosednessTest)](
+                                     const std::stop_token& stop) {
+                if (beforeClosednessTest) {
+                    beforeClosednessTest(stop);
+                }
+                return shared->derived().closedAndFacingOutward(*shared, stop);
+            });
     }
     const Mesh& mesh = *shared;
     glGenVertexArrays(1, &trianglesVao_);

@@ -2,8 +2,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <vector>
 
 #include "core/background_task.hpp"
@@ -45,8 +47,13 @@ class GpuMesh {
     // The pick pass's runs of triangles (core/mesh_cache.hpp says why this many).
     static constexpr std::uint32_t kTrianglesPerChunk = kTrianglesPerPickChunk;
 
+    // Called on the closedness test's thread before it starts, with its stop token: a test holds
+    // the closedness test there to drop the mesh while it runs.
+    using BeforeClosednessTest = std::function<void(const std::stop_token&)>;
+
     // Uploads `mesh`; the closedness test keeps a reference to it while it runs.
-    explicit GpuMesh(const std::shared_ptr<const Mesh>& mesh);
+    explicit GpuMesh(const std::shared_ptr<const Mesh>& mesh,
+                     BeforeClosednessTest beforeClosednessTest = {});
     ~GpuMesh();
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;

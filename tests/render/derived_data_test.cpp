@@ -4,8 +4,12 @@
 // arrives.
 #include <gtest/gtest.h>
 
+#include <condition_variable>
 #include <iostream>
+#include <latch>
 #include <memory>
+#include <mutex>
+#include <stop_token>
 
 #include "core/solids.hpp"
 #include "render_fixture.hpp"
@@ -119,11 +123,25 @@ TEST_F(DerivedData, AMeshUploadedAheadIsDrawnAsOneUploadedByItsFrame) {
 }
 
 TEST_F(DerivedData, AMeshDroppedWhileItsClosednessTestRunsStopsIt) {
-    // Big enough that its test is still running when the upload is over.
-    const auto big = std::make_shared<const Mesh>(makeSphere(700, 350));
-    { const GpuMesh gpu(big); }
-    // The stopped test gave its reference to the mesh back.
-    EXPECT_EQ(big.use_count(), 1);
+    const auto mesh = std::make_shared<const Mesh>(makeSphere(40, 20));
+    std::latch started(1);
+    auto gpu = std::make_unique<GpuMesh>(mesh, [&started](const std::stop_token& stop) {
+        started.count_down();
+        // Held here until the GpuMesh is dropped and asks its closedness test to stop.
+        std::mutex mutex;
+        std::condition_variable_any never;
+        std::unique_lock lock(mutex);
+        never.wait(lock, stop, [] { return false; });
+    });
+    started.wait();
+    gpu.reset();
+    // The stopped test kept no answer (one run to its end would have: the sphere is closed),
+    // and gave its reference to the mesh back.
+    EXPECT_FALSE(mesh->derived().knownClosedAndFacingOutward().has_value());
+    EXPECT_EQ(mesh.use_count(), 1);
+    // Asked again, it is computed anew, to the end.
+    EXPECT_EQ(mesh->derived().closedAndFacingOutward(*mesh, std::stop_token()),
+              std::optional<bool>(true));
 }
 
 }  // namespace
