@@ -24,26 +24,8 @@ PlyReadResult load(const std::string& text) {
 // Four vertices and the given faces, each face a list of `indexType` indices.
 std::string withFaces(PlyFormat format, const std::vector<std::vector<double>>& faces,
                       PlyScalarType indexType = PlyScalarType::Int32) {
-    TestPly ply(format);
-    ply.line("element vertex 4")
-        .line("property float x")
-        .line("property float y")
-        .line("property float z")
-        .line("element face " + std::to_string(faces.size()))
-        .line("property list uchar " + scalarTypeName(indexType) + " vertex_indices")
-        .endHeader();
-    for (int i = 0; i < 4; ++i) {
-        ply.value(PlyScalarType::Float32, i).value(PlyScalarType::Float32, 0);
-        ply.value(PlyScalarType::Float32, 0).endLine();
-    }
-    for (const std::vector<double>& face : faces) {
-        ply.value(PlyScalarType::UInt8, static_cast<double>(face.size()));
-        for (double index : face) {
-            ply.value(indexType, index);
-        }
-        ply.endLine();
-    }
-    return ply.str();
+    return test::verticesAndLists(format, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, "face",
+                                  faces, PlyScalarType::UInt8, indexType);
 }
 
 TEST(PlyFaces, OutOfRangeFacesAreDroppedWithOneWarning) {

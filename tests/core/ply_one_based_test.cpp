@@ -10,14 +10,13 @@ namespace igstudio {
 namespace {
 
 using test::kAllFormats;
-using test::TestPly;
 
 // A 3 x 3 grid of vertices with its faces as quads or as triangles, every index plus `base`.
 std::string grid(PlyFormat format, int base, bool quads, PlyScalarType indexType) {
-    std::vector<std::vector<int>> faces;
+    std::vector<std::vector<double>> faces;
     for (int row = 0; row < 2; ++row) {
         for (int column = 0; column < 2; ++column) {
-            const int a = row * 3 + column;
+            const double a = row * 3 + column + base;
             if (quads) {
                 faces.push_back({a, a + 1, a + 4, a + 3});
             } else {
@@ -26,33 +25,15 @@ std::string grid(PlyFormat format, int base, bool quads, PlyScalarType indexType
             }
         }
     }
-    TestPly ply(format);
-    ply.line("element vertex 9")
-        .line("property float x")
-        .line("property float y")
-        .line("property float z")
-        .line("element face " + std::to_string(faces.size()))
-        .line("property list uchar " + scalarTypeName(indexType) + " vertex_indices")
-        .endHeader();
+    std::vector<glm::vec3> vertices;
     for (int i = 0; i < 9; ++i) {
-        ply.value(PlyScalarType::Float32, i % 3).value(PlyScalarType::Float32, i / 3);
-        ply.value(PlyScalarType::Float32, 0.5 * i).endLine();
+        vertices.emplace_back(i % 3, i / 3, 0.5F * static_cast<float>(i));
     }
-    for (const std::vector<int>& face : faces) {
-        ply.value(PlyScalarType::UInt8, static_cast<double>(face.size()));
-        for (int index : face) {
-            ply.value(indexType, index + base);
-        }
-        ply.endLine();
-    }
-    return ply.str();
+    return test::verticesAndLists(format, vertices, "face", faces, PlyScalarType::UInt8, indexType);
 }
 
 PlyReadResult load(const std::string& text, unsigned threads = 1) {
-    PlyReadOptions options;
-    options.threads = threads;
-    options.minBytesPerThread = 1;
-    return readPlyFromMemory({text.data(), text.size()}, "grid.ply", options);
+    return test::readSplitPly(text, "grid.ply", threads);
 }
 
 TEST(PlyOneBased, AFileCountingFromOneIsReadAsItsZeroBasedTwinWithOneWarning) {

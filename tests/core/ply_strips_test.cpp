@@ -13,46 +13,21 @@ namespace igstudio {
 namespace {
 
 using test::kAllFormats;
-using test::TestPly;
 
-// Six vertices and one strip list of `indices`, counted by `countType`, of `indexType` items.
+// Six vertices and the strip `lists`, counted by `countType`, of `indexType` items.
 std::string withStrips(PlyFormat format, const std::vector<std::vector<double>>& lists,
                        PlyScalarType countType, PlyScalarType indexType,
                        const std::string& extraProperty = "") {
-    TestPly ply(format);
-    ply.line("element vertex 6")
-        .line("property float x")
-        .line("property float y")
-        .line("property float z")
-        .line("element tristrips " + std::to_string(lists.size()));
-    if (!extraProperty.empty()) {
-        ply.line("property uchar " + extraProperty);
-    }
-    ply.line("property list " + scalarTypeName(countType) + " " + scalarTypeName(indexType) +
-             " vertex_indices")
-        .endHeader();
+    std::vector<glm::vec3> vertices;
     for (int i = 0; i < 6; ++i) {
-        ply.value(PlyScalarType::Float32, i % 2).value(PlyScalarType::Float32, i / 2);
-        ply.value(PlyScalarType::Float32, 0).endLine();
+        vertices.emplace_back(i % 2, i / 2, 0);
     }
-    for (const std::vector<double>& list : lists) {
-        if (!extraProperty.empty()) {
-            ply.value(PlyScalarType::UInt8, 7);
-        }
-        ply.value(countType, static_cast<double>(list.size()));
-        for (double index : list) {
-            ply.value(indexType, index);
-        }
-        ply.endLine();
-    }
-    return ply.str();
+    return test::verticesAndLists(format, vertices, "tristrips", lists, countType, indexType,
+                                  extraProperty);
 }
 
 PlyReadResult load(const std::string& text, unsigned threads = 1) {
-    PlyReadOptions options;
-    options.threads = threads;
-    options.minBytesPerThread = 1;
-    return readPlyFromMemory({text.data(), text.size()}, "strips.ply", options);
+    return test::readSplitPly(text, "strips.ply", threads);
 }
 
 // -1 restarts; the strip 0 1 2 3 4 5 makes (0 1 2) (2 1 3) (2 3 4) (4 3 5), all wound alike.

@@ -4,9 +4,12 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <glm/vec3.hpp>
 #include <string>
+#include <vector>
 
 #include "core/ply/ply_header.hpp"
+#include "core/ply/ply_reader.hpp"
 
 namespace igstudio::test {
 
@@ -94,6 +97,52 @@ class TestPly {
     std::string text_;
     bool atLineStart_ = true;
 };
+
+// A file of float x, y, z `vertices` and one element `listElement` (face, tristrips) of
+// vertex_indices `lists`, each counted by `countType` and holding `indexType` items. With an
+// `extraProperty`, the list element has that uchar property first, 7 in every row.
+inline std::string verticesAndLists(PlyFormat format, const std::vector<glm::vec3>& vertices,
+                                    const std::string& listElement,
+                                    const std::vector<std::vector<double>>& lists,
+                                    PlyScalarType countType, PlyScalarType indexType,
+                                    const std::string& extraProperty = "") {
+    TestPly ply(format);
+    ply.line("element vertex " + std::to_string(vertices.size()))
+        .line("property float x")
+        .line("property float y")
+        .line("property float z")
+        .line("element " + listElement + " " + std::to_string(lists.size()));
+    if (!extraProperty.empty()) {
+        ply.line("property uchar " + extraProperty);
+    }
+    ply.line("property list " + scalarTypeName(countType) + " " + scalarTypeName(indexType) +
+             " vertex_indices")
+        .endHeader();
+    for (const glm::vec3& vertex : vertices) {
+        ply.value(PlyScalarType::Float32, vertex.x).value(PlyScalarType::Float32, vertex.y);
+        ply.value(PlyScalarType::Float32, vertex.z).endLine();
+    }
+    for (const std::vector<double>& list : lists) {
+        if (!extraProperty.empty()) {
+            ply.value(PlyScalarType::UInt8, 7);
+        }
+        ply.value(countType, static_cast<double>(list.size()));
+        for (double index : list) {
+            ply.value(indexType, index);
+        }
+        ply.endLine();
+    }
+    return ply.str();
+}
+
+// Reads `text` as the file `name` on `threads` threads, splitting even a tiny file among them.
+inline PlyReadResult readSplitPly(const std::string& text, const std::string& name,
+                                  unsigned threads) {
+    PlyReadOptions options;
+    options.threads = threads;
+    options.minBytesPerThread = 1;
+    return readPlyFromMemory({text.data(), text.size()}, name, options);
+}
 
 inline constexpr PlyFormat kAllFormats[] = {PlyFormat::Ascii, PlyFormat::BinaryLittleEndian,
                                             PlyFormat::BinaryBigEndian};

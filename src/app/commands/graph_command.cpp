@@ -33,11 +33,10 @@ constexpr const char* kUsage =
     "                     '-' writes the DOT text to standard output\n"
     "  -h, --help         show this help\n";
 
-enum class Format { dot, svg, pdf, png };
-
 struct Options {
     std::string output;
-    Format format = Format::dot;
+    // One of the graph's writers in kOutputFormats: the DOT text, or a drawing by Graphviz.
+    OutputWriter writer = OutputWriter::DotText;
 };
 
 // Thrown for a bad command line (exit 2) and for a failure to do the work (exit 1).
@@ -48,37 +47,18 @@ struct GraphFailure {
     std::string message;
 };
 
-std::optional<Format> formatOf(const std::string& path) {
-    const std::optional<OutputFormat> format = outputFormatOf(path, OutputCommand::Graph);
-    if (!format) {
-        return std::nullopt;
-    }
-    switch (format->writer) {
-        case OutputWriter::DotText:
-            return Format::dot;
+// dot's output format option for a drawing writer.
+const char* graphvizType(OutputWriter writer) {
+    switch (writer) {
         case OutputWriter::GraphvizSvg:
-            return Format::svg;
-        case OutputWriter::GraphvizPdf:
-            return Format::pdf;
-        case OutputWriter::GraphvizPng:
-            return Format::png;
-        default:
-            return std::nullopt;
-    }
-}
-
-const char* graphvizType(Format format) {
-    switch (format) {
-        case Format::svg:
             return "-Tsvg";
-        case Format::pdf:
+        case OutputWriter::GraphvizPdf:
             return "-Tpdf";
-        case Format::png:
+        case OutputWriter::GraphvizPng:
             return "-Tpng";
-        case Format::dot:
-            break;
+        default:
+            return "-Tdot";
     }
-    return "-Tdot";
 }
 
 Options parse(const std::vector<std::string>& args) {
@@ -103,23 +83,23 @@ Options parse(const std::vector<std::string>& args) {
         throw BadCommandLine{"missing -o OUT.dot|OUT.svg|OUT.pdf"};
     }
     if (*output == "-") {
-        return {*output, Format::dot};
+        return {*output, OutputWriter::DotText};
     }
-    const std::optional<Format> format = formatOf(*output);
+    const std::optional<OutputFormat> format = outputFormatOf(*output, OutputCommand::Graph);
     if (!format) {
         throw BadCommandLine{"cannot tell the format of '" + *output + "': use " +
                              outputSuffixList(OutputCommand::Graph, " or ")};
     }
-    return {*output, *format};
+    return {*output, format->writer};
 }
 
 // Runs Graphviz without a shell and without files of its own: the DOT text goes in on its
 // standard input and the drawing comes back on its standard output, so the only file written
 // is the destination, through writeFileAtomically.
-std::string runDot(Format format, const std::string& dotText, const std::string& output) {
+std::string runDot(OutputWriter writer, const std::string& dotText, const std::string& output) {
     std::optional<ChildProcess> dot;
     try {
-        dot.emplace(std::vector<std::string>{"dot", graphvizType(format)}, true);
+        dot.emplace(std::vector<std::string>{"dot", graphvizType(writer)}, true);
     } catch (const std::system_error& error) {
         throw GraphFailure{std::string("cannot run Graphviz 'dot' (is graphviz installed?): ") +
                            error.code().message()};
@@ -149,11 +129,11 @@ void writeGraph(const Options& options) {
         }
         return;
     }
-    if (options.format == Format::dot) {
+    if (options.writer == OutputWriter::DotText) {
         writeFileAtomically(options.output, dot);
         return;
     }
-    writeFileAtomically(options.output, runDot(options.format, dot, options.output));
+    writeFileAtomically(options.output, runDot(options.writer, dot, options.output));
 }
 
 }  // namespace

@@ -57,12 +57,7 @@ RecordOptions takeRecordOptions(std::vector<std::string>& args) {
     std::vector<std::string> rest;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
-        const auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) {
-                throw UsageError(arg + " needs a value");
-            }
-            return args[++i];
-        };
+        const auto value = [&]() -> const std::string& { return optionValue(args, i); };
         if (arg == "--seconds") {
             record.seconds = parsePositive(value(), "--seconds", 3600.0);
         } else if (arg == "--fps") {

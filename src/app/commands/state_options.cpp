@@ -100,17 +100,19 @@ glm::vec3 parseColour(const std::string& text, const std::string& option) {
     return colour;
 }
 
+const std::string& optionValue(const std::vector<std::string>& args, std::size_t& i) {
+    if (i + 1 >= args.size()) {
+        throw UsageError(args[i] + " needs a value");
+    }
+    return args[++i];
+}
+
 StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowFrames,
                                bool allowAscii) {
     StateOptions options;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
-        const auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) {
-                throw UsageError(arg + " needs a value");
-            }
-            return args[++i];
-        };
+        const auto value = [&]() -> const std::string& { return optionValue(args, i); };
         if (arg == "--help" || arg == "-h") {
             options.help = true;
         } else if (arg == "--size") {

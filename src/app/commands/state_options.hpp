@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <future>
 #include <glm/vec3.hpp>
 #include <optional>
@@ -47,6 +48,10 @@ struct StateOptions {
                                                      bool allowFrames, bool allowAscii,
                                                      const char* usage, const char* missingOutput,
                                                      StateOptions& options);
+
+// The word after the option args[i] (its value), moving i onto it. Throws UsageError
+// "OPTION needs a value" when the option is the last word.
+[[nodiscard]] const std::string& optionValue(const std::vector<std::string>& args, std::size_t& i);
 
 // A colour as f3d writes it, `R,G,B` in 0..1, or as `#RRGGBB`. Throws UsageError.
 [[nodiscard]] glm::vec3 parseColour(const std::string& text, const std::string& option);
