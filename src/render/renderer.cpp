@@ -18,6 +18,7 @@
 #include "render/overlay_pass.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
+#include "render/user_shader.hpp"
 #include "scene/cloud_point_size.hpp"
 #include "scene/pick_colour.hpp"
 
@@ -140,6 +141,8 @@ struct Renderer::State {
     };
 
     MeshPrograms meshPrograms;
+    // The user's shader for the lit styles (--shader); none until one is given.
+    std::unique_ptr<UserPrograms> userPrograms;
     ShaderProgram lineProgram{"line.vert", "line.frag", {}};
     ShaderProgram pickProgram{"pick.vert", "pick.frag", {}};
     ShaderProgram cloudProgram{"cloud.vert", "line.frag", {"lighting"}};
@@ -248,8 +251,12 @@ struct Renderer::State {
                 mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
             // The lines layer drawn in the fill: no second pass over millions of edges (one as
             // long as the fill on llvmpipe), and no depth offset.
-            ShaderProgram* chosen = &meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
-            if (frame.layers.lines) {
+            const FillStyle drawn = drawnStyle(frame.style, gpu.hasTexcoords());
+            const bool user = userPrograms && frame.userShader && isLit(drawn);
+            ShaderProgram* chosen =
+                user ? &userPrograms->forStyle(drawn)
+                     : &meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
+            if (frame.layers.lines && !user) {
                 ShaderProgram* withEdges =
                     meshPrograms.withEdges(frame.style, gpu.hasTexcoords(), culls);
                 if (withEdges != nullptr &&
@@ -266,7 +273,10 @@ struct Renderer::State {
             } else {
                 glDisable(GL_POLYGON_OFFSET_FILL);
             }
-            if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
+            if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end() && user) {
+                UserPrograms::setFrameUniforms(program, frame, width, height);
+                prepared.push_back(&program);
+            } else if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
                 program.set("uViewportSize",
                             glm::vec2(static_cast<float>(width), static_cast<float>(height)));
@@ -291,9 +301,16 @@ struct Renderer::State {
                 selectedTriangle = static_cast<int>(frame.selection->triangle - item.firstTriangle);
             }
             program.set("uSelectedTriangle", selectedTriangle);
-            program.set("uHighlighted",
-                        selectedObject && frame.items.size() > 1 &&
-                            frame.items.front().pickObject != frame.items.back().pickObject);
+            const bool highlighted =
+                selectedObject && frame.items.size() > 1 &&
+                frame.items.front().pickObject != frame.items.back().pickObject;
+            program.set("uHighlighted", highlighted);
+            if (user) {
+                UserPrograms::setItemUniforms(program, frame, item, isTextured(drawn));
+                program.set("igUseVertexColour", gpu.hasColours());
+                program.set("igSelectedTriangle", selectedTriangle);
+                program.set("igHighlighted", highlighted);
+            }
             if (frame.style == FillStyle::Chess) {
                 gpu.bindChessClasses(*mesh, kChessUnit);
             }
@@ -597,6 +614,20 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         return std::nullopt;
     }
     return PickHit{ids[0] - 1, ids[1]};
+}
+
+std::string Renderer::setUserShader(const UserShaderSource& source) {
+    auto built = std::make_unique<UserPrograms>(source);
+    state_->userPrograms = std::move(built);
+    return state_->userPrograms->note();
+}
+
+void Renderer::clearUserShader() {
+    state_->userPrograms.reset();
+}
+
+bool Renderer::hasUserShader() const {
+    return state_->userPrograms != nullptr;
 }
 
 void Renderer::setAntialiasing(bool on) {

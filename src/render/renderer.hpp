@@ -7,6 +7,7 @@
 
 #include "render/gpu_mesh.hpp"
 #include "render/image.hpp"
+#include "render/user_shader.hpp"
 #include "scene/frame.hpp"
 #include "scene/viewer.hpp"
 
@@ -29,6 +30,13 @@ class Renderer {
     // Fills `framebuffer` with `colour` and nothing else: a placeholder until the next frame.
     static void clear(const glm::vec3& colour, int width, int height, unsigned framebuffer);
     void setAntialiasing(bool on);
+
+    // The user's shader for the lit styles of frames whose userShader is on. Replaces the one
+    // before only when it builds: otherwise throws UserShaderError, and the one before stays.
+    // Returns UserPrograms::note(): empty, or why some style does not draw it as asked.
+    std::string setUserShader(const UserShaderSource& source);
+    void clearUserShader();
+    [[nodiscard]] bool hasUserShader() const;
     [[nodiscard]] bool antialiasing() const;
 
     // The pick pass: the draw item and triangle visible at pixel (x, y), origin top-left, of a

@@ -1,5 +1,6 @@
 #include "render/shader_program.hpp"
 
+#include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
 #include <string>
@@ -21,33 +22,51 @@ std::string_view requireSource(std::string_view name) {
     return text;
 }
 
-GLuint compile(GLenum stage, std::string_view name, const std::string& defineLines,
-               const std::vector<std::string_view>& includes) {
-    std::vector<const GLchar*> texts{kVersionLine.data(), defineLines.data()};
-    std::vector<GLint> lengths{static_cast<GLint>(kVersionLine.size()),
-                               static_cast<GLint>(defineLines.size())};
+// The parts of an embedded stage: the version line, the defines, the includes, its own file.
+std::vector<std::string_view> embeddedStage(std::string_view name, const std::string& defineLines,
+                                            const std::vector<std::string_view>& includes) {
+    std::vector<std::string_view> parts{kVersionLine, defineLines};
     for (std::string_view include : includes) {
-        const std::string_view text = requireSource(include);
-        texts.push_back(text.data());
-        lengths.push_back(static_cast<GLint>(text.size()));
+        parts.push_back(requireSource(include));
     }
-    const std::string_view own = requireSource(name);
-    texts.push_back(own.data());
-    lengths.push_back(static_cast<GLint>(own.size()));
+    parts.push_back(requireSource(name));
+    return parts;
+}
 
+std::string infoLog(GLuint object, bool program) {
+    std::string log(8192, '\0');
+    GLsizei length = 0;
+    if (program) {
+        glGetProgramInfoLog(object, static_cast<GLsizei>(log.size()), &length, log.data());
+    } else {
+        glGetShaderInfoLog(object, static_cast<GLsizei>(log.size()), &length, log.data());
+    }
+    log.resize(static_cast<std::size_t>(std::max<GLsizei>(length, 0)));
+    return log;
+}
+
+GLuint compile(GLenum stage, const std::vector<std::string_view>& parts, const std::string& what) {
+    std::vector<const GLchar*> texts;
+    std::vector<GLint> lengths;
+    for (std::string_view part : parts) {
+        texts.push_back(part.data());
+        lengths.push_back(static_cast<GLint>(part.size()));
+    }
     const GLuint shader = glCreateShader(stage);
     glShaderSource(shader, static_cast<GLsizei>(texts.size()), texts.data(), lengths.data());
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
-        std::string log(4096, '\0');
-        GLsizei length = 0;
-        glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), &length, log.data());
-        log.resize(static_cast<std::size_t>(length));
+        std::string log = infoLog(shader, false);
         glDeleteShader(shader);
-        throw std::runtime_error("igstudio: shader " + std::string(name) +
-                                 " does not compile: " + log);
+        const bool vertex = stage == GL_VERTEX_SHADER;
+        const std::string message = "igstudio: shader " + what +
+                                    (vertex ? " (vertex stage)" : " (fragment stage)") +
+                                    " does not compile: " + log;
+        throw ShaderBuildError(
+            vertex ? ShaderBuildError::Step::VertexStage : ShaderBuildError::Step::FragmentStage,
+            std::move(log), message);
     }
     return shader;
 }
@@ -61,8 +80,27 @@ ShaderProgram::ShaderProgram(std::string_view vertexName, std::string_view fragm
     for (std::string_view define : defines) {
         defineLines.append("#define ").append(define).append("\n");
     }
-    const GLuint vertex = compile(GL_VERTEX_SHADER, vertexName, defineLines, includes);
-    const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentName, defineLines, includes);
+    build(embeddedStage(vertexName, defineLines, includes),
+          embeddedStage(fragmentName, defineLines, includes),
+          std::string(vertexName) + " + " + std::string(fragmentName));
+}
+
+ShaderProgram::ShaderProgram(const std::vector<std::string_view>& vertexParts,
+                             const std::vector<std::string_view>& fragmentParts) {
+    build(vertexParts, fragmentParts, "program");
+}
+
+void ShaderProgram::build(const std::vector<std::string_view>& vertexParts,
+                          const std::vector<std::string_view>& fragmentParts,
+                          const std::string& what) {
+    const GLuint vertex = compile(GL_VERTEX_SHADER, vertexParts, what);
+    GLuint fragment = 0;
+    try {
+        fragment = compile(GL_FRAGMENT_SHADER, fragmentParts, what);
+    } catch (const ShaderBuildError&) {
+        glDeleteShader(vertex);
+        throw;
+    }
     program_ = glCreateProgram();
     glAttachShader(program_, vertex);
     glAttachShader(program_, fragment);
@@ -72,13 +110,10 @@ ShaderProgram::ShaderProgram(std::string_view vertexName, std::string_view fragm
     GLint ok = GL_FALSE;
     glGetProgramiv(program_, GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE) {
-        std::string log(4096, '\0');
-        GLsizei length = 0;
-        glGetProgramInfoLog(program_, static_cast<GLsizei>(log.size()), &length, log.data());
-        log.resize(static_cast<std::size_t>(length));
+        std::string log = infoLog(program_, true);
         glDeleteProgram(program_);
-        throw std::runtime_error("igstudio: shaders " + std::string(vertexName) + " + " +
-                                 std::string(fragmentName) + " do not link: " + log);
+        const std::string message = "igstudio: shaders " + what + " do not link: " + log;
+        throw ShaderBuildError(ShaderBuildError::Step::Link, std::move(log), message);
     }
 }
 

@@ -3,12 +3,27 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
 namespace igstudio {
+
+// A stage that did not compile, or a program that did not link, with the driver's log.
+class ShaderBuildError : public std::runtime_error {
+  public:
+    enum class Step { VertexStage, FragmentStage, Link };
+    ShaderBuildError(Step step, std::string log, const std::string& message)
+        : std::runtime_error(message), step_(step), log_(std::move(log)) {}
+    [[nodiscard]] Step step() const { return step_; }
+    [[nodiscard]] const std::string& log() const { return log_; }
+
+  private:
+    Step step_;
+    std::string log_;
+};
 
 // A linked GLSL 330 core program made from embedded shader files. Each stage is the version
 // line, then `defines` (one `#define NAME` line each, so one file can make several programs),
@@ -19,6 +34,10 @@ class ShaderProgram {
     ShaderProgram(std::string_view vertexName, std::string_view fragmentName,
                   const std::vector<std::string_view>& includes,
                   const std::vector<std::string_view>& defines = {});
+    // A program from whole stage texts, each the concatenation of its parts (the first one
+    // starting with the version line). Throws ShaderBuildError.
+    ShaderProgram(const std::vector<std::string_view>& vertexParts,
+                  const std::vector<std::string_view>& fragmentParts);
     ~ShaderProgram();
     ShaderProgram(const ShaderProgram&) = delete;
     ShaderProgram& operator=(const ShaderProgram&) = delete;
@@ -35,6 +54,8 @@ class ShaderProgram {
     void set(std::string_view name, const glm::mat4& value);
 
   private:
+    void build(const std::vector<std::string_view>& vertexParts,
+               const std::vector<std::string_view>& fragmentParts, const std::string& what);
     int location(std::string_view name);
 
     unsigned program_ = 0;

@@ -40,6 +40,7 @@ enum class Action {
     TextureFlatLit,
     TextureGouraudLit,
     FillPhongLit,
+    ToggleUserShader,
     ToggleLight0,
     ToggleLight1,
     NextMaterial,

@@ -114,6 +114,10 @@ struct Frame {
     bool helpOverlay = false;
     // So is the inspect-a-pixel box (Viewer::inspectedPixel), where the renderer was given it.
     bool inspectionBox = false;
+    // The lit styles drawn with the user's shader where the renderer has one (--shader); off:
+    // with the built-in reference, to compare (key F9).
+    bool userShader = true;
+    float time = 0.0F;  // seconds on the viewer's clock, for the user's shader
     friend bool operator==(const Frame&, const Frame&) = default;
 };
 

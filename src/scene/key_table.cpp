@@ -54,6 +54,8 @@ constexpr std::array kBindings = {
     KeyBinding{"F5", Action::TextureUnlit, "textured, unlit", kP4},
     KeyBinding{"F6", Action::TextureFlatLit, "textured, flat shading, lit", kP4},
     KeyBinding{"F7", Action::TextureGouraudLit, "textured, Gouraud shading, lit", kP4},
+    KeyBinding{"F9", Action::ToggleUserShader,
+               "your shader (--shader) or the built-in reference lighting", kP4},
     KeyBinding{"j", Action::ToggleLight0, "light 0 (white, at infinity) on/off", kP4},
     KeyBinding{"k", Action::ToggleLight1, "light 1 (magenta, orbiting) on/off", kP4},
     KeyBinding{"m", Action::NextMaterial, "next material", kP4},

@@ -138,6 +138,15 @@ void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
     }
 }
 
+void Viewer::reloadLoadedModel(std::shared_ptr<const Mesh> mesh,
+                               std::shared_ptr<const Mesh> texturedMesh) {
+    objects_->texturedMeshes[6] = texturedMesh ? std::move(texturedMesh) : mesh;
+    objects_->meshes[6] = std::move(mesh);
+    if (object_ == 6) {
+        selection_.reset();
+    }
+}
+
 void Viewer::useOpenedModelLook(bool hasTexture) {
     const Look opened = openedModelLook(hasTexture && objects_->texturedMeshes[6] &&
                                         objects_->texturedMeshes[6]->hasTexcoords());
@@ -473,6 +482,9 @@ void Viewer::apply(Action action) {
         case Action::FillPhongLit:
             style_ = FillStyle::PhongLit;
             break;
+        case Action::ToggleUserShader:
+            userShader_ = !userShader_;
+            break;
         case Action::ToggleLight0:
             lightOn_[0] = !lightOn_[0];
             break;
@@ -714,6 +726,8 @@ Frame Viewer::buildFrame() const {
     frame.helpOverlay = help_;
     frame.normals = normals_;
     frame.pickBuffer = pickBuffer_;
+    frame.userShader = userShader_;
+    frame.time = static_cast<float>(clock_);
 
     std::vector<DrawItem> objectItems = currentObjectItems();
     const Bounds bounds = currentObjectBounds();

@@ -52,6 +52,11 @@ class Viewer {
     void setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
                         std::shared_ptr<const Mesh> texturedMesh = nullptr);
 
+    // Object 6's file was rewritten on disk (--watch): its new mesh, shown as the old one was,
+    // the camera and the look kept; only the picked triangle goes (its numbers changed).
+    void reloadLoadedModel(std::shared_ptr<const Mesh> mesh,
+                           std::shared_ptr<const Mesh> texturedMesh = nullptr);
+
     // Object 6 now holds a model opened from a file: it takes kOpenedModelLook, textured when
     // `hasTexture` (the file brought an image, or --texture gave one) and the model has texture
     // coordinates. From then on object 6 keeps a look of its own, apart from the one the
@@ -138,6 +143,8 @@ class Viewer {
     [[nodiscard]] bool arrayMode() const { return arrayMode_; }
     [[nodiscard]] int arraySize() const { return arraySize_; }
     [[nodiscard]] bool lightEnabled(int index) const { return lightOn_[index]; }
+    // Whether the lit styles show the user's shader (F9 toggles; see Frame::userShader).
+    [[nodiscard]] bool userShaderShown() const { return userShader_; }
     [[nodiscard]] int materialIndex() const { return material_; }
     [[nodiscard]] const Camera& camera() const { return camera_; }
     [[nodiscard]] const std::optional<Selection>& selection() const { return selection_; }
@@ -200,6 +207,7 @@ class Viewer {
     bool help_ = false;
     NormalsView normals_ = NormalsView::Off;
     bool pickBuffer_ = false;
+    bool userShader_ = true;  // Frame::userShader
     bool frames_ = false;
     bool arrayMode_ = false;
     int arraySize_ = 3;

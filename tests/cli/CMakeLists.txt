@@ -6,7 +6,8 @@ target_link_libraries(cli_tests PRIVATE Qt6::Gui igstudio_app_io igstudio_scene 
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(cli_tests PRIVATE IGSTUDIO_BINARY="$<TARGET_FILE:igstudio>"
                                              IGSTUDIO_VERSION="${PROJECT_VERSION}"
-  IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
+  IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}"
+  IGSTUDIO_DATA_SHADERS="${PROJECT_SOURCE_DIR}/data/shaders")
 add_dependencies(cli_tests igstudio)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 

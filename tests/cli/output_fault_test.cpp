@@ -50,6 +50,10 @@ std::vector<std::string> commandWriting(const OutputFormat& format, const std::s
                     "--seconds", "2",      "--fps",   "1",      "-o",     target};
         case OutputCommand::Graph:
             return {"graph", "-o", target};
+        case OutputCommand::Compare:
+            return {"compare", "--shader", IGSTUDIO_DATA_SHADERS "/seed_phong.frag",
+                    "--size",  "800x600",  "--keys",
+                    "7 F8",    "-o",       target};
     }
     return {};
 }
@@ -78,8 +82,9 @@ class OutputFaultTest : public CliTest {
 };
 
 TEST_F(OutputFaultTest, TheTableNamesEveryCommandThatWrites) {
-    for (const OutputCommand command : {OutputCommand::Export, OutputCommand::Render,
-                                        OutputCommand::Record, OutputCommand::Graph}) {
+    for (const OutputCommand command :
+         {OutputCommand::Export, OutputCommand::Render, OutputCommand::Record, OutputCommand::Graph,
+          OutputCommand::Compare}) {
         EXPECT_TRUE(std::any_of(kOutputFormats.begin(), kOutputFormats.end(),
                                 [&](const OutputFormat& f) { return f.command == command; }));
     }

@@ -11,8 +11,9 @@ function(igstudio_gui_test name)
 endfunction()
 
 # window_features_test.cpp, mouse_camera_test.cpp, lighting_window_test.cpp,
-# viewer_robustness_test.cpp, fault_window_test.cpp, inspect_window_test.cpp and
-# first_contact_window_test.cpp have their own main(); every other file is part of gui_tests.
+# viewer_robustness_test.cpp, fault_window_test.cpp, inspect_window_test.cpp,
+# first_contact_window_test.cpp and user_shader_window_test.cpp have their own main(); every
+# other file is part of gui_tests.
 file(GLOB IGSTUDIO_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_features_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mouse_camera_test.cpp
@@ -20,12 +21,15 @@ list(REMOVE_ITEM IGSTUDIO_GUI_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/window_fe
      ${CMAKE_CURRENT_SOURCE_DIR}/viewer_robustness_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/fault_window_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/inspect_window_test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/first_contact_window_test.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/first_contact_window_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/user_shader_window_test.cpp)
 igstudio_gui_test(gui_tests ${IGSTUDIO_GUI_TEST_SOURCES})
 # A model opened from a file: the window, `render` and the seed's keys agree on what it shows.
 igstudio_gui_test(first_contact_window_tests first_contact_window_test.cpp)
 igstudio_gui_test(window_features_tests window_features_test.cpp)
 igstudio_gui_test(lighting_window_tests lighting_window_test.cpp)
+# The user's shader (--shader) and model (--watch) files watched by the window.
+igstudio_gui_test(user_shader_window_tests user_shader_window_test.cpp)
 # Survival and the monkey test; slow under the sanitizers.
 igstudio_gui_test(viewer_robustness_tests viewer_robustness_test.cpp)
 set_tests_properties(viewer_robustness_tests PROPERTIES TIMEOUT 900)

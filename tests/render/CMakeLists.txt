@@ -3,7 +3,8 @@ add_executable(render_tests ${IGSTUDIO_RENDER_TEST_SOURCES})
 target_link_libraries(render_tests PRIVATE igstudio_render GTest::gtest_main)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(render_tests PRIVATE
-  IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
+  IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}"
+  IGSTUDIO_DATA_SHADERS="${PROJECT_SOURCE_DIR}/data/shaders")
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # The command line's pick lines (CLI.md), from the built program itself.

@@ -1,7 +1,7 @@
 # commands: render, record, export and graph, and the STATE options they share. No window: they
 # draw off-screen through render's EGL context.
 add_library(igstudio_app_commands STATIC
-  export_command.cpp export_formats.cpp graph_command.cpp headless_view.cpp interruption.cpp
-  record_command.cpp render_command.cpp state_options.cpp)
+  compare_command.cpp export_command.cpp export_formats.cpp graph_command.cpp headless_view.cpp
+  image_difference.cpp interruption.cpp record_command.cpp render_command.cpp state_options.cpp)
 target_link_libraries(igstudio_app_commands PUBLIC igstudio_app_overlays igstudio_app_io
                                                    igstudio_render Qt6::Gui)

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/io/image_io.hpp"
+#include "app/io/shader_files.hpp"
 #include "app/overlays/help_overlay.hpp"
 #include "app/overlays/inspection_box.hpp"
 #include "render/texture.hpp"
@@ -12,7 +13,8 @@
 namespace igstudio {
 
 HeadlessView::HeadlessView(const StateOptions& options)
-    : model_(loadModelOfOptions(options)),
+    : options_(options),
+      model_(loadModelOfOptions(options)),
       target_(Framebuffer::Kind::Colour, options.width, options.height) {
     std::optional<LoadedModel> model =
         model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt;
@@ -28,6 +30,12 @@ HeadlessView::HeadlessView(const StateOptions& options)
                       textureBudget(options.width, options.height, maxTextureSize())));
     } else if (modelTexture) {
         renderer_.setTexture(*modelTexture);
+    }
+    if (options.shaderFile) {
+        const std::string note = reloadShader();
+        if (!note.empty()) {
+            std::cerr << "igstudio: warning: " << note;
+        }
     }
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
@@ -50,6 +58,19 @@ void HeadlessView::draw(const Frame& frame) {
     // As the window draws: a coarse frame without anti-aliasing, a full one with it.
     renderer_.setAntialiasing(!frame.coarse);
     renderer_.render(frame, target_.width(), target_.height(), target_.id());
+}
+
+std::string HeadlessView::reloadShader() {
+    return renderer_.setUserShader(
+        readUserShader(options_.shaderFile.value_or(""), options_.vertexShaderFile));
+}
+
+void HeadlessView::reloadModel() {
+    if (options_.modelFile) {
+        LoadedModel model = loadViewerModel(*options_.modelFile, options_.crease);
+        renderer_.upload(model.mesh);
+        viewer_.reloadLoadedModel(std::move(model.mesh), std::move(model.texturedMesh));
+    }
 }
 
 void HeadlessView::reportGlErrors() {

@@ -29,8 +29,15 @@ class HeadlessView {
     [[nodiscard]] RgbaImage read() const;
     // Prints the GL errors the renderer met on stderr, one `igstudio:` line each.
     void reportGlErrors();
+    // The options' shader files read and built again (render --watch). Throws LoadError or
+    // UserShaderError, and the shader before stays. Returns UserPrograms::note().
+    std::string reloadShader();
+    // The options' model file loaded again as object 6, keeping the camera and the rest of
+    // the state (render --watch). Throws LoadError, and the model before stays.
+    void reloadModel();
 
   private:
+    StateOptions options_;
     Viewer viewer_;
     // The model file read on a worker thread while the context below starts (the context and
     // the shaders take about as long as a 4M-triangle read and its normals).

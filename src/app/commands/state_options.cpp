@@ -147,6 +147,12 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             }
         } else if (arg == "--texture") {
             options.textureFile = value();
+        } else if (arg == "--shader") {
+            options.shaderFile = value();
+        } else if (arg == "--vertex-shader") {
+            options.vertexShaderFile = value();
+        } else if (arg == "--watch") {
+            options.watch = true;
         } else if (arg == "--crease") {
             const std::string& text = value();
             float degrees = 0.0F;
@@ -182,6 +188,9 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
         } else {
             throw UsageError("unknown option '" + arg + "'");
         }
+    }
+    if (options.vertexShaderFile && !options.shaderFile) {
+        throw UsageError("--vertex-shader needs --shader FILE.frag too (the fragment stage)");
     }
     if (options.modelFile && options.profileFile) {
         throw UsageError("--model (--ply) and --profile both set object 6: give one of them");
@@ -224,6 +233,9 @@ std::string stateOptionsHelp() {
            "  --axis x|y|z        axis of revolution (default y)\n"
            "  --sides N           sides of solids of revolution (default 32)\n"
            "  --texture IMAGE     image for the textured modes\n"
+           "  --shader F.frag     your GLSL 330 fragment code for the lit styles (F3, F4, F6,\n"
+           "                      F7, F8) after igstudio's header (igstudio shader-template)\n"
+           "  --vertex-shader F.vert  your vertex code for them too (needs --shader)\n"
            "  --crease DEG        split the model's vertex normals where faces meet at more\n"
            "                      than DEG degrees, when its file has no normals (default:\n"
            "                      30 for STL, 0 = the plain mean for the other formats)\n"
@@ -275,6 +287,11 @@ std::optional<RgbaImage> applyStateOptions(Viewer& viewer, const StateOptions& o
     if (options.modelFile || options.profileFile) {
         viewer.useOpenedModelLook(texture.has_value() || options.textureFile.has_value());
         viewer.apply(Action::ShowLoadedModel);
+    }
+    // The user's shader is seen at once: per pixel (F8), or in the textured style a model
+    // with its own texture opens in.
+    if (options.shaderFile && !isTextured(viewer.buildFrame().style)) {
+        viewer.apply(Action::FillPhongLit);
     }
     return texture;
 }

@@ -23,6 +23,9 @@ struct StateOptions {
     std::string axis = "y";
     int sides = 32;
     std::optional<std::string> textureFile;
+    std::optional<std::string> shaderFile;        // --shader: the user's fragment shader
+    std::optional<std::string> vertexShaderFile;  // --vertex-shader
+    bool watch = false;           // --watch: redraw when the shader or model files change
     std::optional<float> crease;  // --crease DEG; none: the format's default
     std::optional<glm::vec3> background;
     UpAxis up = UpAxis::PlusY;

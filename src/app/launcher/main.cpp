@@ -14,13 +14,20 @@ constexpr const char* kUsage =
     "\n"
     "usage:\n"
     "  igstudio [FILE]                      open the viewer; FILE (PLY, OBJ, STL, OFF, glTF)\n"
-    "                                       becomes object 6, shown lit, light 1 off\n"
+    "                                       becomes object 6, shown lit, light 1 off;\n"
+    "                                       --shader F.frag [--vertex-shader F.vert] your\n"
+    "                                       GLSL for the lit styles, --watch reload on change\n"
     "  igstudio render [STATE] -o OUT.png   draw one frame off-screen (no window, no X)\n"
     "  igstudio record [STATE] -o OUT       the state's animation as OUT.mp4|.webm|.gif or a PNG\n"
     "                                       sequence (OUT with %04d); --seconds S --fps F\n"
     "                                       --turntable\n"
     "  igstudio export [STATE] -o OUT.ply|OUT.obj|OUT.stl [--ascii]\n"
     "                                       write the current object's mesh by suffix\n"
+    "  igstudio compare --shader F.frag [STATE] [--tolerance N] [-o DIFF.png]\n"
+    "                                       your shader against the built-in lighting: the\n"
+    "                                       largest and mean difference, the worst pixel;\n"
+    "                                       exit 0 within the tolerance (N/255, default 2)\n"
+    "  igstudio shader-template             print the header your shader gets (its inputs)\n"
     "  igstudio info FILE                   describe a model file and time its loading\n"
     "  igstudio graph -o OUT.dot|OUT.svg|OUT.pdf\n"
     "                                       the hierarchical model's graph\n"
@@ -44,7 +51,10 @@ int main(int argc, char** argv) {
         std::cout << "igstudio " << IGSTUDIO_VERSION << "\n";
         return 0;
     }
-    if (command.starts_with("-")) {
+    // The window's own options go on to the module.
+    const bool windowOption =
+        command == "--shader" || command == "--vertex-shader" || command == "--watch";
+    if (command.starts_with("-") && !windowOption) {
         std::cerr << "igstudio: unknown option '" << command << "' (see igstudio --help)\n"
                   << kUsage;
         return 2;

@@ -1,13 +1,16 @@
 #include "app/module/commands.hpp"
 
+#include <iostream>
 #include <string>
 #include <vector>
 
+#include "app/commands/compare_command.hpp"
 #include "app/commands/export_command.hpp"
 #include "app/commands/graph_command.hpp"
 #include "app/commands/record_command.hpp"
 #include "app/commands/render_command.hpp"
 #include "app/window/viewer_app.hpp"
+#include "render/user_shader.hpp"
 
 namespace igstudio {
 
@@ -28,6 +31,13 @@ int runQtCommands(int argc, char** argv) {
     }
     if (command == "graph") {
         return runGraphCommand(rest);
+    }
+    if (command == "compare") {
+        return runCompareCommand(rest);
+    }
+    if (command == "shader-template") {
+        std::cout << userShaderTemplate();
+        return 0;
     }
     return runViewerApp(argc, argv, args);
 }

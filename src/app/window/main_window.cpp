@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include "app/io/file_watch.hpp"
 #include "app/window/control_panel.hpp"
 #include "app/window/settings_check.hpp"
 #include "app/window/settings_keys.hpp"
@@ -56,6 +57,9 @@ MainWindow::MainWindow() {
     connect(view_, &ViewerWidget::pickReported, this, &MainWindow::showMessage);
     connect(view_, &ViewerWidget::inspectReported, this, &MainWindow::showMessage);
     connect(panel_, &ControlPanel::changed, view_, &ViewerWidget::sceneChanged);
+    watch_ = new FileWatch(this);
+    connect(watch_, &FileWatch::settled, this, &MainWindow::fileSettled);
+    connect(view_, &ViewerWidget::shaderBuilt, this, &MainWindow::shaderBuilt);
     connect(recorder_, &WindowRecorder::frameRecorded, this, [this] {
         showMessage(QString("recording %1 s to %2")
                         .arg(recorder_->seconds(), 0, 'f', 1)
@@ -111,6 +115,7 @@ void MainWindow::buildFileMenu() {
     add("openModel", "&Open model...", &MainWindow::chooseModel)->setShortcut(QKeySequence::Open);
     add("openProfile", "Open &profile...", &MainWindow::chooseProfile);
     add("openTexture", "Open &texture...", &MainWindow::chooseTexture);
+    add("openShader", "Open s&hader...", &MainWindow::chooseShader);
     file->addSeparator();
     add("exportPly", "&Export (PLY, OBJ, STL)...", &MainWindow::chooseExport);
     add("saveScreenshot", "Save &screenshot", [this] {
@@ -256,7 +261,12 @@ QString MainWindow::message() const {
 }
 
 void MainWindow::refreshStatus() {
-    status_->setText(QString::fromStdString(statusText(viewer_)));
+    QString status = QString::fromStdString(statusText(viewer_));
+    if (!shaderStatus_.isEmpty()) {
+        status += " | " + (viewer_.userShaderShown() ? shaderStatus_
+                                                     : "the built-in lighting (F9: your shader)");
+    }
+    status_->setText(status);
     frameTime_->setText(QString("frame %1 ms%2")
                             .arg(view_->lastFrameMilliseconds(), 0, 'f', 1)
                             .arg(view_->lastFrameUsedStandIn() ? ", stand-in" : ""));

@@ -14,6 +14,7 @@ class QMenu;
 namespace igstudio {
 
 class ControlPanel;
+class FileWatch;
 class ViewerWidget;
 class WindowRecorder;
 
@@ -42,6 +43,17 @@ class MainWindow : public QMainWindow {
     // A dropped file: a model (.ply .obj .stl .off .gltf .glb) becomes object 6, an image the
     // texture; anything else is refused with a message.
     QString openDroppedFile(const QString& file);
+    // Draws the lit styles with the user's shader (--shader, File > Open shader...), and watches
+    // its files: saving one builds it again and redraws. A shader that does not build leaves
+    // the last good one drawing, and the status line says why, in the user's lines, until the
+    // file is fixed. Returns the message of a file that cannot be read.
+    QString openShader(const QString& fragmentFile, const QString& vertexFile = QString());
+    // Watches object 6's file (--watch): rewritten on disk and settled, it is loaded again,
+    // keeping the camera; a file that does not load then keeps the model before, with the
+    // message.
+    void watchModel(const QString& file);
+    // The user shader's part of the status line: which shader, or why it does not build.
+    [[nodiscard]] QString shaderStatus() const { return shaderStatus_; }
     // Writes the current object (world space, the hierarchical model flattened) in the format
     // the suffix names: binary PLY, OBJ or binary STL.
     QString exportPly(const QString& file);
@@ -81,6 +93,11 @@ class MainWindow : public QMainWindow {
     void chooseModel();
     void chooseProfile();
     void chooseTexture();
+    void chooseShader();
+    void readShaderFiles();
+    void shaderBuilt(const QString& error, const QString& note);
+    void fileSettled(const QString& file);
+    void reloadModel();
     void chooseExport();
     void chooseRecording();
     void chooseBackground();
@@ -104,6 +121,11 @@ class MainWindow : public QMainWindow {
     QLabel* status_ = nullptr;
     QLabel* message_ = nullptr;
     QLabel* frameTime_ = nullptr;
+    FileWatch* watch_ = nullptr;
+    QString shaderFile_;        // the user's fragment shader; empty without one
+    QString vertexShaderFile_;  // and vertex shader, if any
+    QString shaderStatus_;
+    QString watchedModel_;
 };
 
 }  // namespace igstudio

@@ -46,8 +46,31 @@ bool displayAvailable() {
 }
 
 int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
-    if (args.size() > 1 || (!args.empty() && args.front().starts_with("-"))) {
-        std::cerr << "igstudio: usage: igstudio [MODEL] (see igstudio --help)\n";
+    std::optional<std::string> modelFile;
+    std::optional<std::string> shaderFile;
+    std::optional<std::string> vertexShaderFile;
+    bool watch = false;
+    constexpr const char* kUsage =
+        "igstudio: usage: igstudio [MODEL] [--shader F.frag [--vertex-shader F.vert]] [--watch] "
+        "(see igstudio --help)\n";
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const bool hasValue = i + 1 < args.size();
+        if (args[i] == "--shader" && hasValue) {
+            shaderFile = args[++i];
+        } else if (args[i] == "--vertex-shader" && hasValue) {
+            vertexShaderFile = args[++i];
+        } else if (args[i] == "--watch") {
+            watch = true;
+        } else if (!args[i].starts_with("-") && !modelFile) {
+            modelFile = args[i];
+        } else {
+            std::cerr << kUsage;
+            return 2;
+        }
+    }
+    if (vertexShaderFile && !shaderFile) {
+        std::cerr << "igstudio: --vertex-shader needs --shader FILE.frag too (the fragment "
+                     "stage)\n";
         return 2;
     }
     if (!displayAvailable()) {
@@ -57,8 +80,6 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
                      "for a picture\n";
         return 2;
     }
-    const std::optional<std::string> modelFile =
-        args.empty() ? std::nullopt : std::optional<std::string>(args.front());
     std::future<LoadedModel> loading =
         modelFile ? loadViewerModelInBackground(*modelFile) : std::future<LoadedModel>();
     requestCoreProfile();
@@ -70,6 +91,13 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     QApplication::setWindowIcon(QIcon::fromTheme("igstudio"));
     MainWindow window;
     showWithModel(window, modelFile, std::move(loading));
+    if (shaderFile) {
+        window.openShader(QString::fromStdString(*shaderFile),
+                          vertexShaderFile ? QString::fromStdString(*vertexShaderFile) : QString());
+    }
+    if (watch && modelFile) {
+        window.watchModel(QString::fromStdString(*modelFile));
+    }
     return QApplication::exec();
 }
 

@@ -123,6 +123,27 @@ void ViewerWidget::initializeGL() {
     renderer_ = std::make_unique<Renderer>();
     overlaySize_ = QSize();
     boxShown_.reset();
+    if (goodShader_ && !pendingShader_) {
+        pendingShader_ = goodShader_;
+    }
+}
+
+void ViewerWidget::setUserShader(const UserShaderSource& source) {
+    pendingShader_ = source;
+    update();
+}
+
+void ViewerWidget::buildPendingShader() {
+    QString error;
+    QString note;
+    try {
+        note = QString::fromStdString(renderer_->setUserShader(*pendingShader_));
+        goodShader_ = pendingShader_;
+    } catch (const UserShaderError& failure) {
+        error = QString::fromUtf8(failure.what());
+    }
+    pendingShader_.reset();
+    emit shaderBuilt(error, note);
 }
 
 void ViewerWidget::resizeEvent(QResizeEvent* event) {
@@ -152,6 +173,9 @@ void ViewerWidget::paintGL() {
     if (pendingTexture_) {
         renderer_->setTexture(*pendingTexture_);
         pendingTexture_.reset();
+    }
+    if (pendingShader_) {
+        buildPendingShader();
     }
     viewer_.setViewportSize(width, height);
     if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "render/image.hpp"
+#include "render/user_shader.hpp"
 #include "scene/actions.hpp"
 #include "scene/viewer.hpp"
 
@@ -28,6 +29,10 @@ class ViewerWidget : public QOpenGLWidget {
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
     void setTexture(const RgbaImage& image);
+    // The user's shader for the lit styles, built before the next frame (the GL context is
+    // current only there): shaderBuilt tells how it went. One that does not build leaves the
+    // last good one drawing.
+    void setUserShader(const UserShaderSource& source);
     // The largest texture side this widget's GL context takes (loadImage's size limit).
     [[nodiscard]] int maxTextureSize();
     // Applies a scene action as its key would (menus and the panel use it).
@@ -68,6 +73,9 @@ class ViewerWidget : public QOpenGLWidget {
     void stateChanged();
     void pickReported(const QString& line);
     void inspectReported(const QString& line);
+    // After setUserShader: `error` the message of a shader that did not build (the last good
+    // one still draws), else empty; `note` what UserPrograms::note says.
+    void shaderBuilt(const QString& error, const QString& note);
 
   protected:
     void initializeGL() override;
@@ -86,10 +94,14 @@ class ViewerWidget : public QOpenGLWidget {
     void updateAnimationTimer();
     void changed();
     void advanceClock();
+    void buildPendingShader();
 
     Viewer& viewer_;
     std::unique_ptr<Renderer> renderer_;
     std::optional<RgbaImage> pendingTexture_;
+    std::optional<UserShaderSource> pendingShader_;
+    // The shader that built last, built again if the GL context is made anew.
+    std::optional<UserShaderSource> goodShader_;
     QSize overlaySize_;                       // of the help overlay image the renderer holds
     std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
     std::function<void(Action)> applicationActions_;

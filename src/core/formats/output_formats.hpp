@@ -8,7 +8,7 @@
 namespace igstudio {
 
 // The command line's command that writes a format.
-enum class OutputCommand { Export, Render, Record, Graph };
+enum class OutputCommand { Export, Render, Record, Graph, Compare };
 
 // Which writer makes the file: each command switches over its own.
 enum class OutputWriter {
@@ -33,10 +33,10 @@ struct OutputFormat {
 };
 
 // Every file format igstudio writes, by suffix: the one list `export`, `record` and `graph`
-// pick their writer from (`render` writes what Qt's image writers know; .png is the one it is
-// made for), and that the fault tests go through, so that a format is fault-tested the day it
-// is added. A PNG sequence is a name holding %d (or %0Nd) and ending in .png.
-inline constexpr std::array<OutputFormat, 13> kOutputFormats = {{
+// pick their writer from (`render` and `compare` write what Qt's image writers know; .png is
+// the one they are made for), and that the fault tests go through, so that a format is fault-tested
+// the day it is added. A PNG sequence is a name holding %d (or %0Nd) and ending in .png.
+inline constexpr std::array<OutputFormat, 14> kOutputFormats = {{
     {".ply", OutputCommand::Export, OutputWriter::Ply},
     {".obj", OutputCommand::Export, OutputWriter::Obj},
     {".stl", OutputCommand::Export, OutputWriter::Stl},
@@ -50,6 +50,7 @@ inline constexpr std::array<OutputFormat, 13> kOutputFormats = {{
     {".svg", OutputCommand::Graph, OutputWriter::GraphvizSvg},
     {".pdf", OutputCommand::Graph, OutputWriter::GraphvizPdf},
     {".png", OutputCommand::Graph, OutputWriter::GraphvizPng},
+    {".png", OutputCommand::Compare, OutputWriter::Png},  // the heat map
 }};
 
 // The format `command` writes for `path`, by its suffix in either case; nullopt for a suffix

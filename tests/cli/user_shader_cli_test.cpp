@@ -1,0 +1,158 @@
+// `--shader`, `compare` and `shader-template` through the real binary: exit status, messages
+// and what compare prints.
+#include <signal.h>
+
+#include <QImage>
+#include <chrono>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "cli_fixture.hpp"
+
+namespace igstudio::cli {
+namespace {
+
+const std::string kShaders = IGSTUDIO_DATA_SHADERS;
+
+using UserShaderCli = CliTest;
+
+TEST_F(UserShaderCli, CompareOfTheSeedsPhongPasses) {
+    const ProcessResult result = igstudio({"compare", "--shader", kShaders + "/seed_phong.frag",
+                                           "--size", "320x240", "--keys", "5 F4"});
+    ASSERT_TRUE(result.exited) << result.err;
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
+    EXPECT_NE(result.out.find("largest difference: R "), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("mean difference: R "), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("pixels over 2/255: 0 of 76800"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("result: pass"), std::string::npos) << result.out;
+}
+
+TEST_F(UserShaderCli, CompareOfTheWrongShaderFailsAndNamesTheWorstPixel) {
+    const ProcessResult result =
+        igstudio({"compare", "--shader", kShaders + "/wrong_highlight.frag", "--size", "320x240",
+                  "--keys", "5", "-o", path("diff.png")});
+    ASSERT_TRUE(result.exited) << result.err;
+    EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
+    std::smatch worst;
+    ASSERT_TRUE(
+        std::regex_search(result.out, worst,
+                          std::regex("worst pixel: (\\d+),(\\d+) yours (\\d+),(\\d+),(\\d+) "
+                                     "built-in (\\d+),(\\d+),(\\d+)\n")))
+        << result.out;
+    EXPECT_NE(result.out.find("result: fail"), std::string::npos);
+    // The heat map: the worst pixel is the hottest, where the rest of the sphere is dim.
+    const QImage map(QString::fromStdString(path("diff.png")));
+    ASSERT_FALSE(map.isNull());
+    EXPECT_EQ(map.width(), 320);
+    const QColor hottest = map.pixelColor(std::stoi(worst[1]), std::stoi(worst[2]));
+    EXPECT_GT(hottest.red(), 200);
+    EXPECT_LT(map.pixelColor(2, 2).red(), 80);
+}
+
+TEST_F(UserShaderCli, ATolerancePassesWhatItCovers) {
+    const std::vector<std::string> args = {
+        "compare", "--shader", kShaders + "/wrong_highlight.frag", "--size", "160x120",
+        "--keys",  "5"};
+    std::vector<std::string> loose = args;
+    loose.insert(loose.end(), {"--tolerance", "255"});
+    EXPECT_EQ(igstudio(loose).exitCode, 0);
+    std::vector<std::string> bad = args;
+    bad.insert(bad.end(), {"--tolerance", "a lot"});
+    EXPECT_TRUE(failedWith(igstudio(bad), 2, {"--tolerance"}));
+}
+
+TEST_F(UserShaderCli, CompareNeedsAShaderAndALitStyle) {
+    EXPECT_TRUE(failedWith(igstudio({"compare"}), 2, {"--shader"}));
+    EXPECT_TRUE(failedWith(igstudio({"compare", "--shader", kShaders + "/seed_phong.frag", "--size",
+                                     "160x120", "--keys", "F1"}),
+                           2, {"not lit"}));
+}
+
+TEST_F(UserShaderCli, AShaderThatDoesNotCompileFailsTheRenderOnTheUsersLine) {
+    const std::string shader =
+        write("bad.frag", "// one\n// two\nvoid main() {\n    fragColour = vec4(nrmal, 1.0);\n}\n");
+    const ProcessResult result =
+        igstudio({"render", "--shader", shader, "--size", "160x120", "-o", path("out.png")});
+    EXPECT_TRUE(failedWith(result, 1, {"bad.frag", "does not compile"}));
+    EXPECT_NE(result.err.find("bad.frag:4:"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("nrmal"), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(path("out.png")));
+}
+
+TEST_F(UserShaderCli, AMissingOrBinaryShaderFileIsNamed) {
+    EXPECT_TRUE(failedWith(igstudio({"render", "--shader", path("none.frag"), "-o", path("o.png")}),
+                           1, {"none.frag"}));
+    const std::string binary = write("binary.frag", std::string("void\0main", 9));
+    EXPECT_TRUE(failedWith(igstudio({"render", "--shader", binary, "-o", path("o.png")}), 1,
+                           {"binary.frag", "byte 4"}));
+    EXPECT_TRUE(failedWith(igstudio({"render", "--vertex-shader", binary, "-o", path("o.png")}), 2,
+                           {"--shader"}));
+}
+
+TEST_F(UserShaderCli, TheTemplateIsAShaderThatDraws) {
+    const ProcessResult printed = igstudio({"shader-template"});
+    ASSERT_EQ(printed.exitCode, 0);
+    EXPECT_NE(printed.out.find("uniform Light light[2];"), std::string::npos);
+    const std::string shader = write("template.frag", printed.out);
+    const ProcessResult result =
+        igstudio({"render", "--shader", shader, "--size", "160x120", "-o", path("out.png")});
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(std::filesystem::exists(path("out.png")));
+}
+
+std::string contentsOf(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Waits, up to a minute, until `condition` holds (polled: the child writes on its own time).
+template <typename Condition>
+bool eventually(Condition condition) {
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+    while (!condition()) {
+        if (std::chrono::steady_clock::now() > giveUp) {
+            return false;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return true;
+}
+
+// render --watch draws the picture again when the shader is saved (here as editors save: a new
+// file renamed over the old one), and runs until it is stopped.
+TEST_F(UserShaderCli, RenderWatchDrawsAgainWhenTheShaderChanges) {
+    const std::string shader =
+        write("mine.frag", "void main() { fragColour = vec4(1, 0, 0, 1); }\n");
+    const std::string out = path("out.png");
+    ProcessOptions options;
+    bool redrawn = false;
+    bool blue = false;
+    options.whileRunning = [&](pid_t child) {
+        if (eventually([&] { return std::filesystem::exists(out); })) {
+            const std::string red = contentsOf(out);
+            std::ofstream(shader + ".next") << "void main() { fragColour = vec4(0, 0, 1, 1); }\n";
+            std::filesystem::rename(shader + ".next", shader);
+            redrawn =
+                eventually([&] { return contentsOf(out) != red && !contentsOf(out).empty(); });
+            const QImage image(QString::fromStdString(out));
+            blue = image.pixelColor(80, 60) == QColor(0, 0, 255);
+        }
+        kill(child, SIGTERM);
+    };
+    const ProcessResult result = runProcess(
+        IGSTUDIO_BINARY,
+        {"render", "--watch", "--shader", shader, "--size", "160x120", "--keys", "5", "-o", out},
+        options);
+    EXPECT_TRUE(redrawn) << result.err;
+    EXPECT_TRUE(blue) << result.err;
+    EXPECT_EQ(result.signal, SIGTERM) << result.err;
+    EXPECT_NE(result.out.find("rendered " + out + "\nrendered " + out), std::string::npos)
+        << result.out;
+}
+
+}  // namespace
+}  // namespace igstudio::cli

@@ -1,0 +1,141 @@
+#include <QFile>
+#include <QImage>
+#include <QSaveFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "app/window/main_window.hpp"
+#include "app/window/viewer_widget.hpp"
+#include "window_test.hpp"
+#include "window_test_main.hpp"
+
+namespace igstudio {
+
+// The user's shader in the real window: the file is watched, saving it redraws, an error keeps
+// the last good picture and names the user's line, F9 shows the built-in lighting; and a
+// watched model is reloaded keeping the camera, and survives a truncated write. Every wait is
+// for a condition (QTRY_*), never a fixed time.
+class UserShaderWindowTest : public WindowTest {
+    Q_OBJECT
+
+  private:
+    QTemporaryDir folder_;
+
+    // Writes `text` as an editor saving it does: a new file renamed over the old one.
+    QString save(const QString& name, const QByteArray& text) {
+        const QString path = folder_.filePath(name);
+        QSaveFile file(path);
+        file.open(QIODevice::WriteOnly);
+        file.write(text);
+        file.commit();
+        return path;
+    }
+
+    // Writes `bytes` over the file in place, as a program writing it slowly would.
+    void overwrite(const QString& path, const QByteArray& bytes) {
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(bytes);
+    }
+
+    static QByteArray constantShader(const char* colour) {
+        return QByteArray("// a constant colour\nvoid main() {\n    fragColour = vec4(") + colour +
+               ", 1.0);\n}\n";
+    }
+
+    QColor middle() {
+        const QImage image = frame();
+        return image.pixelColor(image.width() / 2, image.height() / 2);
+    }
+
+  private slots:
+    void init() {
+        QVERIFY(folder_.isValid());
+        QVERIFY(openWindow());
+        QTest::keyClick(view(), Qt::Key_5);
+    }
+
+    void cleanup() {
+        const QString errors = closeWindow();
+        QVERIFY2(errors.isEmpty(), qPrintable(errors));
+    }
+
+    void savingTheShaderRedrawsWithIt() {
+        const QString shader = save("mine.frag", constantShader("1.0, 0.0, 0.0"));
+        QVERIFY(window_->openShader(shader).isEmpty());
+        QTRY_COMPARE(middle(), QColor(255, 0, 0));
+        QVERIFY2(window_->statusLine().contains("your shader: mine.frag"),
+                 qPrintable(window_->statusLine()));
+        save("mine.frag", constantShader("0.0, 0.0, 1.0"));
+        QTRY_COMPARE(middle(), QColor(0, 0, 255));
+    }
+
+    void anErrorKeepsTheLastGoodPictureAndNamesTheUsersLine() {
+        const QString shader = save("mine.frag", constantShader("0.0, 1.0, 0.0"));
+        QVERIFY(window_->openShader(shader).isEmpty());
+        QTRY_COMPARE(middle(), QColor(0, 255, 0));
+        save("mine.frag",
+             "// a constant colour\nvoid main() {\n    fragColour = vec4(grean, 1.0);\n}\n");
+        QTRY_VERIFY2(window_->statusLine().contains("mine.frag:3:"),
+                     qPrintable(window_->statusLine()));
+        QVERIFY(window_->statusLine().contains("grean"));
+        QVERIFY(window_->message().contains("does not compile"));
+        QCOMPARE(middle(), QColor(0, 255, 0));
+        // Fixed, the message goes and the new shader draws.
+        save("mine.frag", constantShader("1.0, 1.0, 0.0"));
+        QTRY_COMPARE(middle(), QColor(255, 255, 0));
+        QVERIFY(!window_->statusLine().contains("mine.frag:3:"));
+    }
+
+    void f9ShowsTheBuiltInLightingAndBack() {
+        QTest::keyClick(view(), Qt::Key_F8);
+        const QColor builtIn = middle();
+        const QString shader = save("mine.frag", constantShader("1.0, 0.0, 1.0"));
+        QVERIFY(window_->openShader(shader).isEmpty());
+        QTRY_COMPARE(middle(), QColor(255, 0, 255));
+        QTest::keyClick(view(), Qt::Key_F9);
+        QCOMPARE(middle(), builtIn);
+        QVERIFY(window_->statusLine().contains("the built-in lighting"));
+        QTest::keyClick(view(), Qt::Key_F9);
+        QCOMPARE(middle(), QColor(255, 0, 255));
+    }
+
+    void aWatchedModelIsReloadedKeepingTheCameraAndSurvivesATruncatedWrite() {
+        QFile cow(IGSTUDIO_DATA_MODELS "/meshes/cow.ply");
+        QVERIFY(cow.open(QIODevice::ReadOnly));
+        const QByteArray cowBytes = cow.readAll();
+        QFile ant(IGSTUDIO_DATA_MODELS "/meshes/ant.ply");
+        QVERIFY(ant.open(QIODevice::ReadOnly));
+        const QByteArray antBytes = ant.readAll();
+        const QString model = save("model.ply", cowBytes);
+        QVERIFY(window_->openModel(model).isEmpty());
+        window_->watchModel(model);
+        QTest::keyClick(view(), Qt::Key_Left);
+        QTest::keyClick(view(), Qt::Key_PageUp);
+        const glm::mat4 camera = viewer().camera().viewMatrix();
+        const auto triangles = [&] {
+            return viewer().buildFrame().items.at(0).mesh->triangleCount();
+        };
+        QCOMPARE(triangles(), std::size_t(5804));
+
+        overwrite(model, antBytes);
+        QTRY_COMPARE(triangles(), std::size_t(912));
+        QVERIFY(window_->message().contains("reloaded"));
+        QVERIFY(viewer().camera().viewMatrix() == camera);
+
+        // Cut off half-way, the file does not load: the ant stays, and the message says so.
+        overwrite(model, cowBytes.left(cowBytes.size() / 2));
+        QTRY_VERIFY2(window_->message().contains("the model before stays"),
+                     qPrintable(window_->message()));
+        QCOMPARE(triangles(), std::size_t(912));
+        QVERIFY(viewer().camera().viewMatrix() == camera);
+    }
+};
+
+}  // namespace igstudio
+
+int main(int argc, char** argv) {
+    return igstudio::runWindowTest<igstudio::UserShaderWindowTest>(argc, argv);
+}
+
+#include "user_shader_window_test.moc"
