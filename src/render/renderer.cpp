@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 #include <glm/vec2.hpp>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "render/framebuffer.hpp"
@@ -16,9 +18,11 @@
 #include "render/mesh_programs.hpp"
 #include "render/node_axes_pass.hpp"
 #include "render/overlay_pass.hpp"
+#include "render/render_sync.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
 #include "render/user_shader.hpp"
+#include "render/user_shader_probe.hpp"
 #include "scene/cloud_point_size.hpp"
 #include "scene/pick_colour.hpp"
 
@@ -102,6 +106,12 @@ enum class RenderPass {
     PickBuffer
 };
 
+double processCpuMilliseconds() {
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
 std::string passName(RenderPass pass) {
     switch (pass) {
         case RenderPass::Setup:
@@ -151,6 +161,8 @@ struct Renderer::State {
     NodeAxesPass nodeAxes;
     std::unordered_map<const Mesh*, CachedMesh> meshes;
     Texture texture{checkerImage()};
+    std::vector<std::optional<Texture>> materialTextures;
+    Texture white{RgbaImage{1, 1, {255, 255, 255, 255}}};
     unsigned axesVao = 0;
     unsigned axesBuffer = 0;
     // The ID pass's targets, the view's size, single-sampled, with the same depth buffer: the
@@ -318,12 +330,34 @@ struct Renderer::State {
                 gpu.bindFaceNormals(*mesh, kFaceNormalUnit);
             }
             cullBackFacesIfClosed(culls, item.model);
-            gpu.drawTriangles();
+            program.set("uFirstTriangle", 0);
+            if (isTextured(frame.style) && !materialTextures.empty() && mesh == item.mesh &&
+                !mesh->materialRanges.empty() && gpu.hasTexcoords()) {
+                drawMaterialRanges(program, *mesh, gpu);
+            } else {
+                gpu.drawTriangles();
+            }
         }
         stopCulling();
         glDisable(GL_POLYGON_OFFSET_FILL);
         checkErrors(RenderPass::Fill);
         return edgesDrawn;
+    }
+
+    // Each material range with its own texture. gl_PrimitiveID restarts at 0 in each draw: the
+    // fill shader adds uFirstTriangle to it.
+    void drawMaterialRanges(ShaderProgram& program, const Mesh& mesh, const GpuMesh& gpu) {
+        gpu.bindTriangles();
+        for (const MaterialRange& range : mesh.materialRanges) {
+            const bool known = range.texture >= 0 &&
+                               static_cast<std::size_t>(range.texture) < materialTextures.size() &&
+                               materialTextures[static_cast<std::size_t>(range.texture)];
+            (known ? *materialTextures[static_cast<std::size_t>(range.texture)] : white)
+                .bind(kTextureUnit);
+            program.set("uFirstTriangle", static_cast<int>(range.firstTriangle));
+            gpu.drawTriangleRange({range.firstTriangle, range.triangleCount});
+        }
+        texture.bind(kTextureUnit);
     }
 
     // The points of meshes without triangles, in their own colours, lit where the style is
@@ -617,9 +651,38 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
 }
 
 std::string Renderer::setUserShader(const UserShaderSource& source) {
-    auto built = std::make_unique<UserPrograms>(source);
-    state_->userPrograms = std::move(built);
-    return state_->userPrograms->note();
+    State& s = *state_;
+    std::unique_ptr<UserPrograms> before =
+        std::exchange(s.userPrograms, std::make_unique<UserPrograms>(source));
+    // The trial frames (user_shader_probe.hpp): once to let llvmpipe compile its variants,
+    // then timed. Without anti-aliasing, which would remake the multisampled target.
+    const bool antialiased = s.antialiasing;
+    s.antialiasing = false;
+    Framebuffer target(Framebuffer::Kind::Colour, kProbeWidth, kProbeHeight);
+    const auto drawTrial = [&] {
+        for (const FillStyle style :
+             {FillStyle::FlatLit, FillStyle::GouraudLit, FillStyle::PhongLit}) {
+            render(userShaderProbeFrame(style), kProbeWidth, kProbeHeight, target.id());
+        }
+        waitForGpu();
+    };
+    drawTrial();
+    // The CPU time of the whole process, llvmpipe's threads included: what the shader costs,
+    // however busy the machine is with other work.
+    const double start = processCpuMilliseconds();
+    drawTrial();
+    const double milliseconds = processCpuMilliseconds() - start;
+    s.antialiasing = antialiased;
+    if (milliseconds > kProbeLimitMilliseconds) {
+        s.userPrograms = std::move(before);
+        char text[160];
+        std::snprintf(text, sizeof(text),
+                      " is too slow to draw: %.0f ms for three %dx%d frames of a sphere, where "
+                      "%.0f ms is allowed (a loop that does not end?)",
+                      milliseconds, kProbeWidth, kProbeHeight, kProbeLimitMilliseconds);
+        throw UserShaderError("shader " + source.fragmentFile + text);
+    }
+    return s.userPrograms->note();
 }
 
 void Renderer::clearUserShader() {
@@ -651,8 +714,24 @@ bool Renderer::hasOverlay() const {
     return state_->overlay.hasImage();
 }
 
-void Renderer::setTexture(const RgbaImage& image) {
-    state_->texture = Texture(image);
+void Renderer::setMaterialTextures(const std::vector<std::optional<SampledImage>>& textures) {
+    state_->materialTextures.clear();
+    for (const std::optional<SampledImage>& texture : textures) {
+        state_->materialTextures.push_back(
+            texture ? std::optional<Texture>(std::in_place, texture->image, texture->sampler)
+                    : std::nullopt);
+    }
+}
+
+void Renderer::setModelTextures(const std::vector<std::optional<SampledImage>>& textures) {
+    if (!textures.empty() && textures.front()) {
+        setTexture(textures.front()->image, textures.front()->sampler);
+    }
+    setMaterialTextures(textures);
+}
+
+void Renderer::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
+    state_->texture = Texture(image, sampler);
 }
 
 std::vector<std::string> Renderer::takeErrors() {

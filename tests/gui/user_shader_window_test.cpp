@@ -100,6 +100,22 @@ class UserShaderWindowTest : public WindowTest {
         QCOMPARE(middle(), QColor(255, 0, 255));
     }
 
+    // A frame with the user's shader over the limit (0 here: every frame) falls back to the
+    // built-in lighting, with a message, until the shader is saved again.
+    void aFrameOverTheLimitFallsBackToTheBuiltInLighting() {
+        QTest::keyClick(view(), Qt::Key_F8);
+        const QColor builtIn = middle();
+        view()->setUserShaderFrameLimitMilliseconds(0.0);
+        const QString shader = save("mine.frag", constantShader("1.0, 0.0, 1.0"));
+        QVERIFY(window_->openShader(shader).isEmpty());
+        QTRY_VERIFY2(window_->statusLine().contains("your shader took"),
+                     qPrintable(window_->statusLine()));
+        QCOMPARE(middle(), builtIn);
+        view()->setUserShaderFrameLimitMilliseconds(1e9);
+        save("mine.frag", constantShader("0.0, 1.0, 1.0"));
+        QTRY_COMPARE(middle(), QColor(0, 255, 255));
+    }
+
     void aWatchedModelIsReloadedKeepingTheCameraAndSurvivesATruncatedWrite() {
         QFile cow(IGSTUDIO_DATA_MODELS "/meshes/cow.ply");
         QVERIFY(cow.open(QIODevice::ReadOnly));

@@ -243,6 +243,32 @@ TEST_F(UserShader, CodeThatNeedsAFragmentShaderIsDrawnPerPixelInTheGouraudStyles
     EXPECT_LT(image.at(kWidth / 2 - 40, kHeight / 2)[0], image.at(kWidth / 2 + 40, kHeight / 2)[0]);
 }
 
+// A shader whose loops take seconds a frame (llvmpipe ends each loop after 65,535 turns) is
+// refused after its trial frames, and the last good one stays.
+TEST_F(UserShader, AShaderTooSlowToDrawIsRefusedAndTheLastGoodOneStays) {
+    renderer_->setUserShader(exampleShader("normals.frag"));
+    Viewer viewer;
+    replay(prepared(viewer), "5 F8");
+    const RgbaImage before = drawFrame(viewer.buildFrame(), true);
+    const UserShaderSource slow{
+        "slow.frag",
+        "void main() {\n    float x = 0.0;\n"
+        "    for (int i = 0; i >= 0; ++i) {\n        for (int j = 0; j >= 0; ++j) {\n"
+        "            x += sin(x);\n        }\n    }\n"
+        "    fragColour = vec4(vec3(x), 1.0);\n}\n",
+        std::nullopt,
+        {}};
+    try {
+        renderer_->setUserShader(slow);
+        ADD_FAILURE() << "a shader that does not end was taken";
+    } catch (const UserShaderError& error) {
+        EXPECT_NE(std::string(error.what()).find("slow.frag is too slow to draw"),
+                  std::string::npos)
+            << error.what();
+    }
+    EXPECT_EQ(largestDifference(drawFrame(viewer.buildFrame(), true), before), 0);
+}
+
 TEST(UserShaderLog, MesasLinesBecomeTheUsersFilesAndLines) {
     const UserShaderSource source{"a.frag", "", "b.vert", ""};
     EXPECT_EQ(userShaderLog("0:12(5): error: `x' undeclared\n", source),

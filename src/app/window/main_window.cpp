@@ -56,6 +56,7 @@ MainWindow::MainWindow() {
     connect(view_, &QOpenGLWidget::frameSwapped, this, &MainWindow::refreshStatus);
     connect(view_, &ViewerWidget::pickReported, this, &MainWindow::showMessage);
     connect(view_, &ViewerWidget::inspectReported, this, &MainWindow::showMessage);
+    connect(view_, &ViewerWidget::textureWarning, this, &MainWindow::showMessage);
     connect(panel_, &ControlPanel::changed, view_, &ViewerWidget::sceneChanged);
     watch_ = new FileWatch(this);
     connect(watch_, &FileWatch::settled, this, &MainWindow::fileSettled);

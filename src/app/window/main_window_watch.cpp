@@ -26,7 +26,7 @@ QString MainWindow::openShader(const QString& fragmentFile, const QString& verte
         watch_->watch(vertexFile);
     }
     // The shader is seen at once, as with --shader on the command line.
-    if (!isLit(viewer_.buildFrame().style)) {
+    if (!isLit(viewer_.fillStyle())) {
         view_->apply(Action::FillPhongLit);
     }
     readShaderFiles();
@@ -61,11 +61,15 @@ void MainWindow::shaderBuilt(const QString& error, const QString& note) {
     if (error.isEmpty()) {
         shaderStatus_ = "your shader: " + name + " (F9: the built-in lighting)";
         showMessage(note.isEmpty() ? "shader " + shaderFile_ + " built" : note.section('\n', 0, 1));
+    } else if (error.startsWith("your shader took")) {
+        shaderStatus_ = error;
+        std::fprintf(stderr, "igstudio: %s\n", qPrintable(error));
+        showMessage(error);
     } else {
-        // The first line says which shader; the second is the driver's first message, on the
-        // user's line.
-        shaderStatus_ =
-            "your shader: " + error.section('\n', 1, 1) + " (the last good shader is drawn)";
+        // A build error's first line says which shader, the second is the driver's first
+        // message, on the user's line; the trial frames' verdict is one line.
+        const QString detail = error.contains('\n') ? error.section('\n', 1, 1) : error;
+        shaderStatus_ = "your shader: " + detail + " (the last good shader is drawn)";
         std::fprintf(stderr, "igstudio: %s\n", qPrintable(error.trimmed()));
         showMessage(error.section('\n', 0, 0));
     }

@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QResizeEvent>
+#include <QScreen>
 #include <QWheelEvent>
 #include <algorithm>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "app/io/image_io.hpp"
 #include "app/overlays/help_overlay.hpp"
 #include "app/overlays/inspection_box.hpp"
 #include "app/window/qt_key_names.hpp"
@@ -83,10 +85,29 @@ void ViewerWidget::setApplicationActionHandler(std::function<void(Action)> handl
     applicationActions_ = std::move(handler);
 }
 
-void ViewerWidget::setTexture(const RgbaImage& image) {
+void ViewerWidget::setTexture(const RgbaImage& image, const TextureSampler& sampler) {
     pendingTexture_ = image;
+    pendingSampler_ = sampler;
+    pendingModelTextures_.reset();
     viewer_.textureChanged();
     update();
+}
+
+void ViewerWidget::setModelTextures(std::vector<ModelTexture> textures, std::string file) {
+    pendingModelTextures_ = ModelTextures{std::move(textures), std::move(file)};
+    viewer_.textureChanged();
+    update();
+}
+
+int ViewerWidget::textureBudget() {
+    return textureBudget(maxTextureSize());
+}
+
+int ViewerWidget::textureBudget(int maxTextureSide) const {
+    const QScreen* shown = screen();
+    const QSize pixels =
+        shown != nullptr ? shown->size() * shown->devicePixelRatio() : QSize(width(), height());
+    return igstudio::textureBudget(pixels.width(), pixels.height(), maxTextureSide);
 }
 
 int ViewerWidget::maxTextureSize() {
@@ -139,6 +160,7 @@ void ViewerWidget::buildPendingShader() {
     try {
         note = QString::fromStdString(renderer_->setUserShader(*pendingShader_));
         goodShader_ = pendingShader_;
+        userShaderSuspended_ = false;
     } catch (const UserShaderError& failure) {
         error = QString::fromUtf8(failure.what());
     }
@@ -171,11 +193,22 @@ void ViewerWidget::paintGL() {
     }
     const auto start = std::chrono::steady_clock::now();
     if (pendingTexture_) {
-        renderer_->setTexture(*pendingTexture_);
+        renderer_->setTexture(*pendingTexture_, pendingSampler_);
+        renderer_->setMaterialTextures({});
         pendingTexture_.reset();
     }
     if (pendingShader_) {
         buildPendingShader();
+    }
+    if (pendingModelTextures_ && isTextured(viewer_.fillStyle())) {
+        std::vector<std::string> warnings;
+        renderer_->setModelTextures(decodeModelTextures(
+            pendingModelTextures_->textures, pendingModelTextures_->file,
+            igstudio::maxTextureSize(), textureBudget(igstudio::maxTextureSize()), warnings));
+        pendingModelTextures_.reset();
+        for (const std::string& warning : warnings) {
+            emit textureWarning(QString::fromStdString(warning));
+        }
     }
     viewer_.setViewportSize(width, height);
     if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {
@@ -197,6 +230,9 @@ void ViewerWidget::paintGL() {
     lastFrameUsedStandIn_ =
         frame.coarse && std::any_of(frame.items.begin(), frame.items.end(),
                                     [](const DrawItem& item) { return item.standIn != nullptr; });
+    const bool userFrame = renderer_->hasUserShader() && frame.userShader &&
+                           !userShaderSuspended_ && isLit(frame.style);
+    frame.userShader = userFrame;
     renderer_->render(frame, width, height, defaultFramebufferObject());
     // The frame is timed to its end on the GPU: llvmpipe draws when the commands are flushed.
     waitForGpu();
@@ -214,6 +250,17 @@ void ViewerWidget::paintGL() {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!lastFrameUsedStandIn_) {
         lastFullFrameMilliseconds_ = lastFrameMilliseconds_;
+    }
+    // The trial frames passed, but this view (a big model, a big window) makes the shader too
+    // slow to use: the built-in lighting is drawn until the shader is built again.
+    if (userFrame && lastFrameMilliseconds_ > userShaderFrameLimitMilliseconds_) {
+        userShaderSuspended_ = true;
+        emit shaderBuilt(QString("your shader took %1 ms for a frame, over the %2 ms a frame may "
+                                 "take: the built-in lighting is drawn until it is saved again")
+                             .arg(lastFrameMilliseconds_, 0, 'f', 0)
+                             .arg(userShaderFrameLimitMilliseconds_, 0, 'f', 0),
+                         {});
+        update();
     }
 }
 

@@ -8,6 +8,8 @@
 #include <memory>
 #include <optional>
 
+#include "app/io/model_loading.hpp"
+#include "core/texture_sampler.hpp"
 #include "render/image.hpp"
 #include "render/user_shader.hpp"
 #include "scene/actions.hpp"
@@ -28,13 +30,20 @@ class ViewerWidget : public QOpenGLWidget {
 
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
-    void setTexture(const RgbaImage& image);
     // The user's shader for the lit styles, built before the next frame (the GL context is
     // current only there): shaderBuilt tells how it went. One that does not build leaves the
     // last good one drawing.
     void setUserShader(const UserShaderSource& source);
+    // The texture of the textured styles; it replaces a model's textures.
+    void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
+    // A loaded model's textures (`file` the model's), decoded when a frame first shows a
+    // textured style; a texture that cannot be read is named in textureWarning.
+    void setModelTextures(std::vector<ModelTexture> textures, std::string file);
     // The largest texture side this widget's GL context takes (loadImage's size limit).
     [[nodiscard]] int maxTextureSize();
+    // The longest side a texture is decoded at here (textureBudget for the screen's size: the
+    // window may be made as large as its screen).
+    [[nodiscard]] int textureBudget();
     // Applies a scene action as its key would (menus and the panel use it).
     void apply(Action action);
     // The Viewer was changed from outside (the panel, a loaded file): redraw, restart or stop
@@ -68,6 +77,11 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] double lastFullFrameMilliseconds() const { return lastFullFrameMilliseconds_; }
     // 30 ms by default; tests set 0 so that any model with a stand-in uses it when moving.
     void setFrameBudgetMilliseconds(double budget) { frameBudgetMilliseconds_ = budget; }
+    // A frame drawn with the user's shader that takes longer (2 s by default; tests set 0)
+    // makes the view draw the built-in lighting instead, until the shader is built again.
+    void setUserShaderFrameLimitMilliseconds(double limit) {
+        userShaderFrameLimitMilliseconds_ = limit;
+    }
 
   signals:
     void stateChanged();
@@ -76,6 +90,7 @@ class ViewerWidget : public QOpenGLWidget {
     // After setUserShader: `error` the message of a shader that did not build (the last good
     // one still draws), else empty; `note` what UserPrograms::note says.
     void shaderBuilt(const QString& error, const QString& note);
+    void textureWarning(const QString& message);
 
   protected:
     void initializeGL() override;
@@ -88,6 +103,8 @@ class ViewerWidget : public QOpenGLWidget {
     void wheelEvent(QWheelEvent* event) override;
 
   private:
+    // textureBudget() for a known GL limit: asking the context would make it current.
+    [[nodiscard]] int textureBudget(int maxTextureSide) const;
     // Replays one pick or inspect event at a widget pixel, as `--keys` would; returns its line.
     QString replayAt(InputEvent::Kind kind, const QPoint& position);
     void releaseGl();
@@ -102,6 +119,8 @@ class ViewerWidget : public QOpenGLWidget {
     std::optional<UserShaderSource> pendingShader_;
     // The shader that built last, built again if the GL context is made anew.
     std::optional<UserShaderSource> goodShader_;
+    TextureSampler pendingSampler_;
+    std::optional<ModelTextures> pendingModelTextures_;
     QSize overlaySize_;                       // of the help overlay image the renderer holds
     std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
     std::function<void(Action)> applicationActions_;
@@ -120,6 +139,8 @@ class ViewerWidget : public QOpenGLWidget {
     double lastFrameMilliseconds_ = 0.0;
     double lastFullFrameMilliseconds_ = 0.0;
     double frameBudgetMilliseconds_ = 30.0;
+    double userShaderFrameLimitMilliseconds_ = 2000.0;
+    bool userShaderSuspended_ = false;
     bool lastFrameUsedStandIn_ = false;
     QStringList glErrors_;
 };

@@ -19,6 +19,9 @@ in vec2 igTexcoord;
 #endif
 uniform bool igHasTexture;
 uniform int igSelectedTriangle;  // -1: none in this item
+// The first triangle of this draw: a mesh's material ranges are drawn one by one, and
+// gl_PrimitiveID restarts at 0 in each (as in mesh.frag).
+uniform int uFirstTriangle;
 uniform bool igHighlighted;      // the selected object of an array
 
 out vec4 igColour;
@@ -28,7 +31,7 @@ void main() {
 #if defined(USER_FLAT) || defined(USER_SMOOTH)
 #if defined(USER_FLAT)
     // Every input but the texture coordinates is constant over the triangle, as in F3 and F6.
-    normal = igNormalMatrix * texelFetch(igFaceNormals, gl_PrimitiveID).xyz;
+    normal = igNormalMatrix * texelFetch(igFaceNormals, gl_PrimitiveID + uFirstTriangle).xyz;
 #else
     normal = igNormal;
 #endif
@@ -46,7 +49,7 @@ void main() {
         colour *= texture(textureMap, igTexcoord).rgb;
     }
 #endif
-    if (gl_PrimitiveID == igSelectedTriangle) {
+    if (gl_PrimitiveID + uFirstTriangle == igSelectedTriangle) {
         colour = vec3(1.0, 1.0, 0.0);
     } else if (igHighlighted) {
         colour = mix(colour, vec3(1.0, 0.55, 0.1), 0.35);
