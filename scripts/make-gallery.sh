@@ -54,6 +54,23 @@ picture views-vertex-normals "2 F3 n n PgDown"
 picture views-pick-buffer "b" --model "$models/meshes/rana.ply"
 picture views-frames "7 F4 q q q q q q s s s s z z z z Up g"
 
+# Your own shader: the examples of data/shaders (--shader starts in F8), and compare's heat maps
+# of the wrong example and of the P4 exercise's two tries (compare exits 1 for them: they fail).
+shaders=$here/data/shaders
+picture shader-seed-phong "5" --shader "$shaders/seed_phong.frag"
+picture shader-blinn-phong "5" --shader "$shaders/blinn_phong.frag"
+picture shader-toon "" --model "$models/meshes/cow.ply" --shader "$shaders/toon.frag"
+picture shader-normals "" --model "$models/meshes/beethoven.ply" --shader "$shaders/normals.frag"
+picture shader-wrong-highlight "5" --shader "$shaders/wrong_highlight.frag"
+heat_map() {
+  local name=$1 shader=$2
+  "$binary" compare --size "$size" --shader "$shader" --keys "5" -o "$out/$name.png" >/dev/null || true
+  echo "$out/$name.png"
+}
+heat_map shader-compare-wrong-highlight "$shaders/wrong_highlight.frag"
+heat_map shader-exercise-first-try "$shaders/exercise/1-diffuse-first-try.frag"
+heat_map shader-exercise-diffuse-fixed "$shaders/exercise/2-diffuse-fixed.frag"
+
 # A turntable of the working crane, as a looping GIF (igstudio record, encoded by ffmpeg).
 if command -v ffmpeg >/dev/null; then
   "$binary" record --size 400x300 --seconds 4 --fps 10 --turntable --keys "7 a F4" \

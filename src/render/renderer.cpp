@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 #include <glm/vec2.hpp>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "render/framebuffer.hpp"
@@ -16,8 +18,11 @@
 #include "render/mesh_programs.hpp"
 #include "render/node_axes_pass.hpp"
 #include "render/overlay_pass.hpp"
+#include "render/render_sync.hpp"
 #include "render/shader_program.hpp"
 #include "render/texture.hpp"
+#include "render/user_shader.hpp"
+#include "render/user_shader_probe.hpp"
 #include "scene/cloud_point_size.hpp"
 #include "scene/pick_colour.hpp"
 
@@ -101,6 +106,12 @@ enum class RenderPass {
     PickBuffer
 };
 
+double processCpuMilliseconds() {
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
 std::string passName(RenderPass pass) {
     switch (pass) {
         case RenderPass::Setup:
@@ -140,6 +151,8 @@ struct Renderer::State {
     };
 
     MeshPrograms meshPrograms;
+    // The user's shader for the lit styles (--shader); none until one is given.
+    std::unique_ptr<UserPrograms> userPrograms;
     ShaderProgram lineProgram{"line.vert", "line.frag", {}};
     ShaderProgram pickProgram{"pick.vert", "pick.frag", {}};
     ShaderProgram cloudProgram{"cloud.vert", "line.frag", {"lighting"}};
@@ -250,8 +263,12 @@ struct Renderer::State {
                 mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
             // The lines layer drawn in the fill: no second pass over millions of edges (one as
             // long as the fill on llvmpipe), and no depth offset.
-            ShaderProgram* chosen = &meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
-            if (frame.layers.lines) {
+            const FillStyle drawn = drawnStyle(frame.style, gpu.hasTexcoords());
+            const bool user = userPrograms && frame.userShader && isLit(drawn);
+            ShaderProgram* chosen =
+                user ? &userPrograms->forStyle(drawn)
+                     : &meshPrograms.forStyle(frame.style, gpu.hasTexcoords(), culls);
+            if (frame.layers.lines && !user) {
                 ShaderProgram* withEdges =
                     meshPrograms.withEdges(frame.style, gpu.hasTexcoords(), culls);
                 if (withEdges != nullptr &&
@@ -268,7 +285,10 @@ struct Renderer::State {
             } else {
                 glDisable(GL_POLYGON_OFFSET_FILL);
             }
-            if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
+            if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end() && user) {
+                UserPrograms::setFrameUniforms(program, frame, width, height);
+                prepared.push_back(&program);
+            } else if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
                 setFrameUniforms(program, frame);
                 program.set("uViewportSize",
                             glm::vec2(static_cast<float>(width), static_cast<float>(height)));
@@ -293,9 +313,16 @@ struct Renderer::State {
                 selectedTriangle = static_cast<int>(frame.selection->triangle - item.firstTriangle);
             }
             program.set("uSelectedTriangle", selectedTriangle);
-            program.set("uHighlighted",
-                        selectedObject && frame.items.size() > 1 &&
-                            frame.items.front().pickObject != frame.items.back().pickObject);
+            const bool highlighted =
+                selectedObject && frame.items.size() > 1 &&
+                frame.items.front().pickObject != frame.items.back().pickObject;
+            program.set("uHighlighted", highlighted);
+            if (user) {
+                UserPrograms::setItemUniforms(program, frame, item, isTextured(drawn));
+                program.set("igUseVertexColour", gpu.hasColours());
+                program.set("igSelectedTriangle", selectedTriangle);
+                program.set("igHighlighted", highlighted);
+            }
             if (frame.style == FillStyle::Chess) {
                 gpu.bindChessClasses(*mesh, kChessUnit);
             }
@@ -647,6 +674,49 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         return std::nullopt;
     }
     return PickHit{ids[0] - 1, ids[1]};
+}
+
+std::string Renderer::setUserShader(const UserShaderSource& source) {
+    State& s = *state_;
+    std::unique_ptr<UserPrograms> before =
+        std::exchange(s.userPrograms, std::make_unique<UserPrograms>(source));
+    // The trial frames (user_shader_probe.hpp): once to let llvmpipe compile its variants,
+    // then timed. Without anti-aliasing, which would remake the multisampled target.
+    const bool antialiased = s.antialiasing;
+    s.antialiasing = false;
+    Framebuffer target(Framebuffer::Kind::Colour, kProbeWidth, kProbeHeight);
+    const auto drawTrial = [&] {
+        for (const FillStyle style :
+             {FillStyle::FlatLit, FillStyle::GouraudLit, FillStyle::PhongLit}) {
+            render(userShaderProbeFrame(style), kProbeWidth, kProbeHeight, target.id());
+        }
+        waitForGpu();
+    };
+    drawTrial();
+    // The CPU time of the whole process, llvmpipe's threads included: what the shader costs,
+    // however busy the machine is with other work.
+    const double start = processCpuMilliseconds();
+    drawTrial();
+    const double milliseconds = processCpuMilliseconds() - start;
+    s.antialiasing = antialiased;
+    if (milliseconds > kProbeLimitMilliseconds) {
+        s.userPrograms = std::move(before);
+        char text[160];
+        std::snprintf(text, sizeof(text),
+                      " is too slow to draw: %.0f ms for three %dx%d frames of a sphere, where "
+                      "%.0f ms is allowed (a loop that does not end?)",
+                      milliseconds, kProbeWidth, kProbeHeight, kProbeLimitMilliseconds);
+        throw UserShaderError("shader " + source.fragmentFile + text);
+    }
+    return s.userPrograms->note();
+}
+
+void Renderer::clearUserShader() {
+    state_->userPrograms.reset();
+}
+
+bool Renderer::hasUserShader() const {
+    return state_->userPrograms != nullptr;
 }
 
 void Renderer::setAntialiasing(bool on) {

@@ -66,6 +66,8 @@ constexpr std::array kBindings = {
     KeyBinding{"b", Action::TogglePickBuffer, "pick buffer view: the ID pass as colours on/off",
                kP5},
     KeyBinding{"F8", Action::FillPhongLit, "fill style: per-pixel (Phong) lighting", kViewer},
+    KeyBinding{"F9", Action::ToggleUserShader, "your shader (--shader) or the built-in lighting",
+               kViewer},
     KeyBinding{"Home", Action::ResetView, "reset the view (as the object was shown)", kViewer},
     KeyBinding{"h", Action::ToggleHelp, "help overlay on/off", kViewer},
     KeyBinding{"F12", Action::SaveScreenshot, "save a screenshot (PNG)", kViewer},

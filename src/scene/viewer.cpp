@@ -119,6 +119,14 @@ void Viewer::setLoadedModel(std::shared_ptr<const Mesh> mesh, std::string name,
     }
 }
 
+void Viewer::reloadLoadedModel(std::shared_ptr<const Mesh> mesh,
+                               std::shared_ptr<const Mesh> texturedMesh) {
+    objects_->loaded.setMeshes(std::move(mesh), std::move(texturedMesh));
+    if (showsLoadedModel()) {
+        selection_.reset();
+    }
+}
+
 void Viewer::useOpenedModelLook(bool hasTexture) {
     const std::shared_ptr<const Mesh>& textured = objects_->loaded.texturedMesh();
     const Look opened = openedModelLook(hasTexture && textured && textured->hasTexcoords());
@@ -322,6 +330,9 @@ void Viewer::apply(Action action) {
             break;
         case Action::FillPhongLit:
             style_ = FillStyle::PhongLit;
+            break;
+        case Action::ToggleUserShader:
+            userShader_ = !userShader_;
             break;
         case Action::ToggleLight0:
             lightOn_[0] = !lightOn_[0];
@@ -547,6 +558,8 @@ Frame Viewer::buildFrame() const {
     frame.helpOverlay = help_;
     frame.normals = normals_;
     frame.pickBuffer = pickBuffer_;
+    frame.userShader = userShader_;
+    frame.time = static_cast<float>(clock_);
 
     const Showing showing = this->showing();
     // The current pose of one copy, which the lights and the axes are sized to.

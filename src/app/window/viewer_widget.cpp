@@ -144,6 +144,28 @@ void ViewerWidget::initializeGL() {
     renderer_ = std::make_unique<Renderer>();
     overlaySize_ = QSize();
     boxShown_.reset();
+    if (goodShader_ && !pendingShader_) {
+        pendingShader_ = goodShader_;
+    }
+}
+
+void ViewerWidget::setUserShader(const UserShaderSource& source) {
+    pendingShader_ = source;
+    update();
+}
+
+void ViewerWidget::buildPendingShader() {
+    QString error;
+    QString note;
+    try {
+        note = QString::fromStdString(renderer_->setUserShader(*pendingShader_));
+        goodShader_ = pendingShader_;
+        userShaderSuspended_ = false;
+    } catch (const UserShaderError& failure) {
+        error = QString::fromUtf8(failure.what());
+    }
+    pendingShader_.reset();
+    emit shaderBuilt(error, note);
 }
 
 void ViewerWidget::resizeEvent(QResizeEvent* event) {
@@ -175,6 +197,9 @@ void ViewerWidget::paintGL() {
         renderer_->setMaterialTextures({});
         pendingTexture_.reset();
     }
+    if (pendingShader_) {
+        buildPendingShader();
+    }
     if (pendingModelTextures_ && isTextured(viewer_.fillStyle())) {
         std::vector<std::string> warnings;
         renderer_->setModelTextures(decodeModelTextures(
@@ -205,6 +230,9 @@ void ViewerWidget::paintGL() {
     lastFrameUsedStandIn_ =
         frame.coarse && std::any_of(frame.items.begin(), frame.items.end(),
                                     [](const DrawItem& item) { return item.standIn != nullptr; });
+    const bool userFrame = renderer_->hasUserShader() && frame.userShader &&
+                           !userShaderSuspended_ && isLit(frame.style);
+    frame.userShader = userFrame;
     renderer_->render(frame, width, height, defaultFramebufferObject());
     // The frame is timed to its end on the GPU: llvmpipe draws when the commands are flushed.
     waitForGpu();
@@ -222,6 +250,17 @@ void ViewerWidget::paintGL() {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!lastFrameUsedStandIn_) {
         lastFullFrameMilliseconds_ = lastFrameMilliseconds_;
+    }
+    // The trial frames passed, but this view (a big model, a big window) makes the shader too
+    // slow to use: the built-in lighting is drawn until the shader is built again.
+    if (userFrame && lastFrameMilliseconds_ > userShaderFrameLimitMilliseconds_) {
+        userShaderSuspended_ = true;
+        emit shaderBuilt(QString("your shader took %1 ms for a frame, over the %2 ms a frame may "
+                                 "take: the built-in lighting is drawn until it is saved again")
+                             .arg(lastFrameMilliseconds_, 0, 'f', 0)
+                             .arg(userShaderFrameLimitMilliseconds_, 0, 'f', 0),
+                         {});
+        update();
     }
 }
 

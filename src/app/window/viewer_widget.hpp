@@ -11,6 +11,7 @@
 #include "app/io/model_loading.hpp"
 #include "core/texture_sampler.hpp"
 #include "render/image.hpp"
+#include "render/user_shader.hpp"
 #include "scene/actions.hpp"
 #include "scene/viewer.hpp"
 
@@ -29,6 +30,10 @@ class ViewerWidget : public QOpenGLWidget {
 
     // Application actions (open, screenshot) that the viewer does not carry out itself.
     void setApplicationActionHandler(std::function<void(Action)> handler);
+    // The user's shader for the lit styles, built before the next frame (the GL context is
+    // current only there): shaderBuilt tells how it went. One that does not build leaves the
+    // last good one drawing.
+    void setUserShader(const UserShaderSource& source);
     // The texture of the textured styles; it replaces a model's textures.
     void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});
     // A loaded model's textures (`file` the model's), decoded when a frame first shows a
@@ -72,11 +77,19 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] double lastFullFrameMilliseconds() const { return lastFullFrameMilliseconds_; }
     // 30 ms by default; tests set 0 so that any model with a stand-in uses it when moving.
     void setFrameBudgetMilliseconds(double budget) { frameBudgetMilliseconds_ = budget; }
+    // A frame drawn with the user's shader that takes longer (2 s by default; tests set 0)
+    // makes the view draw the built-in lighting instead, until the shader is built again.
+    void setUserShaderFrameLimitMilliseconds(double limit) {
+        userShaderFrameLimitMilliseconds_ = limit;
+    }
 
   signals:
     void stateChanged();
     void pickReported(const QString& line);
     void inspectReported(const QString& line);
+    // After setUserShader: `error` the message of a shader that did not build (the last good
+    // one still draws), else empty; `note` what UserPrograms::note says.
+    void shaderBuilt(const QString& error, const QString& note);
     void textureWarning(const QString& message);
 
   protected:
@@ -98,10 +111,14 @@ class ViewerWidget : public QOpenGLWidget {
     void updateAnimationTimer();
     void changed();
     void advanceClock();
+    void buildPendingShader();
 
     Viewer& viewer_;
     std::unique_ptr<Renderer> renderer_;
     std::optional<RgbaImage> pendingTexture_;
+    std::optional<UserShaderSource> pendingShader_;
+    // The shader that built last, built again if the GL context is made anew.
+    std::optional<UserShaderSource> goodShader_;
     TextureSampler pendingSampler_;
     std::optional<ModelTextures> pendingModelTextures_;
     QSize overlaySize_;                       // of the help overlay image the renderer holds
@@ -122,6 +139,8 @@ class ViewerWidget : public QOpenGLWidget {
     double lastFrameMilliseconds_ = 0.0;
     double lastFullFrameMilliseconds_ = 0.0;
     double frameBudgetMilliseconds_ = 30.0;
+    double userShaderFrameLimitMilliseconds_ = 2000.0;
+    bool userShaderSuspended_ = false;
     bool lastFrameUsedStandIn_ = false;
     QStringList glErrors_;
 };
