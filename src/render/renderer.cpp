@@ -285,14 +285,15 @@ struct Renderer::State {
             } else {
                 glDisable(GL_POLYGON_OFFSET_FILL);
             }
-            if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end() && user) {
-                UserPrograms::setFrameUniforms(program, frame, width, height);
-                prepared.push_back(&program);
-            } else if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
-                setFrameUniforms(program, frame);
-                program.set("uViewportSize",
-                            glm::vec2(static_cast<float>(width), static_cast<float>(height)));
-                program.set("uEdgeColour", kLineColour);
+            if (std::find(prepared.begin(), prepared.end(), &program) == prepared.end()) {
+                if (user) {
+                    UserPrograms::setFrameUniforms(program, frame, width, height);
+                } else {
+                    setFrameUniforms(program, frame);
+                    program.set("uViewportSize",
+                                glm::vec2(static_cast<float>(width), static_cast<float>(height)));
+                    program.set("uEdgeColour", kLineColour);
+                }
                 prepared.push_back(&program);
             }
             program.use();

@@ -61,7 +61,8 @@ TEST_F(Cli, VersionIsOneLine) {
 TEST_F(Cli, HelpNamesEveryCommand) {
     const Result run = igstudio("--help");
     EXPECT_EQ(run.status, 0);
-    for (const char* command : {"render", "export", "info", "graph", "--version"}) {
+    for (const char* command :
+         {"render", "export", "info", "graph", "compare", "shader-template", "--version"}) {
         EXPECT_NE(run.output.find(command), std::string::npos) << command;
     }
 }

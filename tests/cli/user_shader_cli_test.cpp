@@ -65,6 +65,13 @@ TEST_F(UserShaderCli, ATolerancePassesWhatItCovers) {
 
 TEST_F(UserShaderCli, CompareNeedsAShaderAndALitStyle) {
     EXPECT_TRUE(failedWith(igstudio({"compare"}), 2, {"--shader"}));
+    EXPECT_TRUE(failedWith(igstudio({"compare", "--tolerance"}), 2, {"--tolerance"}));
+    EXPECT_TRUE(failedWith(
+        igstudio({"compare", "--shader", kShaders + "/seed_phong.frag", "--frames", "2"}), 2,
+        {"--frames"}));
+    const ProcessResult help = igstudio({"compare", "--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_NE(help.out.find("--tolerance N"), std::string::npos);
     EXPECT_TRUE(failedWith(igstudio({"compare", "--shader", kShaders + "/seed_phong.frag", "--size",
                                      "160x120", "--keys", "F1"}),
                            2, {"not lit"}));
