@@ -105,13 +105,13 @@ class UserShaderWindowTest : public WindowTest {
     void aFrameOverTheLimitFallsBackToTheBuiltInLighting() {
         QTest::keyClick(view(), Qt::Key_F8);
         const QColor builtIn = middle();
-        view()->setUserShaderFrameLimitMilliseconds(0.0);
+        view()->setUserShaderFrameLimit(0.0, 0.0);
         const QString shader = save("mine.frag", constantShader("1.0, 0.0, 1.0"));
         QVERIFY(window_->openShader(shader).isEmpty());
         QTRY_VERIFY2(window_->statusLine().contains("your shader took"),
                      qPrintable(window_->statusLine()));
         QCOMPARE(middle(), builtIn);
-        view()->setUserShaderFrameLimitMilliseconds(1e9);
+        view()->setUserShaderFrameLimit(1e9, 0.0);
         save("mine.frag", constantShader("0.0, 1.0, 1.0"));
         QTRY_COMPARE(middle(), QColor(0, 255, 255));
     }

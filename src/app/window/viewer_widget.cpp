@@ -251,9 +251,14 @@ void ViewerWidget::paintGL() {
     if (!lastFrameUsedStandIn_) {
         lastFullFrameMilliseconds_ = lastFrameMilliseconds_;
     }
-    // The trial frames passed, but this view (a big model, a big window) makes the shader too
-    // slow to use: the built-in lighting is drawn until the shader is built again.
-    if (userFrame && lastFrameMilliseconds_ > userShaderFrameLimitMilliseconds_) {
+    if (!userFrame && !lastFrameUsedStandIn_) {
+        lastBuiltInFrameMilliseconds_ = lastFrameMilliseconds_;
+    }
+    // The trial frames passed, but this view (a big window) makes the shader too slow to use:
+    // the built-in lighting is drawn until the shader is built again. A model whose frames are
+    // slow whatever the shader (a big one on llvmpipe) keeps it, unless it is far slower still.
+    if (userFrame && lastFrameMilliseconds_ > userShaderFrameLimitMilliseconds_ &&
+        lastFrameMilliseconds_ > userShaderTimesBuiltIn_ * lastBuiltInFrameMilliseconds_) {
         userShaderSuspended_ = true;
         emit shaderBuilt(QString("your shader took %1 ms for a frame, over the %2 ms a frame may "
                                  "take: the built-in lighting is drawn until it is saved again")

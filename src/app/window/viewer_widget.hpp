@@ -77,10 +77,13 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] double lastFullFrameMilliseconds() const { return lastFullFrameMilliseconds_; }
     // 30 ms by default; tests set 0 so that any model with a stand-in uses it when moving.
     void setFrameBudgetMilliseconds(double budget) { frameBudgetMilliseconds_ = budget; }
-    // A frame drawn with the user's shader that takes longer (2 s by default; tests set 0)
-    // makes the view draw the built-in lighting instead, until the shader is built again.
-    void setUserShaderFrameLimitMilliseconds(double limit) {
+    // A frame drawn with the user's shader that takes longer than `limit` (2 s by default) and
+    // `timesBuiltIn` times the last frame drawn with the built-in lighting (3 by default) makes
+    // the view draw the built-in lighting instead, until the shader is built again. Tests set 0
+    // and 0: every frame is over.
+    void setUserShaderFrameLimit(double limit, double timesBuiltIn) {
         userShaderFrameLimitMilliseconds_ = limit;
+        userShaderTimesBuiltIn_ = timesBuiltIn;
     }
 
   signals:
@@ -140,6 +143,8 @@ class ViewerWidget : public QOpenGLWidget {
     double lastFullFrameMilliseconds_ = 0.0;
     double frameBudgetMilliseconds_ = 30.0;
     double userShaderFrameLimitMilliseconds_ = 2000.0;
+    double userShaderTimesBuiltIn_ = 3.0;
+    double lastBuiltInFrameMilliseconds_ = 0.0;
     bool userShaderSuspended_ = false;
     bool lastFrameUsedStandIn_ = false;
     QStringList glErrors_;
