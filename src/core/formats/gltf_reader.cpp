@@ -633,11 +633,7 @@ class GltfFlattener {
                                                                : indices.size());
         const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
             if (a >= count || b >= count || c >= count) {
-                if (droppedTriangles_++ == 0) {
-                    firstDropped_ = name;
-                    firstDroppedIndex_ = std::max({a, b, c});
-                    firstDroppedCount_ = count;
-                }
+                droppedTriangles_.add(name, std::max({a, b, c}), count);
                 return;
             }
             part.triangles.emplace_back(a, b, c);
@@ -670,11 +666,7 @@ class GltfFlattener {
         const std::size_t count = part.positions.size();
         const auto add = [&](std::uint32_t a, std::uint32_t b) {
             if (a >= count || b >= count) {
-                if (droppedLines_++ == 0) {
-                    firstDroppedLine_ = name;
-                    firstDroppedLineIndex_ = std::max(a, b);
-                    firstDroppedLineCount_ = count;
-                }
+                droppedLines_.add(name, std::max(a, b), count);
                 return;
             }
             part.lines.emplace_back(a, b);
@@ -772,22 +764,12 @@ class GltfFlattener {
             }
         }
         result_.faceCount = faces_;
-        result_.droppedFaces = droppedTriangles_;
-        if (droppedTriangles_ > 0) {
-            result_.warnings.push_back(source_ + ": dropped " + std::to_string(droppedTriangles_) +
-                                       (droppedTriangles_ == 1 ? " triangle" : " triangles") +
-                                       " referencing a vertex out of range; the first is in " +
-                                       firstDropped_ + " with vertex index " +
-                                       std::to_string(firstDroppedIndex_) + " (it has " +
-                                       std::to_string(firstDroppedCount_) + " vertices)");
-        }
-        if (droppedLines_ > 0) {
-            result_.warnings.push_back(source_ + ": dropped " + std::to_string(droppedLines_) +
-                                       (droppedLines_ == 1 ? " line" : " lines") +
-                                       " referencing a vertex out of range; the first is in " +
-                                       firstDroppedLine_ + " with vertex index " +
-                                       std::to_string(firstDroppedLineIndex_) + " (it has " +
-                                       std::to_string(firstDroppedLineCount_) + " vertices)");
+        result_.droppedFaces = droppedTriangles_.count;
+        for (const auto& [dropped, noun] :
+             {std::pair{&droppedTriangles_, "triangle"}, std::pair{&droppedLines_, "line"}}) {
+            if (dropped->count > 0) {
+                result_.warnings.push_back(source_ + ": " + dropped->warning(noun));
+            }
         }
         if (skippedPrimitives_ > 0) {
             result_.warnings.push_back(source_ + ": skipped " + std::to_string(skippedPrimitives_) +
@@ -800,14 +782,29 @@ class GltfFlattener {
     ModelReadResult& result_;
     std::vector<Part> parts_;
     std::uint64_t faces_ = 0;
-    std::uint64_t droppedTriangles_ = 0;
-    std::string firstDropped_;
-    std::uint32_t firstDroppedIndex_ = 0;
-    std::size_t firstDroppedCount_ = 0;
-    std::uint64_t droppedLines_ = 0;
-    std::string firstDroppedLine_;
-    std::uint32_t firstDroppedLineIndex_ = 0;
-    std::size_t firstDroppedLineCount_ = 0;
+    // Triangles or lines dropped for an index past their primitive's vertices, and the first.
+    struct Dropped {
+        std::uint64_t count = 0;
+        std::string firstIn;
+        std::uint32_t firstIndex = 0;
+        std::size_t firstVertexCount = 0;
+
+        void add(const std::string& primitive, std::uint32_t index, std::size_t vertices) {
+            if (count++ == 0) {
+                firstIn = primitive;
+                firstIndex = index;
+                firstVertexCount = vertices;
+            }
+        }
+        [[nodiscard]] std::string warning(const std::string& noun) const {
+            return "dropped " + std::to_string(count) + " " + noun + (count == 1 ? "" : "s") +
+                   " referencing a vertex out of range; the first is in " + firstIn +
+                   " with vertex index " + std::to_string(firstIndex) + " (it has " +
+                   std::to_string(firstVertexCount) + " vertices)";
+        }
+    };
+    Dropped droppedTriangles_;
+    Dropped droppedLines_;
     std::uint64_t skippedPrimitives_ = 0;
     bool vertexColours_ = false;       // some primitive has COLOR_0
     std::map<int, int> textureSlots_;  // glTF texture index to result_.textures index
