@@ -11,8 +11,12 @@ CONFIGURE := cmake -G Ninja -DCMAKE_BUILD_TYPE=Release
 # is never unloaded: after a dlclose LeakSanitizer can no longer see what the driver still
 # holds, and reports it as leaked. Leaks inside other libraries (not ours) are suppressed in
 # tests/sanitizers/lsan.supp, one line and one reason each.
+# intercept_tls_get_addr=0: GCC 12's runtime takes a dynamic TLS block that happens to start 16
+# bytes into a page for a pre-2.25 glibc header and reads a bogus range from it, and the leak
+# check at exit dies ("Tracer caught signal 11") with no report (google/sanitizers#1322). It hit
+# one render of one test in four of four runs. Leaks are still reported (sanitizer_reports_a_leak).
 SANITIZER_ENV := LD_PRELOAD=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so \
-	ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 \
+	ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0:intercept_tls_get_addr=0 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
