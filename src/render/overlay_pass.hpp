@@ -8,9 +8,9 @@
 
 namespace igstudio {
 
-// Draws a 2D image (the help overlay, the inspect-a-pixel box) over the finished frame, one image
-// pixel per framebuffer pixel, its top-left corner at a pixel (the frame's top-left corner
-// unless moved), alpha-blended. Needs a current context for its whole life.
+// Draws a 2D image (the help overlay, the inspect-a-pixel box, a message panel) over the finished
+// frame, one image pixel per framebuffer pixel, its top-left corner at a pixel (the frame's
+// top-left corner unless moved), alpha-blended. Needs a current context for its whole life.
 class OverlayPass {
   public:
     OverlayPass();
@@ -19,6 +19,8 @@ class OverlayPass {
     OverlayPass& operator=(const OverlayPass&) = delete;
 
     void setImage(const RgbaImage& image);
+    // No image: draw() draws nothing.
+    void clearImage() { texture_.reset(); }
     [[nodiscard]] bool hasImage() const { return texture_.has_value(); }
     // Where the image's top-left corner goes: pixels from the frame's left and top edges.
     void setPosition(int left, int top);

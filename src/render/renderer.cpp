@@ -100,6 +100,7 @@ enum class RenderPass {
     Pick,
     HelpOverlay,
     InspectionBox,
+    MessagePanel,
     Resolve,
     Normals,
     NodeFrames,
@@ -130,6 +131,8 @@ std::string passName(RenderPass pass) {
             return "the help overlay pass";
         case RenderPass::InspectionBox:
             return "the inspection box pass";
+        case RenderPass::MessagePanel:
+            return "the message panel pass";
         case RenderPass::Resolve:
             return "the resolve pass";
         case RenderPass::Normals:
@@ -175,6 +178,7 @@ struct Renderer::State {
     bool antialiasing = true;
     OverlayPass overlay;
     OverlayPass inspectionBox;
+    OverlayPass messagePanel;  // none until setMessagePanel
     std::vector<std::string> errors;
 
     State() {
@@ -566,6 +570,48 @@ struct Renderer::State {
             checkErrors(RenderPass::NodeFrames);
         }
     }
+
+    // The frame without the panels drawn over it, into `framebuffer`: through the multisampled
+    // target and resolved when `antialiased`.
+    void drawFrame(const Frame& frame, int width, int height, unsigned framebuffer,
+                   bool antialiased) {
+        dropDeadMeshes();
+        // The pick buffer is read one exact colour per pixel: never anti-aliased.
+        const unsigned samplesTarget =
+            antialiased && !frame.pickBuffer ? multisampledTarget(width, height) : 0;
+        glBindFramebuffer(GL_FRAMEBUFFER, samplesTarget != 0 ? samplesTarget : framebuffer);
+        glViewport(0, 0, width, height);
+        glDisable(GL_SCISSOR_TEST);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_TRUE);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        // A transparent background is cleared to black with alpha 0, so that anti-aliased edges
+        // come out premultiplied and can be divided back (image readers expect straight alpha).
+        if (frame.pickBuffer) {
+            glClearColor(kNothingWhite, kNothingWhite, kNothingWhite, 1.0F);
+        } else if (frame.transparentBackground) {
+            glClearColor(0.0F, 0.0F, 0.0F, 0.0F);
+        } else {
+            glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0F);
+        }
+        glClearDepth(1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+        const glm::mat4 viewProjection = frame.projection * frame.view;
+        if (frame.pickBuffer) {
+            drawPickBuffer(frame, width, height, framebuffer);
+        } else {
+            drawScene(frame, viewProjection, width, height);
+        }
+        if (samplesTarget != 0) {
+            multisampled->resolveInto(framebuffer);
+            glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+            checkErrors(RenderPass::Resolve);
+        }
+    }
 };
 
 Renderer::Renderer() : state_(std::make_unique<State>()) {}
@@ -574,42 +620,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::render(const Frame& frame, int width, int height, unsigned framebuffer) {
     State& s = *state_;
-    s.dropDeadMeshes();
-    // The pick buffer is read one exact colour per pixel: never anti-aliased.
-    const unsigned multisampled =
-        s.antialiasing && !frame.pickBuffer ? s.multisampledTarget(width, height) : 0;
-    glBindFramebuffer(GL_FRAMEBUFFER, multisampled != 0 ? multisampled : framebuffer);
-    glViewport(0, 0, width, height);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    // A transparent background is cleared to black with alpha 0, so that anti-aliased edges
-    // come out premultiplied and can be divided back (image readers expect straight alpha).
-    if (frame.pickBuffer) {
-        glClearColor(kNothingWhite, kNothingWhite, kNothingWhite, 1.0F);
-    } else if (frame.transparentBackground) {
-        glClearColor(0.0F, 0.0F, 0.0F, 0.0F);
-    } else {
-        glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0F);
-    }
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-    const glm::mat4 viewProjection = frame.projection * frame.view;
-    if (frame.pickBuffer) {
-        s.drawPickBuffer(frame, width, height, framebuffer);
-    } else {
-        s.drawScene(frame, viewProjection, width, height);
-    }
-    if (multisampled != 0) {
-        s.multisampled->resolveInto(framebuffer);
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-        s.checkErrors(RenderPass::Resolve);
-    }
+    s.drawFrame(frame, width, height, framebuffer, s.antialiasing);
     // Over the resolved frame: the text stays one texel per pixel.
     if (frame.helpOverlay) {
         s.overlay.draw(width, height);
@@ -619,6 +630,8 @@ void Renderer::render(const Frame& frame, int width, int height, unsigned frameb
         s.inspectionBox.draw(width, height);
         s.checkErrors(RenderPass::InspectionBox);
     }
+    s.messagePanel.draw(width, height);
+    s.checkErrors(RenderPass::MessagePanel);
     glBindVertexArray(0);
 }
 
@@ -682,15 +695,15 @@ std::string Renderer::setUserShader(const UserShaderSource& source) {
     std::unique_ptr<UserPrograms> before =
         std::exchange(s.userPrograms, std::make_unique<UserPrograms>(source));
     // The trial frames (user_shader_probe.hpp): once to let llvmpipe compile its variants,
-    // then timed. Without anti-aliasing, which would remake the multisampled target.
-    const bool antialiased = s.antialiasing;
-    s.antialiasing = false;
+    // then timed. Without anti-aliasing, which would remake the multisampled target, and
+    // without the panels drawn over the view.
     Framebuffer target(Framebuffer::Kind::Colour, kProbeWidth, kProbeHeight);
     const auto drawTrial = [&] {
         for (const FillStyle style :
              {FillStyle::FlatLit, FillStyle::GouraudLit, FillStyle::PhongLit}) {
-            render(userShaderProbeFrame(style), kProbeWidth, kProbeHeight, target.id());
+            s.drawFrame(userShaderProbeFrame(style), kProbeWidth, kProbeHeight, target.id(), false);
         }
+        glBindVertexArray(0);
         waitForGpu();
     };
     drawTrial();
@@ -699,7 +712,6 @@ std::string Renderer::setUserShader(const UserShaderSource& source) {
     const double start = processCpuMilliseconds();
     drawTrial();
     const double milliseconds = processCpuMilliseconds() - start;
-    s.antialiasing = antialiased;
     if (milliseconds > kProbeLimitMilliseconds) {
         s.userPrograms = std::move(before);
         char text[160];
@@ -735,6 +747,15 @@ void Renderer::setOverlay(const RgbaImage& image) {
 void Renderer::setInspectionBox(const RgbaImage& image, int left, int top) {
     state_->inspectionBox.setImage(image);
     state_->inspectionBox.setPosition(left, top);
+}
+
+void Renderer::setMessagePanel(const RgbaImage& image, int left, int top) {
+    state_->messagePanel.setImage(image);
+    state_->messagePanel.setPosition(left, top);
+}
+
+void Renderer::clearMessagePanel() {
+    state_->messagePanel.clearImage();
 }
 
 bool Renderer::hasOverlay() const {

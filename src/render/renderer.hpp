@@ -61,6 +61,11 @@ class Renderer {
     // The inspect-a-pixel box drawn over frames whose inspectionBox is on, its top-left corner
     // `left`, `top` pixels from the frame's top-left corner (over the help overlay).
     void setInspectionBox(const RgbaImage& image, int left, int top);
+    // A message drawn over every frame, over the other panels, until cleared (the window's
+    // panel for the user's shader that does not build), its top-left corner `left`, `top`
+    // pixels from the frame's top-left corner.
+    void setMessagePanel(const RgbaImage& image, int left, int top);
+    void clearMessagePanel();
 
     // Uploads `mesh` now, ahead of the first frame that shows it, so that what starts with an
     // upload (the closedness test, on a worker thread) runs while the caller frames the view.

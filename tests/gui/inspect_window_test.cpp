@@ -19,17 +19,6 @@ class InspectWindowTest : public WindowTest {
         return view()->grabStillFrame().convertToFormat(QImage::Format_RGBA8888);
     }
 
-    // Pixels that differ between two frames of the same size, within a rectangle.
-    static int differing(const QImage& a, const QImage& b, const QRect& area) {
-        int count = 0;
-        for (int y = area.top(); y <= area.bottom(); ++y) {
-            for (int x = area.left(); x <= area.right(); ++x) {
-                count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-            }
-        }
-        return count;
-    }
-
   private slots:
     void init() { QVERIFY(openWindow()); }
 

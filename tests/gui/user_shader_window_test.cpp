@@ -1,6 +1,8 @@
 #include <QFile>
 #include <QImage>
+#include <QLayout>
 #include <QSaveFile>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -48,6 +50,24 @@ class UserShaderWindowTest : public WindowTest {
         return image.pixelColor(image.width() / 2, image.height() / 2);
     }
 
+    // Where the panel over the view goes: along the view's bottom edge, from its left.
+    static QRect panelBand(const QImage& image) {
+        return {image.width() / 20, image.height() - image.height() / 12, image.width() / 4,
+                image.height() / 20};
+    }
+
+    // The status line wraps long messages (a file's path), which changes the view's height and
+    // so the whole picture: hidden, it leaves frames taken before and after a message alike.
+    void keepTheViewsSize() {
+        window_->statusBar()->hide();
+        window_->layout()->activate();
+    }
+
+    // The half of the view above the panel, where the model is drawn.
+    static QRect upperHalf(const QImage& image) {
+        return {0, 0, image.width(), image.height() / 2};
+    }
+
   private slots:
     void init() {
         QVERIFY(folder_.isValid());
@@ -87,6 +107,62 @@ class UserShaderWindowTest : public WindowTest {
         QVERIFY(!window_->statusLine().contains("mine.frag:3:"));
     }
 
+    // The driver's message is drawn over the view, on the user's line, in a band along the
+    // bottom edge: the model above is still drawn with the last good shader. A save that builds
+    // takes the panel away.
+    void anErrorIsShownInTheViewUntilASaveBuilds() {
+        keepTheViewsSize();
+        const QString shader = save("mine.frag", constantShader("0.0, 1.0, 0.0"));
+        QVERIFY(window_->openShader(shader).isEmpty());
+        QTRY_COMPARE(middle(), QColor(0, 255, 0));
+        const QImage good = frame();
+        QVERIFY(view()->shaderProblem().isEmpty());
+
+        save("mine.frag",
+             "// a constant colour\nvoid main() {\n    fragColour = vec4(grean, 1.0);\n}\n");
+        QTRY_VERIFY(!view()->shaderProblem().isEmpty());
+        const QStringList problem = view()->shaderProblem();
+        QVERIFY2(problem.front().contains("mine.frag does not compile"),
+                 qPrintable(problem.front()));
+        QVERIFY2(problem.at(1).contains("/mine.frag:3:") && problem.at(1).contains("grean"),
+                 qPrintable(problem.join('\n')));
+        QCOMPARE(problem.back(), QString("the last good shader is drawn until a save builds"));
+        const QImage broken = frame();
+        const QRect band = panelBand(broken);
+        QVERIFY(differing(good, broken, band) > band.width() * band.height() / 2);
+        QCOMPARE(differing(good, broken, upperHalf(broken)), 0);
+        QCOMPARE(middle(), QColor(0, 255, 0));
+
+        save("mine.frag", constantShader("0.0, 1.0, 0.0"));
+        QTRY_VERIFY(view()->shaderProblem().isEmpty());
+        QCOMPARE(frame(), good);
+    }
+
+    // A long log is cut to a few lines; with no good shader yet, the built-in lighting draws.
+    void aLongLogIsCutAndTheBuiltInLightingDrawsWithoutAGoodShader() {
+        keepTheViewsSize();
+        QTest::keyClick(view(), Qt::Key_F8);
+        const QImage builtIn = frame();
+        QByteArray text = "void main() {\n";
+        for (const char* name : {"aa", "bb", "cc", "dd", "ee", "ff", "gg"}) {
+            text += QByteArray("    vec3 ") + name + "_ = " + name + ";\n";
+        }
+        text += "    fragColour = vec4(aa_ + bb_ + cc_ + dd_ + ee_ + ff_ + gg_, 1.0);\n}\n";
+        const QString shader = save("many.frag", text);
+        window_->openShader(shader);
+        QTRY_VERIFY(!view()->shaderProblem().isEmpty());
+        const QStringList problem = view()->shaderProblem();
+        // The heading, four of the log's fourteen lines, how many more, what is drawn.
+        QCOMPARE(problem.size(), 7);
+        QVERIFY2(problem.at(1).contains("/many.frag:2:"), qPrintable(problem.join('\n')));
+        QCOMPARE(problem.at(5), QString("... 10 more lines"));
+        QCOMPARE(problem.back(), QString("the built-in lighting is drawn until a save builds"));
+        const QImage broken = frame();
+        QCOMPARE(differing(builtIn, broken, upperHalf(broken)), 0);
+        const QRect band = panelBand(broken);
+        QVERIFY(differing(builtIn, broken, band) > band.width() * band.height() / 2);
+    }
+
     void f9ShowsTheBuiltInLightingAndBack() {
         QTest::keyClick(view(), Qt::Key_F8);
         const QColor builtIn = middle();
@@ -103,6 +179,7 @@ class UserShaderWindowTest : public WindowTest {
     // A frame with the user's shader over the limit (0 here: every frame) falls back to the
     // built-in lighting, with a message, until the shader is saved again.
     void aFrameOverTheLimitFallsBackToTheBuiltInLighting() {
+        keepTheViewsSize();
         QTest::keyClick(view(), Qt::Key_F8);
         const QColor builtIn = middle();
         view()->setUserShaderFrameLimit(0.0, 0.0);
@@ -111,9 +188,23 @@ class UserShaderWindowTest : public WindowTest {
         QTRY_VERIFY2(window_->statusLine().contains("your shader took"),
                      qPrintable(window_->statusLine()));
         QCOMPARE(middle(), builtIn);
+        // The verdict is shown in the view too, naming the file.
+        const QStringList problem = view()->shaderProblem();
+        QVERIFY2(problem.size() == 3 && problem.front().contains("mine.frag is too slow") &&
+                     problem.at(1).startsWith("your shader took "),
+                 qPrintable(problem.join('\n')));
+        const QImage suspended = frame();
         view()->setUserShaderFrameLimit(1e9, 0.0);
         save("mine.frag", constantShader("0.0, 1.0, 1.0"));
         QTRY_COMPARE(middle(), QColor(0, 255, 255));
+        QVERIFY(view()->shaderProblem().isEmpty());
+        // The band the panel took shows the view again: the same as with the built-in lighting.
+        QTest::keyClick(view(), Qt::Key_F9);
+        const QImage after = frame();
+        QCOMPARE(after.size(), suspended.size());
+        QCOMPARE(differing(suspended, after, upperHalf(after)), 0);
+        const QRect band = panelBand(after);
+        QVERIFY(differing(suspended, after, band) > band.width() * band.height() / 2);
     }
 
     void aWatchedModelIsReloadedKeepingTheCameraAndSurvivesATruncatedWrite() {

@@ -2,6 +2,7 @@
 
 #include <QImage>
 #include <QObject>
+#include <QRect>
 #include <QSize>
 #include <QString>
 #include <QTest>
@@ -20,6 +21,17 @@ class WindowTest : public QObject {
 
     ViewerWidget* view() { return window_->view(); }
     Viewer& viewer() { return window_->viewer(); }
+    // Pixels that differ between two frames of the same size, within a rectangle.
+    static int differing(const QImage& a, const QImage& b, const QRect& area) {
+        int count = 0;
+        for (int y = area.top(); y <= area.bottom(); ++y) {
+            for (int x = area.left(); x <= area.right(); ++x) {
+                count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+            }
+        }
+        return count;
+    }
+
     // The view drawn now, read back as RGBA.
     QImage frame() { return view()->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888); }
 

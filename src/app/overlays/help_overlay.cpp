@@ -40,14 +40,6 @@ std::vector<QStringList> helpBlocks() {
     return blocks;
 }
 
-QFont overlayFont(int pixels, bool bold) {
-    QFont font("DejaVu Sans Mono");
-    font.setStyleHint(QFont::Monospace);
-    font.setPixelSize(pixels);
-    font.setBold(bold);
-    return font;
-}
-
 struct Layout {
     int lineHeight = 0;
     int columnWidth = 0;

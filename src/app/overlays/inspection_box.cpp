@@ -87,9 +87,7 @@ InspectionBox drawInspectionBox(const std::string& line, int x, int y, int width
                                 double pixelRatio) {
     const QStringList lines = boxLines(line);
     const int pixels = std::max(1, static_cast<int>(kFontPixels * pixelRatio));
-    QFont font("DejaVu Sans Mono");
-    font.setStyleHint(QFont::Monospace);
-    font.setPixelSize(pixels);
+    const QFont font = overlayFont(pixels);
     const QFontMetrics metrics(font);
     int widest = 0;
     for (const QString& text : lines) {

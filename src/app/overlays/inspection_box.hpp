@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "render/image.hpp"
+#include "app/overlays/placed_image.hpp"
 
 namespace igstudio {
 
@@ -10,11 +10,7 @@ namespace igstudio {
 // (the triangle and its shading, the seed's equation, the point, the normal, each light's
 // terms, the total) on a translucent panel, with a ring around the inspected pixel; and where
 // the image goes in the view.
-struct InspectionBox {
-    RgbaImage image;
-    int left = 0;  // of its top-left corner, pixels from the view's top-left corner
-    int top = 0;
-};
+using InspectionBox = PlacedImage;
 
 // The box for `line` inspected at pixel (x, y) of a width x height view: the panel beside the
 // pixel (below and to the right, else on the other side, else against the view's edge), the

@@ -15,6 +15,7 @@
 #include "app/io/image_io.hpp"
 #include "app/overlays/help_overlay.hpp"
 #include "app/overlays/inspection_box.hpp"
+#include "app/overlays/message_panel.hpp"
 #include "app/window/qt_key_names.hpp"
 #include "render/render_sync.hpp"
 #include "render/renderer.hpp"
@@ -32,6 +33,9 @@ constexpr double kWheelNotch = 120.0;  // angleDelta units per notch
 constexpr int kWheelSettleMs = 150;
 // How often the status line's "building stand-in..." is brought up to date.
 constexpr int kStandInPollMs = 250;
+// Of the driver's log, the lines the panel over the view shows (the status line shows the first
+// one, stderr all of them): the first errors are the ones to fix first.
+constexpr int kProblemLogLines = 5;
 
 }  // namespace
 
@@ -144,6 +148,7 @@ void ViewerWidget::initializeGL() {
     renderer_ = std::make_unique<Renderer>();
     overlaySize_ = QSize();
     boxShown_.reset();
+    problemPanelSize_ = QSize();
     if (goodShader_ && !pendingShader_) {
         pendingShader_ = goodShader_;
     }
@@ -161,11 +166,26 @@ void ViewerWidget::buildPendingShader() {
         note = QString::fromStdString(renderer_->setUserShader(*pendingShader_));
         goodShader_ = pendingShader_;
         userShaderSuspended_ = false;
+        setShaderProblem({});
     } catch (const UserShaderError& failure) {
         error = QString::fromUtf8(failure.what());
+        // Its first line names the file and what failed, the rest is the driver's log (on the
+        // user's lines); the trial frames' verdict is one line.
+        QStringList log = error.split('\n', Qt::SkipEmptyParts);
+        const QString heading = log.takeFirst();
+        QStringList lines = cutLines(log, kProblemLogLines);
+        lines.prepend(heading);
+        lines.append(goodShader_ ? "the last good shader is drawn until a save builds"
+                                 : "the built-in lighting is drawn until a save builds");
+        setShaderProblem(lines);
     }
     pendingShader_.reset();
     emit shaderBuilt(error, note);
+}
+
+void ViewerWidget::setShaderProblem(QStringList lines) {
+    shaderProblem_ = std::move(lines);
+    problemPanelSize_ = QSize();
 }
 
 void ViewerWidget::resizeEvent(QResizeEvent* event) {
@@ -215,6 +235,15 @@ void ViewerWidget::paintGL() {
         renderer_->setOverlay(drawHelpOverlay(width, height, ratio));
         overlaySize_ = QSize(width, height);
     }
+    if (problemPanelSize_ != QSize(width, height)) {
+        if (shaderProblem_.isEmpty()) {
+            renderer_->clearMessagePanel();
+        } else {
+            const MessagePanel panel = drawMessagePanel(shaderProblem_, width, height, ratio);
+            renderer_->setMessagePanel(panel.image, panel.left, panel.top);
+        }
+        problemPanelSize_ = QSize(width, height);
+    }
     const std::optional<InspectedPixel>& inspected = viewer_.inspectedPixel();
     if (inspected && inspected != boxShown_) {
         const InspectionBox box =
@@ -260,11 +289,15 @@ void ViewerWidget::paintGL() {
     if (userFrame && lastFrameMilliseconds_ > userShaderFrameLimitMilliseconds_ &&
         lastFrameMilliseconds_ > userShaderTimesBuiltIn_ * lastBuiltInFrameMilliseconds_) {
         userShaderSuspended_ = true;
-        emit shaderBuilt(QString("your shader took %1 ms for a frame, over the %2 ms a frame may "
-                                 "take: the built-in lighting is drawn until it is saved again")
-                             .arg(lastFrameMilliseconds_, 0, 'f', 0)
-                             .arg(userShaderFrameLimitMilliseconds_, 0, 'f', 0),
-                         {});
+        const QString took =
+            QString("your shader took %1 ms for a frame, over the %2 ms a frame may take")
+                .arg(lastFrameMilliseconds_, 0, 'f', 0)
+                .arg(userShaderFrameLimitMilliseconds_, 0, 'f', 0);
+        const QString drawn = "the built-in lighting is drawn until it is saved again";
+        const QString file =
+            goodShader_ ? QString::fromStdString(goodShader_->fragmentFile) : QString();
+        setShaderProblem({"shader " + file + " is too slow to draw in this view:", took, drawn});
+        emit shaderBuilt(took + ": " + drawn, {});
         update();
     }
 }

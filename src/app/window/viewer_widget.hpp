@@ -85,6 +85,11 @@ class ViewerWidget : public QOpenGLWidget {
         userShaderFrameLimitMilliseconds_ = limit;
         userShaderTimesBuiltIn_ = timesBuiltIn;
     }
+    // The lines of the panel drawn over the view while the user's shader does not build (or
+    // was too slow for a frame): which file and what went wrong, the driver's messages on the
+    // user's lines, what is drawn meanwhile. Empty when there is none: a shader that builds
+    // clears it.
+    [[nodiscard]] const QStringList& shaderProblem() const { return shaderProblem_; }
 
   signals:
     void stateChanged();
@@ -115,6 +120,8 @@ class ViewerWidget : public QOpenGLWidget {
     void changed();
     void advanceClock();
     void buildPendingShader();
+    // Shows `lines` in the panel over the view from the next frame on; no panel when empty.
+    void setShaderProblem(QStringList lines);
 
     Viewer& viewer_;
     std::unique_ptr<Renderer> renderer_;
@@ -126,6 +133,8 @@ class ViewerWidget : public QOpenGLWidget {
     std::optional<ModelTextures> pendingModelTextures_;
     QSize overlaySize_;                       // of the help overlay image the renderer holds
     std::optional<InspectedPixel> boxShown_;  // the inspection the renderer's box shows
+    QStringList shaderProblem_;
+    QSize problemPanelSize_;  // of the view the renderer's panel was drawn for; none: not drawn
     std::function<void(Action)> applicationActions_;
     QTimer animationTimer_;
     QElapsedTimer clock_;
