@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/io/image_io.hpp"
+#include "app/io/model_texture_upload.hpp"
 #include "app/io/shader_files.hpp"
 #include "app/overlays/help_overlay.hpp"
 #include "app/overlays/inspection_box.hpp"
@@ -55,16 +56,10 @@ void HeadlessView::draw(const Frame& frame) {
         renderer_.setInspectionBox(box.image, box.left, box.top);
         boxShown_ = inspected;
     }
-    if (pendingTextures_ && isTextured(frame.style)) {
-        std::vector<std::string> warnings;
-        renderer_.setModelTextures(decodeModelTextures(
-            pendingTextures_->textures, pendingTextures_->file, maxTextureSize(),
-            textureBudget(target_.width(), target_.height(), maxTextureSize()), warnings));
-        for (const std::string& warning : warnings) {
-            std::cerr << "igstudio: warning: " << warning << "\n";
-        }
-        pendingTextures_.reset();
-    }
+    uploadModelTexturesWhenShown(
+        pendingTextures_, frame.style, renderer_, maxTextureSize(),
+        textureBudget(target_.width(), target_.height(), maxTextureSize()),
+        [](const std::string& warning) { std::cerr << "igstudio: warning: " << warning << "\n"; });
     // As the window draws: a coarse frame without anti-aliasing, a full one with it.
     renderer_.setAntialiasing(!frame.coarse);
     renderer_.render(frame, target_.width(), target_.height(), target_.id());

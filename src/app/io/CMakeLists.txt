@@ -5,7 +5,8 @@ add_library(igstudio_app_model_loading STATIC model_loading.cpp)
 target_link_libraries(igstudio_app_model_loading PUBLIC igstudio_core)
 
 if(NOT IGSTUDIO_CORE_ONLY)
-  add_library(igstudio_app_io STATIC child_process.cpp file_watch.cpp image_io.cpp shader_files.cpp
+  add_library(igstudio_app_io STATIC child_process.cpp file_watch.cpp image_io.cpp model_texture_upload.cpp
+                                     shader_files.cpp
                                      video_encoder.cpp)
   target_link_libraries(igstudio_app_io PUBLIC igstudio_app_model_loading igstudio_render Qt6::Gui)
   set_target_properties(igstudio_app_io PROPERTIES AUTOMOC ON)  # FileWatch

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "app/io/image_io.hpp"
+#include "app/io/model_texture_upload.hpp"
 #include "app/overlays/help_overlay.hpp"
 #include "app/overlays/inspection_box.hpp"
 #include "app/window/qt_key_names.hpp"
@@ -200,16 +201,11 @@ void ViewerWidget::paintGL() {
     if (pendingShader_) {
         buildPendingShader();
     }
-    if (pendingModelTextures_ && isTextured(viewer_.fillStyle())) {
-        std::vector<std::string> warnings;
-        renderer_->setModelTextures(decodeModelTextures(
-            pendingModelTextures_->textures, pendingModelTextures_->file,
-            igstudio::maxTextureSize(), textureBudget(igstudio::maxTextureSize()), warnings));
-        pendingModelTextures_.reset();
-        for (const std::string& warning : warnings) {
+    uploadModelTexturesWhenShown(
+        pendingModelTextures_, viewer_.fillStyle(), *renderer_, igstudio::maxTextureSize(),
+        textureBudget(igstudio::maxTextureSize()), [this](const std::string& warning) {
             emit textureWarning(QString::fromStdString(warning));
-        }
-    }
+        });
     viewer_.setViewportSize(width, height);
     if (viewer_.helpVisible() && overlaySize_ != QSize(width, height)) {
         renderer_->setOverlay(drawHelpOverlay(width, height, ratio));
