@@ -65,6 +65,14 @@ RgbaImage Framebuffer::readColour() const {
     return image;
 }
 
+std::array<std::uint8_t, 4> Framebuffer::readColour(int x, int y) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::array<std::uint8_t, 4> pixel{};
+    glReadPixels(x, height_ - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel.data());
+    return pixel;
+}
+
 void Framebuffer::readIds(int x, int y, unsigned ids[2]) const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
+
 #include "render/image.hpp"
 
 namespace igstudio {
@@ -27,6 +30,8 @@ class Framebuffer {
 
     // Colour kind: the whole image, rows top-down.
     [[nodiscard]] RgbaImage readColour() const;
+    // Colour kind: the RGBA bytes of one pixel (origin top-left).
+    [[nodiscard]] std::array<std::uint8_t, 4> readColour(int x, int y) const;
     // PickIds kind: the two ids at a pixel (origin top-left).
     void readIds(int x, int y, unsigned ids[2]) const;
 

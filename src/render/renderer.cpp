@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -101,6 +102,7 @@ enum class RenderPass {
     HelpOverlay,
     InspectionBox,
     MessagePanel,
+    UserPixel,
     Resolve,
     Normals,
     NodeFrames,
@@ -133,6 +135,8 @@ std::string passName(RenderPass pass) {
             return "the inspection box pass";
         case RenderPass::MessagePanel:
             return "the message panel pass";
+        case RenderPass::UserPixel:
+            return "the user's pixel pass";
         case RenderPass::Resolve:
             return "the resolve pass";
         case RenderPass::Normals:
@@ -172,6 +176,8 @@ struct Renderer::State {
     // ids a pick reads, and the colours of the pick buffer view.
     std::unique_ptr<Framebuffer> pickTarget;
     std::unique_ptr<Framebuffer> pickColourTarget;
+    // Where userShaderPixel draws its one pixel: the view's size, single-sampled.
+    std::unique_ptr<Framebuffer> userPixelTarget;
     // Frames are drawn here and resolved into the caller's framebuffer, so the window and the
     // headless commands anti-alias alike whatever their own framebuffer is.
     std::unique_ptr<Framebuffer> multisampled;
@@ -572,16 +578,22 @@ struct Renderer::State {
     }
 
     // The frame without the panels drawn over it, into `framebuffer`: through the multisampled
-    // target and resolved when `antialiased`.
+    // target and resolved when `antialiased`; only pixel `onlyPixel` (from the bottom-left
+    // corner) where given, as llvmpipe rasterises nothing outside the scissor.
     void drawFrame(const Frame& frame, int width, int height, unsigned framebuffer,
-                   bool antialiased) {
+                   bool antialiased, const std::optional<glm::ivec2>& onlyPixel = std::nullopt) {
         dropDeadMeshes();
         // The pick buffer is read one exact colour per pixel: never anti-aliased.
         const unsigned samplesTarget =
             antialiased && !frame.pickBuffer ? multisampledTarget(width, height) : 0;
         glBindFramebuffer(GL_FRAMEBUFFER, samplesTarget != 0 ? samplesTarget : framebuffer);
         glViewport(0, 0, width, height);
-        glDisable(GL_SCISSOR_TEST);
+        if (onlyPixel) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(onlyPixel->x, onlyPixel->y, 1, 1);
+        } else {
+            glDisable(GL_SCISSOR_TEST);
+        }
         glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
         glEnable(GL_DEPTH_TEST);
@@ -611,6 +623,7 @@ struct Renderer::State {
             glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
             checkErrors(RenderPass::Resolve);
         }
+        glDisable(GL_SCISSOR_TEST);
     }
 };
 
@@ -688,6 +701,23 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
         return std::nullopt;
     }
     return PickHit{ids[0] - 1, ids[1]};
+}
+
+std::optional<glm::vec3> Renderer::userShaderPixel(const Frame& frame, int width, int height, int x,
+                                                   int y, unsigned restoreFramebuffer) {
+    State& s = *state_;
+    if (!s.userPrograms || !frame.userShader || !isLit(frame.style) || frame.pickBuffer || x < 0 ||
+        y < 0 || x >= width || y >= height) {
+        return std::nullopt;
+    }
+    Framebuffer& target =
+        State::sizedTarget(s.userPixelTarget, Framebuffer::Kind::Colour, width, height);
+    s.drawFrame(frame, width, height, target.id(), false, glm::ivec2(x, height - 1 - y));
+    const std::array<std::uint8_t, 4> pixel = target.readColour(x, y);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, restoreFramebuffer);
+    s.checkErrors(RenderPass::UserPixel);
+    return glm::vec3(pixel[0], pixel[1], pixel[2]) / 255.0F;
 }
 
 std::string Renderer::setUserShader(const UserShaderSource& source) {

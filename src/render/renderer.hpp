@@ -1,5 +1,6 @@
 #pragma once
 
+#include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +44,16 @@ class Renderer {
     // width x height view of `frame`; none over the background. Leaves `restoreFramebuffer` bound.
     [[nodiscard]] std::optional<PickHit> pick(const Frame& frame, int width, int height, int x,
                                               int y, unsigned restoreFramebuffer);
+
+    // The colour the user's shader draws at pixel (x, y), origin top-left, of a width x height
+    // view of `frame`, 0..1: drawn without anti-aliasing, so it is the shader's value at the
+    // pixel's centre, where inspectPixel works the reference out. Only that pixel is drawn.
+    // None where `frame` does not draw the user's shader (none set, frame.userShader off, a
+    // style not lit, the pick buffer view) or outside the view. Leaves `restoreFramebuffer`
+    // bound.
+    [[nodiscard]] std::optional<glm::vec3> userShaderPixel(const Frame& frame, int width,
+                                                           int height, int x, int y,
+                                                           unsigned restoreFramebuffer);
 
     // The texture of the textured styles, sampled as `sampler` says.
     void setTexture(const RgbaImage& image, const TextureSampler& sampler = {});

@@ -222,6 +222,19 @@ std::string colour(const glm::vec3& value) {
     return text;
 }
 
+// A difference of colours in 1/255 steps, signed, as `igstudio compare` counts them.
+std::string steps(const glm::vec3& difference) {
+    char text[64];
+    const auto channel = [](float value) {
+        const double scaled = static_cast<double>(value) * 255.0;
+        // Rounding noise around zero would print as "-0.0".
+        return std::abs(scaled) < 0.05 ? 0.0 : scaled;
+    };
+    std::snprintf(text, sizeof(text), "%+.1f,%+.1f,%+.1f", channel(difference.x),
+                  channel(difference.y), channel(difference.z));
+    return text;
+}
+
 const char* shadingWord(InspectedShading shading) {
     switch (shading) {
         case InspectedShading::Flat:
@@ -435,6 +448,12 @@ std::string describeInspection(const std::optional<Inspection>& inspection) {
     }
     if (i.shown) {
         line += " shown " + colour(*i.shown) + " (selection)";
+    }
+    if (i.yours) {
+        line += " yours " + colour(*i.yours);
+        if (!i.texcoord) {
+            line += " difference " + steps(*i.yours - i.shown.value_or(i.total)) + " (/255)";
+        }
     }
     if (!i.filled) {
         line += " (fill layer off: not drawn)";

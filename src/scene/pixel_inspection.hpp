@@ -54,6 +54,9 @@ struct Inspection {
     // (or over the background): the pixel shows the line, not the equation's colour, and the
     // rest of the inspection is not made.
     std::optional<int> axis;
+    // With the user's shader drawing the frame (--shader): the colour it drew at the pixel, read
+    // back from its frame, beside the reference's colour worked out here. None without one.
+    std::optional<glm::vec3> yours;
 };
 
 // The inspection of pixel (x, y) (origin top-left; the pixel's centre is used) of a width x
@@ -66,7 +69,9 @@ struct Inspection {
 // Its one line: "inspect: object I triangle T point X Y Z normal NX NY NZ phong light0 ambient
 // R,G,B diffuse R,G,B specular R,G,B light1 off total R,G,B", "inspect: axis X" (Y, Z) where an
 // axis line is drawn over the pixel, or "inspect: none". Colours in 0..1, as the equation has
-// them.
+// them. With `yours`, the line ends "yours R,G,B difference R,G,B (/255)": the user's colour and
+// how far it is from the reference's (yours minus the reference's pixel, `shown` or `total`,
+// in 1/255 steps; no difference in a textured style, whose texel is not worked out here).
 [[nodiscard]] std::string describeInspection(const std::optional<Inspection>& inspection);
 
 }  // namespace igstudio

@@ -14,8 +14,10 @@ bool insideViewport(const Viewer& viewer, const InputEvent& event) {
            event.y < viewer.viewportHeight();
 }
 
-// Inspect a pixel: the pick pass finds the triangle, the reflection model the rest.
-void inspect(Viewer& viewer, const InputEvent& event, const PickFunction& pick, std::ostream& log) {
+// Inspect a pixel: the pick pass finds the triangle, the reflection model the rest; the user's
+// colour is asked for where the pixel shows the lit surface.
+void inspect(Viewer& viewer, const InputEvent& event, const PickFunction& pick,
+             const UserPixelFunction& userPixel, std::ostream& log) {
     const Frame frame = viewer.buildFrame();
     std::optional<PickHit> hit;
     const bool inside = insideViewport(viewer, event);
@@ -24,8 +26,13 @@ void inspect(Viewer& viewer, const InputEvent& event, const PickFunction& pick, 
     if (pick && inside) {
         hit = pick(frame, x, y);
     }
-    std::string line = describeInspection(
-        inspectPixel(frame, hit, x, y, viewer.viewportWidth(), viewer.viewportHeight()));
+    std::optional<Inspection> inspection =
+        inspectPixel(frame, hit, x, y, viewer.viewportWidth(), viewer.viewportHeight());
+    if (userPixel && inspection && !inspection->axis && inspection->filled &&
+        inspection->shading != InspectedShading::Unlit) {
+        inspection->yours = userPixel(frame, x, y);
+    }
+    std::string line = describeInspection(inspection);
     log << line << '\n';
     viewer.setInspectedPixel({x, y, std::move(line)});
 }
@@ -41,7 +48,7 @@ std::string describeSelection(const std::optional<Selection>& selection) {
 }
 
 void handleEvent(Viewer& viewer, const InputEvent& event, const PickFunction& pick,
-                 std::ostream& pickLog) {
+                 std::ostream& pickLog, const UserPixelFunction& userPixel) {
     switch (event.kind) {
         case InputEvent::Kind::Key:
             viewer.pressKey(event.key);
@@ -56,7 +63,7 @@ void handleEvent(Viewer& viewer, const InputEvent& event, const PickFunction& pi
             viewer.wheel(event.amount);
             break;
         case InputEvent::Kind::Inspect:
-            inspect(viewer, event, pick, pickLog);
+            inspect(viewer, event, pick, userPixel, pickLog);
             break;
         case InputEvent::Kind::Wait:
             viewer.advanceTime(event.amount);
@@ -77,9 +84,9 @@ void handleEvent(Viewer& viewer, const InputEvent& event, const PickFunction& pi
 }
 
 void replayEvents(Viewer& viewer, const std::vector<InputEvent>& events, const PickFunction& pick,
-                  std::ostream& pickLog) {
+                  std::ostream& pickLog, const UserPixelFunction& userPixel) {
     for (const InputEvent& event : events) {
-        handleEvent(viewer, event, pick, pickLog);
+        handleEvent(viewer, event, pick, pickLog, userPixel);
     }
 }
 

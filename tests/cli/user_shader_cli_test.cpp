@@ -3,7 +3,10 @@
 #include <signal.h>
 
 #include <QImage>
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -107,6 +110,106 @@ TEST_F(UserShaderCli, TheTemplateIsAShaderThatDraws) {
         igstudio({"render", "--shader", shader, "--size", "160x120", "-o", path("out.png")});
     EXPECT_EQ(result.exitCode, 0) << result.err;
     EXPECT_TRUE(std::filesystem::exists(path("out.png")));
+}
+
+// The numbers of each "inspect:" line that gives the user's colour: "total R,G,B yours R,G,B
+// difference R,G,B (/255)" (the line's end when the style is not textured).
+struct SideBySide {
+    std::array<double, 3> total{};
+    std::array<double, 3> yours{};
+    std::array<double, 3> difference{};
+};
+
+std::vector<SideBySide> sideBySide(const std::string& out) {
+    const std::string number = "([-+0-9.]+)";
+    const std::string rgb = number + "," + number + "," + number;
+    const std::regex line("total " + rgb + " yours " + rgb + " difference " + rgb +
+                          " \\(/255\\)\n");
+    std::vector<SideBySide> found;
+    for (auto match = std::sregex_iterator(out.begin(), out.end(), line);
+         match != std::sregex_iterator(); ++match) {
+        SideBySide values;
+        for (std::size_t c = 0; c < 3; ++c) {
+            values.total[c] = std::stod((*match)[1 + c]);
+            values.yours[c] = std::stod((*match)[4 + c]);
+            values.difference[c] = std::stod((*match)[7 + c]);
+        }
+        found.push_back(values);
+    }
+    return found;
+}
+
+double largestOf(const std::array<double, 3>& values) {
+    return std::max({std::abs(values[0]), std::abs(values[1]), std::abs(values[2])});
+}
+
+// With the user's shader drawing, `inspect:` gives its colour beside the reference's: the seed's
+// Phong written as a user shader is within 1/255 of it in the white highlight and at two points
+// away from it, in the three lit styles.
+TEST_F(UserShaderCli, InspectGivesTheSeedsPhongBesideTheReferenceWithin1Of255) {
+    const ProcessResult result = igstudio(
+        {"render", "--shader", kShaders + "/seed_phong.frag", "--size", "320x240", "--keys",
+         "5 inspect:160,93 inspect:130,150 inspect:200,160 F4 inspect:160,93 inspect:130,150 F3 "
+         "inspect:160,93",
+         "-o", path("out.png")});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::vector<SideBySide> inspected = sideBySide(result.out);
+    ASSERT_EQ(inspected.size(), 6U) << result.out;
+    for (const SideBySide& values : inspected) {
+        EXPECT_LE(largestOf(values.difference), 1.0) << result.out;
+        for (std::size_t c = 0; c < 3; ++c) {
+            // The difference is yours minus the total, in 1/255 steps (each printed rounded).
+            EXPECT_NEAR(values.difference[c] / 255.0, values.yours[c] - values.total[c], 0.0011);
+        }
+    }
+    // The highlight: its specular term makes the total near white.
+    EXPECT_GT(inspected.front().total[1], 0.95) << result.out;
+}
+
+// The deliberately wrong shader (R = reflect(L, N)): at compare's worst pixel inspect gives the
+// same colour compare read back, and the difference compare found there; away from the
+// highlights, where its bug does not show, none.
+TEST_F(UserShaderCli, InspectShowsTheWrongShadersDifferenceInTheHighlightOnly) {
+    const std::string shader = kShaders + "/wrong_highlight.frag";
+    const ProcessResult compared =
+        igstudio({"compare", "--shader", shader, "--size", "320x240", "--keys", "5"});
+    std::smatch worst;
+    ASSERT_TRUE(
+        std::regex_search(compared.out, worst,
+                          std::regex("worst pixel: (\\d+),(\\d+) yours (\\d+),(\\d+),(\\d+) "
+                                     "built-in (\\d+),(\\d+),(\\d+)\n")))
+        << compared.out;
+    const ProcessResult result =
+        igstudio({"render", "--shader", shader, "--size", "320x240", "--keys",
+                  "5 inspect:" + worst[1].str() + "," + worst[2].str() + " inspect:130,150", "-o",
+                  path("out.png")});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::vector<SideBySide> inspected = sideBySide(result.out);
+    ASSERT_EQ(inspected.size(), 2U) << result.out;
+    const SideBySide& highlight = inspected.front();
+    for (std::size_t c = 0; c < 3; ++c) {
+        const double yours = std::stod(worst[3 + c]);
+        const double builtIn = std::stod(worst[6 + c]);
+        EXPECT_NEAR(highlight.yours[c] * 255.0, yours, 1.0) << result.out;
+        EXPECT_NEAR(highlight.difference[c], yours - builtIn, 1.0) << result.out;
+    }
+    EXPECT_GT(largestOf(highlight.difference), 30.0) << result.out;
+    EXPECT_LE(largestOf(inspected.back().difference), 1.0) << result.out;
+}
+
+// Where the user's shader does not draw (F9: the built-in lighting; an unlit style), the line is
+// the reference's alone, as without --shader.
+TEST_F(UserShaderCli, InspectWithoutTheUsersShaderDrawingIsTheReferenceAlone) {
+    const ProcessResult builtIn =
+        igstudio({"render", "--shader", kShaders + "/seed_phong.frag", "--size", "320x240",
+                  "--keys", "5 F9 inspect:160,93 F1 inspect:160,93", "-o", path("out.png")});
+    ASSERT_EQ(builtIn.exitCode, 0) << builtIn.err;
+    EXPECT_EQ(builtIn.out.find("yours"), std::string::npos) << builtIn.out;
+    const ProcessResult without =
+        igstudio({"render", "--size", "320x240", "--keys", "5 F8 inspect:160,93 F1 inspect:160,93",
+                  "-o", path("plain.png")});
+    ASSERT_EQ(without.exitCode, 0) << without.err;
+    EXPECT_EQ(builtIn.out, without.out);
 }
 
 std::string contentsOf(const std::string& file) {

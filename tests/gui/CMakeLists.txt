@@ -5,7 +5,8 @@ function(igstudio_gui_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE igstudio_app Qt6::Test)
   target_compile_definitions(${name} PRIVATE
-    IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}")
+    IGSTUDIO_DATA_MODELS="${IGSTUDIO_DATA_MODELS_DIR}"
+    IGSTUDIO_DATA_SHADERS="${PROJECT_SOURCE_DIR}/data/shaders")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW})
 endfunction()

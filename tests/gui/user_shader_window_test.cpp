@@ -1,10 +1,16 @@
 #include <QFile>
 #include <QImage>
 #include <QLayout>
+#include <QRegularExpression>
 #include <QSaveFile>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
 
 #include "app/window/main_window.hpp"
 #include "app/window/viewer_widget.hpp"
@@ -61,6 +67,49 @@ class UserShaderWindowTest : public WindowTest {
     void keepTheViewsSize() {
         window_->statusBar()->hide();
         window_->layout()->activate();
+    }
+
+    QImage stillFrame() {
+        return view()->grabStillFrame().convertToFormat(QImage::Format_RGBA8888);
+    }
+
+    // Ctrl + right click at a pixel of the view's framebuffer; returns the line reported.
+    QString inspect(const QPoint& pixel) {
+        const qreal ratio = view()->devicePixelRatioF();
+        QSignalSpy reported(view(), &ViewerWidget::inspectReported);
+        QTest::mouseClick(view(), Qt::RightButton, Qt::ControlModifier,
+                          QPoint(qRound(pixel.x() / ratio), qRound(pixel.y() / ratio)));
+        return reported.count() == 1 ? reported.front().front().toString() : QString();
+    }
+
+    // How many rows the inspection box over the view spans: the rows where the frame with it
+    // differs from the frame without it (Escape).
+    int boxRows() {
+        const QImage boxed = stillFrame();
+        QTest::keyClick(view(), Qt::Key_Escape);
+        const QImage plain = stillFrame();
+        int first = -1;
+        int last = -1;
+        for (int y = 0; y < plain.height(); ++y) {
+            if (differing(boxed, plain, QRect(0, y, plain.width(), 1)) > 0) {
+                first = first < 0 ? y : first;
+                last = y;
+            }
+        }
+        return first < 0 ? 0 : last - first + 1;
+    }
+
+    // The difference of an inspect line with the user's colour: "difference R,G,B (/255)".
+    static std::optional<std::array<double, 3>> differenceOf(const QString& line) {
+        static const QRegularExpression difference(
+            " yours [0-9.]+,[0-9.]+,[0-9.]+ difference ([-+0-9.]+),([-+0-9.]+),([-+0-9.]+) "
+            "\\(/255\\)$");
+        const QRegularExpressionMatch match = difference.match(line);
+        if (!match.hasMatch()) {
+            return std::nullopt;
+        }
+        return std::array<double, 3>{match.captured(1).toDouble(), match.captured(2).toDouble(),
+                                     match.captured(3).toDouble()};
     }
 
     // The half of the view above the panel, where the model is drawn.
@@ -161,6 +210,84 @@ class UserShaderWindowTest : public WindowTest {
         QCOMPARE(differing(builtIn, broken, upperHalf(broken)), 0);
         const QRect band = panelBand(broken);
         QVERIFY(differing(builtIn, broken, band) > band.width() * band.height() / 2);
+    }
+
+    // Inspecting a pixel drawn by the user's shader gives its colour beside the reference's, in
+    // the line and in two more rows of the box: the seed's Phong is within 1/255 of it.
+    void inspectGivesTheUsersColourBesideTheReference() {
+        keepTheViewsSize();
+        QTest::keyClick(view(), Qt::Key_F8);
+        QFile seed(IGSTUDIO_DATA_SHADERS "/seed_phong.frag");
+        QVERIFY(seed.open(QIODevice::ReadOnly));
+        const QByteArray seedText = seed.readAll();
+        QVERIFY(window_->openShader(save("seed_phong.frag", seedText)).isEmpty());
+        QTRY_VERIFY(window_->statusLine().contains("your shader: seed_phong.frag"));
+        const QImage image = frame();
+        const QPoint centre(image.width() / 2, image.height() / 2);
+        const QString line = inspect(centre);
+        const std::optional<std::array<double, 3>> difference = differenceOf(line);
+        QVERIFY2(difference, qPrintable(line));
+        for (const double channel : *difference) {
+            QVERIFY2(std::abs(channel) <= 1.0, qPrintable(line));
+        }
+        QCOMPARE(viewer().inspectedPixel()->line, line.toStdString());
+        const int yoursRows = boxRows();
+
+        QTest::keyClick(view(), Qt::Key_F9);
+        const QString reference = inspect(centre);
+        QVERIFY2(reference.contains(" total ") && !reference.contains("yours"),
+                 qPrintable(reference));
+        const int referenceRows = boxRows();
+        // "yours" and "difference", a line of 12-pixel text each.
+        const qreal ratio = view()->devicePixelRatioF();
+        QVERIFY2(yoursRows - referenceRows >= 24 * ratio && yoursRows - referenceRows <= 40 * ratio,
+                 qPrintable(QString("%1 %2").arg(yoursRows).arg(referenceRows)));
+
+        // A save builds a new picture: the box, which described the one before, goes.
+        QTest::keyClick(view(), Qt::Key_F9);
+        QVERIFY(differenceOf(inspect(centre)));
+        QVERIFY(viewer().inspectedPixel());
+        save("seed_phong.frag", seedText + "// saved again\n");
+        QTRY_VERIFY(!viewer().inspectedPixel());
+    }
+
+    // The deliberately wrong shader: at the pixel where its picture differs most from the
+    // built-in lighting's (the highlight), inspect gives that difference.
+    void inspectGivesTheWrongShadersDifferenceWhereItsBugIs() {
+        keepTheViewsSize();
+        QTest::keyClick(view(), Qt::Key_F8);
+        QVERIFY(window_->openShader(IGSTUDIO_DATA_SHADERS "/wrong_highlight.frag").isEmpty());
+        QTRY_VERIFY(window_->statusLine().contains("your shader: wrong_highlight.frag"));
+        const QImage yours = stillFrame();
+        QTest::keyClick(view(), Qt::Key_F9);
+        const QImage builtIn = stillFrame();
+        QTest::keyClick(view(), Qt::Key_F9);
+        QPoint worst;
+        int largest = 0;
+        for (int y = 0; y < yours.height(); ++y) {
+            for (int x = 0; x < yours.width(); ++x) {
+                const QColor a = yours.pixelColor(x, y);
+                const QColor b = builtIn.pixelColor(x, y);
+                const int most =
+                    std::max({std::abs(a.red() - b.red()), std::abs(a.green() - b.green()),
+                              std::abs(a.blue() - b.blue())});
+                if (most > largest) {
+                    largest = most;
+                    worst = QPoint(x, y);
+                }
+            }
+        }
+        QVERIFY(largest > 30);
+        const QString line = inspect(worst);
+        const std::optional<std::array<double, 3>> difference = differenceOf(line);
+        QVERIFY2(difference, qPrintable(line));
+        const QColor a = yours.pixelColor(worst);
+        const QColor b = builtIn.pixelColor(worst);
+        const std::array<int, 3> expected = {a.red() - b.red(), a.green() - b.green(),
+                                             a.blue() - b.blue()};
+        for (std::size_t c = 0; c < 3; ++c) {
+            QVERIFY2(std::abs((*difference)[c] - expected[c]) <= 1.5, qPrintable(line));
+        }
     }
 
     void f9ShowsTheBuiltInLightingAndBack() {

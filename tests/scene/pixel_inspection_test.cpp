@@ -191,6 +191,75 @@ TEST(PixelInspection, WithTheFillLayerOffTheLineSaysTheColourIsNotDrawn) {
     EXPECT_TRUE(describeInspection(inspection).ends_with(" (fill layer off: not drawn)"));
 }
 
+// With the user's shader (--shader) the line gives its colour, read back by the app, beside the
+// reference's, and yours minus the reference's pixel in 1/255 steps.
+TEST(PixelInspection, TheUsersColourIsGivenBesideTheTotalWithTheDifference) {
+    std::optional<Inspection> inspection = inspectCentre(frameFrom({0, 0, 5}, FillStyle::PhongLit));
+    ASSERT_TRUE(inspection);
+    inspection->yours = inspection->total + glm::vec3(2.0F, 0.0F, -1.0F) / 255.0F;
+    EXPECT_TRUE(describeInspection(inspection)
+                    .ends_with(" light1 off total 0.820,0.570,0.440 yours 0.828,0.570,0.436 "
+                               "difference +2.0,+0.0,-1.0 (/255)"))
+        << describeInspection(inspection);
+    // The selected triangle is drawn yellow by the user's shader too: that is the reference.
+    Frame selected = frameFrom({0, 0, 5}, FillStyle::PhongLit);
+    selected.selection = Selection{0, 0};
+    inspection = inspectCentre(selected);
+    ASSERT_TRUE(inspection);
+    inspection->yours = glm::vec3(1.0F, 1.0F, 0.0F);
+    EXPECT_TRUE(describeInspection(inspection)
+                    .ends_with(" shown 1.000,1.000,0.000 (selection) yours 1.000,1.000,0.000 "
+                               "difference +0.0,+0.0,+0.0 (/255)"))
+        << describeInspection(inspection);
+    // Textured, the pixel is the total times a texel not worked out here: no difference.
+    Frame textured = frameFrom({0, 0, 5}, FillStyle::TextureGouraudLit);
+    Mesh mesh = *textured.items.front().mesh;
+    mesh.texcoords = {{0, 0}, {1, 0}, {0.5F, 1}};
+    textured.items.front().mesh = std::make_shared<const Mesh>(std::move(mesh));
+    inspection = inspectCentre(textured);
+    ASSERT_TRUE(inspection);
+    inspection->yours = glm::vec3(0.5F);
+    EXPECT_TRUE(describeInspection(inspection)
+                    .ends_with(" times-texel-at 0.5000,0.5000 yours 0.500,0.500,0.500"))
+        << describeInspection(inspection);
+}
+
+// The replay asks for the user's colour where the pixel shows the lit surface, and only there.
+TEST(PixelInspection, TheReplayAsksForTheUsersColourOnTheLitSurfaceOnly) {
+    Viewer viewer;
+    viewer.setViewportSize(kSize, kSize);
+    viewer.setAxesVisible(false);  // they start at the origin, in the middle of the view
+    const PickFunction hitTriangleZero = [](const Frame&, int, int) {
+        return std::optional<PickHit>(PickHit{0, 0});
+    };
+    const PickFunction missEverything = [](const Frame&, int, int) {
+        return std::optional<PickHit>();
+    };
+    int asked = 0;
+    const UserPixelFunction userPixel = [&](const Frame&, int x, int y) {
+        ++asked;
+        EXPECT_EQ(x, kCentre);
+        EXPECT_EQ(y, kCentre);
+        return std::optional<glm::vec3>(glm::vec3(0.0F, 0.2F, 1.0F));
+    };
+    std::ostringstream log;
+    replayEvents(viewer, parseInputEvents("F8 inspect:50,50"), hitTriangleZero, log, userPixel);
+    EXPECT_EQ(asked, 1);
+    EXPECT_NE(log.str().find(" yours 0.000,0.200,1.000 difference "), std::string::npos)
+        << log.str();
+    EXPECT_EQ(viewer.inspectedPixel()->line + "\n", log.str());
+    // Not on an unlit style, a miss, or with the fill layer off.
+    std::ostringstream others;
+    replayEvents(viewer, parseInputEvents("F1 inspect:50,50"), hitTriangleZero, others, userPixel);
+    replayEvents(viewer, parseInputEvents("F8 inspect:50,50"), missEverything, others, userPixel);
+    replayEvents(viewer, parseInputEvents("F8 f inspect:50,50"), hitTriangleZero, others,
+                 userPixel);
+    EXPECT_EQ(asked, 1);
+    EXPECT_EQ(others.str().find("yours"), std::string::npos) << others.str();
+    EXPECT_NE(others.str().find(" unlit total "), std::string::npos) << others.str();
+    EXPECT_NE(others.str().find("(fill layer off: not drawn)"), std::string::npos) << others.str();
+}
+
 TEST(PixelInspection, AMissSaysNone) {
     const Frame frame = frameFrom({0, 0, 5}, FillStyle::PhongLit);
     EXPECT_FALSE(inspectPixel(frame, std::nullopt, 0, 0, kSize, kSize));

@@ -41,7 +41,11 @@ HeadlessView::HeadlessView(const StateOptions& options)
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
     };
-    replayEvents(viewer_, options.events, pick, std::cout);
+    const UserPixelFunction userPixel = [&](const Frame& frame, int x, int y) {
+        return renderer_.userShaderPixel(frame, target_.width(), target_.height(), x, y,
+                                         target_.id());
+    };
+    replayEvents(viewer_, options.events, pick, std::cout, userPixel);
 }
 
 void HeadlessView::draw(const Frame& frame) {

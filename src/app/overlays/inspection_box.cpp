@@ -44,7 +44,8 @@ QStringList boxLines(const std::string& line) {
     bool lit = false;
     bool gouraud = false;
     for (const QString& word : words) {
-        if (isOneOf(word, {"point", "normal", "light0", "light1", "total", "shown"})) {
+        if (isOneOf(word, {"point", "normal", "light0", "light1", "total", "shown", "yours",
+                           "difference"})) {
             lines.append(word.leftJustified(kLabelWidth));
         } else if (word == "times-texel-at") {
             lines.append(QString("times the texel at").leftJustified(kLabelWidth));

@@ -8,8 +8,8 @@ namespace igstudio {
 
 // The inspect-a-pixel box: an "inspect:" line (scene/pixel_inspection.hpp) laid out for reading
 // (the triangle and its shading, the seed's equation, the point, the normal, each light's
-// terms, the total) on a translucent panel, with a ring around the inspected pixel; and where
-// the image goes in the view.
+// terms, the total; with the user's shader, its colour and the difference) on a translucent
+// panel, with a ring around the inspected pixel; and where the image goes in the view.
 using InspectionBox = PlacedImage;
 
 // The box for `line` inspected at pixel (x, y) of a width x height view: the panel beside the

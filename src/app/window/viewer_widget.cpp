@@ -168,6 +168,8 @@ void ViewerWidget::buildPendingShader() {
         goodShader_ = pendingShader_;
         userShaderSuspended_ = false;
         setShaderProblem({});
+        // An inspection box describes the picture before: its "yours" is the shader before's.
+        viewer_.apply(Action::HideInspection);
     } catch (const UserShaderError& failure) {
         error = QString::fromUtf8(failure.what());
         // Its first line names the file and what failed, the rest is the driver's log (on the
@@ -285,6 +287,7 @@ void ViewerWidget::paintGL() {
     if (userFrame && lastFrameMilliseconds_ > userShaderFrameLimitMilliseconds_ &&
         lastFrameMilliseconds_ > userShaderTimesBuiltIn_ * lastBuiltInFrameMilliseconds_) {
         userShaderSuspended_ = true;
+        viewer_.apply(Action::HideInspection);
         const QString took =
             QString("your shader took %1 ms for a frame, over the %2 ms a frame may take")
                 .arg(lastFrameMilliseconds_, 0, 'f', 0)
@@ -419,7 +422,15 @@ QString ViewerWidget::replayAt(InputEvent::Kind kind, const QPoint& position) {
         [&](const Frame& frame, int x, int y) {
             return renderer_->pick(frame, width, height, x, y, defaultFramebufferObject());
         },
-        line);
+        line,
+        [&](const Frame& frame, int x, int y) -> std::optional<glm::vec3> {
+            // A shader over the frame limit is not drawn: the view shows the built-in lighting.
+            if (userShaderSuspended_) {
+                return std::nullopt;
+            }
+            return renderer_->userShaderPixel(frame, width, height, x, y,
+                                              defaultFramebufferObject());
+        });
     doneCurrent();
     std::string text = line.str();
     if (!text.empty() && text.back() == '\n') {
