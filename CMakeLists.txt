@@ -56,6 +56,17 @@ endif()
 # In core-only builds only the app's plain C++ parts: the launcher's `igstudio info` and model
 # loading, which the core tests and the benchmarks use.
 add_subdirectory(src/app)
+# The test programs are compiled in unity batches: most of a test file's compile time is its
+# headers (GoogleTest, Qt, glm), which a batch parses once (the 8 files of one cli_tests batch:
+# 61 CPU s alone, 24 s together). So the names at a test file's scope must differ between the
+# files of one program: a file keeps its own in a namespace named after it. A build with
+# -DIGSTUDIO_TEST_UNITY_BATCH=0 (each program's files all at once) shows any clash.
+set(IGSTUDIO_TEST_UNITY_BATCH 8 CACHE STRING
+    "Test files compiled together (0: all of a program's at once; 1: each alone)")
+if(NOT IGSTUDIO_TEST_UNITY_BATCH EQUAL 1)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${IGSTUDIO_TEST_UNITY_BATCH})
+endif()
 add_subdirectory(tests/core)
 add_subdirectory(tests/scene)
 add_subdirectory(tests/fuzz)
@@ -67,6 +78,9 @@ if(NOT IGSTUDIO_CORE_ONLY)
   add_subdirectory(tests/render)
   add_subdirectory(tests/gui)
   add_subdirectory(tests/cli)
+endif()
+set(CMAKE_UNITY_BUILD OFF)
+if(NOT IGSTUDIO_CORE_ONLY)
   add_subdirectory(desktop)
   include(Packaging)
 endif()

@@ -12,8 +12,6 @@ namespace igstudio {
 
 namespace {
 
-constexpr std::string_view kVersionLine = "#version 330 core\n";
-
 std::string_view requireSource(std::string_view name) {
     const std::string_view text = shaderSource(name);
     if (text.empty()) {
@@ -25,7 +23,7 @@ std::string_view requireSource(std::string_view name) {
 // The parts of an embedded stage: the version line, the defines, the includes, its own file.
 std::vector<std::string_view> embeddedStage(std::string_view name, const std::string& defineLines,
                                             const std::vector<std::string_view>& includes) {
-    std::vector<std::string_view> parts{kVersionLine, defineLines};
+    std::vector<std::string_view> parts{kGlslVersionLine, defineLines};
     for (std::string_view include : includes) {
         parts.push_back(requireSource(include));
     }

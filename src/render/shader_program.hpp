@@ -11,6 +11,9 @@
 
 namespace igstudio {
 
+// The first line of every stage igstudio builds, its own and the user's.
+inline constexpr std::string_view kGlslVersionLine = "#version 330 core\n";
+
 // A stage that did not compile, or a program that did not link, with the driver's log.
 class ShaderBuildError : public std::runtime_error {
   public:

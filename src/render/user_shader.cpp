@@ -13,7 +13,6 @@ namespace igstudio {
 
 namespace {
 
-constexpr std::string_view kVersionLine = "#version 330 core\n";
 // The parts of a stage are numbered apart with `#line` (Mesa ignores the directive's source
 // number in its log, so the line alone must tell): the fragment file from line 1, the vertex
 // file from kVertexFirstLine, igstudio's own code after them from kIgstudioFirstLine. A shader
@@ -64,7 +63,7 @@ void appendUserCode(std::string& stage, std::string_view userMain, int firstLine
 
 // The start of every stage: the version, the variant's define, the header.
 std::string stageStart(std::string_view define) {
-    std::string text(kVersionLine);
+    std::string text(kGlslVersionLine);
     text.append("#define ").append(define).append("\n");
     text.append(shaderSource("user_header"));
     return text;

@@ -11,7 +11,7 @@
 #include "cli_fixture.hpp"
 
 namespace igstudio::cli {
-namespace {
+namespace fault_test {
 
 namespace fs = std::filesystem;
 
@@ -162,5 +162,5 @@ TEST_F(FaultCliTest, ABodyLongerThanItsHeaderAllowsFails) {
         {"/dev/stdin: byte ", "the stream goes on past the", "bytes its header allows"}));
 }
 
-}  // namespace
+}  // namespace fault_test
 }  // namespace igstudio::cli

@@ -8,7 +8,7 @@
 #include "cli_fixture.hpp"
 
 namespace igstudio::cli {
-namespace {
+namespace hostile_files_test {
 
 struct HostileFile {
     const char* name;
@@ -243,5 +243,5 @@ TEST_F(CliTest, MissingFileAndDirectory) {
     }
 }
 
-}  // namespace
+}  // namespace hostile_files_test
 }  // namespace igstudio::cli

@@ -6,7 +6,7 @@
 #include "cli_fixture.hpp"
 
 namespace igstudio::cli {
-namespace {
+namespace launcher_test {
 
 const char* const kTriangle =
     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
@@ -85,5 +85,5 @@ TEST(HugePageMalloc, TheTunableIsAddedToWhatIsThere) {
     EXPECT_EQ(tunablesWithHugePageMalloc("a=1:glibc.malloc.hugetlb=2"), std::nullopt);
 }
 
-}  // namespace
+}  // namespace launcher_test
 }  // namespace igstudio::cli

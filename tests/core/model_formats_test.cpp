@@ -19,7 +19,7 @@
 #include "core/write_error.hpp"
 
 namespace igstudio {
-namespace {
+namespace model_formats_test {
 
 const std::string kFormats = IGSTUDIO_DATA_MODELS "/formats";
 const std::string kMeshes = IGSTUDIO_DATA_MODELS "/meshes";
@@ -430,5 +430,5 @@ TEST_F(ScratchFolder, ObjAndStlWritersReadBackTheSameMesh) {
                   ".obj or .stl");
 }
 
-}  // namespace
+}  // namespace model_formats_test
 }  // namespace igstudio

@@ -12,7 +12,7 @@
 #include "ply_test_file.hpp"
 
 namespace igstudio {
-namespace {
+namespace ply_faces_test {
 
 using test::kAllFormats;
 using test::TestPly;
@@ -170,11 +170,11 @@ TEST(PlyFaces, VertexIndexIsAnAcceptedName) {
     EXPECT_EQ(load(text).mesh.triangles.at(0), glm::uvec3(0, 1, 2));
 }
 
-}  // namespace
+}  // namespace ply_faces_test
 }  // namespace igstudio
 
 namespace igstudio {
-namespace {
+namespace ply_faces_test {
 
 // Four vertices and the given face lines, written as they stand, indices of `indexType`.
 std::string asciiFaceLines(const std::vector<std::string>& lines, const std::string& indexType) {
@@ -254,5 +254,5 @@ TEST(PlyFaces, AsciiTriangleLinesOfEveryShapeReadAlike) {
     }
 }
 
-}  // namespace
+}  // namespace ply_faces_test
 }  // namespace igstudio

@@ -7,7 +7,7 @@
 #include "ply_test_file.hpp"
 
 namespace igstudio {
-namespace {
+namespace ply_formats_test {
 
 using test::kAllFormats;
 using test::kAllTypes;
@@ -287,11 +287,11 @@ TEST(PlyFormats, AsciiNumberSpellings) {
     EXPECT_EQ(mesh.positions[2], glm::vec3(0.0F, 3.0F, 0.0F));
 }
 
-}  // namespace
+}  // namespace ply_formats_test
 }  // namespace igstudio
 
 namespace igstudio {
-namespace {
+namespace ply_formats_test {
 
 TEST(PlyFormats, HeaderOddsThatRealFilesHave) {
     const std::string text =
@@ -317,5 +317,5 @@ TEST(PlyFormats, IntegerColorsOfOtherWidths) {
     EXPECT_EQ(mesh.colors.at(0), glm::vec4(1.0F, 0.0F, 0.2F, 1.0F));
 }
 
-}  // namespace
+}  // namespace ply_formats_test
 }  // namespace igstudio

@@ -7,7 +7,7 @@
 #include "app/launcher/info_command.hpp"
 
 namespace igstudio {
-namespace {
+namespace ply_info_command_test {
 
 const std::string kModels = IGSTUDIO_DATA_MODELS;
 
@@ -18,11 +18,11 @@ struct CommandRun {
 };
 
 CommandRun runInfo(const std::vector<std::string>& args) {
-    testing::internal::CaptureStdout();
-    testing::internal::CaptureStderr();
+    ::testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStderr();
     const int status = runInfoCommand(args);
-    std::string out = testing::internal::GetCapturedStdout();
-    std::string err = testing::internal::GetCapturedStderr();
+    std::string out = ::testing::internal::GetCapturedStdout();
+    std::string err = ::testing::internal::GetCapturedStderr();
     return {status, out, err};
 }
 
@@ -111,5 +111,5 @@ TEST(InfoCommand, WarningsGoToStandardError) {
     std::filesystem::remove(file);
 }
 
-}  // namespace
+}  // namespace ply_info_command_test
 }  // namespace igstudio

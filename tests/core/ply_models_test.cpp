@@ -6,7 +6,7 @@
 #include "core/ply/ply_reader.hpp"
 
 namespace igstudio {
-namespace {
+namespace ply_models_test {
 
 const std::filesystem::path kModels = IGSTUDIO_DATA_MODELS;
 
@@ -85,5 +85,5 @@ TEST(PlyModels, CupProfileExactPoints) {
     EXPECT_EQ(points, expected);
 }
 
-}  // namespace
+}  // namespace ply_models_test
 }  // namespace igstudio

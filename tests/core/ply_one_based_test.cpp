@@ -7,7 +7,7 @@
 #include "ply_test_file.hpp"
 
 namespace igstudio {
-namespace {
+namespace ply_one_based_test {
 
 using test::kAllFormats;
 
@@ -109,5 +109,5 @@ TEST(PlyOneBased, MixedPolygonsCountingFromOne) {
     ASSERT_EQ(result.warnings.size(), 1U);
 }
 
-}  // namespace
+}  // namespace ply_one_based_test
 }  // namespace igstudio

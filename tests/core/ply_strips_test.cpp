@@ -10,7 +10,7 @@
 #include "ply_test_file.hpp"
 
 namespace igstudio {
-namespace {
+namespace ply_strips_test {
 
 using test::kAllFormats;
 
@@ -126,5 +126,5 @@ TEST(PlyStrips, ErrorsNameTheElementAndWhere) {
               "(property vertex_indices: 16 bytes needed, 14 left)");
 }
 
-}  // namespace
+}  // namespace ply_strips_test
 }  // namespace igstudio

@@ -16,7 +16,7 @@
 #include "core/load_error.hpp"
 
 namespace igstudio {
-namespace {
+namespace real_file_quirks_test {
 
 std::span<const char> bytesOf(const std::string& text) {
     return {text.data(), text.size()};
@@ -136,5 +136,5 @@ TEST_F(QuirksFolder, BackslashesInMtlFilesAreFolderSeparators) {
               std::filesystem::canonical(dir_ / "textures/wall.jpg"));
 }
 
-}  // namespace
+}  // namespace real_file_quirks_test
 }  // namespace igstudio

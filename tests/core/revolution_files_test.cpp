@@ -15,10 +15,10 @@
 #include "solid_checks.hpp"
 
 namespace igstudio {
-namespace {
+namespace revolution_files_test {
 
+using testing::enclosedVolume;
 using testing::expectWatertightSolid;
-using testing::signedVolume;
 
 const std::filesystem::path kProfiles = std::filesystem::path(IGSTUDIO_DATA_MODELS) / "profiles";
 
@@ -100,8 +100,8 @@ TEST(RevolveFiles, TopDownAndBottomUpPawnsAreTheSameSolid) {
     EXPECT_EQ(up.vertexCount(), down.vertexCount());
     EXPECT_EQ(up.triangles, down.triangles);
     // They differ only in peon.ply's slightly wider first ring.
-    EXPECT_GT(signedVolume(down), 0.0);
-    EXPECT_NEAR(signedVolume(up) / signedVolume(down), 1.0, 0.02);
+    EXPECT_GT(enclosedVolume(down), 0.0);
+    EXPECT_NEAR(enclosedVolume(up) / enclosedVolume(down), 1.0, 0.02);
     for (std::size_t i = 1 + 32; i < up.vertexCount(); ++i) {
         EXPECT_NEAR(glm::distance(up.positions[i], down.positions[i]), 0.0F, 1e-6F) << i;
     }
@@ -123,9 +123,9 @@ TEST(RevolveFiles, APawnDrawnAcrossTheAxisIsRefusedWhicheverWayItIsListed) {
 }
 
 TEST(RevolveFiles, PawnsOnEachAxisAreTheSameSolidTurned) {
-    const double onY = signedVolume(revolve(profile("peon_topdown.ply"), {Axis::Y, 24}));
-    EXPECT_NEAR(signedVolume(revolve(profile("peonX.ply"), {Axis::X, 24})), onY, 1e-4);
-    EXPECT_NEAR(signedVolume(revolve(profile("peonZ.ply"), {Axis::Z, 24})), onY, 1e-4);
+    const double onY = enclosedVolume(revolve(profile("peon_topdown.ply"), {Axis::Y, 24}));
+    EXPECT_NEAR(enclosedVolume(revolve(profile("peonX.ply"), {Axis::X, 24})), onY, 1e-4);
+    EXPECT_NEAR(enclosedVolume(revolve(profile("peonZ.ply"), {Axis::Z, 24})), onY, 1e-4);
 }
 
 TEST(RevolveFiles, TheCupsEndsOnTheAxisAreItsApexes) {
@@ -140,7 +140,7 @@ TEST(RevolveFiles, TexturedProfilesHaveVInRangeAndAValidMesh) {
     for (const std::string& name : profileFiles()) {
         const Mesh mesh = revolveTextured(profile(name), {intendedAxis(name), 20});
         EXPECT_EQ(describeInvalidMesh(mesh), "") << name;
-        EXPECT_GT(signedVolume(mesh), 0.0) << name;
+        EXPECT_GT(enclosedVolume(mesh), 0.0) << name;
         for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
             EXPECT_GE(mesh.texcoords[i].y, 0.0F);
             EXPECT_LE(mesh.texcoords[i].y, 1.0F);
@@ -149,5 +149,5 @@ TEST(RevolveFiles, TexturedProfilesHaveVInRangeAndAValidMesh) {
     }
 }
 
-}  // namespace
+}  // namespace revolution_files_test
 }  // namespace igstudio

@@ -18,10 +18,10 @@
 #include "solid_checks.hpp"
 
 namespace igstudio {
-namespace {
+namespace revolution_test {
 
+using testing::enclosedVolume;
 using testing::expectWatertightSolid;
-using testing::signedVolume;
 
 // The pawn of the seed, section 2.2, bottom to top in the XY plane, for the Y axis.
 const std::vector<glm::vec3> kPawn = {{1.0F, -1.4F, 0.0F}, {1.0F, -1.1F, 0.0F}, {0.5F, -0.7F, 0.0F},
@@ -153,7 +153,7 @@ TEST(Revolve, TwoPointsOffTheAxisMakeACylinderWithExactVertices) {
     EXPECT_EQ(mesh.triangles[4], glm::uvec3(1, 2, 6));
     EXPECT_EQ(mesh.triangles[5], glm::uvec3(1, 6, 5));
     // A square prism of half-diagonal 1 and height 2.
-    EXPECT_NEAR(signedVolume(mesh), 4.0, 1e-5);
+    EXPECT_NEAR(enclosedVolume(mesh), 4.0, 1e-5);
     expectWatertightSolid(mesh, "cylinder");
 }
 
@@ -190,7 +190,7 @@ TEST(Revolve, EitherDirectionGivesTheSameOutwardSolid) {
             const Mesh up = revolve(profile, {axis, sides});
             const Mesh down = revolve(reversed(profile), {axis, sides});
             EXPECT_EQ(geometry(up), geometry(down)) << axisName(axis) << sides;
-            EXPECT_GT(signedVolume(down), 0.0);
+            EXPECT_GT(enclosedVolume(down), 0.0);
         }
     }
 }
@@ -202,7 +202,7 @@ TEST(Revolve, EachAxisGivesTheSameSolidTurnedOntoIt) {
         const Mesh mesh = revolve(placed(pawn, axis), {axis, 12});
         ASSERT_EQ(mesh.vertexCount(), onY.vertexCount());
         EXPECT_EQ(mesh.triangles, onY.triangles);
-        EXPECT_NEAR(signedVolume(mesh), signedVolume(onY), 1e-5);
+        EXPECT_NEAR(enclosedVolume(mesh), enclosedVolume(onY), 1e-5);
         const int along = axis == Axis::X ? 0 : 2;
         const Bounds bounds = computeBounds(mesh);
         EXPECT_FLOAT_EQ(bounds.min[along], -1.4F);
@@ -269,7 +269,7 @@ TEST(Revolve, AProfileTouchingTheAxisMidwayMakesShellsSharingThatVertex) {
     const Mesh hollow = revolve(placed(zigzag, Axis::Y), {Axis::Y, 9});
     expectWatertightSolid(hollow, "zigzag");
     EXPECT_EQ(testing::inwardParts(hollow), 1U);
-    EXPECT_NEAR(signedVolume(hollow), meshVolume(zigzag, 9), 1e-5);
+    EXPECT_NEAR(enclosedVolume(hollow), meshVolume(zigzag, 9), 1e-5);
 }
 
 TEST(Revolve, TheArrowheadIsASolidWithAConicalHollow) {
@@ -281,11 +281,11 @@ TEST(Revolve, TheArrowheadIsASolidWithAConicalHollow) {
             const Mesh mesh = revolve(placed(points, Axis::Y), {Axis::Y, sides});
             expectWatertightSolid(mesh, "arrowhead N=" + std::to_string(sides));
             EXPECT_EQ(testing::inwardParts(mesh), 1U);
-            EXPECT_NEAR(signedVolume(mesh), meshVolume(arrowhead, sides), 1e-5);
+            EXPECT_NEAR(enclosedVolume(mesh), meshVolume(arrowhead, sides), 1e-5);
         }
     }
     const Mesh fine = revolve(placed(arrowhead, Axis::Y), {Axis::Y, 5000});
-    EXPECT_NEAR(signedVolume(fine), 2.0 * std::numbers::pi, 1e-3);
+    EXPECT_NEAR(enclosedVolume(fine), 2.0 * std::numbers::pi, 1e-3);
 }
 
 TEST(Revolve, SelfCrossingAndFoldedProfilesAreRefused) {
@@ -322,7 +322,7 @@ TEST(Revolve, AProfileMustLieInAPlaneContainingTheAxis) {
     // On one side in the YZ plane is as good as in the XY plane.
     const Mesh inYz = revolve(std::vector<glm::vec3>{{0, 0, 1}, {0, 1, 1}}, {Axis::Y, 8});
     expectWatertightSolid(inYz, "YZ plane");
-    EXPECT_NEAR(signedVolume(inYz), 8.0 * std::sin(2.0 * std::numbers::pi / 8.0) / 2.0, 1e-5);
+    EXPECT_NEAR(enclosedVolume(inYz), 8.0 * std::sin(2.0 * std::numbers::pi / 8.0) / 2.0, 1e-5);
     // Points turned about the axis away from each other: no plane holds them.
     const std::vector<glm::vec3> twisted = {{1, 0, 0.5F}, {0.5F, 1, -0.5F}, {0, 2, 0}};
     EXPECT_NE(errorOf(twisted).find("does not lie in a plane containing the Y axis: point 0 (1, "
@@ -471,7 +471,7 @@ TEST(Revolve, InvariantsHoldForRandomProfiles) {
             EXPECT_EQ(geometry(forward), geometry(backward)) << trial;
             EXPECT_EQ(testing::inwardParts(forward), 0U) << trial;
             const double expected = meshVolume(radiusHeight(profile, axis), sides);
-            EXPECT_NEAR(signedVolume(forward), expected, 1e-4 * expected) << trial;
+            EXPECT_NEAR(enclosedVolume(forward), expected, 1e-4 * expected) << trial;
         } catch (const LoadError& error) {
             // Only profiles whose every point is on the axis may be refused here.
             EXPECT_NE(std::string(error.what()).find("every point"), std::string::npos)
@@ -549,7 +549,7 @@ TEST(Revolve, RandomNestedProfilesMakeOneSolidWithAHollow) {
             expectWatertightSolid(mesh, what);
             EXPECT_EQ(testing::inwardParts(mesh), 1U) << what;
             const double expected = meshVolume(profile, sides);
-            EXPECT_NEAR(signedVolume(mesh), expected, 1e-4 * expected) << what;
+            EXPECT_NEAR(enclosedVolume(mesh), expected, 1e-4 * expected) << what;
         }
     }
 }
@@ -653,7 +653,7 @@ TEST(RevolveTextured, VRunsByArcLengthFromTheBottomAndPolesHaveAVertexPerWedge) 
         const Mesh mesh = revolveTextured(points, {Axis::Y, sides});
         ASSERT_EQ(mesh.vertexCount(), static_cast<std::size_t>(2 * sides + 2 * (sides + 1)));
         EXPECT_EQ(mesh.triangleCount(), static_cast<std::size_t>(4 * sides));
-        EXPECT_GT(signedVolume(mesh), 0.0);
+        EXPECT_GT(enclosedVolume(mesh), 0.0);
         for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
             const glm::vec3& p = mesh.positions[i];
             const float expectedV = p.y == 0.0F ? (p.x == 0.0F && p.z == 0.0F ? 0.0F : 0.25F)
@@ -679,7 +679,7 @@ TEST(RevolveTextured, PartsMeetingOnTheAxisEachGetPolesAndVAcrossTheWholeProfile
     EXPECT_EQ(describeInvalidMesh(mesh), "");
     // Per part: a disc (centre + sides + 1), a side ring (sides + 1), a pole (sides).
     EXPECT_EQ(mesh.vertexCount(), static_cast<std::size_t>(2 * (1 + 3 * sides + 2)));
-    EXPECT_GT(signedVolume(mesh), 0.0);
+    EXPECT_GT(enclosedVolume(mesh), 0.0);
     for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
         const glm::vec3& p = mesh.positions[i];
         const bool onAxis = p.x == 0.0F && p.z == 0.0F;
@@ -698,7 +698,7 @@ TEST(RevolveTextured, VIsMonotoneAlongThePawnAndNormalsFaceOutward) {
         for (const auto& points : {profile, reversed(profile)}) {
             const Mesh mesh = revolveTextured(points, {axis, 16});
             EXPECT_EQ(describeInvalidMesh(mesh), "");
-            EXPECT_GT(signedVolume(mesh), 0.0);
+            EXPECT_GT(enclosedVolume(mesh), 0.0);
             const int along = axis == Axis::X ? 0 : axis == Axis::Y ? 1 : 2;
             // Along the side rings (after the bottom disc) v rises strictly.
             const std::size_t firstRing = 1 + 17;
@@ -726,5 +726,5 @@ TEST(RevolveTextured, VIsMonotoneAlongThePawnAndNormalsFaceOutward) {
     }
 }
 
-}  // namespace
+}  // namespace revolution_test
 }  // namespace igstudio

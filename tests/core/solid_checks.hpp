@@ -19,7 +19,7 @@
 namespace igstudio::testing {
 
 // Signed volume by the divergence theorem: the sum of the tetrahedra from the origin.
-inline double signedVolume(const Mesh& mesh, const std::vector<std::size_t>& triangles) {
+inline double enclosedVolume(const Mesh& mesh, const std::vector<std::size_t>& triangles) {
     double volume = 0.0;
     for (std::size_t i : triangles) {
         const glm::uvec3& t = mesh.triangles[i];
@@ -31,10 +31,10 @@ inline double signedVolume(const Mesh& mesh, const std::vector<std::size_t>& tri
     return volume;
 }
 
-inline double signedVolume(const Mesh& mesh) {
+inline double enclosedVolume(const Mesh& mesh) {
     std::vector<std::size_t> all(mesh.triangles.size());
     std::iota(all.begin(), all.end(), std::size_t{0});
-    return signedVolume(mesh, all);
+    return enclosedVolume(mesh, all);
 }
 
 inline std::uint64_t edgeKey(unsigned from, unsigned to) {
@@ -138,7 +138,7 @@ inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
 
     // Each part is a sphere (Euler characteristic 2) enclosing volume: outward, or inward
     // where it is a cavity; the whole encloses positive volume.
-    EXPECT_GT(signedVolume(mesh), 0.0) << "inside out or flat";
+    EXPECT_GT(enclosedVolume(mesh), 0.0) << "inside out or flat";
     for (const std::vector<std::size_t>& part : edgeConnectedParts(mesh)) {
         std::vector<unsigned> vertices;
         for (std::size_t i : part) {
@@ -151,7 +151,7 @@ inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
         const auto f = static_cast<long>(part.size());
         EXPECT_EQ(f % 2, 0);
         EXPECT_EQ(v - 3 * f / 2 + f, 2) << "Euler characteristic of a part";
-        EXPECT_GT(std::abs(signedVolume(mesh, part)), 1e-12 * size * size * size) << "flat part";
+        EXPECT_GT(std::abs(enclosedVolume(mesh, part)), 1e-12 * size * size * size) << "flat part";
     }
 }
 
@@ -159,7 +159,7 @@ inline void expectWatertightSolid(const Mesh& mesh, const std::string& what) {
 inline std::size_t inwardParts(const Mesh& mesh) {
     std::size_t inward = 0;
     for (const std::vector<std::size_t>& part : edgeConnectedParts(mesh)) {
-        inward += signedVolume(mesh, part) < 0.0 ? 1 : 0;
+        inward += enclosedVolume(mesh, part) < 0.0 ? 1 : 0;
     }
     return inward;
 }

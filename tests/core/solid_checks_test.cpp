@@ -11,7 +11,7 @@
 #include "core/primitives.hpp"
 
 namespace igstudio {
-namespace {
+namespace solid_checks_test {
 
 using testing::expectWatertightSolid;
 
@@ -91,5 +91,5 @@ TEST(SolidChecks, CatchATorus) {
     EXPECT_NE(failuresOf(torus).find("Euler characteristic"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace solid_checks_test
 }  // namespace igstudio

@@ -10,10 +10,10 @@
 #include "solid_checks.hpp"
 
 namespace igstudio {
-namespace {
+namespace solids_test {
 
+using testing::enclosedVolume;
 using testing::expectWatertightSolid;
-using testing::signedVolume;
 
 void expectInCube(const Mesh& mesh) {
     const Bounds bounds = computeBounds(mesh);
@@ -45,7 +45,7 @@ TEST(Solids, ConeHasACentreARingAndAnApex) {
         EXPECT_EQ(cone.positions.front(), glm::vec3(0, -1, 0));
         EXPECT_EQ(cone.positions.back(), glm::vec3(0, 1, 0));
         EXPECT_EQ(cone.positions[1], glm::vec3(1, -1, 0));
-        EXPECT_NEAR(signedVolume(cone), polygonArea(sides) * 2.0 / 3.0, 1e-5);
+        EXPECT_NEAR(enclosedVolume(cone), polygonArea(sides) * 2.0 / 3.0, 1e-5);
         expectInCube(cone);
         expectUnitNormals(cone);
         expectWatertightSolid(cone, "cone " + std::to_string(sides));
@@ -58,7 +58,7 @@ TEST(Solids, CylinderIsTwoRingsAndTwoCapCentres) {
         const Mesh cylinder = makeCylinder(sides);
         EXPECT_EQ(cylinder.vertexCount(), static_cast<std::size_t>(2 * sides + 2));
         EXPECT_EQ(cylinder.triangleCount(), static_cast<std::size_t>(4 * sides));
-        EXPECT_NEAR(signedVolume(cylinder), polygonArea(sides) * 2.0, 1e-5);
+        EXPECT_NEAR(enclosedVolume(cylinder), polygonArea(sides) * 2.0, 1e-5);
         expectInCube(cylinder);
         expectUnitNormals(cylinder);
         expectWatertightSolid(cylinder, "cylinder " + std::to_string(sides));
@@ -100,7 +100,7 @@ TEST(Solids, TexturedCylinderHasASeamExactNormalsAndPlanarCaps) {
     EXPECT_EQ(mesh.triangleCount(), static_cast<std::size_t>(4 * sides));
     EXPECT_EQ(describeInvalidMesh(mesh), "");
     expectInCube(mesh);
-    EXPECT_NEAR(signedVolume(mesh), polygonArea(sides) * 2.0, 1e-5);
+    EXPECT_NEAR(enclosedVolume(mesh), polygonArea(sides) * 2.0, 1e-5);
     // Bottom disc: centre 0, ring 1..5; sides 6..10 (y = -1) and 11..15 (y = +1); top disc.
     EXPECT_EQ(mesh.texcoords[0], glm::vec2(0.5F, 0.5F));
     EXPECT_EQ(mesh.normals[0], glm::vec3(0, -1, 0));
@@ -133,7 +133,7 @@ TEST(Solids, TexturedSphereHasPerWedgePolesAndExactNormals) {
     ASSERT_EQ(mesh.vertexCount(), static_cast<std::size_t>(2 * sides + (rings - 1) * (sides + 1)));
     EXPECT_EQ(mesh.triangleCount(), static_cast<std::size_t>(2 * sides * (rings - 1)));
     EXPECT_EQ(describeInvalidMesh(mesh), "");
-    EXPECT_GT(signedVolume(mesh), 0.0);
+    EXPECT_GT(enclosedVolume(mesh), 0.0);
     for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
         EXPECT_EQ(mesh.normals[i], glm::normalize(mesh.positions[i]));
         EXPECT_GE(mesh.texcoords[i].x, 0.0F);
@@ -173,5 +173,5 @@ TEST(Solids, ChessBoardCoversTheSquareWithTheImageUpright) {
     }
 }
 
-}  // namespace
+}  // namespace solids_test
 }  // namespace igstudio

@@ -1,7 +1,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace crane_colours_test {
 
 using CraneColours = RenderTest;
 
@@ -28,5 +28,5 @@ TEST_F(CraneColours, SteelStaysYellowUnderLighting) {
     }
 }
 
-}  // namespace
+}  // namespace crane_colours_test
 }  // namespace igstudio

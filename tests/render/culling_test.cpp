@@ -9,7 +9,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace culling_test {
 
 using Culling = RenderTest;
 
@@ -110,5 +110,5 @@ TEST_F(Culling, FrontFacesAreKeptUnderAMirroringModelMatrix) {
     }
 }
 
-}  // namespace
+}  // namespace culling_test
 }  // namespace igstudio

@@ -15,7 +15,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace derived_data_test {
 
 using DerivedData = RenderTest;
 
@@ -144,5 +144,5 @@ TEST_F(DerivedData, AMeshDroppedWhileItsClosednessTestRunsStopsIt) {
               std::optional<bool>(true));
 }
 
-}  // namespace
+}  // namespace derived_data_test
 }  // namespace igstudio

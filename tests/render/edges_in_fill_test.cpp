@@ -9,7 +9,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace edges_in_fill_test {
 
 // A flat grid of quads, two triangles each, in the y = 0 plane over [-half, half]^2.
 std::shared_ptr<const Mesh> flatGrid(int quads, float half) {
@@ -161,5 +161,5 @@ TEST_F(EdgesInFill, DeriveNoEdgesWhileTheLinesAloneDo) {
     EXPECT_TRUE(renderer_->derivedDataOf(*grid)->edges);
 }
 
-}  // namespace
+}  // namespace edges_in_fill_test
 }  // namespace igstudio

@@ -8,7 +8,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace file_lines_test {
 
 constexpr int kWidth = 320;
 constexpr int kHeight = 240;
@@ -59,5 +59,5 @@ TEST_F(FileLines, AreDrawnInEveryStyleAndWithTheLinesLayer) {
     }
 }
 
-}  // namespace
+}  // namespace file_lines_test
 }  // namespace igstudio

@@ -10,7 +10,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace framing_test {
 
 // What a user sees first (issue 15, items 1-3 and 9; issue 23, items 6 and 9), read from
 // pixels: every object fills 75-90% of the view's binding side in both projections at two
@@ -186,5 +186,5 @@ TEST_F(Framing, LightOneAloneLightsTheSideTheCameraSees) {
     EXPECT_GT(magenta, sphere / 2) << magenta << " of " << sphere;
 }
 
-}  // namespace
+}  // namespace framing_test
 }  // namespace igstudio

@@ -4,7 +4,7 @@
 #include "scene/pixel_inspection.hpp"
 
 namespace igstudio {
-namespace {
+namespace inspect_axis_test {
 
 // Issue 32: `inspect:` on a pixel of an axis line reported the triangle behind the line, whose
 // equation is not the pixel's colour. On every pixel of several views: the inspection says
@@ -82,5 +82,5 @@ TEST_F(InspectAxis, NamesTheAxisItsColourShows) {
     EXPECT_GT(named, 20);
 }
 
-}  // namespace
+}  // namespace inspect_axis_test
 }  // namespace igstudio

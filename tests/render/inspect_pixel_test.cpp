@@ -15,7 +15,7 @@
 #include "scene/pixel_inspection.hpp"
 
 namespace igstudio {
-namespace {
+namespace inspect_pixel_test {
 
 constexpr int kWidth = 800;
 constexpr int kHeight = 600;
@@ -188,5 +188,5 @@ TEST_F(InspectPixelTest, TheTotalIsThePixelOnTheBackOfTheChessBoard) {
     EXPECT_EQ(expectTotalsMatch(viewer, "chess board from behind"), 3 * kPixelsPerCase);
 }
 
-}  // namespace
+}  // namespace inspect_pixel_test
 }  // namespace igstudio

@@ -8,7 +8,7 @@
 #include "scene/key_table.hpp"
 
 namespace igstudio {
-namespace {
+namespace inspection_box_current_test {
 
 // Issue 32, item 2: the inspect-a-pixel box described a picture the view no longer showed
 // (`F4 inspect:240,180 F1 m 2` drew the unlit cube with the box of the Gouraud tetrahedron).
@@ -131,5 +131,5 @@ TEST_F(InspectionBoxCurrent, TheQaSweepsSequences) {
     }
 }
 
-}  // namespace
+}  // namespace inspection_box_current_test
 }  // namespace igstudio

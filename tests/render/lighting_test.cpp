@@ -13,7 +13,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace lighting_test {
 
 constexpr int kWidth = 400;
 constexpr int kHeight = 300;
@@ -142,5 +142,5 @@ TEST_F(Lighting, TheMagentaLightOrbitsWhileAnimatingAndTheFrameStillMatches) {
     EXPECT_EQ(compareWithModel(movingFrame, after).mismatched, 0);
 }
 
-}  // namespace
+}  // namespace lighting_test
 }  // namespace igstudio

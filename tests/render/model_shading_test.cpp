@@ -21,7 +21,7 @@
 #include "scene/status_text.hpp"
 
 namespace igstudio {
-namespace {
+namespace model_shading_test {
 
 constexpr int kWidth = 400;
 constexpr int kHeight = 300;
@@ -321,5 +321,5 @@ TEST_F(ModelShading, WithoutAntiAliasingTheSolidCubeHasTwoColours) {
     EXPECT_EQ(colours, 2U);
 }
 
-}  // namespace
+}  // namespace model_shading_test
 }  // namespace igstudio

@@ -1,7 +1,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace overlay_test {
 
 using Overlay = RenderTest;
 
@@ -132,5 +132,5 @@ TEST_F(Overlay, WithoutAnImageHDrawsNothingExtra) {
     EXPECT_EQ(differingPixels(plain, drawWith(renderer, viewer)), 0);
 }
 
-}  // namespace
+}  // namespace overlay_test
 }  // namespace igstudio

@@ -5,7 +5,7 @@
 #include "screen_triangles.hpp"
 
 namespace igstudio {
-namespace {
+namespace picking_test {
 
 std::string pickToken(int x, int y) {
     return "pick:" + std::to_string(x) + "," + std::to_string(y);
@@ -184,5 +184,5 @@ TEST_F(Picking, SelectedArrayObjectIsHighlighted) {
     EXPECT_GT(changedElsewhere, 1000);
 }
 
-}  // namespace
+}  // namespace picking_test
 }  // namespace igstudio

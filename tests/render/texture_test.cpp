@@ -11,7 +11,7 @@
 #include "render_fixture.hpp"
 
 namespace igstudio {
-namespace {
+namespace texture_test {
 
 using Textures = RenderTest;
 
@@ -361,5 +361,5 @@ TEST_F(Textures, RangesDrawnOneByOneKeepTheTrianglesNumbers) {
     renderer_->setTexture(checkerImage());
 }
 
-}  // namespace
+}  // namespace texture_test
 }  // namespace igstudio

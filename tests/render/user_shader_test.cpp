@@ -16,7 +16,7 @@
 #include "scene/key_table.hpp"
 
 namespace igstudio {
-namespace {
+namespace user_shader_test {
 
 constexpr int kWidth = 240;
 constexpr int kHeight = 180;
@@ -284,5 +284,5 @@ TEST(UserShaderTemplate, HoldsTheHeaderAsCommentsAndAMain) {
     EXPECT_NE(text.find("\nvoid main() {"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace user_shader_test
 }  // namespace igstudio

@@ -18,7 +18,7 @@
 #include "screen_triangles.hpp"
 
 namespace igstudio {
-namespace {
+namespace views_test {
 
 // Whether some pixel within `radius` of (x, y) is within `tolerance` of `colour` per channel.
 bool colourNear(const RgbaImage& image, int x, int y, int radius, const glm::vec3& colour,
@@ -338,5 +338,5 @@ TEST_F(Views, ASingleMeshHasOneFrameAtItsOrigin) {
     EXPECT_EQ(viewer.buildFrame().nodeAxes.size(), 9U);
 }
 
-}  // namespace
+}  // namespace views_test
 }  // namespace igstudio

@@ -15,7 +15,7 @@
 #include "scene/viewer.hpp"
 
 namespace igstudio {
-namespace {
+namespace camera_limits_test {
 
 // The camera at its extremes (issue 23, items 6, 8 and 9) and the view changes of issue 15
 // (framing, Home, pan), checked on the viewer's state and matrices.
@@ -248,5 +248,5 @@ TEST(CameraLimits, LightOneStartsInFrontAboveAndToOneSide) {
     EXPECT_LT(glm::dot(behind, glm::vec3(axes.back)), 0.0F);
 }
 
-}  // namespace
+}  // namespace camera_limits_test
 }  // namespace igstudio

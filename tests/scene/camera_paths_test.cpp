@@ -14,7 +14,7 @@
 #include "scene/viewer.hpp"
 
 namespace igstudio {
-namespace {
+namespace camera_paths_test {
 
 // Issue 32, items 3 and 8, as properties over many states: the view is a function of the
 // angles and the chosen distance (a full turn gives back the frame it started from, at every
@@ -182,5 +182,5 @@ TEST(CameraPaths, SmallPansAddUpAndStayWithinTheLimit) {
     EXPECT_NEAR(glm::length(once.camera().target() - twice.camera().target()), 0.0F, 1e-5F);
 }
 
-}  // namespace
+}  // namespace camera_paths_test
 }  // namespace igstudio

@@ -13,7 +13,7 @@
 #include "core/primitives.hpp"
 
 namespace igstudio {
-namespace {
+namespace crane_test {
 
 constexpr int kSlewing = 0;
 constexpr int kTrolley = 1;
@@ -396,5 +396,5 @@ TEST(Crane, TheCommittedGraphIsTheModelsGraph) {
         << "regenerate: igstudio graph -o docs/crane-graph.dot (and .svg, .pdf)";
 }
 
-}  // namespace
+}  // namespace crane_test
 }  // namespace igstudio

@@ -12,7 +12,7 @@
 #include "scene/replay.hpp"
 
 namespace igstudio {
-namespace {
+namespace pixel_inspection_test {
 
 // A 101 x 101 view: the centre of pixel (50, 50) is the centre of the view, so the ray through
 // it is the camera's axis and meets the triangle at the origin.
@@ -226,5 +226,5 @@ TEST(PixelInspection, TheMouseMovingTheCameraHidesTheBox) {
     }
 }
 
-}  // namespace
+}  // namespace pixel_inspection_test
 }  // namespace igstudio

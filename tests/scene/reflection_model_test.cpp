@@ -7,7 +7,7 @@
 #include <numbers>
 
 namespace igstudio {
-namespace {
+namespace reflection_model_test {
 
 // Values that are exact in binary floating point, so sums can be compared exactly.
 const Material kGrey{
@@ -150,5 +150,5 @@ TEST(ReflectionModel, ThreeDistinctNamedMaterials) {
     }
 }
 
-}  // namespace
+}  // namespace reflection_model_test
 }  // namespace igstudio

@@ -9,7 +9,7 @@
 #include "scene/graph_export.hpp"
 
 namespace igstudio {
-namespace {
+namespace scene_graph_test {
 
 void expectMatrixNear(const glm::mat4& actual, const glm::mat4& expected, float tolerance = 1e-5F) {
     for (int column = 0; column < 4; ++column) {
@@ -212,11 +212,11 @@ TEST(GraphExport, EscapesHtmlSpecialCharacters) {
     EXPECT_EQ(escapeDotHtml("a<b>&\"c\""), "a&lt;b&gt;&amp;&quot;c&quot;");
 }
 
-}  // namespace
+}  // namespace scene_graph_test
 }  // namespace igstudio
 
 namespace igstudio {
-namespace {
+namespace scene_graph_test {
 
 // The frames view's nodes: every transform node once per path, leaves and bare groups never.
 TEST(SceneGraph, NodeFramesAreTheTransformNodesOncePerPath) {
@@ -259,5 +259,5 @@ TEST(SceneGraph, NodeFramesFollowTheDofsAndSkipBareGroups) {
     expectMatrixNear(frames[4].world, glm::translate(glm::mat4(1.0F), {0, 5, 10}));
 }
 
-}  // namespace
+}  // namespace scene_graph_test
 }  // namespace igstudio
