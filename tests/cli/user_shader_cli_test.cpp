@@ -7,8 +7,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -16,6 +17,26 @@
 
 namespace igstudio::cli {
 namespace {
+
+// Compare's "worst pixel: X,Y yours R,G,B built-in R,G,B" line.
+struct WorstPixel {
+    int x = 0;
+    int y = 0;
+    std::array<int, 3> yours{};
+    std::array<int, 3> builtIn{};
+};
+
+std::optional<WorstPixel> worstPixel(const std::string& out) {
+    const std::size_t at = out.find("worst pixel: ");
+    WorstPixel worst;
+    if (at == std::string::npos ||
+        std::sscanf(out.c_str() + at, "worst pixel: %d,%d yours %d,%d,%d built-in %d,%d,%d",
+                    &worst.x, &worst.y, &worst.yours[0], &worst.yours[1], &worst.yours[2],
+                    &worst.builtIn[0], &worst.builtIn[1], &worst.builtIn[2]) != 8) {
+        return std::nullopt;
+    }
+    return worst;
+}
 
 const std::string kShaders = IGSTUDIO_DATA_SHADERS;
 
@@ -38,18 +59,14 @@ TEST_F(UserShaderCli, CompareOfTheWrongShaderFailsAndNamesTheWorstPixel) {
                   "--keys", "5", "-o", path("diff.png")});
     ASSERT_TRUE(result.exited) << result.err;
     EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
-    std::smatch worst;
-    ASSERT_TRUE(
-        std::regex_search(result.out, worst,
-                          std::regex("worst pixel: (\\d+),(\\d+) yours (\\d+),(\\d+),(\\d+) "
-                                     "built-in (\\d+),(\\d+),(\\d+)\n")))
-        << result.out;
+    const std::optional<WorstPixel> worst = worstPixel(result.out);
+    ASSERT_TRUE(worst) << result.out;
     EXPECT_NE(result.out.find("result: fail"), std::string::npos);
     // The heat map: the worst pixel is the hottest, where the rest of the sphere is dim.
     const QImage map(QString::fromStdString(path("diff.png")));
     ASSERT_FALSE(map.isNull());
     EXPECT_EQ(map.width(), 320);
-    const QColor hottest = map.pixelColor(std::stoi(worst[1]), std::stoi(worst[2]));
+    const QColor hottest = map.pixelColor(worst->x, worst->y);
     EXPECT_GT(hottest.red(), 200);
     EXPECT_LT(map.pixelColor(2, 2).red(), 80);
 }
@@ -121,20 +138,16 @@ struct SideBySide {
 };
 
 std::vector<SideBySide> sideBySide(const std::string& out) {
-    const std::string number = "([-+0-9.]+)";
-    const std::string rgb = number + "," + number + "," + number;
-    const std::regex line("total " + rgb + " yours " + rgb + " difference " + rgb +
-                          " \\(/255\\)\n");
     std::vector<SideBySide> found;
-    for (auto match = std::sregex_iterator(out.begin(), out.end(), line);
-         match != std::sregex_iterator(); ++match) {
-        SideBySide values;
-        for (std::size_t c = 0; c < 3; ++c) {
-            values.total[c] = std::stod((*match)[1 + c]);
-            values.yours[c] = std::stod((*match)[4 + c]);
-            values.difference[c] = std::stod((*match)[7 + c]);
+    for (std::size_t at = out.find("total "); at != std::string::npos;
+         at = out.find("total ", at + 1)) {
+        SideBySide v;
+        if (std::sscanf(out.c_str() + at,
+                        "total %lf,%lf,%lf yours %lf,%lf,%lf difference %lf,%lf,%lf (/255)",
+                        &v.total[0], &v.total[1], &v.total[2], &v.yours[0], &v.yours[1],
+                        &v.yours[2], &v.difference[0], &v.difference[1], &v.difference[2]) == 9) {
+            found.push_back(v);
         }
-        found.push_back(values);
     }
     return found;
 }
@@ -173,23 +186,20 @@ TEST_F(UserShaderCli, InspectShowsTheWrongShadersDifferenceInTheHighlightOnly) {
     const std::string shader = kShaders + "/wrong_highlight.frag";
     const ProcessResult compared =
         igstudio({"compare", "--shader", shader, "--size", "320x240", "--keys", "5"});
-    std::smatch worst;
-    ASSERT_TRUE(
-        std::regex_search(compared.out, worst,
-                          std::regex("worst pixel: (\\d+),(\\d+) yours (\\d+),(\\d+),(\\d+) "
-                                     "built-in (\\d+),(\\d+),(\\d+)\n")))
-        << compared.out;
+    const std::optional<WorstPixel> worst = worstPixel(compared.out);
+    ASSERT_TRUE(worst) << compared.out;
     const ProcessResult result =
         igstudio({"render", "--shader", shader, "--size", "320x240", "--keys",
-                  "5 inspect:" + worst[1].str() + "," + worst[2].str() + " inspect:130,150", "-o",
-                  path("out.png")});
+                  "5 inspect:" + std::to_string(worst->x) + "," + std::to_string(worst->y) +
+                      " inspect:130,150",
+                  "-o", path("out.png")});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const std::vector<SideBySide> inspected = sideBySide(result.out);
     ASSERT_EQ(inspected.size(), 2U) << result.out;
     const SideBySide& highlight = inspected.front();
     for (std::size_t c = 0; c < 3; ++c) {
-        const double yours = std::stod(worst[3 + c]);
-        const double builtIn = std::stod(worst[6 + c]);
+        const double yours = worst->yours[c];
+        const double builtIn = worst->builtIn[c];
         EXPECT_NEAR(highlight.yours[c] * 255.0, yours, 1.0) << result.out;
         EXPECT_NEAR(highlight.difference[c], yours - builtIn, 1.0) << result.out;
     }

@@ -1,5 +1,6 @@
 // Inspect a pixel in the real window: Ctrl + right click, the line it reports, the status line
 // and the box drawn beside the pixel until Escape.
+#include <QCoreApplication>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTest>
@@ -59,6 +60,21 @@ class InspectWindowTest : public WindowTest {
         QTest::keyClick(view(), Qt::Key_Escape);
         QVERIFY(!viewer().inspectedPixel().has_value());
         QVERIFY(stillFrame() == before);
+    }
+
+    // The inspect line is long: shown in the status bar, it must not grow the bar (a view that
+    // changes size hides the box, which described the old picture).
+    void theLongLineInTheStatusBarLeavesTheViewAndTheBox() {
+        QTest::keyClick(view(), Qt::Key_5);
+        const QSize viewSize = view()->size();
+        QTest::mouseClick(view(), Qt::RightButton, Qt::ControlModifier,
+                          QPoint(view()->width() / 2, view()->height() / 2));
+        QVERIFY(window_->message().startsWith("inspect: object 0 triangle "));
+        // The new text asks for a new layout of the bar: posted, so done here.
+        QCoreApplication::sendPostedEvents();
+        QCoreApplication::processEvents();
+        QCOMPARE(view()->size(), viewSize);
+        QVERIFY(viewer().inspectedPixel().has_value());
     }
 
     void aMissSaysNoneAndAPickHidesTheBox() {

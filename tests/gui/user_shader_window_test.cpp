@@ -148,6 +148,7 @@ class UserShaderWindowTest : public WindowTest {
         QTRY_VERIFY2(window_->statusLine().contains("mine.frag:3:"),
                      qPrintable(window_->statusLine()));
         QVERIFY(window_->statusLine().contains("grean"));
+        QVERIFY(window_->statusLine().endsWith("(the last good shader is drawn)"));
         QVERIFY(window_->message().contains("does not compile"));
         QCOMPARE(middle(), QColor(0, 255, 0));
         // Fixed, the message goes and the new shader draws.
@@ -206,6 +207,8 @@ class UserShaderWindowTest : public WindowTest {
         QVERIFY2(problem.at(1).contains("/many.frag:2:"), qPrintable(problem.join('\n')));
         QCOMPARE(problem.at(5), QString("... 10 more lines"));
         QCOMPARE(problem.back(), QString("the built-in lighting is drawn until a save builds"));
+        QVERIFY2(window_->statusLine().endsWith("(the built-in lighting is drawn)"),
+                 qPrintable(window_->statusLine()));
         const QImage broken = frame();
         QCOMPARE(differing(builtIn, broken, upperHalf(broken)), 0);
         const QRect band = panelBand(broken);

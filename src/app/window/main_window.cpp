@@ -9,10 +9,12 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QResizeEvent>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "app/io/file_watch.hpp"
 #include "app/window/control_panel.hpp"
@@ -47,9 +49,12 @@ MainWindow::MainWindow() {
     // of two lines, so that a new frame time or a wrap does not move the view.
     frameTime_->setMinimumWidth(
         frameTime_->fontMetrics().horizontalAdvance("frame 00000.0 ms, stand-in"));
-    statusBar()->setMinimumHeight(2 * status_->fontMetrics().lineSpacing() +
-                                  statusBar()->sizeHint().height() -
-                                  status_->fontMetrics().lineSpacing());
+    // The bar keeps that height: a long message (an inspect line is hundreds of characters) is
+    // cut to the room the state's line leaves (fitMessage), and on a window too narrow for the
+    // state in two lines the rest of it is in the tooltip.
+    statusBar()->setFixedHeight(2 * status_->fontMetrics().lineSpacing() +
+                                statusBar()->sizeHint().height() -
+                                status_->fontMetrics().lineSpacing());
     buildMenus();
     connect(view_, &ViewerWidget::stateChanged, this, &MainWindow::refreshStatus);
     connect(view_, &ViewerWidget::stateChanged, panel_, &ControlPanel::refresh);
@@ -258,7 +263,7 @@ QString MainWindow::frameTimeText() const {
 }
 
 QString MainWindow::message() const {
-    return message_->text();
+    return fullMessage_;
 }
 
 void MainWindow::refreshStatus() {
@@ -268,6 +273,8 @@ void MainWindow::refreshStatus() {
                                                      : "the built-in lighting (F9: your shader)");
     }
     status_->setText(status);
+    status_->setToolTip(status);
+    fitMessage();
     frameTime_->setText(QString("frame %1 ms%2")
                             .arg(view_->lastFrameMilliseconds(), 0, 'f', 1)
                             .arg(view_->lastFrameUsedStandIn() ? ", stand-in" : ""));
@@ -283,7 +290,25 @@ void MainWindow::refreshStatus() {
 }
 
 void MainWindow::showMessage(const QString& message) {
-    message_->setText(message);
+    fullMessage_ = message;
+    message_->setToolTip(message);
+    fitMessage();
+}
+
+void MainWindow::fitMessage() {
+    // The state's line keeps the room it needs to wrap into the bar's two lines (half its
+    // length, and some slack for the words that do not fill a line); the message has the rest.
+    const QFontMetrics metrics = status_->fontMetrics();
+    const int statusRoom =
+        metrics.horizontalAdvance(status_->text()) / 2 + 16 * metrics.averageCharWidth();
+    const int room = std::max(12 * metrics.averageCharWidth(),
+                              statusBar()->width() - frameTime_->width() - statusRoom);
+    message_->setText(message_->fontMetrics().elidedText(fullMessage_, Qt::ElideRight, room));
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+    QMainWindow::resizeEvent(event);
+    fitMessage();
 }
 
 }  // namespace igstudio

@@ -75,6 +75,7 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
@@ -102,6 +103,8 @@ class MainWindow : public QMainWindow {
     void showKeys();
     void showAbout();
     void showMessage(const QString& message);
+    // The message as far as the room the state leaves it shows it (all of it in the tooltip).
+    void fitMessage();
     QString fail(const QString& message);
     void rememberDirectory(const QString& file);
     [[nodiscard]] QString lastDirectory() const;
@@ -118,6 +121,7 @@ class MainWindow : public QMainWindow {
     QDialog* keysDialog_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* message_ = nullptr;
+    QString fullMessage_;  // message_ shows it cut to its room
     QLabel* frameTime_ = nullptr;
     FileWatch* watch_ = nullptr;
     QString shaderFile_;        // the user's fragment shader; empty without one

@@ -69,7 +69,9 @@ void MainWindow::shaderBuilt(const QString& error, const QString& note) {
         // A build error's first line says which shader, the second is the driver's first
         // message, on the user's line; the trial frames' verdict is one line.
         const QString detail = error.contains('\n') ? error.section('\n', 1, 1) : error;
-        shaderStatus_ = "your shader: " + detail + " (the last good shader is drawn)";
+        shaderStatus_ = "your shader: " + detail +
+                        (view_->hasGoodUserShader() ? " (the last good shader is drawn)"
+                                                    : " (the built-in lighting is drawn)");
         std::fprintf(stderr, "igstudio: %s\n", qPrintable(error.trimmed()));
         showMessage(error.section('\n', 0, 0));
     }

@@ -43,6 +43,9 @@ class ViewerWidget : public QOpenGLWidget {
     [[nodiscard]] int maxTextureSize();
     // The longest side a texture is decoded at here (textureBudget for the screen's size: the
     // window may be made as large as its screen).
+    // Whether a shader of the user's has built since the file was opened: it draws while a
+    // later save does not build.
+    [[nodiscard]] bool hasGoodUserShader() const { return goodShader_.has_value(); }
     [[nodiscard]] int textureBudget();
     // Applies a scene action as its key would (menus and the panel use it).
     void apply(Action action);
