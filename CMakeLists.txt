@@ -46,7 +46,22 @@ set(IGSTUDIO_TEST_COST_QUICK 1)
 # The real models and textures the tests read, inside the source tree (data/models/README.md).
 set(IGSTUDIO_DATA_MODELS_DIR ${PROJECT_SOURCE_DIR}/data/models)
 
+# Unity batches: the files of one library or test program are compiled a batch at a time, as
+# one translation unit, so that the headers they share (the standard library, glm, Qt,
+# GoogleTest) are parsed once a batch: the 8 files of one cli_tests batch take 61 CPU s alone
+# and 24 s together. So the names at a file's scope must differ between the files of one
+# target: a test file keeps its own in a namespace named after it, and a library's constants
+# shared by two files are one declaration in a header. A build with -DIGSTUDIO_UNITY_BATCH=0
+# (each target in one batch) shows any clash; =1 builds each file alone. Core is not batched:
+# its files are few headers and much code of their own (the readers), which a batch does not
+# save, and it is what the fuzz targets are built from.
+set(IGSTUDIO_UNITY_BATCH 8 CACHE STRING
+    "Files compiled together (0: all of a target's at once; 1: each alone)")
 add_subdirectory(src/core)
+if(NOT IGSTUDIO_UNITY_BATCH EQUAL 1)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${IGSTUDIO_UNITY_BATCH})
+endif()
 add_subdirectory(src/scene)
 if(NOT IGSTUDIO_CORE_ONLY)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
@@ -56,17 +71,6 @@ endif()
 # In core-only builds only the app's plain C++ parts: the launcher's `igstudio info` and model
 # loading, which the core tests and the benchmarks use.
 add_subdirectory(src/app)
-# The test programs are compiled in unity batches: most of a test file's compile time is its
-# headers (GoogleTest, Qt, glm), which a batch parses once (the 8 files of one cli_tests batch:
-# 61 CPU s alone, 24 s together). So the names at a test file's scope must differ between the
-# files of one program: a file keeps its own in a namespace named after it. A build with
-# -DIGSTUDIO_TEST_UNITY_BATCH=0 (each program's files all at once) shows any clash.
-set(IGSTUDIO_TEST_UNITY_BATCH 8 CACHE STRING
-    "Test files compiled together (0: all of a program's at once; 1: each alone)")
-if(NOT IGSTUDIO_TEST_UNITY_BATCH EQUAL 1)
-  set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${IGSTUDIO_TEST_UNITY_BATCH})
-endif()
 add_subdirectory(tests/core)
 add_subdirectory(tests/scene)
 add_subdirectory(tests/fuzz)

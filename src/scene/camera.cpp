@@ -17,10 +17,6 @@ constexpr double kMaxDistanceFactor = 200.0;   // of the scene radius; also how 
 constexpr double kBoxMargin = 0.05;            // of the scene radius, between the eye and the box
 constexpr double kFallbackFill = 0.8;          // of the view height, for the bounding sphere
 
-double halfFovTangent() {
-    return std::tan(glm::radians(static_cast<double>(Camera::kFovyDegrees)) * 0.5);
-}
-
 double wrapDegrees(double degrees) {
     double wrapped = std::fmod(degrees, 360.0);
     if (wrapped < 0.0) {
@@ -72,6 +68,10 @@ double lengthWithoutOverflow(const glm::dvec3& v) {
 }
 
 }  // namespace
+
+double Camera::halfFovTangent() {
+    return std::tan(glm::radians(static_cast<double>(kFovyDegrees)) * 0.5);
+}
 
 void Camera::orbit(double yawDegrees, double pitchDegrees) {
     // A turn too large to add (or not a number) leaves yaw where it is; pitch goes to its limit.

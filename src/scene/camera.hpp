@@ -31,6 +31,8 @@ struct ViewAxes {
 class Camera {
   public:
     static constexpr float kFovyDegrees = 45.0F;
+    // tan(kFovyDegrees / 2): the half height of the view at distance 1.
+    [[nodiscard]] static double halfFovTangent();
     static constexpr float kMaxPitchDegrees = 85.0F;
 
     // Turns by the given angles; yaw wraps, pitch stops at the limit (however large the turn).

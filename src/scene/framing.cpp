@@ -25,10 +25,6 @@ constexpr std::size_t kPointsPerThread = 100'000;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-double halfFovTangent() {
-    return std::tan(glm::radians(static_cast<double>(Camera::kFovyDegrees)) * 0.5);
-}
-
 // The extremes of the points' view-plane coordinates (x in view-height units) in one depth bin.
 struct Bin {
     double depth = -kInfinity;  // the bin's near edge, towards the eye from the target
@@ -162,7 +158,7 @@ struct Extent {
 
 Extent perspectiveExtent(const std::vector<Bin>& bins, double distance, double shift, bool alongX) {
     Extent extent{kInfinity, -kInfinity};
-    const double tangent = halfFovTangent();
+    const double tangent = Camera::halfFovTangent();
     for (const Bin& bin : bins) {
         const double scale = 1.0 / ((distance - bin.depth) * tangent);
         const double low = alongX ? bin.lowX : bin.lowY;
@@ -222,7 +218,7 @@ std::optional<Framed> frameFor(const PointVisitor& points, const glm::dvec3& cen
     if (bins.empty() || !(halfSpan > 0.0) || !std::isfinite(halfSpan)) {
         return std::nullopt;
     }
-    const double tangent = halfFovTangent();
+    const double tangent = Camera::halfFovTangent();
     const auto fit = [&](double distance) {
         // Halfway between the shifts that centre each projection's picture: neither is off
         // centre by more than half their difference.
@@ -287,8 +283,9 @@ double framedFill(const PointVisitor& points, const Framed& framed, const ViewAx
     if (!(low.x <= high.x)) {
         return 0.0;
     }
-    const glm::dvec2 perspective = (high - low) / halfFovTangent();
-    const glm::dvec2 parallel = (highParallel - lowParallel) / (framed.distance * halfFovTangent());
+    const glm::dvec2 perspective = (high - low) / Camera::halfFovTangent();
+    const glm::dvec2 parallel =
+        (highParallel - lowParallel) / (framed.distance * Camera::halfFovTangent());
     return 0.5 * std::max({perspective.x, perspective.y, parallel.x, parallel.y});
 }
 

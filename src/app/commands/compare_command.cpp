@@ -15,7 +15,7 @@ namespace igstudio {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kCompareUsage =
     "usage: igstudio compare --shader F.frag [STATE] [--tolerance N] [-o DIFF.png]\n"
     "Draws the state with your shader and with igstudio's built-in lighting (the seed's\n"
     "equation) and reports how they differ: the largest and mean difference per channel,\n"
@@ -85,11 +85,11 @@ int runCompareCommand(const std::vector<std::string>& args) {
     try {
         options = parseCompareOptions(args);
         if (options.state.help) {
-            std::cout << kUsage << stateOptionsHelp();
+            std::cout << kCompareUsage << stateOptionsHelp();
             return 0;
         }
     } catch (const UsageError& error) {
-        std::cerr << "igstudio: " << error.what() << "\n" << kUsage;
+        std::cerr << "igstudio: " << error.what() << "\n" << kCompareUsage;
         return 2;
     }
     return exitStatusOf([&] {

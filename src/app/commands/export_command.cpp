@@ -20,7 +20,7 @@ namespace igstudio {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kExportUsage =
     "usage: igstudio export [STATE] -o OUT.ply|OUT.obj|OUT.stl [--ascii]\n"
     "Writes the current object's mesh (world space, turned by --up as shown; the hierarchical\n"
     "model flattened) in the format the suffix names: PLY (binary little endian unless\n"
@@ -60,12 +60,14 @@ class LazyPicker {
 
 int runExportCommand(const std::vector<std::string>& args) {
     StateOptions options;
-    if (const auto done = parseCommandOptions(
-            args, false, true, kUsage, "export needs -o OUT.ply, OUT.obj or OUT.stl", options)) {
+    if (const auto done =
+            parseCommandOptions(args, false, true, kExportUsage,
+                                "export needs -o OUT.ply, OUT.obj or OUT.stl", options)) {
         return *done;
     }
     if (!exportSuffixOf(*options.output)) {
-        std::cerr << "igstudio: " << unknownExportSuffixMessage(*options.output) << "\n" << kUsage;
+        std::cerr << "igstudio: " << unknownExportSuffixMessage(*options.output) << "\n"
+                  << kExportUsage;
         return 2;
     }
     return exitStatusOf([&] {

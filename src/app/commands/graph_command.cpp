@@ -21,7 +21,7 @@
 namespace igstudio {
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kGraphUsage =
     "usage: igstudio graph -o OUT.dot|OUT.svg|OUT.pdf\n"
     "\n"
     "Writes the graph of the hierarchical model (object 7, the tower crane), made from the\n"
@@ -141,7 +141,7 @@ void writeGraph(const Options& options) {
 int runGraphCommand(const std::vector<std::string>& args) {
     if (std::any_of(args.begin(), args.end(),
                     [](const std::string& arg) { return arg == "-h" || arg == "--help"; })) {
-        std::cout << kUsage;
+        std::cout << kGraphUsage;
         return 0;
     }
     try {

@@ -19,7 +19,7 @@ namespace igstudio {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kRecordUsage =
     "usage: igstudio record [STATE] -o OUT [--seconds S] [--fps F] [--turntable]\n"
     "Draws the state's animation off-screen (no window, no X server), the clock advancing 1/F\n"
     "a frame, into OUT.mp4 (H.264), OUT.webm (VP9), OUT.gif (looping) or a PNG sequence\n"
@@ -104,10 +104,10 @@ int runRecordCommand(const std::vector<std::string>& args) {
     try {
         record = takeRecordOptions(stateArgs);
     } catch (const UsageError& error) {
-        std::cerr << "igstudio: " << error.what() << "\n" << kUsage;
+        std::cerr << "igstudio: " << error.what() << "\n" << kRecordUsage;
         return 2;
     }
-    if (const auto done = parseCommandOptions(stateArgs, false, false, kUsage,
+    if (const auto done = parseCommandOptions(stateArgs, false, false, kRecordUsage,
                                               "record needs -o OUT (.mp4, .webm, .gif or a PNG "
                                               "sequence such as frames-%04d.png)",
                                               options)) {
@@ -127,7 +127,7 @@ int runRecordCommand(const std::vector<std::string>& args) {
         usageError = "--seconds x --fps makes more than " + std::to_string(kMaxFrames) + " frames";
     }
     if (!usageError.empty()) {
-        std::cerr << "igstudio: " << usageError << "\n" << kUsage;
+        std::cerr << "igstudio: " << usageError << "\n" << kRecordUsage;
         return 2;
     }
     const InterruptionWatch interruption;

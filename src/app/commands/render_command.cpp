@@ -19,7 +19,7 @@ namespace igstudio {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kRenderUsage =
     "usage: igstudio render [STATE] -o OUT.png [--frames N] [--moving]\n"
     "Draws one frame of the viewer's 3D view off-screen (no window, no X server).\n"
     "  --frames N          draw the final state N times; print frame times and the\n"
@@ -104,8 +104,8 @@ int watchAndRender(HeadlessView& view, const StateOptions& options) {
 
 int runRenderCommand(const std::vector<std::string>& args) {
     StateOptions options;
-    if (const auto done =
-            parseCommandOptions(args, true, false, kUsage, "render needs -o OUT.png", options)) {
+    if (const auto done = parseCommandOptions(args, true, false, kRenderUsage,
+                                              "render needs -o OUT.png", options)) {
         return *done;
     }
     return exitStatusOf([&] {

@@ -18,10 +18,8 @@ namespace igstudio {
 
 namespace {
 
-constexpr int kFontPixels = 12;
 // Between the inspected pixel and the box, so the pixel stays visible.
 constexpr int kGapPixels = 12;
-const QColor kPanelColour = overlayPanelColour(210);
 const QColor kEquationColour(150, 200, 250);
 const QColor kMarkerColour = kOverlayHeadingColour;
 constexpr int kLabelWidth = 8;  // characters of the column of labels
@@ -87,7 +85,7 @@ int placeBeside(int pixel, int size, int limit, int gap) {
 InspectionBox drawInspectionBox(const std::string& line, int x, int y, int width, int height,
                                 double pixelRatio) {
     const QStringList lines = boxLines(line);
-    const int pixels = std::max(1, static_cast<int>(kFontPixels * pixelRatio));
+    const int pixels = std::max(1, static_cast<int>(kOverlayBoxFontPixels * pixelRatio));
     const QFont font = overlayFont(pixels);
     const QFontMetrics metrics(font);
     int widest = 0;
@@ -117,12 +115,12 @@ InspectionBox drawInspectionBox(const std::string& line, int x, int y, int width
         // Yellow on a dark outline: visible on light and dark surfaces alike.
         painter.setBrush(Qt::NoBrush);
         const QPointF centre(x + 0.5, y + 0.5);
-        painter.setPen(QPen(kPanelColour, 3.0 * pixelRatio));
+        painter.setPen(QPen(kOverlayBoxColour, 3.0 * pixelRatio));
         painter.drawEllipse(centre, radius - 1.0, radius - 1.0);
         painter.setPen(QPen(kMarkerColour, 1.5 * pixelRatio));
         painter.drawEllipse(centre, radius - 1.0, radius - 1.0);
         painter.setPen(Qt::NoPen);
-        painter.setBrush(kPanelColour);
+        painter.setBrush(kOverlayBoxColour);
         painter.drawRoundedRect(QRectF(panel), margin, margin);
         painter.setFont(font);
         for (int i = 0; i < lines.size(); ++i) {

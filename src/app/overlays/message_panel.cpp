@@ -13,9 +13,6 @@ namespace igstudio {
 
 namespace {
 
-constexpr int kFontPixels = 12;
-// Opaque enough to read over a bright model, translucent enough to see the model through it.
-const QColor kPanelColour = overlayPanelColour(210);
 // The panel takes at most this part of the view's height.
 constexpr int kHeightFraction = 3;
 
@@ -53,7 +50,7 @@ QStringList cutLines(const QStringList& lines, int most) {
 MessagePanel drawMessagePanel(const QStringList& lines, int width, int height, double pixelRatio) {
     width = std::max(width, 1);
     height = std::max(height, 1);
-    const int pixels = std::max(1, static_cast<int>(kFontPixels * pixelRatio));
+    const int pixels = std::max(1, static_cast<int>(kOverlayBoxFontPixels * pixelRatio));
     const QFont heading = overlayFont(pixels, true);
     const QFont text = overlayFont(pixels);
     const QFontMetrics metrics(heading);
@@ -87,7 +84,7 @@ MessagePanel drawMessagePanel(const QStringList& lines, int width, int height, d
         QPainter painter(&image);
         painter.setRenderHint(QPainter::Antialiasing);
         painter.setPen(Qt::NoPen);
-        painter.setBrush(kPanelColour);
+        painter.setBrush(kOverlayBoxColour);
         painter.drawRoundedRect(QRectF(QPointF(0, 0), QSizeF(panelSize)), margin, margin);
         for (int i = 0; i < shown.size(); ++i) {
             const bool isHeading = i < headingLines;

@@ -15,6 +15,11 @@ inline const QColor kOverlayHeadingColour(250, 205, 90);
     return {20, 22, 28, alpha};
 }
 
+// The inspect box and the message panel: opaque enough to read over a bright model,
+// translucent enough to see the model through them; their text is this many pixels high.
+inline const QColor kOverlayBoxColour = overlayPanelColour(210);
+inline constexpr int kOverlayBoxFontPixels = 12;
+
 // Their text, `pixels` high.
 [[nodiscard]] inline QFont overlayFont(int pixels, bool bold = false) {
     QFont font("DejaVu Sans Mono");

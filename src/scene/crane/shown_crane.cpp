@@ -18,7 +18,7 @@ constexpr double kEnvelopeReach = 0.98;
 constexpr double kPoseFill = 0.86;
 // Its members are thin (its lattice's chords are 0.028 wide, its framed box's diagonal about 5:
 // the whole slewing envelope); a quarter of the usual length keeps its normals readable.
-constexpr float kNormalLengthFraction = 0.01F;
+constexpr float kCraneNormalLengthFraction = 0.01F;
 
 // The envelope of poses is a cylinder about the tower (slewing turns the jib all the way round)
 // that `box` holds: polygons around its top and bottom circles that contain them. The framing is
@@ -101,7 +101,7 @@ void ShownCrane::appendNodeAxes(const Showing& showing, const glm::mat4& place,
 }
 
 float ShownCrane::normalLength(const Showing& showing) const {
-    return kNormalLengthFraction * framedDiagonal(framingBounds(showing));
+    return kCraneNormalLengthFraction * framedDiagonal(framingBounds(showing));
 }
 
 }  // namespace igstudio
