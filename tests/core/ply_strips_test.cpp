@@ -46,7 +46,7 @@ TEST(PlyStrips, EveryListTypeFormatAndThreadCountGivesTheSameTriangles) {
                         withStrips(format, {{0, 1, 2, 3, 4, 5, -1, 5, 4, 0}}, countType, indexType),
                         threads);
                     EXPECT_EQ(result.mesh.triangles, expected);
-                    EXPECT_EQ(result.faceCount, 1U);
+                    EXPECT_EQ(result.faceCount, expected.size());
                     EXPECT_TRUE(result.warnings.empty());
                 }
             }
@@ -79,7 +79,7 @@ TEST(PlyStrips, DegenerateJoinsAreLeftOutAndOtherPropertiesSkipped) {
                             PlyScalarType::UInt8, PlyScalarType::Int32, "flags"));
         EXPECT_EQ(result.mesh.triangles,
                   (std::vector<glm::uvec3>{{0, 1, 2}, {4, 3, 5}, {3, 4, 5}}));
-        EXPECT_EQ(result.faceCount, 4U);
+        EXPECT_EQ(result.faceCount, 3U);  // the triangles: the joins were never faces
         EXPECT_TRUE(result.warnings.empty());
     }
 }
@@ -90,6 +90,9 @@ TEST(PlyStrips, TrianglesOutOfRangeAreDroppedWithTheStripNamed) {
         const PlyReadResult result = load(withStrips(format, {{0, 1, 2}, {0, 1, 2, 9, 3, 4}},
                                                      PlyScalarType::UInt8, PlyScalarType::Int32));
         EXPECT_EQ(result.mesh.triangles, (std::vector<glm::uvec3>{{0, 1, 2}, {0, 1, 2}}));
+        // The faces of strips are their triangles: 2 kept and 3 dropped.
+        EXPECT_EQ(result.faceCount, 5U);
+        EXPECT_EQ(result.droppedFaces, 3U);
         ASSERT_EQ(result.warnings.size(), 1U);
         EXPECT_EQ(result.warnings[0],
                   "strips.ply: dropped 3 faces referencing a vertex out of range; the first is "

@@ -49,7 +49,8 @@ struct ModelReadResult {
     bool binary = false;
     // Bytes read from other files the model file names (a .gltf's buffers and images).
     std::uint64_t externalBytes = 0;
-    std::uint64_t faceCount = 0;  // faces in the file, before triangulation and dropping
+    std::uint64_t faceCount =
+        0;  // faces in the file, before triangulation and dropping (of strips: triangles)
     // How many of those were dropped (a vertex out of range, fewer than 3 corners): every
     // face kept gives at least one triangle, and only those reach the mesh.
     std::uint64_t droppedFaces = 0;

@@ -128,10 +128,13 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
         result.warnings.push_back(trailingWarning(bytes, sourceName, *trailing));
     }
 
-    if (layout.faceElement != kNoIndex) {
+    result.droppedFaces = dropped.outOfRange + dropped.degenerate;
+    if (layout.faceStrips) {
+        // A strip's triangles are kept or dropped one by one, so they are its faces.
+        result.faceCount = result.mesh.triangles.size() + result.droppedFaces;
+    } else if (layout.faceElement != kNoIndex) {
         result.faceCount = header.elements[layout.faceElement].count;
     }
-    result.droppedFaces = dropped.outOfRange + dropped.degenerate;
     for (std::string warning : {dropped.outOfRangeWarning(sourceName, layout.vertexCount),
                                 dropped.degenerateWarning(sourceName)}) {
         if (!warning.empty()) {

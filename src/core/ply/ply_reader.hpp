@@ -16,7 +16,8 @@ namespace igstudio {
 struct PlyReadResult {
     Mesh mesh;
     PlyHeader header;
-    std::uint64_t faceCount = 0;     // faces in the file, before triangulation and dropping
+    std::uint64_t faceCount =
+        0;  // faces in the file, before triangulation and dropping (of strips: triangles)
     std::uint64_t droppedFaces = 0;  // of those, the ones not in the mesh (see FaceDropStats)
     std::vector<std::string> warnings;
 };
