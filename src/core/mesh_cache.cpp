@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/normals.hpp"
 #include "core/topology.hpp"
 
 namespace igstudio {
@@ -69,6 +70,22 @@ std::shared_ptr<const std::vector<TriangleChunk>> MeshCache::pickChunks(const Me
                             return std::optional(std::make_shared<const std::vector<TriangleChunk>>(
                                 triangleChunks(mesh, kTrianglesPerPickChunk)));
                         }));
+}
+
+std::shared_ptr<const PerTriangleLayout> MeshCache::perTriangleLayout(const Mesh& mesh) {
+    return *perTriangleLayout_.get(
+        std::stop_token(), counted([&mesh] {
+            return std::optional(
+                std::make_shared<const PerTriangleLayout>(igstudio::perTriangleLayout(mesh)));
+        }));
+}
+
+std::shared_ptr<const std::vector<glm::vec3>> MeshCache::computedVertexNormals(const Mesh& mesh) {
+    return *computedVertexNormals_.get(
+        std::stop_token(), counted([&mesh] {
+            return std::optional(
+                std::make_shared<const std::vector<glm::vec3>>(igstudio::vertexNormals(mesh)));
+        }));
 }
 
 std::vector<StandInLevel> MeshCache::standIns() const {

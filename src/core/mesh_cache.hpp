@@ -11,6 +11,7 @@
 
 #include "core/lazy_value.hpp"
 #include "core/mesh.hpp"
+#include "core/per_triangle_layout.hpp"
 #include "core/triangle_chunks.hpp"
 
 namespace igstudio {
@@ -48,6 +49,12 @@ class MeshCache {
     [[nodiscard]] std::shared_ptr<const std::vector<std::uint8_t>> chessColouring(const Mesh& mesh);
     // Runs of kTrianglesPerPickChunk triangles with their boxes, for the pick pass.
     [[nodiscard]] std::shared_ptr<const std::vector<TriangleChunk>> pickChunks(const Mesh& mesh);
+    // The layout that gives each triangle a last corner of its own (core/per_triangle_layout.hpp).
+    [[nodiscard]] std::shared_ptr<const PerTriangleLayout> perTriangleLayout(const Mesh& mesh);
+    // Vertex normals computed from the faces (core/normals.hpp), for a mesh that has none of its
+    // own: the GPU upload and the inspector both need them.
+    [[nodiscard]] std::shared_ptr<const std::vector<glm::vec3>> computedVertexNormals(
+        const Mesh& mesh);
 
     // The stand-ins built so far (by scene/stand_ins.hpp's queue), smallest target first.
     [[nodiscard]] std::vector<StandInLevel> standIns() const;
@@ -76,6 +83,8 @@ class MeshCache {
     LazyValue<bool> closed_;
     LazyValue<std::shared_ptr<const std::vector<std::uint8_t>>> chess_;
     LazyValue<std::shared_ptr<const std::vector<TriangleChunk>>> chunks_;
+    LazyValue<std::shared_ptr<const PerTriangleLayout>> perTriangleLayout_;
+    LazyValue<std::shared_ptr<const std::vector<glm::vec3>>> computedVertexNormals_;
     mutable std::mutex standInsMutex_;
     std::vector<StandInLevel> standIns_;
     std::atomic<std::size_t> passes_{0};

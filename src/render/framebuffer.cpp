@@ -76,8 +76,9 @@ std::array<std::uint8_t, 4> Framebuffer::readColour(int x, int y) const {
 void Framebuffer::readIds(int x, int y, unsigned ids[2]) const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    GLuint pixel[2] = {0, 0};
-    glReadPixels(x, height_ - 1 - y, 1, 1, GL_RG_INTEGER, GL_UNSIGNED_INT, pixel);
+    // RGBA_INTEGER: the one integer format OpenGL ES 3.0 always reads back.
+    GLuint pixel[4] = {0, 0, 0, 0};
+    glReadPixels(x, height_ - 1 - y, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, pixel);
     ids[0] = pixel[0];
     ids[1] = pixel[1];
 }

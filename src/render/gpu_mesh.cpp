@@ -1,12 +1,12 @@
 #include "render/gpu_mesh.hpp"
 
 #include <glm/geometric.hpp>
-#include <span>
 #include <vector>
 
 #include "core/mesh_cache.hpp"
 #include "core/normal_lines.hpp"
 #include "core/normals.hpp"
+#include "core/per_triangle_layout.hpp"
 #include "core/topology.hpp"
 #include "render/gl.hpp"
 
@@ -35,63 +35,24 @@ void attribute(GLuint index, GLuint buffer, GLint components) {
     glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, 0, nullptr);
 }
 
-// A texture over `buffer`, read per element in the shaders (texelFetch). Made on unit 0, which
-// no shader reads a buffer texture from: a pass binds several before drawing, and making one on
-// the active unit would replace the one bound there.
-void attachTexture(unsigned buffer, unsigned& texture, GLenum format) {
-    glActiveTexture(GL_TEXTURE0);
-    glGenTextures(1, &texture);
-    glBindTexture(GL_TEXTURE_BUFFER, texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+constexpr GLuint kFaceNormalAttribute = 4;
+constexpr GLuint kChessClassAttribute = 5;
+constexpr GLuint kCornerAAttribute = 6;
+constexpr GLuint kCornerBAttribute = 7;
+constexpr GLuint kTriangleIdAttribute = 8;
+
+// An integer attribute (a shader's `in uint`), read as the integer it is.
+void integerAttribute(GLuint index, GLuint buffer, GLenum type) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableVertexAttribArray(index);
+    glVertexAttribIPointer(index, 1, type, 0, nullptr);
 }
 
-template <typename T>
-void makeBufferTexture(unsigned& buffer, unsigned& texture, GLenum format,
-                       const std::vector<T>& data) {
-    glGenBuffers(1, &buffer);
-    glBindBuffer(GL_TEXTURE_BUFFER, buffer);
-    // An empty buffer texture is still a valid binding; give it one element (no copy of the
-    // data otherwise: it can be tens of MB).
-    const T one{};
-    const bool empty = data.empty();
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>((empty ? 1 : data.size()) * sizeof(T)),
-                 empty ? &one : data.data(), GL_STATIC_DRAW);
-    attachTexture(buffer, texture, format);
-}
-
-// The same for `count` elements that only the GPU reads: `write` fills them straight in the
-// mapped store, so no array of the mesh's size is filled and copied. Where the store cannot be
-// mapped, or is lost while mapped, `write` fills a copy that is uploaded.
-template <typename T, typename Write>
-void makeWrittenBufferTexture(unsigned& buffer, unsigned& texture, GLenum format, std::size_t count,
-                              const Write& write) {
-    if (count == 0) {
-        makeBufferTexture(buffer, texture, format, std::vector<T>());
-        return;
-    }
-    const auto bytes = static_cast<GLsizeiptr>(count * sizeof(T));
-    glGenBuffers(1, &buffer);
-    glBindBuffer(GL_TEXTURE_BUFFER, buffer);
-    glBufferData(GL_TEXTURE_BUFFER, bytes, nullptr, GL_STATIC_DRAW);
-    void* mapped = glMapBufferRange(GL_TEXTURE_BUFFER, 0, bytes,
-                                    GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
-    bool written = false;
-    if (mapped != nullptr) {
-        write(std::span(static_cast<T*>(mapped), count));
-        written = glUnmapBuffer(GL_TEXTURE_BUFFER) == GL_TRUE;
-    }
-    if (!written) {
-        std::vector<T> copy(count);
-        write(std::span(copy));
-        glBufferSubData(GL_TEXTURE_BUFFER, 0, bytes, copy.data());
-    }
-    attachTexture(buffer, texture, format);
-}
-
-void bindBufferTexture(unsigned texture, int unit) {
-    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
-    glBindTexture(GL_TEXTURE_BUFFER, texture);
-}
+// The first two corners of a triangle, at its own last vertex (the edges drawn in the fill).
+struct TriangleCorners {
+    glm::vec3 a{0.0F};
+    glm::vec3 b{0.0F};
+};
 
 }  // namespace
 
@@ -114,26 +75,19 @@ GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared,
             });
     }
     const Mesh& mesh = *shared;
-    glGenVertexArrays(1, &trianglesVao_);
-    glBindVertexArray(trianglesVao_);
     positionBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.positions);
-    attribute(kPositionAttribute, positionBuffer_, 3);
     // Meshes normally come with normals (ensureVertexNormals); uploaded without a copy.
-    normalBuffer_ = mesh.hasNormals() ? uploadBuffer(GL_ARRAY_BUFFER, mesh.normals)
-                                      : uploadBuffer(GL_ARRAY_BUFFER, vertexNormals(mesh));
-    attribute(kNormalAttribute, normalBuffer_, 3);
+    normalBuffer_ = uploadBuffer(
+        GL_ARRAY_BUFFER,
+        mesh.hasNormals() ? mesh.normals : *mesh.derived().computedVertexNormals(mesh));
     if (hasColours_) {
         colourBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.colors);
-        attribute(kColourAttribute, colourBuffer_, 4);
-    } else {
-        glVertexAttrib4f(kColourAttribute, 1.0F, 1.0F, 1.0F, 1.0F);
     }
     if (hasTexcoords_) {
         texcoordBuffer_ = uploadBuffer(GL_ARRAY_BUFFER, mesh.texcoords);
-        attribute(kTexcoordAttribute, texcoordBuffer_, 2);
-    } else {
-        glVertexAttrib2f(kTexcoordAttribute, 0.0F, 0.0F);
     }
+    glGenVertexArrays(1, &trianglesVao_);
+    pointAtVertexBuffers(trianglesVao_);
     triangleBuffer_ = uploadBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles);
     if (!mesh.lines.empty()) {
         fileLineCount_ = mesh.lines.size();
@@ -149,18 +103,16 @@ GpuMesh::GpuMesh(const std::shared_ptr<const Mesh>& shared,
 }
 
 GpuMesh::~GpuMesh() {
-    const GLuint buffers[] = {positionBuffer_,      normalBuffer_,       colourBuffer_,
-                              texcoordBuffer_,      triangleBuffer_,     edgeBuffer_,
-                              chessClasses_.buffer, faceNormals_.buffer, fileLineBuffer_};
+    const GLuint buffers[] = {positionBuffer_,   normalBuffer_,           colourBuffer_,
+                              texcoordBuffer_,   triangleBuffer_,         edgeBuffer_,
+                              fileLineBuffer_,   perTriangleIndexBuffer_, faceNormalBuffer_,
+                              chessClassBuffer_, cornerBuffer_,           triangleIdBuffer_};
     glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
     const GLuint lineBuffers[] = {faceNormalLines_.origins, faceNormalLines_.directions,
                                   vertexNormalLines_.origins, vertexNormalLines_.directions};
     glDeleteBuffers(static_cast<GLsizei>(std::size(lineBuffers)), lineBuffers);
-    const GLuint textures[] = {chessClasses_.texture, faceNormals_.texture, triangleIndexTexture_,
-                               positionTexture_};
-    glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
-    const GLuint arrays[] = {trianglesVao_, edgesVao_, faceNormalLines_.vao, vertexNormalLines_.vao,
-                             fileLinesVao_};
+    const GLuint arrays[] = {trianglesVao_,          edgesVao_,     faceNormalLines_.vao,
+                             vertexNormalLines_.vao, fileLinesVao_, perTriangleVao_};
     glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
 }
 
@@ -186,17 +138,18 @@ const Bounds& GpuMesh::bounds(const Mesh& mesh) {
 }
 
 MeshDerivedData GpuMesh::derivedData() const {
-    return MeshDerivedData{
-        edgesBuilt_,        chessClasses_.texture != 0, faceNormals_.texture != 0,
-        chunks_ != nullptr, bounds_.has_value(),        culling_};
+    return MeshDerivedData{edgesBuilt_,        chessClassBuffer_ != 0, faceNormalBuffer_ != 0,
+                           chunks_ != nullptr, bounds_.has_value(),    culling_};
 }
 
-void GpuMesh::bindTriangles() const {
-    glBindVertexArray(trianglesVao_);
+void GpuMesh::bindTriangles(TriangleLayout layout) const {
+    // A mesh without triangles has no per-triangle layout (and nothing to draw through it).
+    const bool perTriangle = layout == TriangleLayout::PerTriangle && perTriangleVao_ != 0;
+    glBindVertexArray(perTriangle ? perTriangleVao_ : trianglesVao_);
 }
 
-void GpuMesh::drawTriangles() const {
-    glBindVertexArray(trianglesVao_);
+void GpuMesh::drawTriangles(TriangleLayout layout) const {
+    bindTriangles(layout);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(triangleCount_ * 3), GL_UNSIGNED_INT,
                    nullptr);
 }
@@ -255,37 +208,103 @@ void GpuMesh::drawNormalLines(const Mesh& mesh, bool faces) {
     glDrawArraysInstanced(GL_LINES, 0, 2, static_cast<GLsizei>(set.count));
 }
 
-void GpuMesh::bindChessClasses(const Mesh& mesh, int unit) {
-    if (chessClasses_.texture == 0) {
-        makeBufferTexture(chessClasses_.buffer, chessClasses_.texture, GL_R8UI,
-                          *mesh.derived().chessColouring(mesh));
+void GpuMesh::pointAtVertexBuffers(unsigned vao) const {
+    glBindVertexArray(vao);
+    attribute(kPositionAttribute, positionBuffer_, 3);
+    attribute(kNormalAttribute, normalBuffer_, 3);
+    if (hasColours_) {
+        attribute(kColourAttribute, colourBuffer_, 4);
+    } else {
+        glDisableVertexAttribArray(kColourAttribute);
+        glVertexAttrib4f(kColourAttribute, 1.0F, 1.0F, 1.0F, 1.0F);
     }
-    bindBufferTexture(chessClasses_.texture, unit);
+    if (hasTexcoords_) {
+        attribute(kTexcoordAttribute, texcoordBuffer_, 2);
+    } else {
+        glDisableVertexAttribArray(kTexcoordAttribute);
+        glVertexAttrib2f(kTexcoordAttribute, 0.0F, 0.0F);
+    }
 }
 
-bool GpuMesh::bindEdgeSources(int indexUnit, int positionUnit) {
-    if (triangleIndexTexture_ == 0) {
-        GLint largest = 0;
-        glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &largest);
-        const auto texels = static_cast<std::size_t>(largest);
-        if (triangleCount_ == 0 || triangleCount_ > texels || vertexCount_ > texels) {
-            return false;
+void GpuMesh::preparePerTriangle(const Mesh& mesh, PerTriangleData data) {
+    if (!data.any() || triangleCount_ == 0) {
+        return;
+    }
+    if (!layout_) {
+        layout_ = mesh.derived().perTriangleLayout(mesh);
+        // The vertex buffers again, with the layout's copies after the mesh's own vertices; the
+        // arrays over the mesh's own vertices read the same buffers from now on.
+        const GLuint old[] = {positionBuffer_, normalBuffer_, colourBuffer_, texcoordBuffer_};
+        positionBuffer_ =
+            uploadBuffer(GL_ARRAY_BUFFER, withCopiedVertices(mesh.positions, *layout_));
+        normalBuffer_ = uploadBuffer(
+            GL_ARRAY_BUFFER,
+            withCopiedVertices(
+                mesh.hasNormals() ? mesh.normals : *mesh.derived().computedVertexNormals(mesh),
+                *layout_));
+        if (hasColours_) {
+            colourBuffer_ =
+                uploadBuffer(GL_ARRAY_BUFFER, withCopiedVertices(mesh.colors, *layout_));
         }
-        attachTexture(triangleBuffer_, triangleIndexTexture_, GL_RGB32UI);
-        attachTexture(positionBuffer_, positionTexture_, GL_RGB32F);
+        if (hasTexcoords_) {
+            texcoordBuffer_ =
+                uploadBuffer(GL_ARRAY_BUFFER, withCopiedVertices(mesh.texcoords, *layout_));
+        }
+        glGenVertexArrays(1, &perTriangleVao_);
+        for (const unsigned vao : {trianglesVao_, perTriangleVao_, edgesVao_}) {
+            if (vao != 0) {
+                pointAtVertexBuffers(vao);
+            }
+        }
+        if (fileLinesVao_ != 0) {
+            glBindVertexArray(fileLinesVao_);
+            attribute(kPositionAttribute, positionBuffer_, 3);
+            if (hasColours_) {
+                attribute(kColourAttribute, colourBuffer_, 4);
+            }
+        }
+        glDeleteBuffers(static_cast<GLsizei>(std::size(old)), old);
+        glBindVertexArray(perTriangleVao_);
+        perTriangleIndexBuffer_ = uploadBuffer(GL_ELEMENT_ARRAY_BUFFER, layout_->triangles);
     }
-    bindBufferTexture(triangleIndexTexture_, indexUnit);
-    bindBufferTexture(positionTexture_, positionUnit);
-    return true;
-}
-
-void GpuMesh::bindFaceNormals(const Mesh& mesh, int unit) {
-    if (faceNormals_.texture == 0) {
-        makeWrittenBufferTexture<glm::vec3>(
-            faceNormals_.buffer, faceNormals_.texture, GL_RGB32F, mesh.triangles.size(),
-            [&mesh](std::span<glm::vec3> out) { writeFaceNormals(mesh, out); });
+    glBindVertexArray(perTriangleVao_);
+    const PerTriangleLayout& layout = *layout_;
+    if (data.faceNormals && faceNormalBuffer_ == 0) {
+        std::vector<glm::vec3> faceNormals(mesh.triangles.size());
+        writeFaceNormals(mesh, faceNormals);
+        faceNormalBuffer_ = uploadBuffer(
+            GL_ARRAY_BUFFER,
+            perOwnedVertex<glm::vec3>(layout, [&](std::uint32_t t) { return faceNormals[t]; }));
+        attribute(kFaceNormalAttribute, faceNormalBuffer_, 3);
     }
-    bindBufferTexture(faceNormals_.texture, unit);
+    if (data.chessClasses && chessClassBuffer_ == 0) {
+        const auto classes = mesh.derived().chessColouring(mesh);
+        chessClassBuffer_ = uploadBuffer(
+            GL_ARRAY_BUFFER,
+            perOwnedVertex<std::uint8_t>(layout, [&](std::uint32_t t) { return (*classes)[t]; }));
+        integerAttribute(kChessClassAttribute, chessClassBuffer_, GL_UNSIGNED_BYTE);
+    }
+    if (data.corners && cornerBuffer_ == 0) {
+        cornerBuffer_ = uploadBuffer(
+            GL_ARRAY_BUFFER, perOwnedVertex<TriangleCorners>(layout, [&](std::uint32_t t) {
+                const glm::uvec3 corners = mesh.triangles[t];
+                return TriangleCorners{mesh.positions[corners.x], mesh.positions[corners.y]};
+            }));
+        glBindBuffer(GL_ARRAY_BUFFER, cornerBuffer_);
+        for (const GLuint index : {kCornerAAttribute, kCornerBAttribute}) {
+            glEnableVertexAttribArray(index);
+            glVertexAttribPointer(
+                index, 3, GL_FLOAT, GL_FALSE, sizeof(TriangleCorners),
+                reinterpret_cast<const void*>(index == kCornerAAttribute ? 0 : sizeof(glm::vec3)));
+        }
+    }
+    if (data.ids && triangleIdBuffer_ == 0) {
+        triangleIdBuffer_ =
+            uploadBuffer(GL_ARRAY_BUFFER, perOwnedVertex<std::uint32_t>(
+                                              layout, [](std::uint32_t t) { return t; }, 0U));
+        integerAttribute(kTriangleIdAttribute, triangleIdBuffer_, GL_UNSIGNED_INT);
+    }
+    glBindVertexArray(0);
 }
 
 }  // namespace igstudio

@@ -27,9 +27,28 @@ struct MeshDerivedData {
     std::optional<bool> culling;
 };
 
+// The per-triangle data a draw reads (each uploaded the first time a draw asks for it).
+struct PerTriangleData {
+    bool faceNormals = false;   // flat shading
+    bool chessClasses = false;  // the chess fill
+    bool corners = false;       // the lines layer drawn in the fill
+    bool ids = false;           // the ID pass
+    [[nodiscard]] bool any() const { return faceNormals || chessClasses || corners || ids; }
+};
+
+// Which vertex array a triangle draw goes through: the mesh's own vertices and triangles, or the
+// layout that gives each triangle a last vertex of its own (core/per_triangle_layout.hpp), whose
+// vertices carry the per-triangle data as `flat` attributes.
+enum class TriangleLayout { Shared, PerTriangle };
+
 // One mesh on the GPU, uploaded once: a vertex array for the triangles and one for the unique
-// edges (GL_LINES), the points drawn from the same vertex buffer, and per-triangle data (face
-// normals, chess colours) in buffer textures read with gl_PrimitiveID, so no vertex is duplicated.
+// edges (GL_LINES), the points drawn from the same vertex buffer. Styles and passes that read
+// per-triangle data (face normals, chess classes, the corners for edges in the fill, the pick
+// ids) draw through a second vertex array over the per-triangle layout, built the first time one
+// of them draws: its vertex buffers hold the mesh's vertices and then the layout's copies, and
+// the first array is pointed at them too, so the vertices are on the GPU once. OpenGL ES 3.0 has
+// neither gl_PrimitiveID nor buffer textures; a flat attribute of a triangle's own last vertex
+// works in both contexts.
 // A first frame needs only positions, normals and triangles (and colours, texture
 // coordinates); the rest is derived when first needed, so a big model's first picture waits for
 // little else:
@@ -58,9 +77,8 @@ class GpuMesh {
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
 
-    void drawTriangles() const;
-    // Triangles [first, first + count) of the index buffer; the triangle vertex array must be
-    // bound (bindTriangles). gl_PrimitiveID counts from 0 at `first`.
+    void drawTriangles(TriangleLayout layout = TriangleLayout::Shared) const;
+    // Triangles [first, first + count) through the vertex array bound (bindTriangles).
     void drawTriangleRange(const TriangleRange& range) const;
     void drawPoints() const;
     void drawEdges(const Mesh& mesh);
@@ -70,15 +88,11 @@ class GpuMesh {
     // the first time each is drawn, then kept. Instanced GL_LINES, two vertices per normal (see
     // normal_line.vert).
     void drawNormalLines(const Mesh& mesh, bool faces);
-    // Binds the per-triangle buffer textures to texture units.
-    void bindChessClasses(const Mesh& mesh, int unit);
-    void bindFaceNormals(const Mesh& mesh, int unit);
-    // Binds the index and vertex buffers as buffer textures (a triangle's indices, a vertex's
-    // position per texel) for the lines layer drawn in the fill; no data is copied. False, with
-    // nothing bound, where the mesh is larger than a buffer texture can be.
-    [[nodiscard]] bool bindEdgeSources(int indexUnit, int positionUnit);
+    // Uploads what `data` names that is not on the GPU yet, with the per-triangle layout itself
+    // the first time; the TriangleLayout::PerTriangle draws then read it.
+    void preparePerTriangle(const Mesh& mesh, PerTriangleData data);
     // The triangle vertex array, bound, for passes that draw the triangles themselves.
-    void bindTriangles() const;
+    void bindTriangles(TriangleLayout layout = TriangleLayout::Shared) const;
 
     [[nodiscard]] bool hasColours() const { return hasColours_; }
     [[nodiscard]] bool hasTexcoords() const { return hasTexcoords_; }
@@ -94,18 +108,22 @@ class GpuMesh {
     [[nodiscard]] MeshDerivedData derivedData() const;
 
   private:
-    struct BufferTexture {
-        unsigned buffer = 0;
-        unsigned texture = 0;
-    };
+    void pointAtVertexBuffers(unsigned vao) const;
 
     unsigned trianglesVao_ = 0;
+    unsigned perTriangleVao_ = 0;
     unsigned edgesVao_ = 0;
     unsigned positionBuffer_ = 0;
     unsigned normalBuffer_ = 0;
     unsigned colourBuffer_ = 0;
     unsigned texcoordBuffer_ = 0;
     unsigned triangleBuffer_ = 0;
+    unsigned perTriangleIndexBuffer_ = 0;
+    // The per-triangle attributes, one value per vertex of the per-triangle layout.
+    unsigned faceNormalBuffer_ = 0;
+    unsigned chessClassBuffer_ = 0;
+    unsigned cornerBuffer_ = 0;
+    unsigned triangleIdBuffer_ = 0;
     unsigned edgeBuffer_ = 0;
     unsigned fileLinesVao_ = 0;
     unsigned fileLineBuffer_ = 0;
@@ -118,11 +136,7 @@ class GpuMesh {
 
     LineSet faceNormalLines_;
     LineSet vertexNormalLines_;
-    BufferTexture chessClasses_;
-    BufferTexture faceNormals_;
-    // Textures over triangleBuffer_ and positionBuffer_ (which they do not own).
-    unsigned triangleIndexTexture_ = 0;
-    unsigned positionTexture_ = 0;
+    std::shared_ptr<const PerTriangleLayout> layout_;
     std::size_t vertexCount_ = 0;
     std::size_t triangleCount_ = 0;
     std::size_t edgeCount_ = 0;

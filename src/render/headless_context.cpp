@@ -39,7 +39,7 @@ EGLDisplay surfacelessDisplay() {
 
 }  // namespace
 
-HeadlessContext::HeadlessContext() {
+HeadlessContext::HeadlessContext(GlApi api) {
     EGLDisplay display = surfacelessDisplay();
     EGLint major = 0;
     EGLint minor = 0;
@@ -47,27 +47,32 @@ HeadlessContext::HeadlessContext() {
         fail("eglInitialize failed");
     }
     display_ = display;
-    if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
-        fail("desktop OpenGL is not available through EGL");
+    const bool es = api == GlApi::Es30;
+    if (eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API) != EGL_TRUE) {
+        fail(es ? "OpenGL ES is not available through EGL"
+                : "desktop OpenGL is not available through EGL");
     }
     const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                       EGL_OPENGL_BIT, EGL_NONE};
+                                       es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint configCount = 0;
     if (eglChooseConfig(display, configAttributes, &config, 1, &configCount) != EGL_TRUE ||
         configCount < 1) {
-        fail("no EGL config for desktop OpenGL");
+        fail(es ? "no EGL config for OpenGL ES 3" : "no EGL config for desktop OpenGL");
     }
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+    const EGLint desktopAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
                                         3,
                                         EGL_CONTEXT_MINOR_VERSION,
                                         3,
                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                         EGL_NONE};
-    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
+    const EGLint esAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
+                                   EGL_NONE};
+    EGLContext context =
+        eglCreateContext(display, config, EGL_NO_CONTEXT, es ? esAttributes : desktopAttributes);
     if (context == EGL_NO_CONTEXT) {
-        fail("no OpenGL 3.3 core context");
+        fail(es ? "no OpenGL ES 3.0 context" : "no OpenGL 3.3 core context");
     }
     context_ = context;
     if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE) {

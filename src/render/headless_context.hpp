@@ -2,14 +2,17 @@
 
 #include <string>
 
+#include "render/gl_api.hpp"
+
 namespace igstudio {
 
-// An OpenGL 3.3 core context with no window and no display server: Mesa's surfaceless EGL
-// platform. Current on the calling thread from construction to destruction; frames are drawn
-// into a Framebuffer.
+// An OpenGL 3.3 core or OpenGL ES 3.0 context with no window and no display server: Mesa's
+// surfaceless EGL platform. Current on the calling thread from construction to destruction; frames
+// are drawn into a Framebuffer.
 class HeadlessContext {
   public:
-    HeadlessContext();  // throws std::runtime_error with a readable reason
+    // Throws std::runtime_error with a readable reason.
+    explicit HeadlessContext(GlApi api = GlApi::DesktopCore33);
     ~HeadlessContext();
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;

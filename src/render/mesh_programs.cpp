@@ -89,11 +89,7 @@ ShaderProgram* MeshPrograms::withEdges(FillStyle style, bool hasTexcoords, bool 
 void setFrameUniforms(ShaderProgram& program, const Frame& frame) {
     program.use();
     program.set("uViewProjection", frame.projection * frame.view);
-    program.set("uChessClasses", kChessUnit);
-    program.set("uFaceNormals", kFaceNormalUnit);
     program.set("uTexture", kTextureUnit);
-    program.set("uTriangleIndices", kTriangleIndexUnit);
-    program.set("uPositions", kPositionUnit);
     program.set("uChessColours[0]", chessColours()[0]);
     program.set("uChessColours[1]", chessColours()[1]);
     const LightTerms terms = lightTerms(frame.lights, frame.material);

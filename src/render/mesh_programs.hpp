@@ -8,14 +8,8 @@
 
 namespace igstudio {
 
-// Texture units the fill programs read: the per-triangle buffer textures and the image.
-inline constexpr int kChessUnit = 1;
-inline constexpr int kFaceNormalUnit = 2;
+// The texture unit of the image the textured styles read (unit 4 is the overlays').
 inline constexpr int kTextureUnit = 3;
-// The lines layer drawn in the fill (EDGES) reads the index and vertex buffers.
-// (Unit 4 is the overlays'.)
-inline constexpr int kTriangleIndexUnit = 5;
-inline constexpr int kPositionUnit = 6;
 
 // The fill programs, one per fill style, each made from mesh.vert and mesh.frag with that
 // style's defines. All are built at construction, so a shader that does not compile fails there,

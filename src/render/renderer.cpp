@@ -15,6 +15,7 @@
 
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
+#include "render/gl_api.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/mesh_programs.hpp"
 #include "render/node_axes_pass.hpp"
@@ -157,6 +158,7 @@ struct Renderer::State {
         std::unique_ptr<GpuMesh> gpu;
     };
 
+    GlApi api = currentGlApi();
     MeshPrograms meshPrograms;
     // The user's shader for the lit styles (--shader); none until one is given.
     std::unique_ptr<UserPrograms> userPrograms;
@@ -281,12 +283,18 @@ struct Renderer::State {
             if (frame.layers.lines && !user) {
                 ShaderProgram* withEdges =
                     meshPrograms.withEdges(frame.style, gpu.hasTexcoords(), culls);
-                if (withEdges != nullptr &&
-                    gpu.bindEdgeSources(kTriangleIndexUnit, kPositionUnit)) {
+                if (withEdges != nullptr && gpu.triangleCount() != 0) {
                     chosen = withEdges;
                     edgesDrawn[i] = true;
                 }
             }
+            const PerTriangleData perTriangle{
+                .faceNormals = drawn == FillStyle::FlatLit || drawn == FillStyle::TextureFlatLit,
+                .chessClasses = drawn == FillStyle::Chess,
+                .corners = edgesDrawn[i]};
+            gpu.preparePerTriangle(*mesh, perTriangle);
+            const TriangleLayout layout =
+                perTriangle.any() ? TriangleLayout::PerTriangle : TriangleLayout::Shared;
             ShaderProgram& program = *chosen;
             // Lines and points drawn over the fill must win the depth test. Only then: the
             // offset costs llvmpipe work on every triangle.
@@ -323,7 +331,8 @@ struct Renderer::State {
                 frame.selection->triangle - item.firstTriangle < gpu.triangleCount()) {
                 selectedTriangle = static_cast<int>(frame.selection->triangle - item.firstTriangle);
             }
-            program.set("uSelectedTriangle", selectedTriangle);
+            const std::string_view selectedName = user ? "igSelectedTriangle" : "uSelectedTriangle";
+            program.set(selectedName, false);
             const bool highlighted =
                 selectedObject && frame.items.size() > 1 &&
                 frame.items.front().pickObject != frame.items.back().pickObject;
@@ -331,22 +340,24 @@ struct Renderer::State {
             if (user) {
                 UserPrograms::setItemUniforms(program, frame, item, isTextured(drawn));
                 program.set("igUseVertexColour", gpu.hasColours());
-                program.set("igSelectedTriangle", selectedTriangle);
                 program.set("igHighlighted", highlighted);
             }
-            if (frame.style == FillStyle::Chess) {
-                gpu.bindChessClasses(*mesh, kChessUnit);
-            }
-            if (frame.style == FillStyle::FlatLit || frame.style == FillStyle::TextureFlatLit) {
-                gpu.bindFaceNormals(*mesh, kFaceNormalUnit);
-            }
             cullBackFacesIfClosed(culls, item.model);
-            program.set("uFirstTriangle", 0);
             if (isTextured(frame.style) && !materialTextures.empty() && mesh == item.mesh &&
                 !mesh->materialRanges.empty() && gpu.hasTexcoords()) {
-                drawMaterialRanges(program, *mesh, gpu);
+                drawMaterialRanges(*mesh, gpu, layout);
             } else {
-                gpu.drawTriangles();
+                gpu.drawTriangles(layout);
+            }
+            // The picked triangle again, alone, in the selection's colour: the same program
+            // and vertices give the same depths, so it wins the LEQUAL test exactly where it
+            // was drawn. (A per-triangle test in the shader would need a triangle id in every
+            // style's layout.)
+            if (selectedTriangle >= 0) {
+                program.set(selectedName, true);
+                gpu.bindTriangles(layout);
+                gpu.drawTriangleRange({static_cast<std::uint32_t>(selectedTriangle), 1});
+                program.set(selectedName, false);
             }
         }
         stopCulling();
@@ -355,17 +366,15 @@ struct Renderer::State {
         return edgesDrawn;
     }
 
-    // Each material range with its own texture. gl_PrimitiveID restarts at 0 in each draw: the
-    // fill shader adds uFirstTriangle to it.
-    void drawMaterialRanges(ShaderProgram& program, const Mesh& mesh, const GpuMesh& gpu) {
-        gpu.bindTriangles();
+    // Each material range with its own texture.
+    void drawMaterialRanges(const Mesh& mesh, const GpuMesh& gpu, TriangleLayout layout) {
+        gpu.bindTriangles(layout);
         for (const MaterialRange& range : mesh.materialRanges) {
             const bool known = range.texture >= 0 &&
                                static_cast<std::size_t>(range.texture) < materialTextures.size() &&
                                materialTextures[static_cast<std::size_t>(range.texture)];
             (known ? *materialTextures[static_cast<std::size_t>(range.texture)] : white)
                 .bind(kTextureUnit);
-            program.set("uFirstTriangle", static_cast<int>(range.firstTriangle));
             gpu.drawTriangleRange({range.firstTriangle, range.triangleCount});
         }
         texture.bind(kTextureUnit);
@@ -491,9 +500,9 @@ struct Renderer::State {
                 program.set("uItem", static_cast<unsigned>(i));
                 program.set("uFirstId", static_cast<unsigned>(firstId % kPickColourIdCount));
                 cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
-                gpu.bindTriangles();
+                gpu.preparePerTriangle(*item.mesh, PerTriangleData{.ids = true});
+                gpu.bindTriangles(TriangleLayout::PerTriangle);
                 for (const TriangleRange& range : ranges) {
-                    program.set("uFirstTriangle", range.first);
                     gpu.drawTriangleRange(range);
                 }
             }
@@ -599,7 +608,10 @@ struct Renderer::State {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
         glDepthMask(GL_TRUE);
-        glEnable(GL_PROGRAM_POINT_SIZE);
+        // ES always takes gl_PointSize; desktop OpenGL only with this on (an error in ES).
+        if (api == GlApi::DesktopCore33) {
+            glEnable(GL_PROGRAM_POINT_SIZE);
+        }
         // A transparent background is cleared to black with alpha 0, so that anti-aliased edges
         // come out premultiplied and can be divided back (image readers expect straight alpha).
         if (frame.pickBuffer) {
@@ -609,7 +621,7 @@ struct Renderer::State {
         } else {
             glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0F);
         }
-        glClearDepth(1.0);
+        glClearDepthf(1.0F);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
         const glm::mat4 viewProjection = frame.projection * frame.view;
@@ -688,7 +700,7 @@ std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height,
     glDisable(GL_BLEND);
     const GLuint nothing[4] = {0, 0, 0, 0};
     glClearBufferuiv(GL_COLOR, 0, nothing);
-    glClearDepth(1.0);
+    glClearDepthf(1.0F);
     glClear(GL_DEPTH_BUFFER_BIT);
     s.drawIds(frame, s.pickProgram, width, height, glm::ivec2(x, yFromBottom));
     glDisable(GL_SCISSOR_TEST);

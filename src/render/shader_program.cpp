@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/gl.hpp"
+#include "render/gl_api.hpp"
 #include "render/shader_sources.hpp"
 
 namespace igstudio {
@@ -23,7 +24,7 @@ std::string_view requireSource(std::string_view name) {
 // The parts of an embedded stage: the version line, the defines, the includes, its own file.
 std::vector<std::string_view> embeddedStage(std::string_view name, const std::string& defineLines,
                                             const std::vector<std::string_view>& includes) {
-    std::vector<std::string_view> parts{kGlslVersionLine, defineLines};
+    std::vector<std::string_view> parts{glslPreamble(currentGlApi()), defineLines};
     for (std::string_view include : includes) {
         parts.push_back(requireSource(include));
     }

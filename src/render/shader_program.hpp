@@ -11,9 +11,6 @@
 
 namespace igstudio {
 
-// The first line of every stage igstudio builds, its own and the user's.
-inline constexpr std::string_view kGlslVersionLine = "#version 330 core\n";
-
 // A stage that did not compile, or a program that did not link, with the driver's log.
 class ShaderBuildError : public std::runtime_error {
   public:
@@ -28,17 +25,18 @@ class ShaderBuildError : public std::runtime_error {
     std::string log_;
 };
 
-// A linked GLSL 330 core program made from embedded shader files. Each stage is the version
-// line, then `defines` (one `#define NAME` line each, so one file can make several programs),
-// then the shared parts (`includes`), then the stage's own file. Uniform locations are looked
-// up once and cached.
+// A linked GLSL program made from embedded shader files, for the current context's kind (GLSL 330
+// core or 300 es, render/gl_api.hpp). Each stage is the context's preamble (version line and
+// precisions), then `defines` (one `#define NAME` line each, so one file can make several
+// programs), then the shared parts (`includes`), then the stage's own file. Uniform locations are
+// looked up once and cached.
 class ShaderProgram {
   public:
     ShaderProgram(std::string_view vertexName, std::string_view fragmentName,
                   const std::vector<std::string_view>& includes,
                   const std::vector<std::string_view>& defines = {});
     // A program from whole stage texts, each the concatenation of its parts (the first one
-    // starting with the version line). Throws ShaderBuildError.
+    // starting with the preamble, glslPreamble). Throws ShaderBuildError.
     ShaderProgram(const std::vector<std::string_view>& vertexParts,
                   const std::vector<std::string_view>& fragmentParts);
     ~ShaderProgram();

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "render/gl_api.hpp"
 #include "render/mesh_programs.hpp"
 #include "render/shader_sources.hpp"
 
@@ -63,7 +64,7 @@ void appendUserCode(std::string& stage, std::string_view userMain, int firstLine
 
 // The start of every stage: the version, the variant's define, the header.
 std::string stageStart(std::string_view define) {
-    std::string text(kGlslVersionLine);
+    std::string text(glslPreamble(currentGlApi()));
     text.append("#define ").append(define).append("\n");
     text.append(shaderSource("user_header"));
     return text;
@@ -181,7 +182,6 @@ void UserPrograms::setFrameUniforms(ShaderProgram& program, const Frame& frame, 
                                     int height) {
     program.use();
     program.set("igViewProjection", frame.projection * frame.view);
-    program.set("igFaceNormals", kFaceNormalUnit);
     program.set("textureMap", kTextureUnit);
     for (std::size_t i = 0; i < frame.lights.size(); ++i) {
         const Light& light = frame.lights[i];

@@ -7,14 +7,11 @@
 in vec4 vColour;
 #endif
 #ifdef CHESS
-uniform usamplerBuffer uChessClasses;  // one 0/1 per triangle
-uniform vec3 uChessColours[2];
+flat in vec3 vChessColour;
 #endif
 #ifdef FLAT_LIT
-flat in vec3 vFlatPosition;
-flat in vec3 vFlatDiffuse;
-uniform samplerBuffer uFaceNormals;  // one object-space unit normal per triangle
-uniform mat3 uNormalMatrix;
+flat in vec3 vFlatFront;
+flat in vec3 vFlatBack;
 #endif
 #ifdef GOURAUD_LIT
 in vec3 vGouraudFront;
@@ -34,21 +31,16 @@ uniform sampler2D uTexture;
 
 #ifdef EDGES
 // The lines layer drawn in the fill: each fragment blends in the edge colour by its distance in
-// pixels to its triangle's edges, found from the triangle's vertices (see edgeCoverage).
-uniform usamplerBuffer uTriangleIndices;  // the index buffer: a triangle's three per texel
-uniform samplerBuffer uPositions;         // the vertex buffer: a position per texel
-uniform mat4 uClipFromObject;  // uViewProjection * uModel
-uniform vec2 uViewportSize;    // pixels
+// pixels to its triangle's edges, from the triangle's corners (see edgeCoverage).
+flat in vec3 vCornerA;
+flat in vec3 vCornerB;
+flat in vec3 vCornerC;
 uniform vec3 uEdgeColour;
 #endif
 
-uniform int uSelectedTriangle;  // -1: none in this item
-// The first triangle of this draw: a mesh's material ranges are drawn one by one (see
-// Renderer::setMaterialTextures), and gl_PrimitiveID restarts at 0 in each.
-uniform int uFirstTriangle;
-
-int triangleId() { return gl_PrimitiveID + uFirstTriangle; }
-uniform bool uHighlighted;      // the selected object of an array
+// The picked triangle is drawn again over the fill, alone, with this set (Renderer's fill).
+uniform bool uSelectedTriangle;
+uniform bool uHighlighted;  // the selected object of an array
 
 out vec4 fragColour;
 
@@ -59,11 +51,9 @@ vec3 styleColour() {
 #if defined(SOLID)
     return vColour.rgb;
 #elif defined(CHESS)
-    return uChessColours[texelFetch(uChessClasses, triangleId()).r & 1u];
+    return vChessColour;
 #elif defined(FLAT_LIT)
-    // Every input is constant over the triangle, so is the colour.
-    vec3 normal = uNormalMatrix * texelFetch(uFaceNormals, triangleId()).xyz;
-    return shade(vFlatPosition, towardsViewer(normal), vFlatDiffuse);
+    return gl_FrontFacing ? vFlatFront : vFlatBack;
 #elif defined(GOURAUD_LIT)
 #ifdef FRONT_ONLY
     return vGouraudFront;
@@ -82,12 +72,6 @@ vec3 styleColour() {
 }
 
 #ifdef EDGES
-// A vertex in homogeneous window coordinates: (x, y) in pixels times w, and w.
-vec3 windowCorner(uint vertex) {
-    vec4 clip = uClipFromObject * vec4(texelFetch(uPositions, int(vertex)).xyz, 1.0);
-    return vec3((clip.xy + clip.w) * 0.5 * uViewportSize, clip.w);
-}
-
 // The distance in pixels from this fragment to the image of the edge from a to b: the line
 // through two homogeneous points is their cross product, which holds for a vertex behind the
 // eye too. An edge seen end on has no line: infinitely far.
@@ -101,10 +85,9 @@ float edgeDistance(vec3 a, vec3 b, vec3 fragment) {
 // a pixel away. The triangles on both sides of an edge each draw their half, so the line is
 // one pixel wide in all, anti-aliased without blending.
 float edgeCoverage() {
-    uvec3 corners = texelFetch(uTriangleIndices, triangleId()).xyz;
-    vec3 a = windowCorner(corners.x);
-    vec3 b = windowCorner(corners.y);
-    vec3 c = windowCorner(corners.z);
+    vec3 a = vCornerA;
+    vec3 b = vCornerB;
+    vec3 c = vCornerC;
     vec3 fragment = vec3(gl_FragCoord.xy, 1.0);
     float nearest = min(edgeDistance(a, b, fragment),
                         min(edgeDistance(b, c, fragment), edgeDistance(c, a, fragment)));
@@ -114,7 +97,7 @@ float edgeCoverage() {
 
 void main() {
     vec3 colour;
-    if (triangleId() == uSelectedTriangle) {
+    if (uSelectedTriangle) {
         colour = vec3(1.0, 1.0, 0.0);
     } else {
         colour = styleColour();

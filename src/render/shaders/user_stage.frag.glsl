@@ -4,9 +4,8 @@
 #if defined(USER_FLAT)
 flat in vec3 igPosition;
 flat in vec3 igKdOut;
+flat in vec3 igFaceNormal;  // eye space, the triangle's (user_stage.vert)
 in vec2 igTexcoord;
-uniform samplerBuffer igFaceNormals;  // one object-space unit normal per triangle
-uniform mat3 igNormalMatrix;          // object to eye space
 #elif defined(USER_SMOOTH)
 in vec3 igPosition;
 in vec3 igNormal;
@@ -18,11 +17,9 @@ in vec3 igBack;
 in vec2 igTexcoord;
 #endif
 uniform bool igHasTexture;
-uniform int igSelectedTriangle;  // -1: none in this item
-// The first triangle of this draw: a mesh's material ranges are drawn one by one, and
-// gl_PrimitiveID restarts at 0 in each (as in mesh.frag).
-uniform int uFirstTriangle;
-uniform bool igHighlighted;      // the selected object of an array
+// The picked triangle is drawn again over the fill, alone, with this set (as in mesh.frag).
+uniform bool igSelectedTriangle;
+uniform bool igHighlighted;  // the selected object of an array
 
 out vec4 igColour;
 
@@ -31,7 +28,7 @@ void main() {
 #if defined(USER_FLAT) || defined(USER_SMOOTH)
 #if defined(USER_FLAT)
     // Every input but the texture coordinates is constant over the triangle, as in F3 and F6.
-    normal = igNormalMatrix * texelFetch(igFaceNormals, gl_PrimitiveID + uFirstTriangle).xyz;
+    normal = igFaceNormal;
 #else
     normal = igNormal;
 #endif
@@ -49,7 +46,7 @@ void main() {
         colour *= texture(textureMap, igTexcoord).rgb;
     }
 #endif
-    if (gl_PrimitiveID + uFirstTriangle == igSelectedTriangle) {
+    if (igSelectedTriangle) {
         colour = vec3(1.0, 1.0, 0.0);
     } else if (igHighlighted) {
         colour = mix(colour, vec3(1.0, 0.55, 0.1), 0.35);

@@ -9,8 +9,11 @@ uniform vec3 igKd;  // Kd of this item: the material's, a part's own colour, or 
 uniform bool igHasTexture;
 
 #if defined(USER_FLAT)
+// The triangle's face normal at its own last vertex (core/per_triangle_layout.hpp, mesh.vert).
+layout(location = 4) in vec3 igFaceNormalAttribute;  // object space
 flat out vec3 igPosition;
 flat out vec3 igKdOut;
+flat out vec3 igFaceNormal;
 out vec2 igTexcoord;
 #elif defined(USER_SMOOTH)
 out vec3 igPosition;
@@ -48,6 +51,7 @@ void main() {
 #if defined(USER_FLAT)
     igPosition = position;
     igKdOut = Kd;
+    igFaceNormal = normalMatrix * igFaceNormalAttribute;
 #elif defined(USER_SMOOTH)
     igPosition = position;
     igNormal = normal;
