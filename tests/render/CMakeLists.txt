@@ -7,6 +7,13 @@ target_compile_definitions(render_tests PRIVATE
   IGSTUDIO_DATA_SHADERS="${PROJECT_SOURCE_DIR}/data/shaders")
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES COST ${IGSTUDIO_TEST_COST_RENDER})
+# Every render test again through an OpenGL ES 3.0 context, its shaders built as #version 300 es
+# (render_fixture.hpp): a use of what ES 3.0 lacks fails there. ContextsAgree draws in both
+# contexts itself.
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 TEST_SUFFIX _gles
+                     TEST_FILTER "-ContextsAgree.*"
+                     PROPERTIES COST ${IGSTUDIO_TEST_COST_RENDER}
+                                ENVIRONMENT IGSTUDIO_TEST_GL_API=es)
 
 # The command line's pick lines (CLI.md), from the built program itself.
 add_test(NAME cli_render_pick_cube
