@@ -33,7 +33,7 @@ class LazyPicker {
 
     std::optional<PickHit> operator()(const Frame& frame, int x, int y) {
         if (!renderer_) {
-            context_ = std::make_unique<HeadlessContext>();
+            context_ = std::make_unique<HeadlessContext>(options_.glApi);
             renderer_ = std::make_unique<Renderer>();
             target_ = std::make_unique<Framebuffer>(Framebuffer::Kind::Colour, options_.width,
                                                     options_.height);

@@ -16,6 +16,7 @@ namespace igstudio {
 HeadlessView::HeadlessView(const StateOptions& options)
     : options_(options),
       model_(loadModelOfOptions(options)),
+      context_(options.glApi),
       target_(Framebuffer::Kind::Colour, options.width, options.height) {
     std::optional<LoadedModel> model =
         model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt;

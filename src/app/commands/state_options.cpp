@@ -132,6 +132,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
             options.transparentBackground = true;
         } else if (arg == "--no-axes") {
             options.axes = false;
+        } else if (arg == "--gles") {
+            options.glApi = GlApi::Es30;
         } else if (arg == "--model" || arg == "--ply") {
             options.modelFile = value();
         } else if (arg == "--profile") {
@@ -226,6 +228,8 @@ std::string stateOptionsHelp() {
            "  --background-color C  #RRGGBB or R,G,B in 0..1 (default #EDEDE8)\n"
            "  --no-background     a transparent background (PNG output)\n"
            "  --no-axes           draw without the axes\n"
+           "  --gles              draw through OpenGL ES 3.0 (the browser's WebGL2), shaders\n"
+           "                      built as #version 300 es; the same picture as without it\n"
            "  --up +X|-X|+Y|-Y|+Z|-Z  the models' up axis, turned to point up (default +Y)\n"
            "  --model FILE        mesh for object 6: PLY, OBJ (+ .mtl), STL, OFF, glTF\n"
            "                      (.gltf/.glb); --ply FILE is the same\n"

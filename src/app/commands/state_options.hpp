@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/io/model_loading.hpp"
+#include "render/gl_api.hpp"
 #include "render/image.hpp"
 #include "scene/input_event.hpp"
 #include "scene/viewer.hpp"
@@ -32,7 +33,8 @@ struct StateOptions {
     UpAxis up = UpAxis::PlusY;
     bool transparentBackground = false;
     std::optional<int> frames;
-    bool moving = false;  // render: the frame the window draws while the view moves
+    bool moving = false;                 // render: the frame the window draws while the view moves
+    GlApi glApi = GlApi::DesktopCore33;  // --gles: draw through OpenGL ES 3.0
     std::vector<InputEvent> events;
     std::optional<std::string> output;
     bool ascii = false;
