@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <functional>
 #include <glm/matrix.hpp>
@@ -14,6 +15,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench_meshes.hpp"
@@ -56,9 +58,15 @@ std::shared_ptr<const Mesh> makeMesh(int index) {
     return std::make_shared<const Mesh>(std::move(mesh));
 }
 
+// OpenGL ES 3.0 where IGSTUDIO_BENCH_GL_API is "es", else OpenGL 3.3 core.
+GlApi benchedGlApi() {
+    const char* api = std::getenv("IGSTUDIO_BENCH_GL_API");
+    return api != nullptr && std::string_view(api) == "es" ? GlApi::Es30 : GlApi::DesktopCore33;
+}
+
 // One context for the whole program; meshes made once.
 struct Bench {
-    HeadlessContext context;
+    HeadlessContext context{benchedGlApi()};
     Renderer renderer;
     Framebuffer target{Framebuffer::Kind::Colour, kWidth, kHeight};
     std::shared_ptr<const Mesh> meshes[2] = {makeMesh(0), makeMesh(1)};
@@ -102,10 +110,13 @@ class FloorLoop {
         meshProgram_.set("uUseVertexColour", gpu_.hasColours());
         meshProgram_.set("uColour", item.colour);
         meshProgram_.set("uDiffuse", frame.material.diffuse);
-        meshProgram_.set("uSelectedTriangle", -1);
+        meshProgram_.set("uSelectedTriangle", false);
         meshProgram_.set("uHighlighted", false);
-        gpu_.bindChessClasses(*mesh, kChessUnit);
-        gpu_.bindFaceNormals(*mesh, kFaceNormalUnit);
+        const FillStyle style = drawnStyle(frame.style, gpu_.hasTexcoords());
+        const PerTriangleData perTriangle{.faceNormals = style == FillStyle::FlatLit,
+                                          .chessClasses = style == FillStyle::Chess};
+        gpu_.preparePerTriangle(*mesh, perTriangle);
+        layout_ = perTriangle.any() ? TriangleLayout::PerTriangle : TriangleLayout::Shared;
         lineProgram_.use();
         lineProgram_.set("uViewProjection", frame.projection * frame.view);
         lineProgram_.set("uModel", item.model);
@@ -120,7 +131,9 @@ class FloorLoop {
 
     void draw(bool cull) {
         glEnable(GL_DEPTH_TEST);
-        glEnable(GL_PROGRAM_POINT_SIZE);
+        if (benchedGlApi() == GlApi::DesktopCore33) {
+            glEnable(GL_PROGRAM_POINT_SIZE);
+        }
         if (cull) {
             glEnable(GL_CULL_FACE);
         } else {
@@ -129,7 +142,7 @@ class FloorLoop {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         if (fill_) {
             meshProgram_.use();
-            gpu_.drawTriangles();
+            gpu_.drawTriangles(layout_);
         }
         if (lines_) {
             lineProgram_.use();
@@ -149,6 +162,7 @@ class FloorLoop {
     MeshPrograms meshPrograms_;
     ShaderProgram& meshProgram_;
     ShaderProgram lineProgram_{"line.vert", "line.frag", {}};
+    TriangleLayout layout_ = TriangleLayout::Shared;
     bool fill_ = true;
     bool lines_ = false;
     bool points_ = false;
@@ -395,7 +409,7 @@ BENCHMARK(frameAgainstFloor)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(styleAgainstSolid)
-    ->ArgsProduct({{0, 1}, {1, 2, 3}})  // chess, flat and Gouraud on both meshes
+    ->ArgsProduct({{0, 1}, {1, 2, 3, 4, 5}})  // chess, flat, Gouraud, lines, points
     ->Iterations(kRatioIterations)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

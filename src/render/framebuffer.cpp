@@ -83,4 +83,13 @@ void Framebuffer::readIds(int x, int y, unsigned ids[2]) const {
     ids[1] = pixel[1];
 }
 
+Framebuffer& sizedTarget(std::unique_ptr<Framebuffer>& target, Framebuffer::Kind kind, int width,
+                         int height) {
+    if (!target || target->width() != width || target->height() != height) {
+        target.reset();
+        target = std::make_unique<Framebuffer>(kind, width, height);
+    }
+    return *target;
+}
+
 }  // namespace igstudio

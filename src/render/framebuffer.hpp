@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include "render/image.hpp"
 
@@ -43,5 +44,9 @@ class Framebuffer {
     int height_ = 0;
     int samples_ = 0;
 };
+
+// `target`, made anew (single-sampled, of `kind`) when the view's size changes.
+Framebuffer& sizedTarget(std::unique_ptr<Framebuffer>& target, Framebuffer::Kind kind, int width,
+                         int height);
 
 }  // namespace igstudio
