@@ -77,33 +77,12 @@ std::vector<ColouredVertex> nodeAxesTriangles(const Frame& frame, int width, int
     return vertices;
 }
 
-NodeAxesPass::NodeAxesPass() {
-    glGenVertexArrays(1, &vao_);
-    glBindVertexArray(vao_);
-    glGenBuffers(1, &buffer_);
-    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ColouredVertex), nullptr);
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(ColouredVertex),
-                          reinterpret_cast<const void*>(offsetof(ColouredVertex, colour)));
-    glBindVertexArray(0);
-}
-
-NodeAxesPass::~NodeAxesPass() {
-    glDeleteBuffers(1, &buffer_);
-    glDeleteVertexArrays(1, &vao_);
-}
-
 void NodeAxesPass::draw(const Frame& frame, int width, int height, ShaderProgram& lineProgram) {
     const std::vector<ColouredVertex> vertices = nodeAxesTriangles(frame, width, height);
     if (vertices.empty()) {
         return;
     }
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(ColouredVertex)),
-                 vertices.data(), GL_STREAM_DRAW);
+    quads_.write(vertices, true);
     lineProgram.use();
     // The vertices are already in normalised device coordinates.
     lineProgram.set("uViewProjection", glm::mat4(1.0F));
@@ -111,7 +90,7 @@ void NodeAxesPass::draw(const Frame& frame, int width, int height, ShaderProgram
     lineProgram.set("uUseVertexColour", true);
     lineProgram.set("uRoundPoints", false);
     glDisable(GL_DEPTH_TEST);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+    quads_.draw(GL_TRIANGLES);
     glEnable(GL_DEPTH_TEST);
 }
 

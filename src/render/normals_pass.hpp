@@ -20,19 +20,4 @@ class NormalsPass {
     ShaderProgram program_{"normal_line.vert", "line.frag", {}};
 };
 
-// The world axes: X red, Y green, Z blue, from the origin, as one small line mesh.
-class AxesPass {
-  public:
-    AxesPass();
-    ~AxesPass();
-    AxesPass(const AxesPass&) = delete;
-    AxesPass& operator=(const AxesPass&) = delete;
-
-    void draw(const Frame& frame, ShaderProgram& lineProgram, GlErrors& errors) const;
-
-  private:
-    unsigned vao_ = 0;
-    unsigned buffer_ = 0;
-};
-
 }  // namespace igstudio

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "render/axes_pass.hpp"
 #include "render/fill_pass.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
