@@ -11,7 +11,6 @@
 #include <QFile>
 #include <QImage>
 #include <QSettings>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cstdlib>
@@ -19,9 +18,11 @@
 #include <random>
 
 #include "../common/differing_pixels.hpp"
+#include "../common/tested_gl_api.hpp"
 #include "app/window/main_window.hpp"
 #include "app/window/settings_format.hpp"
 #include "app/window/settings_keys.hpp"
+#include "app/window/viewer_app.hpp"
 #include "app/window/viewer_widget.hpp"
 #include "window_test.hpp"
 
@@ -220,11 +221,7 @@ class FaultWindowTest : public WindowTest {
 int main(int argc, char** argv) {
     QTemporaryDir config;
     qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
+    igstudio::requestContext(igstudio::testedGlApi());
     QApplication application(argc, argv);
     QApplication::setOrganizationName("igstudio");
     QApplication::setApplicationName("igstudio");

@@ -2,16 +2,19 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QImage>
+#include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QWheelEvent>
 #include <thread>
 
 #include "../common/differing_pixels.hpp"
+#include "../common/tested_gl_api.hpp"
 #include "app/window/control_panel.hpp"
 #include "app/window/main_window.hpp"
 #include "app/window/viewer_widget.hpp"
 #include "render/framebuffer.hpp"
+#include "render/gl_api.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
 #include "scene/key_table.hpp"
@@ -56,6 +59,15 @@ class ViewerWindowTest : public WindowTest {
     }
 
     void titleStartsWithIgstudio() { QVERIFY(window_->windowTitle().startsWith("igstudio")); }
+
+    // The *_gles runs draw the window through OpenGL ES 3.0, the others through 3.3 core.
+    void theViewsContextIsTheKindAskedFor() {
+        QVERIFY(view()->context() != nullptr);
+        QCOMPARE(view()->context()->isOpenGLES(), testedGlApi() == GlApi::Es30);
+        view()->makeCurrent();
+        QCOMPARE(currentGlApi(), testedGlApi());
+        view()->doneCurrent();
+    }
 
     void defaultStateIsTheFoundationDefault() {
         QCOMPARE(viewer().object(), 1);

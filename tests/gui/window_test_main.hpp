@@ -2,23 +2,21 @@
 
 #include <QApplication>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTest>
 
+#include "../common/tested_gl_api.hpp"
 #include "app/window/settings_format.hpp"
+#include "app/window/viewer_app.hpp"
 
 namespace igstudio {
 
-// main() of a window test: the core-profile format must be the default before QApplication.
+// main() of a window test: the program's format (OpenGL 3.3 core, or ES 3.0 in the *_gles runs)
+// must be the default before QApplication.
 // `applicationName`, when given, names the application (and "igstudio-tests" its
 // organisation) for a test that reads back what the window stores in its settings.
 template <typename Test>
 int runWindowTest(int argc, char** argv, const char* applicationName = nullptr) {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
+    requestContext(testedGlApi());
     // Settings go to a test location, never the user's.
     QStandardPaths::setTestModeEnabled(true);
     QApplication application(argc, argv);

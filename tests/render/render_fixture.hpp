@@ -2,11 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <memory>
 #include <string>
-#include <string_view>
 
+#include "../common/tested_gl_api.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
@@ -15,14 +14,6 @@
 #include "scene/viewer.hpp"
 
 namespace igstudio {
-
-// The kind of context the render tests draw through: OpenGL ES 3.0 where IGSTUDIO_TEST_GL_API is
-// "es" (CTest runs every render test in both kinds: the names ending in _gles), else OpenGL 3.3
-// core.
-inline GlApi testedGlApi() {
-    const char* api = std::getenv("IGSTUDIO_TEST_GL_API");
-    return api != nullptr && std::string_view(api) == "es" ? GlApi::Es30 : GlApi::DesktopCore33;
-}
 
 // One EGL context and renderer for a whole test suite: frames are drawn off-screen and read back.
 class RenderTest : public ::testing::Test {

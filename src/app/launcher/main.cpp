@@ -16,7 +16,8 @@ constexpr const char* kUsage =
     "  igstudio [FILE]                      open the viewer; FILE (PLY, OBJ, STL, OFF, glTF)\n"
     "                                       becomes object 6, shown lit, light 1 off;\n"
     "                                       --shader F.frag [--vertex-shader F.vert] your\n"
-    "                                       GLSL for the lit styles, --watch reload on change\n"
+    "                                       GLSL for the lit styles, --watch reload on change,\n"
+    "                                       --gles draw through OpenGL ES 3.0\n"
     "  igstudio render [STATE] -o OUT.png   draw one frame off-screen (no window, no X)\n"
     "  igstudio record [STATE] -o OUT       the state's animation as OUT.mp4|.webm|.gif or a PNG\n"
     "                                       sequence (OUT with %04d); --seconds S --fps F\n"
@@ -52,8 +53,8 @@ int main(int argc, char** argv) {
         return 0;
     }
     // The window's own options go on to the module.
-    const bool windowOption =
-        command == "--shader" || command == "--vertex-shader" || command == "--watch";
+    const bool windowOption = command == "--shader" || command == "--vertex-shader" ||
+                              command == "--watch" || command == "--gles";
     if (command.starts_with("-") && !windowOption) {
         std::cerr << "igstudio: unknown option '" << command << "' (see igstudio --help)\n"
                   << kUsage;

@@ -24,10 +24,19 @@ bool environmentSet(const char* name) {
 
 }  // namespace
 
-void requestCoreProfile() {
+void requestContext(GlApi api) {
     QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
+    if (api == GlApi::Es30) {
+        // Qt's X11 contexts are GLX ones, and GLX makes no OpenGL ES context: through EGL.
+        if (!environmentSet("QT_XCB_GL_INTEGRATION")) {
+            qputenv("QT_XCB_GL_INTEGRATION", "xcb_egl");
+        }
+        format.setRenderableType(QSurfaceFormat::OpenGLES);
+        format.setVersion(3, 0);
+    } else {
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+    }
     format.setDepthBufferSize(24);
     format.setSamples(0);
     QSurfaceFormat::setDefaultFormat(format);
@@ -50,9 +59,10 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     std::optional<std::string> shaderFile;
     std::optional<std::string> vertexShaderFile;
     bool watch = false;
+    GlApi api = GlApi::DesktopCore33;
     constexpr const char* kUsage =
         "igstudio: usage: igstudio [MODEL] [--shader F.frag [--vertex-shader F.vert]] [--watch] "
-        "(see igstudio --help)\n";
+        "[--gles] (see igstudio --help)\n";
     for (std::size_t i = 0; i < args.size(); ++i) {
         const bool hasValue = i + 1 < args.size();
         if (args[i] == "--shader" && hasValue) {
@@ -61,6 +71,8 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
             vertexShaderFile = args[++i];
         } else if (args[i] == "--watch") {
             watch = true;
+        } else if (args[i] == "--gles") {
+            api = GlApi::Es30;
         } else if (!args[i].starts_with("-") && !modelFile) {
             modelFile = args[i];
         } else {
@@ -82,7 +94,7 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args) {
     }
     std::future<LoadedModel> loading =
         modelFile ? loadViewerModelInBackground(*modelFile) : std::future<LoadedModel>();
-    requestCoreProfile();
+    requestContext(api);
     QApplication application(argc, argv);
     QApplication::setApplicationName("igstudio");
     QApplication::setOrganizationName("igstudio");

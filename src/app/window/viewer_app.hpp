@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/io/model_loading.hpp"
+#include "render/gl_api.hpp"
 
 namespace igstudio {
 
@@ -26,7 +27,8 @@ int runViewerApp(int argc, char** argv, const std::vector<std::string>& args);
 QString showWithModel(MainWindow& window, const std::optional<std::string>& modelFile,
                       std::future<LoadedModel> loading);
 
-// The OpenGL 3.3 core format every window asks for; must be set before the QApplication exists.
-void requestCoreProfile();
+// The format every window asks for, OpenGL 3.3 core or OpenGL ES 3.0 (--gles); must be set
+// before the QApplication exists.
+void requestContext(GlApi api);
 
 }  // namespace igstudio
