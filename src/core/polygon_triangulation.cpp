@@ -47,6 +47,31 @@ bool insideTriangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& 
     return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
 }
 
+// Whether the direction from `at` towards `towards` lies strictly inside the angle a
+// counter-clockwise triangle has at its corner `at`, between its sides to `next` and `previous`.
+bool intoCorner(const glm::dvec2& at, const glm::dvec2& next, const glm::dvec2& previous,
+                const glm::dvec2& towards) {
+    return cross(at, next, towards) > 0.0 && cross(at, towards, previous) > 0.0;
+}
+
+// Whether a polygon corner `p`, with neighbours `before` and `after`, keeps the candidate ear
+// (a, b, c) from being cut off. A corner inside or on the ear does; but a polygon with a hole
+// written with a bridge (outer loop, across to the hole, round it the other way, back: as
+// LightWave writes them) passes twice through each end of the bridge, and the second pass of a
+// corner of the ear blocks it only when one of its edges runs into the ear.
+bool blocksEar(const glm::dvec2& p, const glm::dvec2& before, const glm::dvec2& after,
+               const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    const glm::dvec2* corners[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+        if (p == *corners[k]) {
+            const glm::dvec2& next = *corners[(k + 1) % 3];
+            const glm::dvec2& previous = *corners[(k + 2) % 3];
+            return intoCorner(p, next, previous, before) || intoCorner(p, next, previous, after);
+        }
+    }
+    return insideTriangle(p, a, b, c);
+}
+
 bool segmentsCross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
                    const glm::dvec2& d) {
     const double d1 = cross(c, d, a);
@@ -120,7 +145,8 @@ std::vector<glm::uvec3> earClip(std::span<const glm::vec3> corners) {
                 const unsigned other = left[k];
                 if (other != left[(i + n - 1) % n] && other != left[i] &&
                     other != left[(i + 1) % n]) {
-                    empty = !insideTriangle(points[other], a, b, c);
+                    empty = !blocksEar(points[other], points[left[(k + n - 1) % n]],
+                                       points[left[(k + 1) % n]], a, b, c);
                 }
             }
             if (empty) {

@@ -128,8 +128,23 @@ TEST(Stl, TruncatedBinaryNamesTheByteWhereTheTriangleIsCut) {
                                    {glm::vec3(0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}});
     bytes.resize(bytes.size() - 10);
     EXPECT_EQ(errorOf([&] { return readStl(bytesOf(bytes), "t.stl"); }),
-              "t.stl: byte 134: the file ends inside triangle 1 (byte 80 declares 2 triangles, "
-              "184 bytes; the file has 174)");
+              "t.stl: byte 134: a binary STL whose header announces 2 triangles (84 + 50 x 2 = "
+              "184 bytes) in a file of 174 bytes: it ends inside triangle 1");
+}
+
+// Its header says "solid" as an ascii STL's does, but its bytes are binary: it is not read as
+// ascii (which failed at line 2 on a float's byte).
+TEST(Stl, TruncatedBinaryWhoseHeaderSaysSolidIsNamedAsBinary) {
+    std::string bytes = binaryStl({{glm::vec3(0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)},
+                                   {glm::vec3(0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}},
+                                  "solid part");
+    bytes.resize(bytes.size() - 60);
+    const std::string expected =
+        "t.stl: byte 84: a binary STL whose header announces 2 triangles (84 + 50 x 2 = 184 "
+        "bytes) in a file of 124 bytes: it ends inside triangle 0 (its header begins with "
+        "'solid', as an ascii STL does)";
+    EXPECT_EQ(errorOf([&] { return readStl(bytesOf(bytes), "t.stl"); }), expected);
+    EXPECT_EQ(errorOf([&] { return loadModelFromMemory(bytesOf(bytes), "t.stl"); }), expected);
 }
 
 TEST(Stl, NonFiniteBinaryCoordinateNamesItsByte) {

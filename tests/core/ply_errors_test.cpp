@@ -63,8 +63,14 @@ TEST(PlyErrors, Header) {
               "bad.ply: line 3: element count 'many' is not a non-negative integer");
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex -1\nend_header\n"),
               "bad.ply: line 3: element count '-1' is not a non-negative integer");
+    EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                      "elemnt face 1\nend_header\n"),
+              "bad.ply: line 5: unknown header keyword 'elemnt'");
+    // Before the first element such a line is skipped as free text (Blender 2.4x's), and the
+    // error that follows names it.
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelemnt vertex 1\nend_header\n"),
-              "bad.ply: line 3: unknown header keyword 'elemnt'");
+              "bad.ply: line 4: the header declares no 'vertex' element (skipped as no PLY "
+              "keyword: line 3 'elemnt vertex 1')");
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                       "property float x\nend_header\n"),
               "bad.ply: line 5: a second property 'x' in element 'vertex'");

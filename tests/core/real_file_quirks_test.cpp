@@ -14,6 +14,7 @@
 #include "core/formats/model_reader.hpp"
 #include "core/formats/off_reader.hpp"
 #include "core/load_error.hpp"
+#include "ply_test_file.hpp"
 
 namespace igstudio {
 namespace real_file_quirks_test {
@@ -120,6 +121,102 @@ TEST_F(QuirksFolder, ConcaveObjPolygonsAreEarClippedNotFanned) {
     // Triangles that overlap or leave the outline add up to more than the polygons' areas.
     EXPECT_NEAR(area(result.mesh), ringArea + 3.0, 1e-3);
     EXPECT_NEAR(ringArea, 0.75 * std::numbers::pi * 4.0, 0.1);
+}
+
+// A 4 x 4 square with a 2 x 2 hole as one polygon with a bridge, as LightWave writes it (and
+// assimp's concave_polygon.obj is): round the outside, across from corner 0 to the hole's corner
+// 4, round the hole the other way, and back. Its fan is the whole square and the hole again
+// (area 20); ear-clipped, the hole stays open (16 - 4).
+const std::vector<glm::vec3> kSquareWithHole = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0},
+                                                {1, 1, 0}, {3, 1, 0}, {3, 3, 0}, {1, 3, 0}};
+const std::vector<double> kBridgedPolygon = {0, 1, 2, 3, 0, 4, 7, 6, 5, 4};
+
+void expectHoleOpen(const Mesh& mesh) {
+    ASSERT_EQ(mesh.triangleCount(), kBridgedPolygon.size() - 2);
+    EXPECT_NEAR(area(mesh), 12.0, 1e-9);
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 centre =
+            (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0F;
+        EXPECT_FALSE(centre.x > 1.0F && centre.x < 3.0F && centre.y > 1.0F && centre.y < 3.0F)
+            << "a triangle inside the hole, centred at " << centre.x << ", " << centre.y;
+    }
+}
+
+TEST(BridgedHoles, AnObjPolygonWithABridgeKeepsItsHole) {
+    std::string text;
+    for (const glm::vec3& v : kSquareWithHole) {
+        text += "v " + std::to_string(v.x) + " " + std::to_string(v.y) + " 0\n";
+    }
+    text += "f";
+    for (const double corner : kBridgedPolygon) {
+        text += ' ';
+        text += std::to_string(static_cast<int>(corner) + 1);
+    }
+    text += "\n";
+    expectHoleOpen(loadModelFromMemory(bytesOf(text), "bridged.obj").mesh);
+}
+
+TEST(BridgedHoles, APlyPolygonWithABridgeKeepsItsHole) {
+    for (const PlyFormat format : test::kAllFormats) {
+        const std::string text =
+            test::verticesAndLists(format, kSquareWithHole, "face", {kBridgedPolygon},
+                                   PlyScalarType::UInt8, PlyScalarType::Int32);
+        expectHoleOpen(loadModelFromMemory(bytesOf(text), "bridged.ply").mesh);
+    }
+}
+
+// Blender 2.4x's PLY exporter names itself on a header line of its own, without 'comment'
+// (assimp's Wuson.ply).
+constexpr const char* kBlenderLine =
+    "Created by Blender3D 247 - www.blender.org, source file: 'wuson.blend'";
+
+std::string triangleWithHeaderLine(PlyFormat format, int lineAfter) {
+    test::TestPly ply(format);
+    const std::vector<std::string> lines = {
+        "element vertex 3", "property float x", "property float y",
+        "property float z", "element face 1",   "property list uchar int vertex_indices"};
+    for (int i = 0; i <= static_cast<int>(lines.size()); ++i) {
+        if (i == lineAfter) {
+            ply.line(kBlenderLine);
+        }
+        if (i < static_cast<int>(lines.size())) {
+            ply.line(lines[static_cast<std::size_t>(i)]);
+        }
+    }
+    ply.endHeader();
+    for (const glm::vec3& v : {glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}) {
+        for (int c = 0; c < 3; ++c) {
+            ply.value(PlyScalarType::Float32, v[c]);
+        }
+        ply.endLine();
+    }
+    ply.value(PlyScalarType::UInt8, 3).value(PlyScalarType::Int32, 0);
+    ply.value(PlyScalarType::Int32, 1).value(PlyScalarType::Int32, 2).endLine();
+    return ply.str();
+}
+
+TEST(BlenderPly, ANameLineBeforeTheFirstElementIsSkippedWithAWarning) {
+    for (const PlyFormat format : test::kAllFormats) {
+        const std::string text = triangleWithHeaderLine(format, 0);
+        const ModelReadResult result = loadModelFromMemory(bytesOf(text), "wuson.ply");
+        EXPECT_EQ(result.mesh.positions.size(), 3U);
+        ASSERT_EQ(result.mesh.triangleCount(), 1U);
+        EXPECT_EQ(result.mesh.triangles[0], glm::uvec3(0, 1, 2));
+        ASSERT_EQ(result.warnings.size(), 1U);
+        EXPECT_EQ(result.warnings[0], std::string("wuson.ply: line 3: skipped a header line that "
+                                                  "is no PLY keyword: '") +
+                                          kBlenderLine + "'");
+    }
+}
+
+TEST(BlenderPly, AnUnknownWordAfterTheFirstElementStaysAnError) {
+    const std::string text = triangleWithHeaderLine(PlyFormat::Ascii, 1);
+    try {
+        static_cast<void>(loadModelFromMemory(bytesOf(text), "wuson.ply"));
+        ADD_FAILURE() << "read";
+    } catch (const LoadError& error) {
+        EXPECT_STREQ(error.what(), "wuson.ply: line 4: unknown header keyword 'Created'");
+    }
 }
 
 TEST_F(QuirksFolder, BackslashesInMtlFilesAreFolderSeparators) {

@@ -1,5 +1,6 @@
 #include "core/formats/stl_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -39,6 +40,20 @@ bool startsWithSolid(std::span<const char> bytes) {
     return std::string_view(bytes.data() + i, bytes.size() - i).starts_with("solid");
 }
 
+// Many binary writers start the 80-byte header with "solid" too; one cut short has not the
+// size of a binary STL, but it still holds bytes no text has (the header's NUL padding, the
+// triangle count, the floats), where an ascii one has none.
+bool holdsControlBytes(std::span<const char> bytes) {
+    const std::span<const char> start =
+        bytes.first(std::min(bytes.size(), kHeaderBytes + kTriangleBytes));
+    return std::any_of(start.begin(), start.end(), [](char c) {
+        const auto byte = static_cast<unsigned char>(c);
+        return (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r' && byte != '\f' &&
+                byte != '\v') ||
+               byte == 0x7F;
+    });
+}
+
 ModelReadResult readBinary(std::span<const char> bytes, const std::string& source) {
     if (bytes.size() < kHeaderBytes) {
         throw LoadError(source + ": byte " + std::to_string(bytes.size()) +
@@ -49,10 +64,14 @@ ModelReadResult readBinary(std::span<const char> bytes, const std::string& sourc
     if (bytes.size() < expected) {
         const std::uint64_t whole = (bytes.size() - kHeaderBytes) / kTriangleBytes;
         throw LoadError(source + ": byte " + std::to_string(kHeaderBytes + whole * kTriangleBytes) +
-                        ": the file ends inside triangle " + std::to_string(whole) +
-                        " (byte 80 declares " + std::to_string(count) + " triangles, " +
-                        std::to_string(expected) + " bytes; the file has " +
-                        std::to_string(bytes.size()) + ")");
+                        ": a binary STL whose header announces " + std::to_string(count) +
+                        " triangles (84 + 50 x " + std::to_string(count) + " = " +
+                        std::to_string(expected) + " bytes) in a file of " +
+                        std::to_string(bytes.size()) + " bytes: it ends inside triangle " +
+                        std::to_string(whole) +
+                        (startsWithSolid(bytes) ? " (its header begins with 'solid', as an ascii "
+                                                  "STL does)"
+                                                : ""));
     }
     ModelReadResult result;
     result.format = ModelFormat::Stl;
@@ -168,7 +187,7 @@ bool hasBinaryStlSize(std::span<const char> bytes) {
 }
 
 ModelReadResult readStl(std::span<const char> bytes, const std::string& source) {
-    if (startsWithSolid(bytes) && !hasBinaryStlSize(bytes)) {
+    if (startsWithSolid(bytes) && !hasBinaryStlSize(bytes) && !holdsControlBytes(bytes)) {
         return readAscii(bytes, source);
     }
     return readBinary(bytes, source);

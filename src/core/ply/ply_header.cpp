@@ -128,6 +128,8 @@ class HeaderParser {
                     fail("'end_header' without a 'format' line");
                 }
                 sawEnd = true;
+            } else if (header_.elements.empty()) {
+                header_.skippedLines.push_back({lineNumber_, restOfLine(line, "")});
             } else {
                 fail("unknown header keyword '" + std::string(keyword) + "'");
             }

@@ -36,6 +36,11 @@ struct PlyElement {
     std::size_t headerLine = 0;  // 1-based line of its "element" declaration, for messages
 };
 
+struct PlyHeaderLine {
+    std::size_t number = 0;  // 1-based
+    std::string text;
+};
+
 struct PlyHeader {
     PlyFormat format = PlyFormat::Ascii;
     std::string version;
@@ -45,6 +50,9 @@ struct PlyHeader {
     std::size_t dataOffset = 0;   // first byte after the end_header line
     std::size_t headerLines = 0;  // lines up to and including end_header
     bool byteOrderMark = false;   // the file began with a UTF-8 BOM, which was skipped
+    // Lines before the first element that are no PLY keyword, which were skipped: Blender 2.4x
+    // writes "Created by Blender3D 247 - www.blender.org, source file: ..." without 'comment'.
+    std::vector<PlyHeaderLine> skippedLines;
 
     // Index into `elements`, or npos.
     [[nodiscard]] std::size_t findElement(std::string_view name) const;

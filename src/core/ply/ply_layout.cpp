@@ -214,8 +214,15 @@ PlyMeshLayout planMeshLayout(const PlyHeader& header, const std::string& sourceN
     PlyMeshLayout layout;
     layout.vertexElement = header.findElement("vertex");
     if (layout.vertexElement == kNoIndex) {
+        // A misspelt 'element' before the first element was skipped as free text: say so.
+        std::string skipped;
+        for (const PlyHeaderLine& line : header.skippedLines) {
+            skipped += (skipped.empty() ? " (skipped as no PLY keyword: line " : ", line ") +
+                       std::to_string(line.number) + " '" + line.text + "'";
+        }
         throw LoadError(sourceName + ": line " + std::to_string(header.headerLines) +
-                        ": the header declares no 'vertex' element");
+                        ": the header declares no 'vertex' element" +
+                        (skipped.empty() ? skipped : skipped + ")"));
     }
     planVertices(header, sourceName, layout);
     if (verticesOnly) {

@@ -124,6 +124,11 @@ PlyReadResult readBytes(std::span<const char> bytes, const std::string& sourceNa
         result.warnings.push_back(sourceName +
                                   ": skipped a UTF-8 byte order mark before 'ply' (bytes 0-2)");
     }
+    for (const PlyHeaderLine& line : header.skippedLines) {
+        result.warnings.push_back(sourceName + ": line " + std::to_string(line.number) +
+                                  ": skipped a header line that is no PLY keyword: '" + line.text +
+                                  "'");
+    }
     if (trailing) {
         result.warnings.push_back(trailingWarning(bytes, sourceName, *trailing));
     }
