@@ -8,11 +8,13 @@
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
+#include <map>
 #include <numbers>
 #include <vector>
 
 #include "core/formats/model_reader.hpp"
 #include "core/formats/off_reader.hpp"
+#include "core/formats/text_encoding.hpp"
 #include "core/load_error.hpp"
 #include "ply_test_file.hpp"
 
@@ -26,6 +28,15 @@ std::span<const char> bytesOf(const std::string& text) {
 std::string errorOf(const std::string& text) {
     try {
         static_cast<void>(readOff(bytesOf(text), "m.off"));
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+    return {};
+}
+
+std::string errorOfLoading(const std::string& file) {
+    try {
+        static_cast<void>(loadModel(file));
     } catch (const LoadError& error) {
         return error.what();
     }
@@ -231,6 +242,187 @@ TEST_F(QuirksFolder, BackslashesInMtlFilesAreFolderSeparators) {
     ASSERT_TRUE(result.textureFile.has_value());
     EXPECT_EQ(std::filesystem::canonical(*result.textureFile),
               std::filesystem::canonical(dir_ / "textures/wall.jpg"));
+}
+
+// One triangle, (0 0 0) (1 0 0) (0 1 0), in each text format igstudio reads, by suffix.
+const std::map<std::string, std::string> kTextTriangles = {
+    {".ply",
+     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+     "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+     "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+    {".obj", "# a triangle\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"},
+    {".stl",
+     "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+     "endloop\nendfacet\nendsolid t\n"},
+    {".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+    {".gltf",
+     R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+     R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)"
+     R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],)"
+     R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+     R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}]})"
+     "\n"},
+};
+// The suffixes of binary formats, which have no byte order mark.
+const std::vector<std::string> kBinaryOnlySuffixes = {".glb"};
+
+std::string withMark(ByteOrderMark mark, const std::u16string& text) {
+    std::string bytes;
+    if (mark == ByteOrderMark::Utf8) {
+        bytes = "\xEF\xBB\xBF";
+        for (const char16_t unit : text) {
+            EXPECT_LT(unit, 0x80) << "UTF-8 samples are ascii";
+            bytes += static_cast<char>(unit);
+        }
+        return bytes;
+    }
+    const bool big = mark == ByteOrderMark::Utf16BigEndian;
+    for (const char16_t unit : u"\uFEFF" + text) {
+        const auto high = static_cast<char>(unit >> 8U);
+        const auto low = static_cast<char>(unit & 0xFFU);
+        bytes += big ? high : low;
+        bytes += big ? low : high;
+    }
+    return bytes;
+}
+
+std::u16string widened(const std::string& ascii) {
+    return {ascii.begin(), ascii.end()};
+}
+
+// UTF-8 with its mark, as Windows editors save it, glued the mark to the first OBJ 'v' (that
+// vertex was lost); UTF-16 read as 0 vertices with no word. Every text reader is tried, so
+// that a new one cannot miss it.
+TEST_F(QuirksFolder, EveryTextReaderReadsPastAByteOrderMarkAndReadsUtf16) {
+    for (const ModelSuffix& known : kModelSuffixes) {
+        const std::string suffix(known.suffix);
+        if (std::find(kBinaryOnlySuffixes.begin(), kBinaryOnlySuffixes.end(), suffix) !=
+            kBinaryOnlySuffixes.end()) {
+            continue;
+        }
+        const auto sample = kTextTriangles.find(suffix);
+        if (sample == kTextTriangles.end()) {
+            ADD_FAILURE() << "no text sample for " << suffix << ": add one, or list it as binary";
+            continue;
+        }
+        for (const ByteOrderMark mark : {ByteOrderMark::Utf8, ByteOrderMark::Utf16LittleEndian,
+                                         ByteOrderMark::Utf16BigEndian}) {
+            SCOPED_TRACE(suffix + " " + encodingName(mark));
+            const std::string file = write("m" + suffix, withMark(mark, widened(sample->second)));
+            const ModelReadResult result = loadModel(file);
+            ASSERT_EQ(result.mesh.positions.size(), 3U);
+            ASSERT_EQ(result.mesh.triangleCount(), 1U);
+            EXPECT_EQ(result.mesh.positions[0], glm::vec3(0, 0, 0));
+            EXPECT_EQ(result.mesh.positions[2], glm::vec3(0, 1, 0));
+            ASSERT_FALSE(result.warnings.empty());
+            const std::string expected =
+                mark != ByteOrderMark::Utf8 ? ": read as " + encodingName(mark) +
+                                                  " text (by its byte order mark, bytes 0-1)"
+                : suffix == ".ply" ? ": skipped a UTF-8 byte order mark before 'ply' "
+                                     "(bytes 0-2)"
+                                   : ": skipped a UTF-8 byte order mark (bytes 0-2)";
+            EXPECT_EQ(result.warnings[0], file + expected);
+        }
+    }
+}
+
+// The .mtl an OBJ names is a text file too, and UTF-16 holds names past ascii: the OBJ (big
+// endian) names "café😀.mtl" (a surrogate pair), whose Kd (little endian) colours the face.
+TEST_F(QuirksFolder, MaterialFilesAndNamesPastAsciiAreReadFromUtf16) {
+    write("caf\xC3\xA9\xF0\x9F\x98\x80.mtl",
+          withMark(ByteOrderMark::Utf16LittleEndian, u"newmtl red\nKd 1 0 0\n"));
+    const std::string obj =
+        write("m.obj", withMark(ByteOrderMark::Utf16BigEndian,
+                                u"mtllib caf\u00e9\U0001F600.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                u"usemtl red\nf 1 2 3\n"));
+    const ModelReadResult result = loadModel(obj);
+    ASSERT_EQ(result.warnings.size(), 1U) << result.warnings.back();
+    ASSERT_EQ(result.mesh.colors.size(), 3U);
+    EXPECT_EQ(result.mesh.colors[0], glm::vec4(1, 0, 0, 1));
+}
+
+TEST_F(QuirksFolder, BrokenUtf16NamesItsByte) {
+    std::string bytes = withMark(ByteOrderMark::Utf16LittleEndian, u"v 0 0 0\n");
+    const std::string odd = write("odd.obj", bytes + "v");
+    EXPECT_EQ(errorOfLoading(odd), odd +
+                                       ": byte 18: the file is UTF-16 little endian text (by its "
+                                       "byte order mark), but it ends in half a character (an odd "
+                                       "number of bytes)");
+    const std::string lone = write("lone.obj", bytes + std::string("\x00\xD8v\x00", 4));
+    EXPECT_EQ(errorOfLoading(lone), lone +
+                                        ": byte 18: the file is UTF-16 little endian text (by its "
+                                        "byte order mark), but a high surrogate comes without its "
+                                        "low one");
+}
+
+std::string glbOfJson(std::string json) {
+    json.resize((json.size() + 3) / 4 * 4, ' ');
+    std::string bytes = "glTF";
+    const auto put32 = [&bytes](std::size_t value) {
+        for (int b = 0; b < 4; ++b) {
+            bytes += static_cast<char>((value >> (8 * b)) & 0xFFU);
+        }
+    };
+    put32(2);
+    put32(20 + json.size());
+    put32(json.size());
+    bytes += "JSON" + json;
+    return bytes;
+}
+
+// Files that give no vertex, by suffix, and what the message says each holds instead.
+const std::map<std::string, std::vector<std::pair<std::string, std::string>>> kNoVertex = {
+    {".ply",
+     {{"ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n",
+       "its header declares element vertex 0, element face 0"}}},
+    {".obj",
+     {{"", "the file is empty"},
+      {"# nothing yet\ng empty\n", "it has no 'v' line"},
+      {std::string("\x00\x05\x16\x07\x00\x02\x00\x00Mac OS X        \x00\x02", 26),
+       "it holds binary data, not OBJ text (its first bytes: 00 05 16 07 00 02 00 00)"}}},
+    {".stl",
+     {{std::string(84, '\0'), "its header announces 0 triangles (bytes 80-83)"},
+      {"solid empty\nendsolid empty\n", "it has no facet"}}},
+    {".off", {{"OFF\n0 0 0\n", "its header declares 0 vertices"}}},
+    {".gltf",
+     {{R"({"asset":{"version":"2.0"}})", "none of the primitives of its scene has positions"}}},
+    {".glb",
+     {{glbOfJson(R"({"asset":{"version":"2.0"}})"),
+       "none of the primitives of its scene has positions"}}},
+};
+
+// A macOS resource fork ("._name.obj": binary, beginning with AppleDouble's magic number) was
+// read as an OBJ of 0 vertices with exit status 0. No reader gives an empty model: each names
+// the file and what it found instead, and a file of vertices alone stays a point cloud.
+TEST_F(QuirksFolder, EveryReaderRefusesAFileThatGivesNoVertex) {
+    std::string fork = std::string("\x00\x05\x16\x07\x00\x02\x00\x00Mac OS X        ", 24);
+    fork.resize(4096, '\0');
+    for (const ModelSuffix& known : kModelSuffixes) {
+        const std::string suffix(known.suffix);
+        SCOPED_TRACE(suffix);
+        const std::string forkFile = write("._m" + suffix, fork);
+        EXPECT_EQ(errorOfLoading(forkFile).rfind(forkFile + ": ", 0), 0U)
+            << errorOfLoading(forkFile);
+        const auto cases = kNoVertex.find(suffix);
+        if (cases == kNoVertex.end()) {
+            ADD_FAILURE() << "no vertex-less sample for " << suffix << ": add one";
+            continue;
+        }
+        for (const auto& [bytes, found] : cases->second) {
+            const std::string file = write("empty" + suffix, bytes);
+            EXPECT_EQ(errorOfLoading(file), file + ": no vertex: " + found);
+        }
+    }
+    // What a text reader found is shown without its control bytes.
+    const std::string off = (dir_ / "._m.off").string();
+    EXPECT_EQ(errorOfLoading(off), off +
+                                       ": line 1: not an OFF file: the first word must be OFF, "
+                                       "COFF, NOFF or CNOFF, not "
+                                       "'\\x00\\x05\\x16\\x07\\x00\\x02\\x00\\x00Mac'");
+    const ModelReadResult cloud = loadModel(write("cloud.obj", "v 0 0 0\nv 1 2 3\n"));
+    EXPECT_EQ(cloud.mesh.positions.size(), 2U);
+    EXPECT_EQ(cloud.mesh.triangleCount(), 0U);
 }
 
 }  // namespace real_file_quirks_test

@@ -8,6 +8,7 @@
 #include "core/formats/obj_reader.hpp"
 #include "core/formats/off_reader.hpp"
 #include "core/formats/stl_reader.hpp"
+#include "core/formats/text_encoding.hpp"
 #include "core/load_error.hpp"
 #include "core/ply/ply_mapped_file.hpp"
 #include "core/ply/ply_reader.hpp"
@@ -30,9 +31,19 @@ std::string_view afterSpace(std::span<const char> bytes) {
     return {bytes.data() + i, bytes.size() - i};
 }
 
+// After a UTF-8 byte order mark too, which the PLY header parser skips itself, so that the
+// byte offsets of a binary body stay the file's.
 bool startsWithPly(std::span<const char> bytes) {
-    const std::string_view text(bytes.data(), bytes.size());
+    std::string_view text(bytes.data(), bytes.size());
+    if (byteOrderMarkOf(bytes) == ByteOrderMark::Utf8) {
+        text.remove_prefix(3);
+    }
     return text.starts_with("ply\n") || text.starts_with("ply\r") || text == "ply";
+}
+
+// A binary STL has no magic number: its size decides, unless the suffix names another format.
+bool binaryStlBySize(std::span<const char> bytes, std::optional<ModelFormat> named) {
+    return hasBinaryStlSize(bytes) && (!named || *named == ModelFormat::Stl);
 }
 
 }  // namespace
@@ -75,9 +86,7 @@ ModelFormat detectModelFormat(std::span<const char> bytes, const std::string& su
     if (isGlb(bytes)) {
         return ModelFormat::Gltf;
     }
-    // A binary STL has no magic number: its size decides, unless the suffix names another format.
-    const bool otherSuffix = named && *named != ModelFormat::Stl;
-    if (hasBinaryStlSize(bytes) && !otherSuffix) {
+    if (binaryStlBySize(bytes, named)) {
         return ModelFormat::Stl;
     }
     const std::string_view text = afterSpace(bytes);
@@ -115,7 +124,7 @@ ModelReadResult fromPly(PlyReadResult ply) {
     return result;
 }
 
-ModelReadResult readBytes(std::span<const char> bytes, const std::string& source) {
+ModelReadResult readFormat(std::span<const char> bytes, const std::string& source) {
     switch (detectModelFormat(bytes, source, source)) {
         case ModelFormat::Ply:
             return fromPly(readPlyFromMemory(bytes, source));
@@ -129,6 +138,73 @@ ModelReadResult readBytes(std::span<const char> bytes, const std::string& source
             return readGltf(bytes, source);
     }
     throw LoadError(source + ": unknown format");
+}
+
+// What a file that gave no vertex holds instead, as its reader saw it.
+std::string whatTheFileHolds(const ModelReadResult& result, std::span<const char> bytes) {
+    switch (result.format) {
+        case ModelFormat::Ply: {
+            std::string elements;
+            for (const PlyElement& element : result.plyHeader->elements) {
+                elements += (elements.empty() ? "" : ", ") + std::string("element ") +
+                            element.name + " " + std::to_string(element.count);
+            }
+            return "its header declares " + elements;
+        }
+        case ModelFormat::Stl:
+            return result.binary ? "its header announces 0 triangles (bytes 80-83)"
+                                 : "it has no facet";
+        case ModelFormat::Off:
+            return "its header declares 0 vertices";
+        case ModelFormat::Gltf:
+            return "none of the primitives of its scene has positions";
+        case ModelFormat::Obj:
+            break;
+    }
+    if (bytes.empty()) {
+        return "the file is empty";
+    }
+    if (holdsControlBytes(bytes.first(std::min<std::size_t>(bytes.size(), 512)))) {
+        // A macOS "._name.obj" resource fork, or any binary file given an .obj suffix.
+        std::string hex;
+        constexpr char kDigits[] = "0123456789abcdef";
+        for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 8); ++i) {
+            const auto byte = static_cast<unsigned char>(bytes[i]);
+            hex += (i == 0 ? "" : " ");
+            hex += kDigits[byte >> 4U];
+            hex += kDigits[byte & 0xFU];
+        }
+        return "it holds binary data, not OBJ text (its first bytes: " + hex + ")";
+    }
+    return "it has no 'v' line";
+}
+
+// A file that gives no vertex is no model, whatever its reader made of it (tinyobjloader reads
+// any bytes as an OBJ of no lines): it fails, saying what the file holds instead. A file of
+// vertices and no faces is a point cloud.
+ModelReadResult withVertices(ModelReadResult result, std::span<const char> bytes,
+                             const std::string& source) {
+    if (result.mesh.positions.empty()) {
+        throw LoadError(source + ": no vertex: " + whatTheFileHolds(result, bytes));
+    }
+    return result;
+}
+
+ModelReadResult readBytes(std::span<const char> bytes, const std::string& source) {
+    const ByteOrderMark mark = byteOrderMarkOf(bytes);
+    if (mark == ByteOrderMark::None || startsWithPly(bytes) ||
+        binaryStlBySize(bytes, modelFormatOfSuffix(lowerSuffix(source)))) {
+        return withVertices(readFormat(bytes, source), bytes, source);
+    }
+    // Every text format: read past a UTF-8 mark, UTF-16 converted.
+    const Utf8Text text(bytes, source);
+    ModelReadResult result = readFormat(text.bytes(), source);
+    result.warnings.insert(result.warnings.begin(),
+                           mark == ByteOrderMark::Utf8
+                               ? source + ": skipped a UTF-8 byte order mark (bytes 0-2)"
+                               : source + ": read as " + encodingName(mark) +
+                                     " text (by its byte order mark, bytes 0-1)");
+    return withVertices(std::move(result), text.bytes(), source);
 }
 
 }  // namespace
@@ -150,11 +226,11 @@ ModelReadResult loadModel(const std::filesystem::path& file) {
             PlyReadResult ply = readPlyFromMemory(mapped.bytes(), source);
             ply.warnings.insert(ply.warnings.begin(), mapped.warnings().begin(),
                                 mapped.warnings().end());
-            return fromPly(std::move(ply));
+            return withVertices(fromPly(std::move(ply)), {}, source);
         }
     }
     // PLY reads its file itself: threads and block reads from the open file.
-    return fromPly(readPly(file));
+    return withVertices(fromPly(readPly(file)), {}, source);
 }
 
 }  // namespace igstudio

@@ -10,8 +10,10 @@
 #include <unordered_map>
 
 #include "core/formats/span_stream.hpp"
+#include "core/formats/text_encoding.hpp"
 #include "core/formats/text_scanner.hpp"
 #include "core/load_error.hpp"
+#include "core/ply/ply_mapped_file.hpp"
 #include "core/polygon_triangulation.hpp"
 
 namespace igstudio {
@@ -62,22 +64,32 @@ std::string withForwardSlashes(std::string path) {
     return path;
 }
 
-// tinyobjloader's .mtl reader, handing back image names with their folder separators mended.
-class SeparatorMendingMaterialReader : public tinyobj::MaterialReader {
+// The .mtl files an OBJ names, read as every text file is (past a byte order mark, UTF-16
+// converted) and parsed by tinyobjloader, their image names handed back with their folder
+// separators mended.
+class MaterialLibraryReader : public tinyobj::MaterialReader {
   public:
-    explicit SeparatorMendingMaterialReader(const std::string& folder) : files_(folder) {}
+    explicit MaterialLibraryReader(std::filesystem::path folder) : folder_(std::move(folder)) {}
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warnings,
                     std::string* error) override {
-        const bool ok = files_(name, materials, names, warnings, error);
+        const std::filesystem::path file = folder_ / name;
+        if (!std::filesystem::is_regular_file(file)) {
+            *warnings += "the material file " + file.string() + " (mtllib) does not exist\n";
+            return false;
+        }
+        const MappedFile mapped(file);
+        const Utf8Text text(mapped.bytes(), file.string());
+        SpanStream stream(text.bytes());
+        tinyobj::LoadMtl(names, materials, &stream, warnings, error);
         for (tinyobj::material_t& material : *materials) {
             material.diffuse_texname = withForwardSlashes(material.diffuse_texname);
         }
-        return ok;
+        return true;
     }
 
   private:
-    tinyobj::MaterialFileReader files_;
+    std::filesystem::path folder_;
 };
 
 struct ObjData {
@@ -91,7 +103,7 @@ ObjData parse(std::span<const char> bytes, const std::string& source) {
     ObjData data;
     std::string error;
     SpanStream stream(bytes);
-    SeparatorMendingMaterialReader materials(materialFolder(source).string() + "/");
+    MaterialLibraryReader materials(materialFolder(source));
     // Polygons are split here, not by tinyobjloader, so that faces with bad indices can be
     // dropped before any of their corners is looked up.
     const bool ok = tinyobj::LoadObj(&data.attrib, &data.shapes, &data.materials, &data.warnings,

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/formats/position_welder.hpp"
+#include "core/formats/text_encoding.hpp"
 #include "core/formats/text_scanner.hpp"
 
 namespace igstudio {
@@ -43,15 +44,8 @@ bool startsWithSolid(std::span<const char> bytes) {
 // Many binary writers start the 80-byte header with "solid" too; one cut short has not the
 // size of a binary STL, but it still holds bytes no text has (the header's NUL padding, the
 // triangle count, the floats), where an ascii one has none.
-bool holdsControlBytes(std::span<const char> bytes) {
-    const std::span<const char> start =
-        bytes.first(std::min(bytes.size(), kHeaderBytes + kTriangleBytes));
-    return std::any_of(start.begin(), start.end(), [](char c) {
-        const auto byte = static_cast<unsigned char>(c);
-        return (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r' && byte != '\f' &&
-                byte != '\v') ||
-               byte == 0x7F;
-    });
+bool binaryAfterSolid(std::span<const char> bytes) {
+    return holdsControlBytes(bytes.first(std::min(bytes.size(), kHeaderBytes + kTriangleBytes)));
 }
 
 ModelReadResult readBinary(std::span<const char> bytes, const std::string& source) {
@@ -187,7 +181,7 @@ bool hasBinaryStlSize(std::span<const char> bytes) {
 }
 
 ModelReadResult readStl(std::span<const char> bytes, const std::string& source) {
-    if (startsWithSolid(bytes) && !hasBinaryStlSize(bytes) && !holdsControlBytes(bytes)) {
+    if (startsWithSolid(bytes) && !hasBinaryStlSize(bytes) && !binaryAfterSolid(bytes)) {
         return readAscii(bytes, source);
     }
     return readBinary(bytes, source);

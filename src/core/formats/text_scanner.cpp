@@ -10,9 +10,20 @@ std::string describeWord(std::string_view word) {
         return "the end of the file";
     }
     // Appended piece by piece: operator+ on short literals trips a GCC 12 -Wrestrict false
-    // positive.
-    std::string text;
-    text.append("'").append(word).append("'");
+    // positive. Bytes that are no printable ascii are shown as \xNN (a binary file's start would
+    // otherwise write control characters to the terminal), and a long word is cut.
+    constexpr std::size_t kShown = 40;
+    constexpr char kDigits[] = "0123456789abcdef";
+    std::string text = "'";
+    for (const char c : word.substr(0, kShown)) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte >= 0x7F) {
+            text.append("\\x").append(1, kDigits[byte >> 4U]).append(1, kDigits[byte & 0xFU]);
+        } else {
+            text.append(1, c);
+        }
+    }
+    text.append(word.size() > kShown ? "'..." : "'");
     return text;
 }
 
