@@ -172,6 +172,47 @@ TEST_F(GltfFiles, GlbLengthErrorsSayWhichLengthIsWrong) {
                                       "12-byte header and a chunk header");
 }
 
+// tinygltf said "[json.exception.parse_error.101] parse error at line 1, column 11: syntax
+// error while parsing value - invalid literal; last read: '"asset": b'" and "File not found :
+// Buggy0.bin" (under "JSON:"): each failure is said in igstudio's words, with where it is.
+TEST_F(GltfFiles, JsonErrorsNameTheirLineColumnAndByte) {
+    const std::string literal = write("literal.gltf", "{\"asset\": b}");
+    EXPECT_EQ(
+        errorOf(literal),
+        literal + ": line 1, column 11: not valid JSON at 'b' (the line reads '{\"asset\": b}')");
+    const std::string cut =
+        write("cut.gltf", "{\"asset\": {\"version\": \"2.0\"},\n \"scenes\": [");
+    EXPECT_EQ(errorOf(cut), cut + ": line 2, column 13: the JSON ends before it is complete");
+    const std::string empty = write("empty.gltf", "");
+    EXPECT_EQ(errorOf(empty), empty + ": the file is empty");
+    GltfBuilder gltf;
+    static_cast<void>(gltf.floats({0, 0, 0}, "VEC3"));  // tinygltf refuses an empty BIN chunk
+    const std::string glb = write("literal.glb", gltf.glb(R"("asset": b,)"));
+    EXPECT_EQ(errorOf(glb),
+              glb +
+                  ": byte 30 (line 1, column 11 of the JSON chunk): not valid JSON "
+                  "at 'b' (the line reads '{\"asset\": b,\"buffers\":[{\"byteLength\":12}"
+                  "'...)");
+}
+
+TEST_F(GltfFiles, ABufferFileThatIsMissingOrShortIsNamedWithWhereItWasLookedFor) {
+    const std::string json =
+        R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+        R"("buffers":[{"byteLength":36,"uri":"Buggy0.bin"}],)"
+        R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+        R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}]})";
+    const std::string file = write("buggy.gltf", json);
+    const std::string bin = (folder_ / "Buggy0.bin").string();
+    EXPECT_EQ(
+        errorOf(file),
+        file + ": buffers[0]: its file 'Buggy0.bin' is not there (looked for at " + bin + ")");
+    write("Buggy0.bin", std::string(24, '\0'));
+    EXPECT_EQ(errorOf(file),
+              file + ": buffers[0]: its file " + bin + " is 24 bytes, but its byteLength is 36");
+    write("Buggy0.bin", std::string(36, '\0'));
+    EXPECT_EQ(loadModel(file).mesh.positions.size(), 3U);
+}
+
 TEST_F(GltfFiles, SparseAccessorsReplaceTheirElements) {
     // Base positions all zero but vertex 1 at x = 1; the sparse part sets vertex 2 to y = 1 and
     // moves vertex 0 to z = 5; a second accessor has no buffer view at all (zeros) but its

@@ -357,8 +357,8 @@ TEST_F(ScratchFolder, GltfNormalsAndNormalisedByteColoursFollowTheNodeRotation) 
 TEST_F(ScratchFolder, GltfErrorsNameTheJsonPositionOrTheObject) {
     const std::string broken =
         write("b.gltf", "{\"asset\": {\"version\": \"2.0\"},\n \"scenes\": [");
-    EXPECT_EQ(errorOf([&] { return loadModel(broken); }).rfind(broken + ": JSON: ", 0), 0U);
-    EXPECT_NE(errorOf([&] { return loadModel(broken); }).find("line 2, column"), std::string::npos);
+    EXPECT_EQ(errorOf([&] { return loadModel(broken); }),
+              broken + ": line 2, column 13: the JSON ends before it is complete");
     const std::string shortBuffer = write(
         "s.gltf",
         R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"

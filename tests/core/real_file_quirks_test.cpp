@@ -12,6 +12,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../common/gltf_builder.hpp"
 #include "core/formats/model_reader.hpp"
 #include "core/formats/off_reader.hpp"
 #include "core/formats/text_encoding.hpp"
@@ -355,19 +356,11 @@ TEST_F(QuirksFolder, BrokenUtf16NamesItsByte) {
                                         "low one");
 }
 
-std::string glbOfJson(std::string json) {
-    json.resize((json.size() + 3) / 4 * 4, ' ');
-    std::string bytes = "glTF";
-    const auto put32 = [&bytes](std::size_t value) {
-        for (int b = 0; b < 4; ++b) {
-            bytes += static_cast<char>((value >> (8 * b)) & 0xFFU);
-        }
-    };
-    put32(2);
-    put32(20 + json.size());
-    put32(json.size());
-    bytes += "JSON" + json;
-    return bytes;
+// A GLB of one accessor no mesh uses (tinygltf refuses an empty BIN chunk).
+std::string unusedBufferGlb() {
+    testing::GltfBuilder gltf;
+    static_cast<void>(gltf.floats({0, 0, 0}, "VEC3"));
+    return gltf.glb(R"("asset":{"version":"2.0"},)");
 }
 
 // Files that give no vertex, by suffix, and what the message says each holds instead.
@@ -387,9 +380,7 @@ const std::map<std::string, std::vector<std::pair<std::string, std::string>>> kN
     {".off", {{"OFF\n0 0 0\n", "its header declares 0 vertices"}}},
     {".gltf",
      {{R"({"asset":{"version":"2.0"}})", "none of the primitives of its scene has positions"}}},
-    {".glb",
-     {{glbOfJson(R"({"asset":{"version":"2.0"}})"),
-       "none of the primitives of its scene has positions"}}},
+    {".glb", {{unusedBufferGlb(), "none of the primitives of its scene has positions"}}},
 };
 
 // A macOS resource fork ("._name.obj": binary, beginning with AppleDouble's magic number) was

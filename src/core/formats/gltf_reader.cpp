@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 
+#include "core/formats/gltf_messages.hpp"
 #include "core/load_error.hpp"
 
 namespace igstudio {
@@ -810,14 +811,6 @@ class GltfFlattener {
     std::map<int, int> textureSlots_;  // glTF texture index to result_.textures index
 };
 
-std::string firstLine(const std::string& text) {
-    std::string line = text.substr(0, text.find('\n'));
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) {
-        line.pop_back();
-    }
-    return line;
-}
-
 // tinygltf's image callback: the bytes are kept as they are in the file (PNG, JPEG), for the
 // images a material shows to be decoded when a frame first shows them; decoding all of them
 // here took 0.6 s and 114 MB for a model (DamagedHelmet) of five 2048 x 2048 maps, four of
@@ -932,15 +925,15 @@ ModelReadResult readGltf(std::span<const char> bytes, const std::string& source)
     // accessors have no buffer views).
     refuseRequiredExtensions(model, source);
     if (!ok) {
-        // tinygltf's JSON errors carry the parser's position ("at line 3, column 7").
-        throw LoadError(source + ": " + (binary ? "GLB: " : "JSON: ") +
-                        (error.empty() ? std::string("cannot be read as glTF") : firstLine(error)));
+        const GltfJson json{binary ? bytes.subspan(20, read32(bytes, 12)) : bytes, binary};
+        // tinygltf keeps the buffers it read: the next one is the one it failed on.
+        throw LoadError(gltfFailure(json, baseDir, source, error, model.buffers.size()));
     }
     ModelReadResult result;
     result.format = ModelFormat::Gltf;
     result.binary = binary;
     if (!warning.empty()) {
-        result.warnings.push_back(source + ": " + firstLine(warning));
+        result.warnings.push_back(gltfWarning(warning, baseDir, source));
     }
     result.externalBytes = externalBytes(model);
     GltfFlattener(model, source, result).flatten();
