@@ -50,7 +50,8 @@ while IFS= read -r -d '' file; do
     warnings="$(grep -c 'warning: ' "$scratch/info.err")"
     load="$(field load | cut -d' ' -f1)"
     # The first line that is not a warning, else the first warning; '|' would break the table.
-    message="$(grep -m1 -v 'warning: ' "$scratch/info.err" "$scratch/render.err" -h)"
+    # (-m1 counts per file: both files' first lines would break the row in two.)
+    message="$(grep -m1 -v 'warning: ' "$scratch/info.err" "$scratch/render.err" -h | head -n1)"
     [[ -n "$message" ]] || message="$(head -n1 "$scratch/info.err")"
     message="${message//|/\\|}"
     printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${file#./}" "$(field type)" \
