@@ -342,6 +342,15 @@ TEST_F(QuirksFolder, MaterialFilesAndNamesPastAsciiAreReadFromUtf16) {
     EXPECT_EQ(result.mesh.colors[0], glm::vec4(1, 0, 0, 1));
 }
 
+TEST_F(QuirksFolder, AMaterialFileThatIsNotThereIsAWarningNamingItsPath) {
+    const std::string obj = write("m.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const ModelReadResult result = loadModel(obj);
+    EXPECT_EQ(result.mesh.triangleCount(), 1U);
+    ASSERT_FALSE(result.warnings.empty());
+    EXPECT_EQ(result.warnings[0], obj + ": the material file " + (dir_ / "gone.mtl").string() +
+                                      " (mtllib) does not exist");
+}
+
 TEST_F(QuirksFolder, BrokenUtf16NamesItsByte) {
     std::string bytes = withMark(ByteOrderMark::Utf16LittleEndian, u"v 0 0 0\n");
     const std::string odd = write("odd.obj", bytes + "v");

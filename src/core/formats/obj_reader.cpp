@@ -75,7 +75,9 @@ class MaterialLibraryReader : public tinyobj::MaterialReader {
                     std::string* error) override {
         const std::filesystem::path file = folder_ / name;
         if (!std::filesystem::is_regular_file(file)) {
-            *warnings += "the material file " + file.string() + " (mtllib) does not exist\n";
+            *warnings +=
+                "the material file " + file.string() + " (mtllib) " +
+                (std::filesystem::exists(file) ? "is not a regular file" : "does not exist") + "\n";
             return false;
         }
         const MappedFile mapped(file);

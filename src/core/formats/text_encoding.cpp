@@ -106,9 +106,9 @@ bool holdsControlBytes(std::span<const char> bytes) {
     });
 }
 
-Utf8Text::Utf8Text(std::span<const char> bytes, const std::string& source)
-    : mark_(byteOrderMarkOf(bytes)) {
-    switch (mark_) {
+Utf8Text::Utf8Text(std::span<const char> bytes, const std::string& source) {
+    const ByteOrderMark mark = byteOrderMarkOf(bytes);
+    switch (mark) {
         case ByteOrderMark::None:
             text_ = bytes;
             break;
@@ -117,7 +117,7 @@ Utf8Text::Utf8Text(std::span<const char> bytes, const std::string& source)
             break;
         case ByteOrderMark::Utf16LittleEndian:
         case ByteOrderMark::Utf16BigEndian:
-            converted_ = fromUtf16(bytes, mark_ == ByteOrderMark::Utf16BigEndian, source);
+            converted_ = fromUtf16(bytes, mark == ByteOrderMark::Utf16BigEndian, source);
             text_ = converted_;
             break;
     }

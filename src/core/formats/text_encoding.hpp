@@ -30,10 +30,8 @@ class Utf8Text {
     Utf8Text& operator=(const Utf8Text&) = delete;
 
     [[nodiscard]] std::span<const char> bytes() const { return text_; }
-    [[nodiscard]] ByteOrderMark mark() const { return mark_; }
 
   private:
-    ByteOrderMark mark_;
     std::vector<char> converted_;
     std::span<const char> text_;
 };
