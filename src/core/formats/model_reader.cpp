@@ -144,6 +144,9 @@ ModelReadResult readFormat(std::span<const char> bytes, const std::string& sourc
 std::string whatTheFileHolds(const ModelReadResult& result, std::span<const char> bytes) {
     switch (result.format) {
         case ModelFormat::Ply: {
+            if (!result.plyHeader) {
+                break;
+            }
             std::string elements;
             for (const PlyElement& element : result.plyHeader->elements) {
                 elements += (elements.empty() ? "" : ", ") + std::string("element ") +
