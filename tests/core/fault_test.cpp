@@ -245,7 +245,8 @@ TEST_F(FaultTest, DevZeroIsRefusedOnItsFirstBytes) {
         FAIL() << "read /dev/zero";
     } catch (const LoadError& error) {
         EXPECT_STREQ(error.what(),
-                     "/dev/zero: line 1: not a PLY file: the first line must be 'ply'");
+                     "/dev/zero: line 1: not a PLY file: the first line must be 'ply', not binary "
+                     "data (its first bytes: 00 00 00 00 00 00 00 00)");
     }
 }
 
@@ -347,8 +348,9 @@ TEST_F(FaultTest, EndlessLinesFailAtOnce) {
         static_cast<void>(readPly(feeder.path()));
         FAIL() << "read an endless stream of y";
     } catch (const LoadError& error) {
-        EXPECT_EQ(std::string(error.what()),
-                  feeder.path() + ": line 1: not a PLY file: the first line must be 'ply'");
+        EXPECT_EQ(
+            std::string(error.what()),
+            feeder.path() + ": line 1: not a PLY file: the first line must be 'ply', not 'y'");
     }
 }
 

@@ -48,7 +48,7 @@ std::string floats(std::initializer_list<float> values) {
 TEST(PlyErrors, Header) {
     EXPECT_EQ(errorOf(""), "bad.ply: line 1: not a PLY file: it is empty");
     EXPECT_EQ(errorOf("solid cube\nfacet\n"),
-              "bad.ply: line 1: not a PLY file: the first line must be 'ply'");
+              "bad.ply: line 1: not a PLY file: the first line must be 'ply', not 'solid cube'");
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 0\n"),
               "bad.ply: line 4: the header ends without 'end_header'");
     EXPECT_EQ(errorOf("ply\nformat ascii 2.0\nend_header\n"),
@@ -83,7 +83,8 @@ TEST(PlyErrors, NulBytesAndHugeHeaderLines) {
     EXPECT_EQ(errorOf(std::string("ply\nformat ascii 1.0\ncomment a\0b\nend_header\n", 40)),
               "bad.ply: line 3: NUL byte in the header");
     EXPECT_EQ(errorOf(std::string("ply\0\n", 5)),
-              "bad.ply: line 1: not a PLY file: the first line must be 'ply'");
+              "bad.ply: line 1: not a PLY file: the first line must be 'ply', not binary data "
+              "(its first bytes: 70 6c 79 00 0a)");
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\ncomment " + std::string(10000, 'x') + "\n"),
               "bad.ply: line 3: header line longer than 8192 bytes");
     std::string body = kXyz + "0 0 0\n1 1 1\n3 0 1 0\n";
@@ -233,7 +234,7 @@ TEST(PlyErrors, AByteOrderMarkAndOneNewlineAfterABinaryBodyAreWarnings) {
               "bom.ply: skipped a UTF-8 byte order mark before 'ply' (bytes 0-2)");
     // Only a whole mark: two of its bytes are not one.
     EXPECT_EQ(errorOf("\xEF\xBB" + kXyz),
-              "bad.ply: line 1: not a PLY file: the first line must be 'ply'");
+              "bad.ply: line 1: not a PLY file: the first line must be 'ply', not '\\xef\\xbbply'");
 
     const std::string header = binaryXyz(3, 1);
     std::string binary = header + floats({0, 0, 0, 1, 0, 0, 0, 1, 0}) + "\x03";

@@ -382,7 +382,7 @@ const std::map<std::string, std::vector<std::pair<std::string, std::string>>> kN
      {{"", "the file is empty"},
       {"# nothing yet\ng empty\n", "it has no 'v' line"},
       {std::string("\x00\x05\x16\x07\x00\x02\x00\x00Mac OS X        \x00\x02", 26),
-       "it holds binary data, not OBJ text (its first bytes: 00 05 16 07 00 02 00 00)"}}},
+       "it holds binary data (its first bytes: 00 05 16 07 00 02 00 00), not OBJ text"}}},
     {".stl",
      {{std::string(84, '\0'), "its header announces 0 triangles (bytes 80-83)"},
       {"solid empty\nendsolid empty\n", "it has no facet"}}},

@@ -169,15 +169,7 @@ std::string whatTheFileHolds(const ModelReadResult& result, std::span<const char
     }
     if (holdsControlBytes(bytes.first(std::min<std::size_t>(bytes.size(), 512)))) {
         // A macOS "._name.obj" resource fork, or any binary file given an .obj suffix.
-        std::string hex;
-        constexpr char kDigits[] = "0123456789abcdef";
-        for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 8); ++i) {
-            const auto byte = static_cast<unsigned char>(bytes[i]);
-            hex += (i == 0 ? "" : " ");
-            hex += kDigits[byte >> 4U];
-            hex += kDigits[byte & 0xFU];
-        }
-        return "it holds binary data, not OBJ text (its first bytes: " + hex + ")";
+        return "it holds " + describeBinaryStart(bytes) + ", not OBJ text";
     }
     return "it has no 'v' line";
 }

@@ -106,6 +106,18 @@ bool holdsControlBytes(std::span<const char> bytes) {
     });
 }
 
+std::string describeBinaryStart(std::span<const char> bytes) {
+    constexpr char kDigits[] = "0123456789abcdef";
+    std::string hex;
+    for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 8); ++i) {
+        const auto byte = static_cast<unsigned char>(bytes[i]);
+        hex += (i == 0 ? "" : " ");
+        hex += kDigits[byte >> 4U];
+        hex += kDigits[byte & 0xFU];
+    }
+    return "binary data (its first bytes: " + hex + ")";
+}
+
 Utf8Text::Utf8Text(std::span<const char> bytes, const std::string& source) {
     const ByteOrderMark mark = byteOrderMarkOf(bytes);
     switch (mark) {

@@ -19,6 +19,9 @@ enum class ByteOrderMark { None, Utf8, Utf16LittleEndian, Utf16BigEndian };
 // line ends): binary data.
 [[nodiscard]] bool holdsControlBytes(std::span<const char> bytes);
 
+// "binary data (its first bytes: 00 05 16 07 00 02 00 00)": the first 8 bytes in hex.
+[[nodiscard]] std::string describeBinaryStart(std::span<const char> bytes);
+
 // A text file's bytes as UTF-8 without its byte-order mark, for the text readers, which read
 // ascii keywords and numbers: the bytes after a UTF-8 mark as they are, UTF-16 converted (the
 // line ends stay where they were, so the readers' line numbers are the file's). Throws LoadError

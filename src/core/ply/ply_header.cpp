@@ -1,10 +1,13 @@
 #include "core/ply/ply_header.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <optional>
 #include <utility>
 
+#include "core/formats/text_encoding.hpp"
+#include "core/formats/text_scanner.hpp"
 #include "core/load_error.hpp"
 
 namespace igstudio {
@@ -95,7 +98,7 @@ class HeaderParser {
             const std::vector<std::string_view> words = splitWords(line);
             if (lineNumber_ == 1) {
                 if (words.size() != 1 || words[0] != "ply") {
-                    fail("not a PLY file: the first line must be 'ply'");
+                    fail(notPly());
                 }
                 continue;
             }
@@ -144,6 +147,21 @@ class HeaderParser {
         throw LoadError(source_ + ": line " + std::to_string(lineNumber_) + ": " + what);
     }
 
+    // What the first line holds instead of 'ply' (its start: a binary file has no line end).
+    [[nodiscard]] std::string notPly() const {
+        const std::size_t start = header_.byteOrderMark ? 3 : 0;
+        std::string_view line(bytes_.data() + start,
+                              std::min<std::size_t>(bytes_.size() - start, 64));
+        line = line.substr(0, line.find('\n'));
+        if (line.ends_with('\r')) {
+            line.remove_suffix(1);
+        }
+        return "not a PLY file: the first line must be 'ply', not " +
+               (line.empty()              ? std::string("an empty line")
+                : holdsControlBytes(line) ? describeBinaryStart(bytes_.subspan(start))
+                                          : describeWord(line));
+    }
+
     std::string_view nextLine() {
         ++lineNumber_;
         const std::size_t start = position_;
@@ -154,19 +172,17 @@ class HeaderParser {
         std::size_t end = start;
         while (end < bytes_.size() && bytes_[end] != '\n') {
             if (bytes_[end] == '\0') {
-                fail(lineNumber_ == 1 ? "not a PLY file: the first line must be 'ply'"
-                                      : "NUL byte in the header");
+                fail(lineNumber_ == 1 ? notPly() : "NUL byte in the header");
             }
             if (end - start >= kMaxHeaderLine) {
                 fail(lineNumber_ == 1
-                         ? "not a PLY file: the first line must be 'ply'"
+                         ? notPly()
                          : "header line longer than " + std::to_string(kMaxHeaderLine) + " bytes");
             }
             ++end;
         }
         if (end >= bytes_.size()) {
-            fail(lineNumber_ == 1 ? "not a PLY file: the first line must be 'ply'"
-                                  : "the header ends without 'end_header'");
+            fail(lineNumber_ == 1 ? notPly() : "the header ends without 'end_header'");
         }
         if (end + 1 > kMaxHeaderBytes) {
             fail("header longer than " + std::to_string(kMaxHeaderBytes) + " bytes");
