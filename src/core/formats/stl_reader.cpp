@@ -1,10 +1,12 @@
 #include "core/formats/stl_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string_view>
 
 #include "core/formats/position_welder.hpp"
+#include "core/formats/text_encoding.hpp"
 #include "core/formats/text_scanner.hpp"
 
 namespace igstudio {
@@ -39,6 +41,13 @@ bool startsWithSolid(std::span<const char> bytes) {
     return std::string_view(bytes.data() + i, bytes.size() - i).starts_with("solid");
 }
 
+// Many binary writers start the 80-byte header with "solid" too; one cut short has not the
+// size of a binary STL, but it still holds bytes no text has (the header's NUL padding, the
+// triangle count, the floats), where an ascii one has none.
+bool binaryAfterSolid(std::span<const char> bytes) {
+    return holdsControlBytes(bytes.first(std::min(bytes.size(), kHeaderBytes + kTriangleBytes)));
+}
+
 ModelReadResult readBinary(std::span<const char> bytes, const std::string& source) {
     if (bytes.size() < kHeaderBytes) {
         throw LoadError(source + ": byte " + std::to_string(bytes.size()) +
@@ -49,10 +58,14 @@ ModelReadResult readBinary(std::span<const char> bytes, const std::string& sourc
     if (bytes.size() < expected) {
         const std::uint64_t whole = (bytes.size() - kHeaderBytes) / kTriangleBytes;
         throw LoadError(source + ": byte " + std::to_string(kHeaderBytes + whole * kTriangleBytes) +
-                        ": the file ends inside triangle " + std::to_string(whole) +
-                        " (byte 80 declares " + std::to_string(count) + " triangles, " +
-                        std::to_string(expected) + " bytes; the file has " +
-                        std::to_string(bytes.size()) + ")");
+                        ": a binary STL whose header announces " + std::to_string(count) +
+                        " triangles (84 + 50 x " + std::to_string(count) + " = " +
+                        std::to_string(expected) + " bytes) in a file of " +
+                        std::to_string(bytes.size()) + " bytes: it ends inside triangle " +
+                        std::to_string(whole) +
+                        (startsWithSolid(bytes) ? " (its header begins with 'solid', as an ascii "
+                                                  "STL does)"
+                                                : ""));
     }
     ModelReadResult result;
     result.format = ModelFormat::Stl;
@@ -168,7 +181,7 @@ bool hasBinaryStlSize(std::span<const char> bytes) {
 }
 
 ModelReadResult readStl(std::span<const char> bytes, const std::string& source) {
-    if (startsWithSolid(bytes) && !hasBinaryStlSize(bytes)) {
+    if (startsWithSolid(bytes) && !hasBinaryStlSize(bytes) && !binaryAfterSolid(bytes)) {
         return readAscii(bytes, source);
     }
     return readBinary(bytes, source);
