@@ -88,6 +88,13 @@ std::shared_ptr<const std::vector<glm::vec3>> MeshCache::computedVertexNormals(c
         }));
 }
 
+std::shared_ptr<const std::vector<glm::vec3>> vertexNormalsOf(const Mesh& mesh) {
+    if (mesh.normals.size() == mesh.positions.size() && mesh.hasNormals()) {
+        return {std::shared_ptr<const void>(), &mesh.normals};
+    }
+    return mesh.derived().computedVertexNormals(mesh);
+}
+
 std::vector<StandInLevel> MeshCache::standIns() const {
     const std::lock_guard lock(standInsMutex_);
     return standIns_;

@@ -90,4 +90,8 @@ class MeshCache {
     std::atomic<std::size_t> passes_{0};
 };
 
+// The mesh's vertex normals: its own, or those computed from its faces, once, in its cache. The
+// pointer keeps computed ones alive; a mesh's own live as long as the mesh.
+[[nodiscard]] std::shared_ptr<const std::vector<glm::vec3>> vertexNormalsOf(const Mesh& mesh);
+
 }  // namespace igstudio

@@ -1,5 +1,6 @@
 #include "core/normal_lines.hpp"
 
+#include "core/mesh_cache.hpp"
 #include "core/normals.hpp"
 
 namespace igstudio {
@@ -39,8 +40,8 @@ NormalLines vertexNormalLines(const Mesh& mesh) {
     if (!own && mesh.triangles.empty()) {
         return lines;
     }
-    const std::vector<glm::vec3> computed = own ? std::vector<glm::vec3>{} : vertexNormals(mesh);
-    const std::vector<glm::vec3>& normals = own ? mesh.normals : computed;
+    const std::shared_ptr<const std::vector<glm::vec3>> held = vertexNormalsOf(mesh);
+    const std::vector<glm::vec3>& normals = *held;
     const std::size_t count = (mesh.positions.size() + lines.stride - 1) / lines.stride;
     lines.origins.reserve(count);
     lines.directions.reserve(count);

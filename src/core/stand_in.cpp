@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/mesh_cache.hpp"
 #include "core/normals.hpp"
 
 namespace igstudio {
@@ -134,10 +135,9 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
         return mesh;
     }
     // The full mesh's vertex normals, on the second core while this one simplifies.
-    std::future<std::vector<glm::vec3>> computedNormals;
-    if (!mesh.hasNormals()) {
-        computedNormals = std::async(std::launch::async, [&mesh] { return vertexNormals(mesh); });
-    }
+    std::future<std::shared_ptr<const std::vector<glm::vec3>>> normals =
+        std::async(mesh.hasNormals() ? std::launch::deferred : std::launch::async,
+                   [&mesh] { return vertexNormalsOf(mesh); });
     const std::size_t indexCount = mesh.triangles.size() * 3;
     const std::size_t targetIndices = targetTriangles * 3;
     const float* positions = &mesh.positions[0].x;
@@ -196,7 +196,7 @@ Mesh buildStandIn(const Mesh& mesh, std::size_t targetTriangles) {
 
     Mesh standIn;
     standIn.positions = picked(mesh.positions, used);
-    standIn.normals = picked(mesh.hasNormals() ? mesh.normals : computedNormals.get(), used);
+    standIn.normals = picked(*normals.get(), used);
     standIn.colors = picked(mesh.colors, used);
     standIn.texcoords = picked(mesh.texcoords, used);
     standIn.triangles.reserve(simplified.size() / 3);

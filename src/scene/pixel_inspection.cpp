@@ -100,10 +100,9 @@ Corners cornersOf(const Frame& frame, const DrawItem& item, std::size_t t, bool 
                   bool textured) {
     const Mesh& mesh = *item.mesh;
     const glm::mat3 normalMatrix = glm::mat3(glm::transpose(glm::inverse(item.model)));
-    // The renderer uploads computed normals for a mesh without them (gpu_mesh.cpp).
-    const std::vector<glm::vec3> computed =
-        mesh.hasNormals() ? std::vector<glm::vec3>() : vertexNormals(mesh);
-    const std::vector<glm::vec3>& normals = mesh.hasNormals() ? mesh.normals : computed;
+    // The normals the renderer uploads (gpu_mesh.cpp), from the mesh's cache.
+    const std::shared_ptr<const std::vector<glm::vec3>> held = vertexNormalsOf(mesh);
+    const std::vector<glm::vec3>& normals = *held;
     // Kd: the vertex colours, else white where a texture modulates, else the item's.
     const glm::vec3 itemDiffuse = textured              ? glm::vec3(1.0F)
                                   : item.litInOwnColour ? item.colour

@@ -10,10 +10,13 @@ function(igstudio_gui_test name)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW})
   # The same window through OpenGL ES 3.0 (window_test_main.hpp): compared with the same
-  # headless frames, picks and states as through OpenGL 3.3 core.
-  add_test(NAME ${name}_gles COMMAND ${name})
-  set_tests_properties(${name}_gles PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW}
-                       ENVIRONMENT "IGSTUDIO_TEST_GL_API=es")
+  # headless frames, picks and states as through OpenGL 3.3 core. In the Release tree only,
+  # as the render tests' ES runs.
+  if(NOT IGSTUDIO_SANITIZE)
+    add_test(NAME ${name}_gles COMMAND ${name})
+    set_tests_properties(${name}_gles PROPERTIES TIMEOUT 300 COST ${IGSTUDIO_TEST_COST_WINDOW}
+                         ENVIRONMENT "IGSTUDIO_TEST_GL_API=es")
+  endif()
 endfunction()
 
 # window_features_test.cpp, mouse_camera_test.cpp, lighting_window_test.cpp,
@@ -38,7 +41,10 @@ igstudio_gui_test(lighting_window_tests lighting_window_test.cpp)
 igstudio_gui_test(user_shader_window_tests user_shader_window_test.cpp)
 # Survival and the monkey test; slow under the sanitizers.
 igstudio_gui_test(viewer_robustness_tests viewer_robustness_test.cpp)
-set_tests_properties(viewer_robustness_tests viewer_robustness_tests_gles PROPERTIES TIMEOUT 900)
+set_tests_properties(viewer_robustness_tests PROPERTIES TIMEOUT 900)
+if(NOT IGSTUDIO_SANITIZE)
+  set_tests_properties(viewer_robustness_tests_gles PROPERTIES TIMEOUT 900)
+endif()
 # Faults: corrupt settings (under a private XDG_CONFIG_HOME), a lost last model, full and
 # read-only folders.
 igstudio_gui_test(fault_window_tests fault_window_test.cpp)

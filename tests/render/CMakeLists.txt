@@ -9,11 +9,14 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES COST ${IGSTUDIO_TEST_COST_RENDER})
 # Every render test again through an OpenGL ES 3.0 context, its shaders built as #version 300 es
 # (render_fixture.hpp): a use of what ES 3.0 lacks fails there. ContextsAgree draws in both
-# contexts itself.
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 TEST_SUFFIX _gles
-                     TEST_FILTER "-ContextsAgree.*"
-                     PROPERTIES COST ${IGSTUDIO_TEST_COST_RENDER}
-                                ENVIRONMENT IGSTUDIO_TEST_GL_API=es)
+# contexts itself, in the sanitizer tree too; the ES runs are the Release tree's (the same code
+# but for the shaders' first lines, which the sanitizers do not see).
+if(NOT IGSTUDIO_SANITIZE)
+  gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 TEST_SUFFIX _gles
+                       TEST_FILTER "-ContextsAgree.*"
+                       PROPERTIES COST ${IGSTUDIO_TEST_COST_RENDER}
+                                  ENVIRONMENT IGSTUDIO_TEST_GL_API=es)
+endif()
 
 # The command line's pick lines (CLI.md), from the built program itself.
 add_test(NAME cli_render_pick_cube
