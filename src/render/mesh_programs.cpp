@@ -34,14 +34,29 @@ std::vector<std::string_view> definesOf(FillStyle style) {
     return {"SOLID"};
 }
 
-// The program's index in MeshPrograms' arrays: the styles, then the two front-only Gouraud ones.
+// The styles lit front side only where back faces are culled, and their programs' indices.
+struct FrontOnly {
+    FillStyle style;
+    std::size_t index;
+};
+constexpr FrontOnly kFrontOnly[] = {
+    {FillStyle::GouraudLit, MeshPrograms::kStyleCount},
+    {FillStyle::TextureGouraudLit, MeshPrograms::kStyleCount + 1},
+    {FillStyle::FlatLit, MeshPrograms::kStyleCount + 2},
+    {FillStyle::TextureFlatLit, MeshPrograms::kStyleCount + 3},
+};
+// The Gouraud ones are built with the others; the flat ones when first asked for.
+constexpr std::size_t kEagerPrograms = MeshPrograms::kStyleCount + 2;
+
+// The program's index in MeshPrograms' arrays: the styles, then the front-only ones.
 std::size_t programIndex(FillStyle style, bool hasTexcoords, bool backFacesCulled) {
     const FillStyle drawn = drawnStyle(style, hasTexcoords);
-    if (backFacesCulled && drawn == FillStyle::GouraudLit) {
-        return MeshPrograms::kStyleCount;
-    }
-    if (backFacesCulled && drawn == FillStyle::TextureGouraudLit) {
-        return MeshPrograms::kStyleCount + 1;
+    if (backFacesCulled) {
+        for (const FrontOnly& frontOnly : kFrontOnly) {
+            if (frontOnly.style == drawn) {
+                return frontOnly.index;
+            }
+        }
     }
     return static_cast<std::size_t>(drawn);
 }
@@ -51,8 +66,7 @@ std::unique_ptr<ShaderProgram> buildProgram(std::size_t index, bool edges) {
     if (index < MeshPrograms::kStyleCount) {
         defines = definesOf(static_cast<FillStyle>(index));
     } else {
-        defines = definesOf(index == MeshPrograms::kStyleCount ? FillStyle::GouraudLit
-                                                               : FillStyle::TextureGouraudLit);
+        defines = definesOf(kFrontOnly[index - MeshPrograms::kStyleCount].style);
         defines.emplace_back("FRONT_ONLY");
     }
     if (edges) {
@@ -65,13 +79,17 @@ std::unique_ptr<ShaderProgram> buildProgram(std::size_t index, bool edges) {
 }  // namespace
 
 MeshPrograms::MeshPrograms() {
-    for (std::size_t index = 0; index < kProgramCount; ++index) {
+    for (std::size_t index = 0; index < kEagerPrograms; ++index) {
         programs_[index] = buildProgram(index, false);
     }
 }
 
 ShaderProgram& MeshPrograms::forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled) {
-    return *programs_[programIndex(style, hasTexcoords, backFacesCulled)];
+    const std::size_t index = programIndex(style, hasTexcoords, backFacesCulled);
+    if (!programs_[index]) {
+        programs_[index] = buildProgram(index, false);
+    }
+    return *programs_[index];
 }
 
 ShaderProgram* MeshPrograms::withEdges(FillStyle style, bool hasTexcoords, bool backFacesCulled) {

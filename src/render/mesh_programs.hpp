@@ -23,8 +23,9 @@ class MeshPrograms {
 
     // The program that fills a mesh in `style`. Without texture coordinates a textured style is
     // drawn as its untextured lighting: the unlit texture as Gouraud. `backFacesCulled`: the
-    // Gouraud programs then light the front side only (FRONT_ONLY), since no back face is drawn;
-    // lighting both sides made a culled 1M-triangle Gouraud frame about 1.2x as long.
+    // Gouraud and flat programs then light the front side only (FRONT_ONLY), since no back face
+    // is drawn; lighting both sides made a culled 1M-triangle Gouraud frame about 1.2x as long.
+    // The flat ones are built the first time they are asked for (few sessions show F3 or F6).
     ShaderProgram& forStyle(FillStyle style, bool hasTexcoords, bool backFacesCulled = false);
     // The same program drawing the mesh's edges too (the lines layer over the fill, see
     // mesh.frag); null where it could not be built (the lines are then drawn on their own).
@@ -34,8 +35,8 @@ class MeshPrograms {
     static constexpr std::size_t kStyleCount = static_cast<std::size_t>(FillStyle::PhongLit) + 1;
 
   private:
-    // The styles, then GouraudLit and TextureGouraudLit with FRONT_ONLY.
-    static constexpr std::size_t kProgramCount = kStyleCount + 2;
+    // The styles, then GouraudLit, TextureGouraudLit, FlatLit and TextureFlatLit with FRONT_ONLY.
+    static constexpr std::size_t kProgramCount = kStyleCount + 4;
     std::array<std::unique_ptr<ShaderProgram>, kProgramCount> programs_;
     std::array<std::unique_ptr<ShaderProgram>, kProgramCount> edgePrograms_;
     std::array<bool, kProgramCount> edgeProgramFailed_{};

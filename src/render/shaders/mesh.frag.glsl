@@ -11,7 +11,9 @@ flat in vec3 vChessColour;
 #endif
 #ifdef FLAT_LIT
 flat in vec3 vFlatFront;
+#ifndef FRONT_ONLY
 flat in vec3 vFlatBack;
+#endif
 #endif
 #ifdef GOURAUD_LIT
 in vec3 vGouraudFront;
@@ -53,7 +55,11 @@ vec3 styleColour() {
 #elif defined(CHESS)
     return vChessColour;
 #elif defined(FLAT_LIT)
+#ifdef FRONT_ONLY
+    return vFlatFront;
+#else
     return gl_FrontFacing ? vFlatFront : vFlatBack;
+#endif
 #elif defined(GOURAUD_LIT)
 #ifdef FRONT_ONLY
     return vGouraudFront;

@@ -35,9 +35,12 @@ flat out vec3 vChessColour;
 #endif
 #ifdef FLAT_LIT
 // Flat shading lights each triangle once, at its last vertex with its face normal, for both
-// sides; the fragment takes the side it sees.
+// sides (FRONT_ONLY: the front, where back faces are culled); the fragment takes the side it
+// sees.
 flat out vec3 vFlatFront;
+#ifndef FRONT_ONLY
 flat out vec3 vFlatBack;
+#endif
 #endif
 #ifdef EDGES
 // The triangle's corners in homogeneous window coordinates (see windowCorner).
@@ -86,7 +89,9 @@ void main() {
     vec3 faceNormal = uNormalMatrix * aFaceNormal;
     vec3 flatDiffuse = vertexDiffuse(uUseVertexColour, aColour.rgb);
     vFlatFront = shade(world.xyz, faceNormal, flatDiffuse);
+#ifndef FRONT_ONLY
     vFlatBack = shade(world.xyz, -faceNormal, flatDiffuse);
+#endif
 #endif
 #ifdef EDGES
     vCornerA = windowCorner(aCornerA);
