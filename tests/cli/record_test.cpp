@@ -14,6 +14,7 @@
 
 #include "../common/differing_pixels.hpp"
 #include "cli_fixture.hpp"
+#include "core/formats/output_formats.hpp"
 
 namespace igstudio::cli {
 namespace {
@@ -68,11 +69,48 @@ VideoFacts probe(const std::string& file) {
     return facts;
 }
 
+// The container's length of a video, in seconds, as ffprobe reads it.
+double probedSeconds(const std::string& file) {
+    const std::string text = commandOutput(
+        "ffprobe -v error -show_entries format=duration -of default=noprint_wrappers=1:nokey=1 '" +
+        file + "'");
+    return text.empty() ? -1.0 : std::stod(text);
+}
+
+struct GifFacts {
+    int frames = 0;
+    int milliseconds = 0;  // the delays added up
+    int shortest = 1000;   // the shortest delay
+};
+
+GifFacts readGif(const std::string& file) {
+    QImageReader reader(QString::fromStdString(file));
+    GifFacts facts;
+    while (reader.canRead() && facts.frames < 1000) {
+        if (reader.read().isNull()) {
+            break;
+        }
+        ++facts.frames;
+        facts.milliseconds += reader.nextImageDelay();
+        facts.shortest = std::min(facts.shortest, reader.nextImageDelay());
+    }
+    return facts;
+}
+
 // Frame `index` of a video, decoded to a PNG.
 QImage videoFrame(const std::string& video, int index, const std::string& png) {
     commandOutput("ffmpeg -v error -y -i '" + video + "' -vf 'select=eq(n\\," +
                   std::to_string(index) + ")' -frames:v 1 '" + png + "'");
     return QImage(QString::fromStdString(png));
+}
+
+// Frame `index` of a PNG sequence named by a %04d pattern.
+std::string sequenceName(const std::string& pattern, int index) {
+    char number[16];
+    std::snprintf(number, sizeof(number), "%04d", index);
+    std::string name = pattern;
+    name.replace(name.find("%04d"), 4, number);
+    return name;
 }
 
 class Record : public CliTest {
@@ -175,6 +213,81 @@ TEST_F(Record, GifsLastTheirSecondsAtEveryFrameRate) {
         EXPECT_EQ(frames, std::min(fps, 50));
         EXPECT_EQ(total, 1000);
         EXPECT_GE(shortest, 20);
+    }
+}
+
+// round(S x F) frames, at least one, lasting S: every format record writes (the output
+// table's), over a grid of rates and lengths whose products fall below, on and above halves.
+TEST_F(Record, EveryFormatHasRoundedFramesAndLastsItsSeconds) {
+    struct Grid {
+        double fps;
+        double seconds;
+        int frames;  // round(S x F), at least 1, worked out by hand
+    };
+    const std::vector<Grid> grid = {{0.5, 0.5, 1}, {0.5, 1, 1},   {0.5, 2.3, 1}, {2.5, 0.5, 1},
+                                    {2.5, 1, 3},   {2.5, 2.3, 6}, {3, 0.5, 2},   {3, 1, 3},
+                                    {3, 2.3, 7},   {25, 0.5, 13}, {25, 1, 25},   {25, 2.3, 58},
+                                    {60, 0.5, 30}, {60, 1, 60},   {60, 2.3, 138}};
+    int formats = 0;
+    for (const OutputFormat& format : kOutputFormats) {
+        if (format.command != OutputCommand::Record) {
+            continue;
+        }
+        ++formats;
+        for (const Grid& g : grid) {
+            std::ostringstream name;
+            name << "clip-" << g.fps << "-" << g.seconds;
+            const bool sequence = format.writer == OutputWriter::PngSequence;
+            const std::string out =
+                path(name.str() + (sequence ? "-%04d" : "") + std::string(format.suffix));
+            SCOPED_TRACE(out);
+            std::ostringstream fps;
+            std::ostringstream seconds;
+            fps << g.fps;
+            seconds << g.seconds;
+            const ProcessResult run = igstudio({"record", "--size", "32x24", "--fps", fps.str(),
+                                                "--seconds", seconds.str(), "-o", out});
+            ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+            switch (format.writer) {
+                case OutputWriter::Mp4:
+                case OutputWriter::Webm:
+                    EXPECT_EQ(probe(out).frames, g.frames);
+                    EXPECT_NEAR(probedSeconds(out), g.seconds, 0.0015);  // WebM holds ms
+                    break;
+                case OutputWriter::Gif: {
+                    // Above 50 a second a GIF plays at 50: one frame each 20 ms step.
+                    const GifFacts gif = readGif(out);
+                    EXPECT_EQ(gif.frames, g.fps > 50 ? std::lround(g.seconds * 50) : g.frames);
+                    EXPECT_EQ(gif.milliseconds, std::lround(g.seconds * 100) * 10);
+                    EXPECT_GE(gif.shortest, 20);
+                    break;
+                }
+                case OutputWriter::PngSequence:
+                    // A sequence has no delays: its frames are frame k at k / F.
+                    EXPECT_TRUE(std::filesystem::exists(sequenceName(out, g.frames - 1)));
+                    EXPECT_FALSE(std::filesystem::exists(sequenceName(out, g.frames)));
+                    break;
+                default:
+                    ADD_FAILURE() << "record writes a format this test does not know";
+            }
+        }
+    }
+    EXPECT_EQ(formats, 4);
+}
+
+// A GIF's last frame that would be left under 20 ms (50 a second over 0.51 s: 26 frames, the
+// last 10 ms) is left out, the one before lasting its time: 25 frames of 20 ms, the last 30.
+TEST_F(Record, AGifLeavesOutALastFramePlayersWouldHoldTooLong) {
+    for (const char* fps : {"50", "100"}) {
+        SCOPED_TRACE(fps);
+        const std::string out = path("short-last.gif");
+        const ProcessResult run =
+            igstudio({"record", "--size", "32x24", "--fps", fps, "--seconds", "0.51", "-o", out});
+        ASSERT_TRUE(run.exited && run.exitCode == 0) << run.err;
+        const GifFacts gif = readGif(out);
+        EXPECT_EQ(gif.frames, 25);
+        EXPECT_EQ(gif.milliseconds, 510);
+        EXPECT_EQ(gif.shortest, 20);
     }
 }
 

@@ -25,9 +25,11 @@ constexpr const char* kRecordUsage =
     "a frame, into OUT.mp4 (H.264), OUT.webm (VP9), OUT.gif (looping) or a PNG sequence\n"
     "(OUT holds %d or %0Nd, e.g. frames-%04d.png; frame 0 is the state itself). Videos are\n"
     "encoded by the ffmpeg program. An MP4 of an odd width or height gets one more column or\n"
-    "row repeating the last (H.264 needs even sides): --size 321x241 gives 322x242. A GIF\n"
-    "plays at most 50 frames a second (its delays are hundredths, and players show 10 ms as\n"
-    "100 ms): above that it is written at 50, lasting --seconds all the same.\n"
+    "row repeating the last (H.264 needs even sides): --size 321x241 gives 322x242.\n"
+    "The recording has round(S x F) frames (at least 1) and lasts S seconds: a GIF's last\n"
+    "delay is cut or stretched to fit (to the hundredth), a video plays at frames / S a\n"
+    "second. A GIF plays at most 50 frames a second (its delays are hundredths, and players\n"
+    "show 10 ms as 100 ms): above that it is written at 50, lasting S all the same.\n"
     "  --seconds S         length (default 4)\n"
     "  --fps F             frames a second (default 25)\n"
     "  --turntable         the camera turns 360 degrees about the up axis over the recording\n";
@@ -114,7 +116,7 @@ int runRecordCommand(const std::vector<std::string>& args) {
         return *done;
     }
     const std::optional<VideoFormat> format = videoFormatOf(*options.output);
-    const double frameCount = std::round(record.seconds * record.fps);
+    const double frameCount = std::round(record.seconds * record.fps);  // checked before an int
     std::string usageError;
     if (!format) {
         usageError =
@@ -134,8 +136,9 @@ int runRecordCommand(const std::vector<std::string>& args) {
     const int status = exitStatusOf([&] {
         HeadlessView view(options);
         Viewer& viewer = view.viewer();
-        const int frames = std::max(1, static_cast<int>(frameCount));
-        VideoEncoder encoder(*options.output, options.width, options.height, record.fps, frames);
+        const ClipLength length = clipLengthOf(record.seconds, record.fps);
+        const int frames = length.frames;
+        VideoEncoder encoder(*options.output, options.width, options.height, record.fps, length);
         const Progress progress(frames);
         const double firstYaw = viewer.camera().yaw();
         for (int k = 0; k < frames; ++k) {

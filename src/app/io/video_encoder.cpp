@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -87,22 +89,28 @@ int anonymousLogFile() {
     return fd;
 }
 
-// GIF delays are whole hundredths of a second, and browsers play a 10 ms delay as 100 ms:
-// faster recordings are written at 50 frames a second, 20 ms each.
-constexpr double kFastestGifRate = 50.0;
-
-// The delay after the last of `frames` GIF frames at `fps`, in hundredths: ffmpeg rounds the
-// time of every other frame to the nearest hundredth, and this makes the total the same
-// rounding of frames / fps (ffmpeg's own, the last frame's duration rounded, was 10 ms off).
-int finalGifDelay(int frames, double fps) {
-    if (fps > kFastestGifRate) {
-        return static_cast<int>(100.0 / kFastestGifRate);
-    }
-    const auto at = [fps](int frame) { return std::lround(frame * 100.0 / fps); };
-    return static_cast<int>(std::max(1L, at(frames) - at(frames - 1)));
+// `value` in the fewest digits that read back as it (2.3, not 2.299999).
+std::string shortestText(double value) {
+    std::array<char, 32> text{};
+    const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+    return std::string(text.data(), result.ptr);
 }
 
-std::vector<std::string> encoderArguments(VideoFormat format, double fps, int frames) {
+// The rate ffmpeg is told the frames come at, a number or a ratio it reads.
+std::string inputRate(VideoFormat format, double fps, const std::optional<ClipLength>& length,
+                      const GifTiming& gif) {
+    if (format == VideoFormat::Gif) {
+        return shortestText(gif.rate());
+    }
+    if (length) {
+        // MP4 and WebM hold one rate for the whole video: frames / seconds ends it at its
+        // seconds, where frames at `fps` would end up to half a frame off.
+        return std::to_string(length->frames) + "/" + shortestText(length->seconds);
+    }
+    return shortestText(fps);
+}
+
+std::vector<std::string> encoderArguments(VideoFormat format, const GifTiming& gif) {
     switch (format) {
         case VideoFormat::Mp4:
             // yuv420p plays everywhere; its sides are even (addFrame pads odd ones).
@@ -112,24 +120,16 @@ std::vector<std::string> encoderArguments(VideoFormat format, double fps, int fr
             return {"-c:v",      "libvpx-vp9", "-b:v",      "0",   "-crf",    "32",
                     "-deadline", "good",       "-cpu-used", "4",   "-row-mt", "1",
                     "-pix_fmt",  "yuv420p",    "-f",        "webm"};
-        case VideoFormat::Gif: {
+        case VideoFormat::Gif:
             // One palette made from the whole clip, then used for every frame; loops forever.
-            const std::string resample =
-                fps > kFastestGifRate
-                    ? "fps=" + std::to_string(static_cast<int>(kFastestGifRate)) + ","
-                    : std::string();
-            const std::string graph =
-                "[0:v]" + resample +
-                "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse";
             return {"-filter_complex",
-                    graph,
+                    "[0:v]split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse",
                     "-loop",
                     "0",
                     "-final_delay",
-                    std::to_string(finalGifDelay(frames, fps)),
+                    std::to_string(gif.finalDelay()),
                     "-f",
                     "gif"};
-        }
         case VideoFormat::PngSequence:
             break;
     }
@@ -183,8 +183,13 @@ std::string sequenceFrameName(const std::string& pattern, int index) {
 }
 
 VideoEncoder::VideoEncoder(std::string output, int width, int height, double fps,
-                           std::optional<int> frames)
-    : output_(std::move(output)), width_(width), height_(height), fps_(fps), expected_(frames) {
+                           std::optional<ClipLength> length)
+    : output_(std::move(output)),
+      width_(width),
+      height_(height),
+      fps_(fps),
+      length_(length),
+      gif_(fps, length) {
     const std::optional<VideoFormat> format = videoFormatOf(output_);
     if (!format) {
         throw WriteError(output_ +
@@ -214,13 +219,15 @@ void VideoEncoder::startFfmpeg() {
     }
     const std::string size = std::to_string(evenSide(format_, width_)) + "x" +
                              std::to_string(evenSide(format_, height_));
-    std::ostringstream rate;
-    rate << fps_;
-    std::vector<std::string> words = {"ffmpeg",     "-nostdin", "-hide_banner", "-loglevel",
-                                      "error",      "-y",       "-f",           "rawvideo",
-                                      "-pix_fmt",   "rgba",     "-s",           size,
-                                      "-framerate", rate.str(), "-i",           "-"};
-    for (std::string& word : encoderArguments(format_, fps_, expected_.value_or(1))) {
+    std::vector<std::string> words = {"ffmpeg",       "-nostdin",
+                                      "-hide_banner", "-loglevel",
+                                      "error",        "-y",
+                                      "-f",           "rawvideo",
+                                      "-pix_fmt",     "rgba",
+                                      "-s",           size,
+                                      "-framerate",   inputRate(format_, fps_, length_, gif_),
+                                      "-i",           "-"};
+    for (std::string& word : encoderArguments(format_, gif_)) {
         words.push_back(std::move(word));
     }
     words.push_back(file_->writablePath().string());
@@ -252,6 +259,20 @@ void VideoEncoder::addFrame(const RgbaImage& frame) {
         ++frames_;
         return;
     }
+    if (format_ == VideoFormat::Gif) {
+        // A GIF shows each recorded frame as many times as GifTiming says: once, or not at
+        // all when it is faster than a GIF plays.
+        while (gif_.hasFrame(gifFramesSent_) && gif_.recordedFrameOf(gifFramesSent_) == frames_) {
+            send(frame);
+            ++gifFramesSent_;
+        }
+    } else {
+        send(frame);
+    }
+    ++frames_;
+}
+
+void VideoEncoder::send(const RgbaImage& frame) {
     const RgbaImage& sent = padded(frame);
     if (!ffmpeg_->write(sent.pixels.data(), sent.pixels.size())) {
         const std::string reason = std::strerror(errno);
@@ -259,7 +280,6 @@ void VideoEncoder::addFrame(const RgbaImage& frame) {
         throw WriteError(output_ + ": cannot write: ffmpeg stopped at frame " +
                          std::to_string(frames_) + " (" + reason + "): " + lastLine(log_));
     }
-    ++frames_;
 }
 
 const RgbaImage& VideoEncoder::padded(const RgbaImage& frame) {

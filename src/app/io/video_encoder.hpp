@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/io/child_process.hpp"
+#include "app/io/clip_length.hpp"
 #include "core/atomic_file.hpp"
 #include "render/image.hpp"
 
@@ -28,13 +29,12 @@ enum class VideoFormat { Mp4, Webm, Gif, PngSequence };
 // abandoned recording leaves existing files as they were and nothing else. Errors throw
 // WriteError naming the output and the reason.
 // An MP4 of an odd width or height gets one more column or row repeating the last (H.264 in
-// yuv420p has even sides). A GIF over 50 frames a second is written at 50 (its delays are
-// hundredths, and players show 10 ms as 100 ms); `frames`, the count to come when known,
-// makes a GIF's length the nearest hundredth to frames / fps.
+// yuv420p has even sides). `length`, when the recording's is known, makes every format last
+// its seconds (see ClipLength and GifTiming); without it frames come at `fps` until finish().
 class VideoEncoder {
   public:
     VideoEncoder(std::string output, int width, int height, double fps,
-                 std::optional<int> frames = std::nullopt);
+                 std::optional<ClipLength> length = std::nullopt);
     ~VideoEncoder();  // without finish(): stops ffmpeg and removes the unfinished files
     VideoEncoder(const VideoEncoder&) = delete;
     VideoEncoder& operator=(const VideoEncoder&) = delete;
@@ -48,6 +48,8 @@ class VideoEncoder {
 
   private:
     void startFfmpeg();
+    // `frame` to ffmpeg, padded to the sides the format needs.
+    void send(const RgbaImage& frame);
     // `frame`, or a copy with the sides the format needs.
     const RgbaImage& padded(const RgbaImage& frame);
 
@@ -56,7 +58,9 @@ class VideoEncoder {
     int width_;
     int height_;
     double fps_;
-    std::optional<int> expected_;
+    std::optional<ClipLength> length_;
+    GifTiming gif_;
+    int gifFramesSent_ = 0;
     RgbaImage padded_;
     int frames_ = 0;
     std::unique_ptr<AtomicFileWriter> file_;  // the video; ffmpeg writes into it
