@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <streambuf>
 #include <string>
 #include <utility>
@@ -72,6 +73,11 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::
             fail(errno);
         }
         return;
+    }
+    if (std::filesystem::is_directory(status)) {
+        // No file can be renamed over it: say so before anything is written, so that files
+        // written together (writeFilesAtomically) fail before the first replaces its target.
+        fail(EISDIR);
     }
     if (std::filesystem::is_symlink(std::filesystem::symlink_status(target_, ignored))) {
         // Replace the file the link points to, not the link.
@@ -166,14 +172,24 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view byt
 
 void writeFileAtomically(const std::filesystem::path& file,
                          const std::function<void(std::ostream&)>& write) {
-    AtomicFileWriter writer(file);
-    WriterBuffer buffer(writer);
-    std::ostream out(&buffer);
-    // The writer's WriteError leaves the stream with badbit set, and is rethrown from there.
-    out.exceptions(std::ios::badbit);
-    write(out);
-    buffer.flushBlock();
-    writer.commit();
+    writeFilesAtomically({{file, write}});
+}
+
+void writeFilesAtomically(const std::vector<AtomicFileContents>& files) {
+    std::vector<std::unique_ptr<AtomicFileWriter>> writers;
+    for (const AtomicFileContents& contents : files) {
+        writers.push_back(std::make_unique<AtomicFileWriter>(contents.file));
+        WriterBuffer buffer(*writers.back());
+        std::ostream out(&buffer);
+        // The writer's WriteError leaves the stream with badbit set, and is rethrown from there.
+        out.exceptions(std::ios::badbit);
+        contents.write(out);
+        buffer.flushBlock();
+        writers.back()->complete();
+    }
+    for (const auto& writer : writers) {
+        writer->commit();
+    }
 }
 
 }  // namespace igstudio

@@ -5,6 +5,7 @@
 #include <functional>
 #include <ostream>
 #include <string_view>
+#include <vector>
 
 namespace igstudio {
 
@@ -56,5 +57,16 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view byt
 // of `write`; nothing replaces `file` unless `write` returns.
 void writeFileAtomically(const std::filesystem::path& file,
                          const std::function<void(std::ostream&)>& write);
+
+// A file and what to write in it, for writeFilesAtomically.
+struct AtomicFileContents {
+    std::filesystem::path file;
+    std::function<void(std::ostream&)> write;
+};
+
+// Files that belong together (an OBJ, its .mtl and its image): every one is written and
+// synced before the first replaces its target, in the order given, so a failed write (a full
+// disk, a size limit, an unwritable folder) leaves every target as it was.
+void writeFilesAtomically(const std::vector<AtomicFileContents>& files);
 
 }  // namespace igstudio

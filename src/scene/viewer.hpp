@@ -68,6 +68,8 @@ class Viewer {
     void useOpenedModelLook(bool hasTexture);
     // Whether the current object is a model opened from a file, in its own look.
     [[nodiscard]] bool showsOpenedModel() const;
+    // Whether the current object is object 6, the loaded model (in any look).
+    [[nodiscard]] bool showsLoadedModel() const;
 
     // Objects 3, 4 and 5 (cone, cylinder, sphere) with `sides` wedges, the sphere with half as
     // many rings: they are solids of revolution like a revolved profile, so --sides applies.
@@ -187,7 +189,6 @@ class Viewer {
     [[nodiscard]] const ShownObject& selected() const;
     [[nodiscard]] ShownArray shown() const;
     [[nodiscard]] Showing showing() const;
-    [[nodiscard]] bool showsLoadedModel() const;
     // The meshes of `frameItems` that want a stand-in, each once, with its size.
     [[nodiscard]] static std::vector<StandIns::Wanted> wantedStandIns(
         const std::vector<DrawItem>& frameItems);

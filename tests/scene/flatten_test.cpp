@@ -63,5 +63,26 @@ TEST(Flatten, TheCraneFlattensToEveryPartsTriangles) {
     EXPECT_EQ(describeInvalidMesh(flat), "");
 }
 
+// What export writes keeps what the view shows: a part coloured by design is its colour at
+// every vertex, and a part without normals gets the mean ones lighting computes.
+TEST(Flatten, APartColouredByDesignKeepsItsColourAndGetsTheNormalsLightingUses) {
+    DrawItem plain;
+    plain.mesh = std::make_shared<const Mesh>(makeCube());
+    DrawItem painted = plain;
+    painted.colour = glm::vec3(0.9F, 0.5F, 0.1F);
+    painted.litInOwnColour = true;
+    const Mesh flat = flattenItems({plain, painted});
+    ASSERT_EQ(flat.colors.size(), 16U);
+    EXPECT_EQ(flat.colors[0], glm::vec4(plain.colour, 1.0F));
+    EXPECT_EQ(flat.colors[8], glm::vec4(0.9F, 0.5F, 0.1F, 1.0F));
+    const std::vector<glm::vec3> mean = vertexNormals(makeCube());
+    ASSERT_EQ(flat.normals.size(), 16U);
+    for (std::size_t i = 0; i < 16; ++i) {
+        EXPECT_LT(glm::length(flat.normals[i] - mean[i % 8]), 1e-6F) << i;
+    }
+    // Without a part coloured by design, no colours: the style's colour is not the model's.
+    EXPECT_TRUE(flattenItems({plain}).colors.empty());
+}
+
 }  // namespace
 }  // namespace igstudio

@@ -8,6 +8,7 @@
 #include "app/commands/export_formats.hpp"
 #include "app/commands/state_options.hpp"
 #include "app/commands/usage_error.hpp"
+#include "app/io/exported_images.hpp"
 #include "core/formats/mesh_writers.hpp"
 #include "core/ply/ply_writer.hpp"
 #include "render/framebuffer.hpp"
@@ -24,7 +25,10 @@ constexpr const char* kExportUsage =
     "usage: igstudio export [STATE] -o OUT.ply|OUT.obj|OUT.stl [--ascii]\n"
     "Writes the current object's mesh (world space, turned by --up as shown; the hierarchical\n"
     "model flattened) in the format the suffix names: PLY (binary little endian unless\n"
-    "--ascii), OBJ, or binary STL.\n";
+    "--ascii), OBJ, or binary STL, with what the format holds of what is shown: vertex\n"
+    "normals and colours (PLY, OBJ), texture coordinates (PLY, OBJ) and, for an OBJ, its\n"
+    ".mtl and texture image beside it (OUT.mtl, OUT-texture.png); STL holds the triangles\n"
+    "and their normals.\n";
 
 // Picks need the GPU: an off-screen context is made only when the events contain one.
 class LazyPicker {
@@ -72,19 +76,28 @@ int runExportCommand(const std::vector<std::string>& args) {
     }
     return exitStatusOf([&] {
         Viewer viewer;
-        static_cast<void>(applyStateOptions(viewer, options));
+        const ModelTextures textures = applyStateOptions(viewer, options);
         LazyPicker picker(options);
         replayEvents(
             viewer, options.events,
             [&picker](const Frame& frame, int x, int y) { return picker(frame, x, y); }, std::cout);
-        const Mesh mesh = flattenItems(viewer.currentObjectItems());
+        Mesh mesh = flattenItems(viewer.currentObjectItems());
+        if (options.textureFile) {
+            mesh.materialRanges.clear();  // --texture is the image of every triangle
+        }
         if (!mesh.lines.empty() && exportSuffixOf(*options.output) != std::string(".obj")) {
             std::cerr << "igstudio: warning: " << *options.output << ": the model's "
                       << mesh.lines.size()
                       << " line segments are not written (of the formats igstudio writes, only "
                          ".obj holds lines)\n";
         }
-        writeMeshFile(mesh, *options.output, options.ascii);
+        const std::vector<ModelTexture> noTextures;
+        const std::vector<ExportedImage> images =
+            exportSuffixOf(*options.output) == std::string(".obj")
+                ? imagesToExport(mesh, options.textureFile,
+                                 viewer.showsLoadedModel() ? textures.textures : noTextures)
+                : std::vector<ExportedImage>();
+        writeMeshFile(mesh, *options.output, options.ascii, images);
         return 0;
     });
 }

@@ -5,7 +5,7 @@ add_library(igstudio_app_model_loading STATIC model_loading.cpp)
 target_link_libraries(igstudio_app_model_loading PUBLIC igstudio_core)
 
 if(NOT IGSTUDIO_CORE_ONLY)
-  add_library(igstudio_app_io STATIC child_process.cpp clip_length.cpp file_watch.cpp image_io.cpp model_texture_upload.cpp
+  add_library(igstudio_app_io STATIC child_process.cpp clip_length.cpp exported_images.cpp file_watch.cpp image_io.cpp model_texture_upload.cpp
                                      shader_files.cpp
                                      video_encoder.cpp)
   target_link_libraries(igstudio_app_io PUBLIC igstudio_app_model_loading igstudio_render Qt6::Gui)

@@ -3,6 +3,7 @@
 #include <bit>
 #include <charconv>
 #include <cstring>
+#include <set>
 #include <stdexcept>
 
 #include "core/atomic_file.hpp"
@@ -37,15 +38,44 @@ void putLittleEndian(std::ostream& out, std::uint32_t value) {
     out.write(bytes, 4);
 }
 
+// The material of texture `texture` of a mesh (-1: none, the colours alone).
+std::string materialName(int texture) {
+    return texture < 0 ? std::string("plain") : "texture" + std::to_string(texture);
+}
+
+// An OBJ with its .mtl and images, every file replacing its target only once all are written.
+void writeObjWithImages(const Mesh& mesh, const std::filesystem::path& file,
+                        const std::vector<ExportedImage>& images) {
+    const std::filesystem::path folder = file.parent_path();
+    const std::string library = materialLibraryName(file);
+    const std::vector<std::string> names = exportedImageNames(file, images);
+    std::vector<AtomicFileContents> files;
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        if (!names[i].empty()) {
+            files.push_back({folder / names[i], [&image = images[i]](std::ostream& out) {
+                                 out.write(image.bytes.data(),
+                                           static_cast<std::streamsize>(image.bytes.size()));
+                             }});
+        }
+    }
+    files.push_back({folder / library, [&](std::ostream& out) { writeMtl(mesh, names, out); }});
+    // The OBJ last: once it names its library, the library and images are in place.
+    files.push_back({file, [&](std::ostream& out) { writeObj(mesh, out, library); }});
+    writeFilesAtomically(files);
+}
+
 void putLittleEndian(std::ostream& out, float value) {
     putLittleEndian(out, std::bit_cast<std::uint32_t>(value));
 }
 
 }  // namespace
 
-void writeObj(const Mesh& mesh, std::ostream& out) {
+void writeObj(const Mesh& mesh, std::ostream& out, const std::string& materialLibrary) {
     checkValid(mesh);
     out << "# written by igstudio\n";
+    if (!materialLibrary.empty()) {
+        out << "mtllib " << materialLibrary << "\n";
+    }
     std::string line;
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         line.clear();
@@ -78,7 +108,18 @@ void writeObj(const Mesh& mesh, std::ostream& out) {
         line += '\n';
         out << line;
     }
-    for (const glm::uvec3& triangle : mesh.triangles) {
+    std::size_t range = 0;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const glm::uvec3& triangle = mesh.triangles[t];
+        if (!materialLibrary.empty()) {
+            if (mesh.materialRanges.empty() && t == 0) {
+                out << "usemtl " << materialName(0) << "\n";
+            } else if (range < mesh.materialRanges.size() &&
+                       mesh.materialRanges[range].firstTriangle == t) {
+                out << "usemtl " << materialName(mesh.materialRanges[range].texture) << "\n";
+                ++range;
+            }
+        }
         line.clear();
         line.append("f");
         for (int c = 0; c < 3; ++c) {
@@ -110,6 +151,48 @@ void writeObj(const Mesh& mesh, std::ostream& out) {
     }
 }
 
+void writeMtl(const Mesh& mesh, const std::vector<std::string>& imageNames, std::ostream& out) {
+    std::set<int> textures;
+    for (const MaterialRange& range : mesh.materialRanges) {
+        textures.insert(range.texture);
+    }
+    if (textures.empty()) {
+        textures.insert(0);
+    }
+    out << "# written by igstudio\n";
+    for (const int texture : textures) {
+        // White, so that the image (or the vertex colours) are the colour as they are.
+        out << "newmtl " << materialName(texture) << "\nKd 1 1 1\n";
+        if (texture >= 0 && static_cast<std::size_t>(texture) < imageNames.size() &&
+            !imageNames[static_cast<std::size_t>(texture)].empty()) {
+            out << "map_Kd " << imageNames[static_cast<std::size_t>(texture)] << "\n";
+        }
+    }
+}
+
+std::string materialLibraryName(const std::filesystem::path& obj) {
+    return obj.stem().string() + ".mtl";
+}
+
+std::vector<std::string> exportedImageNames(const std::filesystem::path& obj,
+                                            const std::vector<ExportedImage>& images) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        std::string name;
+        if (!images[i].bytes.empty()) {
+            name = obj.stem().string();
+            name += "-texture";
+            if (images.size() > 1) {
+                name += '-';
+                name += std::to_string(i);
+            }
+            name += images[i].suffix;
+        }
+        names.push_back(std::move(name));
+    }
+    return names;
+}
+
 void writeStl(const Mesh& mesh, std::ostream& out) {
     checkValid(mesh);
     if (mesh.triangles.size() > 0xFFFFFFFFULL) {
@@ -135,7 +218,8 @@ void writeStl(const Mesh& mesh, std::ostream& out) {
     }
 }
 
-void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asciiPly) {
+void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asciiPly,
+                   const std::vector<ExportedImage>& images) {
     const std::optional<OutputFormat> format = outputFormatOf(file.string(), OutputCommand::Export);
     if (format) {
         switch (format->writer) {
@@ -143,7 +227,11 @@ void writeMeshFile(const Mesh& mesh, const std::filesystem::path& file, bool asc
                 writePly(mesh, file, asciiPly ? PlyFormat::Ascii : PlyFormat::BinaryLittleEndian);
                 return;
             case OutputWriter::Obj:
-                writeFileAtomically(file, [&](std::ostream& out) { writeObj(mesh, out); });
+                if (mesh.hasTexcoords() && !images.empty()) {
+                    writeObjWithImages(mesh, file, images);
+                } else {
+                    writeFileAtomically(file, [&](std::ostream& out) { writeObj(mesh, out); });
+                }
                 return;
             case OutputWriter::Stl:
                 if (mesh.triangles.empty()) {
