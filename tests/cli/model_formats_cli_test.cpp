@@ -2,6 +2,8 @@
 // export by suffix, and bad files of each format (exit 1, a located message).
 #include <QImage>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "../common/differing_pixels.hpp"
 #include "cli_fixture.hpp"
@@ -59,6 +61,36 @@ TEST_F(ModelFormatsCli, StlNormalsCreaseAt30DegreesAndEveryFormatTakesCrease) {
     EXPECT_NE(bad.err.find("--crease takes an angle in degrees from 0 to 180, not '200'"),
               std::string::npos)
         << bad.err;
+}
+
+// --crease 0 splits nothing (the plain mean: the cube keeps its 8 vertices), as 180 does and
+// as the default for a format other than STL does; any angle above 0 under 90 splits each of
+// the cube's corners into its three faces' copies.
+TEST_F(ModelFormatsCli, CreaseZeroKeepsThePlainMeanAndAboveZeroSplits) {
+    const std::string cube = write("cube.obj",
+                                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\n"
+                                   "v 0 1 1\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\n"
+                                   "f 3 4 8 7\nf 4 1 5 8\n");
+    struct Case {
+        std::vector<std::string> crease;
+        const char* vertices;
+    };
+    for (const Case& c :
+         {Case{{}, "element vertex 8\n"}, Case{{"--crease", "0"}, "element vertex 8\n"},
+          Case{{"--crease", "180"}, "element vertex 8\n"},
+          Case{{"--crease", "1"}, "element vertex 24\n"},
+          Case{{"--crease", "89"}, "element vertex 24\n"}}) {
+        SCOPED_TRACE(c.crease.empty() ? "default" : c.crease[1]);
+        const std::string out = path("cube.ply");
+        std::vector<std::string> args = {"export", "--model", cube, "--ascii", "-o", out};
+        args.insert(args.end(), c.crease.begin(), c.crease.end());
+        const ProcessResult run = igstudio(args);
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+        std::ifstream in(out);
+        const std::string text((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
+        EXPECT_NE(text.find(c.vertices), std::string::npos) << text.substr(0, 300);
+    }
 }
 
 TEST_F(ModelFormatsCli, PlyIsAnAliasOfModel) {

@@ -71,6 +71,33 @@ TEST_F(UserShaderCli, CompareOfTheWrongShaderFailsAndNamesTheWorstPixel) {
     EXPECT_LT(map.pixelColor(2, 2).red(), 80);
 }
 
+// The heat map's colour for the smallest difference, 1/255, at the default tolerance (2): half
+// way from blue to red, a purple, as the docs give it. The seed's Phong in F4 differs from the
+// built-in lighting by 1/255 on some pixels and agrees on the rest, which are dim grey.
+TEST_F(UserShaderCli, TheHeatMapShowsOneStepInPurple) {
+    const ProcessResult result =
+        igstudio({"compare", "--shader", kShaders + "/seed_phong.frag", "--size", "160x120",
+                  "--keys", "5 F4", "-o", path("diff.png")});
+    ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+    ASSERT_NE(result.out.find("largest difference: R 0 G 0 B 1 (/255)"), std::string::npos)
+        << result.out;
+    const QImage map(QString::fromStdString(path("diff.png")));
+    ASSERT_FALSE(map.isNull());
+    int oneStep = 0;
+    int other = 0;
+    for (int y = 0; y < map.height(); ++y) {
+        for (int x = 0; x < map.width(); ++x) {
+            const QRgb pixel = map.pixel(x, y);
+            const bool dimGrey =
+                qRed(pixel) == qGreen(pixel) && qGreen(pixel) == qBlue(pixel) && qRed(pixel) <= 64;
+            oneStep += pixel == qRgb(128, 38, 115) ? 1 : 0;
+            other += !dimGrey && pixel != qRgb(128, 38, 115) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(oneStep, 0);
+    EXPECT_EQ(other, 0);
+}
+
 TEST_F(UserShaderCli, ATolerancePassesWhatItCovers) {
     const std::vector<std::string> args = {
         "compare", "--shader", kShaders + "/wrong_highlight.frag", "--size", "160x120",

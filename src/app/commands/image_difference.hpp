@@ -30,9 +30,10 @@ struct ImageDifference {
                                            int tolerance);
 
 // A heat map of the difference: where both agree, `reference` dimmed to a quarter of its grey,
-// so that the object can still be told; where they differ, a colour from dark blue (1/255)
-// through red to yellow (`tolerance` * 8 and more), and white where the difference is 64/255 or
-// more. Opaque, the size of the pictures.
+// so that the object can still be told; where they differ, a colour on the way from blue (a
+// difference of 0, never shown) to red at `tolerance`, so 1/255 at the default 2 is the purple
+// half way (128, 38, 115), then to yellow (`tolerance` * 8 and more), and white where the
+// difference is 64/255 or more. Opaque, the size of the pictures.
 [[nodiscard]] RgbaImage differenceHeatMap(const RgbaImage& first, const RgbaImage& reference,
                                           int tolerance);
 
