@@ -367,6 +367,48 @@ class UserShaderWindowTest : public WindowTest {
         QCOMPARE(triangles(), std::size_t(912));
         QVERIFY(viewer().camera().viewMatrix() == camera);
     }
+
+    // What is watched is what object 6 shows: with --watch, a model or profile opened later
+    // moves the watch to its file. The file shown before is no longer followed: written first,
+    // its change would have settled before the opened file's, which the view then shows.
+    void theWatchFollowsTheFileOpenedAfterIt() {
+        const auto bytesOf = [](const QString& file) {
+            QFile in(file);
+            return in.open(QIODevice::ReadOnly) ? in.readAll() : QByteArray();
+        };
+        const QByteArray cowBytes = bytesOf(IGSTUDIO_DATA_MODELS "/meshes/cow.ply");
+        const QByteArray antBytes = bytesOf(IGSTUDIO_DATA_MODELS "/meshes/ant.ply");
+        const QByteArray icosahedronBytes =
+            bytesOf(IGSTUDIO_DATA_MODELS "/meshes/icosahedron_ascii.ply");
+        const QString first = save("first.ply", cowBytes);
+        const QString opened = save("opened.ply", antBytes);
+        QVERIFY(window_->openModel(first).isEmpty());
+        window_->watchModel(first);
+        const auto triangles = [&] {
+            return viewer().buildFrame().items.at(0).mesh->triangleCount();
+        };
+        QVERIFY(window_->openModel(opened).isEmpty());
+        QCOMPARE(window_->watchedModel(), opened);
+        QCOMPARE(triangles(), std::size_t(912));
+
+        overwrite(first, icosahedronBytes);
+        overwrite(opened, cowBytes);
+        QTRY_COMPARE(triangles(), std::size_t(5804));
+        QVERIFY2(window_->message().contains("reloaded " + opened), qPrintable(window_->message()));
+        QCOMPARE(QString::fromStdString(viewer().loadedModelName()), QString("opened.ply"));
+
+        // A profile opened then is watched as the profile it is, revolved as it was opened.
+        const QString profile =
+            save("profile.ply", bytesOf(IGSTUDIO_DATA_MODELS "/profiles/peon.ply"));
+        QVERIFY(window_->openProfile(profile, "y", 12).isEmpty());
+        QCOMPARE(window_->watchedModel(), profile);
+        const std::size_t cup =
+            loadProfile(IGSTUDIO_DATA_MODELS "/profiles/cup.ply", "y", 12).mesh->triangleCount();
+        QVERIFY(cup != triangles());
+        overwrite(opened, antBytes);
+        overwrite(profile, bytesOf(IGSTUDIO_DATA_MODELS "/profiles/cup.ply"));
+        QTRY_COMPARE(triangles(), cup);
+    }
 };
 
 }  // namespace igstudio

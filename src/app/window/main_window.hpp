@@ -3,6 +3,7 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <future>
+#include <optional>
 
 #include "app/io/model_loading.hpp"
 #include "scene/viewer.hpp"
@@ -50,8 +51,11 @@ class MainWindow : public QMainWindow {
     QString openShader(const QString& fragmentFile, const QString& vertexFile = QString());
     // Watches object 6's file (--watch): rewritten on disk and settled, it is loaded again,
     // keeping the camera; a file that does not load then keeps the model before, with the
-    // message.
+    // message. From then on what is watched is what object 6 shows: a model or profile opened
+    // later (File > Open, a drop) moves the watch to its file.
     void watchModel(const QString& file);
+    // The file watched as object 6's (empty when --watch is off).
+    [[nodiscard]] QString watchedModel() const { return watched_ ? watched_->file : QString(); }
     // The user shader's part of the status line: which shader, or why it does not build.
     [[nodiscard]] QString shaderStatus() const { return shaderStatus_; }
     // Writes the current object (world space, the hierarchical model flattened) in the format
@@ -127,7 +131,15 @@ class MainWindow : public QMainWindow {
     QString shaderFile_;        // the user's fragment shader; empty without one
     QString vertexShaderFile_;  // and vertex shader, if any
     QString shaderStatus_;
-    QString watchedModel_;
+    // Object 6's file while --watch is on: a model, or a profile revolved as it was opened.
+    struct WatchedModel {
+        QString file;
+        QString profileAxis;  // empty for a model
+        int profileSides = 0;
+    };
+    // The watch moves to `model`, object 6's new file, when --watch is on.
+    void followWithWatch(WatchedModel model);
+    std::optional<WatchedModel> watched_;
 };
 
 }  // namespace igstudio

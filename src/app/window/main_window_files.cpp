@@ -122,6 +122,7 @@ QString MainWindow::openModel(const QString& file, bool show, std::future<Loaded
                                            : QString::fromStdString(model.warnings.front()));
         rememberDirectory(file);
         QSettings().setValue(settings_keys::kLastModel, QFileInfo(file).absoluteFilePath());
+        followWithWatch({file, QString(), 0});
         view_->sceneChanged();
         return {};
     } catch (const LoadError& error) {
@@ -150,6 +151,7 @@ QString MainWindow::openProfile(const QString& file, const QString& axis, int si
         showMessage(model.warnings.empty() ? "revolved " + file
                                            : QString::fromStdString(model.warnings.front()));
         rememberDirectory(file);
+        followWithWatch({file, axis, sides});
         view_->sceneChanged();
         return {};
     } catch (const LoadError& error) {

@@ -79,11 +79,21 @@ void MainWindow::shaderBuilt(const QString& error, const QString& note) {
 }
 
 void MainWindow::watchModel(const QString& file) {
-    if (!watchedModel_.isEmpty()) {
-        watch_->unwatch(watchedModel_);
+    if (watched_) {
+        followWithWatch({file, QString(), 0});
+        return;
     }
-    watchedModel_ = file;
+    watched_ = WatchedModel{file, QString(), 0};
     watch_->watch(file);
+}
+
+void MainWindow::followWithWatch(WatchedModel model) {
+    if (!watched_) {
+        return;  // --watch is off
+    }
+    watch_->unwatch(watched_->file);
+    watched_ = std::move(model);
+    watch_->watch(watched_->file);
 }
 
 void MainWindow::fileSettled(const QString& file) {
@@ -92,17 +102,20 @@ void MainWindow::fileSettled(const QString& file) {
         (!vertexShaderFile_.isEmpty() &&
          absolute == QFileInfo(vertexShaderFile_).absoluteFilePath())) {
         readShaderFiles();
-    } else if (!watchedModel_.isEmpty() &&
-               absolute == QFileInfo(watchedModel_).absoluteFilePath()) {
+    } else if (watched_ && absolute == QFileInfo(watched_->file).absoluteFilePath()) {
         reloadModel();
     }
 }
 
 void MainWindow::reloadModel() {
     try {
-        LoadedModel model = loadViewerModel(watchedModel_.toStdString());
+        const std::string file = watched_->file.toStdString();
+        LoadedModel model =
+            watched_->profileAxis.isEmpty()
+                ? loadViewerModel(file)
+                : loadProfile(file, watched_->profileAxis.toStdString(), watched_->profileSides);
         viewer_.reloadLoadedModel(std::move(model.mesh), std::move(model.texturedMesh));
-        showMessage("reloaded " + watchedModel_);
+        showMessage("reloaded " + watched_->file);
         view_->sceneChanged();
     } catch (const LoadError& error) {
         fail(QString::fromStdString(error.what()) + " (the model before stays)");
