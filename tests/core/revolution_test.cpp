@@ -310,6 +310,20 @@ TEST(Revolve, SelfCrossingAndFoldedProfilesAreRefused) {
     }
 }
 
+// Points at the same radius and height but turned about the axis are off the plane, not repeats
+// to drop: the cube's corners, in their order, about Z (two such points each time) are refused.
+TEST(Revolve, PointsRepeatingRadiusAndHeightAtAnotherAngleAreOffThePlane) {
+    const std::vector<glm::vec3> corners = {{-1, -1, -1}, {1, -1, -1}, {-1, 1, -1}, {1, 1, -1},
+                                            {-1, -1, 1},  {1, -1, 1},  {-1, 1, 1},  {1, 1, 1}};
+    EXPECT_NE(errorOf(corners, {Axis::Z, 8}).find("does not lie in a plane containing the Z axis"),
+              std::string::npos)
+        << errorOf(corners, {Axis::Z, 8});
+    // A point given twice where it is is still a repeat, dropped.
+    const Mesh repeated =
+        revolve(std::vector<glm::vec3>{{1, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {Axis::Y, 8});
+    expectWatertightSolid(repeated, "a repeated point");
+}
+
 TEST(Revolve, AProfileMustLieInAPlaneContainingTheAxis) {
     // Issue 23: in the YZ plane, crossing the Y axis; the XY twin is refused the same way.
     const std::vector<glm::vec3> yz = {{0, 0, 1}, {0, 1, 1}, {0, 2, -1}, {0, 3, -1}};

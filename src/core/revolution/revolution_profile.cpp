@@ -324,7 +324,9 @@ RevolutionProfile analyseProfile(std::span<const glm::vec3> profile, Axis axis) 
     }
     RevolutionProfile result;
     result.tolerance = static_cast<float>(tolerance);
-    result.startSide = sideOfAxis(profile, points, axis, tolerance);
+    // Every point, duplicates too: points at the same radius and height but at another angle
+    // about the axis (the cube's corners about Z) are off the plane, not repeats.
+    result.startSide = sideOfAxis(profile, all, axis, tolerance);
     rejectRevisits(profile, points, tolerance);
     assignTextureV(points);
     result.shells = cutIntoShells(points);
