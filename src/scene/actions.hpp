@@ -60,6 +60,7 @@ enum class Action {
     SaveScreenshot,
     OpenModel,
     HideInspection,
+    RevolveProfile,
 };
 
 }  // namespace igstudio

@@ -33,6 +33,7 @@ constexpr std::array kBindings = {
     KeyBinding{"4", Action::ShowCylinder, "cylinder", kP2},
     KeyBinding{"5", Action::ShowSphere, "sphere", kP2},
     KeyBinding{"6", Action::ShowLoadedModel, "loaded PLY model or revolved profile", kP2},
+    KeyBinding{"o", Action::RevolveProfile, "revolve a profile opened as a model (--revolve)", kP2},
     KeyBinding{"7", Action::ShowHierarchicalModel, "hierarchical model (crane)", kP3},
     KeyBinding{"a", Action::ToggleAnimation, "animation on/off", kP3},
     KeyBinding{"q", Action::Dof1Up, "first degree of freedom up", kP3},

@@ -21,6 +21,8 @@ class ShownMesh final : public ShownObject {
     void setMeshes(std::shared_ptr<const Mesh> mesh,
                    std::shared_ptr<const Mesh> textured = nullptr);
     void setName(std::string name) { name_ = std::move(name); }
+    // The mesh the other styles draw.
+    [[nodiscard]] const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
     // The mesh the textured styles draw.
     [[nodiscard]] const std::shared_ptr<const Mesh>& texturedMesh() const { return textured_; }
 

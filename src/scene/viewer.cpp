@@ -9,6 +9,7 @@
 #include "core/normal_lines.hpp"
 #include "core/normals.hpp"
 #include "core/primitives.hpp"
+#include "core/revolution/profile_as_model.hpp"
 #include "core/solids.hpp"
 #include "core/stand_in.hpp"
 #include "scene/crane/shown_crane.hpp"
@@ -160,6 +161,27 @@ void Viewer::showObject(int object) {
     }
     showPointsOfACloud();
     refit();
+}
+
+bool Viewer::loadedModelIsProfile() const {
+    const std::shared_ptr<const Mesh>& mesh = objects_->loaded.mesh();
+    return mesh && profileAxisOf(*mesh).has_value();
+}
+
+void Viewer::revolveShownProfile() {
+    const std::shared_ptr<const Mesh>& mesh = objects_->loaded.mesh();
+    const std::optional<Axis> axis = mesh ? profileAxisOf(*mesh) : std::nullopt;
+    if (!showsLoadedModel() || !axis) {
+        return;
+    }
+    const RevolutionOptions options{*axis, objects_->solidSides};
+    const std::string name =
+        objects_->loaded.name() + " revolved about " + std::string(1, axisName(*axis));
+    std::shared_ptr<const Mesh> textured = withNormals(revolveTextured(mesh->positions, options));
+    // The points a cloud turned on: a solid shows its fill, as a profile opened as one does.
+    layers_.points = false;
+    setLoadedModel(withNormals(revolve(mesh->positions, options)), name, std::move(textured));
+    useOpenedModelLook(false);
 }
 
 void Viewer::showPointsOfACloud() {
@@ -428,6 +450,9 @@ void Viewer::apply(Action action) {
             break;
         case Action::HideInspection:
             inspected_.reset();
+            break;
+        case Action::RevolveProfile:
+            revolveShownProfile();
             break;
         case Action::SaveScreenshot:
         case Action::OpenModel:

@@ -70,6 +70,8 @@ class Viewer {
     [[nodiscard]] bool showsOpenedModel() const;
     // Whether the current object is object 6, the loaded model (in any look).
     [[nodiscard]] bool showsLoadedModel() const;
+    // Whether object 6 is a profile opened as a model (profileAxisOf), which `o` revolves.
+    [[nodiscard]] bool loadedModelIsProfile() const;
 
     // Objects 3, 4 and 5 (cone, cylinder, sphere) with `sides` wedges, the sphere with half as
     // many rings: they are solids of revolution like a revolved profile, so --sides applies.
@@ -180,6 +182,10 @@ class Viewer {
     void setLook(const Look& look);
     // Turns the points layer on if the current object is a point cloud (vertices, no triangles).
     void showPointsOfACloud();
+    // `o`: object 6, a profile opened as a model, becomes its solid of revolution about the
+    // axis it lies around, with the sides of the solids, as `--profile` makes it, in the look a
+    // revolved profile opens in. Anything else stays as it is.
+    void revolveShownProfile();
     // Frames the current object from the camera's present angles, which Home then returns to.
     void refit();
     // Frames the current object from the angles it was shown at (Home, a new view size).

@@ -154,6 +154,27 @@ class FirstContactWindowTest : public WindowTest {
         QVERIFY(!window_->statusLine().contains("the seed's look"));
     }
 
+    // A profile opened as a model: its points joined, a hint in the status line, and the key
+    // o (pressed on the real widget) revolves it, drawing what `render --model FILE --keys o`
+    // (and so `--profile FILE`) draws.
+    void aProfileOpenedAsAModelIsRevolvedByItsKey() {
+        const std::string peon = IGSTUDIO_DATA_MODELS "/profiles/peon.ply";
+        openWindowOn(peon);
+        QVERIFY(viewer().loadedModelIsProfile());
+        QVERIFY2(
+            window_->message().contains("a profile, its points joined in order (o revolves it)"),
+            qPrintable(window_->message()));
+        QCOMPARE(viewer().currentTriangleCount(), std::size_t(0));
+        QTest::keyClick(view(), Qt::Key_O);
+        QVERIFY(viewer().currentTriangleCount() > 0);
+        QCOMPARE(QString::fromStdString(viewer().loadedModelName()),
+                 QString("peon.ply revolved about Y"));
+        const int drawn = view()->framesDrawn();
+        QTRY_VERIFY(view()->framesDrawn() > drawn);
+        const QImage shown = frame();
+        QCOMPARE(test::differingPixels(shown, rendered(peon, shown.size(), "o")), 0);
+    }
+
     // The window without a file: the seed's default scene, even with a last model reopened.
     void withoutAFileTheSeedsSceneIsShown() {
         QVERIFY(openWindow());

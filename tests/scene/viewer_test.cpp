@@ -24,7 +24,7 @@ TEST(KeyTable, LettersAreCaseInsensitiveAndUnknownKeysHaveNoBinding) {
     ASSERT_NE(findKeyBinding("P"), nullptr);
     EXPECT_EQ(findKeyBinding("P"), findKeyBinding("p"));
     EXPECT_EQ(findKeyBinding("pgup"), findKeyBinding("PgUp"));
-    EXPECT_EQ(findKeyBinding("o"), nullptr);
+    EXPECT_EQ(findKeyBinding("Insert"), nullptr);
     EXPECT_EQ(findKeyBinding("F13"), nullptr);
 }
 
@@ -119,7 +119,7 @@ TEST(Viewer, ObjectKeysSelectObjectsAndLayersToggle) {
     EXPECT_TRUE(viewer.layers().lines);
     EXPECT_TRUE(viewer.layers().points);
     EXPECT_FALSE(viewer.layers().fill);
-    EXPECT_FALSE(viewer.pressKey("o"));
+    EXPECT_FALSE(viewer.pressKey("Insert"));
 }
 
 // A point cloud has nothing to fill: showing it turns its points on, whether it is loaded

@@ -9,6 +9,8 @@
 #include "app/commands/usage_error.hpp"
 #include "app/io/image_io.hpp"
 #include "app/io/model_loading.hpp"
+#include "core/load_error.hpp"
+#include "core/revolution/profile_as_model.hpp"
 #include "render/texture.hpp"
 
 namespace igstudio {
@@ -142,6 +144,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
                 options.axis != "X" && options.axis != "Y" && options.axis != "Z") {
                 throw UsageError("--axis takes x, y or z, not '" + options.axis + "'");
             }
+        } else if (arg == "--revolve") {
+            options.revolve = true;
         } else if (arg == "--sides") {
             options.sides = parseInteger(value(), "--sides");
             if (options.sides < 3 || options.sides > 100000) {
@@ -197,6 +201,9 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
     if (options.modelFile && options.profileFile) {
         throw UsageError("--model (--ply) and --profile both set object 6: give one of them");
     }
+    if (options.revolve && !options.modelFile) {
+        throw UsageError("--revolve needs --model FILE, a profile opened as a model");
+    }
     return options;
 }
 
@@ -232,6 +239,8 @@ std::string stateOptionsHelp() {
            "  --profile FILE      a profile PLY revolved into object 6\n"
            "                      A file named so is what is shown: object 6, Gouraud lit\n"
            "                      (F4, F7 with its own texture), light 0 on, light 1 off\n"
+           "  --revolve           the --model file is a profile (a few points in a plane\n"
+           "                      through an axis): revolve it about that axis, as `o` does\n"
            "  --axis x|y|z        axis of revolution (default y)\n"
            "  --sides N           sides of solids of revolution (default 32)\n"
            "  --texture IMAGE     image for the textured modes\n"
@@ -288,6 +297,14 @@ ModelTextures applyStateOptions(Viewer& viewer, const StateOptions& options,
         viewer.useOpenedModelLook(hasUsableTexture(textures.textures) ||
                                   options.textureFile.has_value());
         viewer.apply(Action::ShowLoadedModel);
+    }
+    if (options.revolve) {
+        if (!viewer.loadedModelIsProfile()) {
+            throw LoadError(*options.modelFile + ": --revolve needs a profile: at most " +
+                            std::to_string(kMostProfilePoints) +
+                            " points in a plane through an axis, on one side of it, and no faces");
+        }
+        viewer.apply(Action::RevolveProfile);
     }
     // The user's shader is seen at once: per pixel (F8), or in the textured style a model
     // with its own texture opens in.

@@ -22,6 +22,7 @@ struct StateOptions {
     std::optional<std::string> modelFile;  // --model, or its alias --ply
     std::optional<std::string> profileFile;
     std::string axis = "y";
+    bool revolve = false;  // --revolve: the --model file is a profile, shown revolved
     int sides = 32;
     std::optional<std::string> textureFile;
     std::optional<std::string> shaderFile;        // --shader: the user's fragment shader

@@ -9,6 +9,7 @@
 #include "core/load_error.hpp"
 #include "core/normals.hpp"
 #include "core/ply/ply_reader.hpp"
+#include "core/revolution/profile_as_model.hpp"
 #include "core/revolution/revolution.hpp"
 
 namespace igstudio {
@@ -31,6 +32,12 @@ bool hasUsableTexture(const std::vector<ModelTexture>& textures) {
 
 LoadedModel loadViewerModel(const std::string& file, std::optional<float> creaseDegrees) {
     ModelReadResult result = loadModel(file);
+    if (profileAxisOf(result.mesh)) {
+        // A profile (what --profile revolves) opened as a model: its points joined in order,
+        // which `o` or --revolve revolve.
+        joinProfilePoints(result.mesh);
+        result.mesh.normals.clear();
+    }
     if (result.mesh.triangles.empty() && !result.mesh.hasNormals()) {
         // A cloud's normals can only come from its file. Without them it gets zero ones, which
         // the cloud shader draws unlit in every style, in the file's colours, instead of the

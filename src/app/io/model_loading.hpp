@@ -36,9 +36,10 @@ struct LoadedModel {
 
 // A model for object 6 in any format core's loadModel reads (PLY, OBJ, STL, OFF, glTF), with
 // the textures it carries or names, undecoded (see decodeModelTextures). Throws LoadError with
-// a located message. A mesh whose file gives no normals gets them split at `creaseDegrees`
-// (splitAtCreases; 0: the seed's mean everywhere); without it, at kStlCreaseDegrees for STL
-// files and nowhere for the others.
+// a located message. A profile (core/revolution/profile_as_model.hpp) comes with its points
+// joined in order and no triangles, for Action::RevolveProfile. A mesh whose file gives no normals
+// gets them split at `creaseDegrees` (splitAtCreases; 0: the seed's mean everywhere); without it,
+// at kStlCreaseDegrees for STL files and nowhere for the others.
 [[nodiscard]] LoadedModel loadViewerModel(const std::string& file,
                                           std::optional<float> creaseDegrees = std::nullopt);
 // loadViewerModel(file, creaseDegrees) started on a worker thread, so that it runs while the

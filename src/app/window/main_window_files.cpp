@@ -118,8 +118,12 @@ QString MainWindow::openModel(const QString& file, bool show, std::future<Loaded
         if (show) {
             viewer_.apply(Action::ShowLoadedModel);
         }
-        showMessage(model.warnings.empty() ? (show ? "loaded " : "object 6 (press 6): ") + file
-                                           : QString::fromStdString(model.warnings.front()));
+        const QString hint = viewer_.loadedModelIsProfile()
+                                 ? ": a profile, its points joined in order (o revolves it)"
+                                 : QString();
+        showMessage(model.warnings.empty()
+                        ? (show ? "loaded " : "object 6 (press 6): ") + file + hint
+                        : QString::fromStdString(model.warnings.front()));
         rememberDirectory(file);
         QSettings().setValue(settings_keys::kLastModel, QFileInfo(file).absoluteFilePath());
         followWithWatch({file, QString(), 0});
