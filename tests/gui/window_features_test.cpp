@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QLabel>
@@ -30,6 +31,7 @@
 #include "app/window/viewer_app.hpp"
 #include "app/window/viewer_widget.hpp"
 #include "app/window/window_recorder.hpp"
+#include "core/formats/model_reader.hpp"
 #include "core/ply/ply_reader.hpp"
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
@@ -385,6 +387,29 @@ class WindowFeaturesTest : public WindowTest {
         QCOMPARE(mesh.triangleCount(), viewer().currentTriangleCount());
         QVERIFY(window_->message().contains(file));
         QVERIFY(!window_->exportPly("/nonexistent/dir/x.ply").isEmpty());
+    }
+
+    // File > Export writes what `export` writes: a textured model as OBJ with its .mtl and a
+    // copy of its image, so that it reopens textured; File > Open texture's image wins.
+    void exportOfATexturedModelAsObjWritesItsMtlAndImage() {
+        QCOMPARE(window_->openModel(kModels + "/formats/chess_cube.obj"), QString());
+        const QString file = folder_->filePath("cube.obj");
+        QCOMPARE(window_->exportPly(file), QString());
+        const ModelReadResult back = loadModel(file.toStdString());
+        QCOMPARE(back.textures.size(), std::size_t(1));
+        QVERIFY(back.textures[0].file.has_value());
+        QCOMPARE(QString::fromStdString(back.textures[0].file->filename().string()),
+                 QString("cube-texture.jpg"));
+        const auto bytesOf = [](const QString& name) {
+            QFile in(name);
+            return in.open(QIODevice::ReadOnly) ? in.readAll() : QByteArray();
+        };
+        QCOMPARE(bytesOf(folder_->filePath("cube-texture.jpg")),
+                 bytesOf(kModels + "/textures/chess.jpg"));
+        QCOMPARE(window_->openTexture(kModels + "/textures/UV.jpg"), QString());
+        QCOMPARE(window_->exportPly(file), QString());
+        QCOMPARE(bytesOf(folder_->filePath("cube-texture.jpg")),
+                 bytesOf(kModels + "/textures/UV.jpg"));
     }
 
     void openProfileRevolvesIntoObject6() {

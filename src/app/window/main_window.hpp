@@ -2,8 +2,10 @@
 
 #include <QLabel>
 #include <QMainWindow>
+#include <filesystem>
 #include <future>
 #include <optional>
+#include <vector>
 
 #include "app/io/model_loading.hpp"
 #include "scene/viewer.hpp"
@@ -140,6 +142,10 @@ class MainWindow : public QMainWindow {
     // The watch moves to `model`, object 6's new file, when --watch is on.
     void followWithWatch(WatchedModel model);
     std::optional<WatchedModel> watched_;
+    // What an OBJ export copies beside it: the opened model's textures (undecoded) and the
+    // image File > Open texture chose, which wins over them.
+    std::vector<ModelTexture> modelTextures_;
+    std::optional<std::filesystem::path> textureFile_;
 };
 
 }  // namespace igstudio

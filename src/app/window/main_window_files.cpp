@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "app/io/exported_images.hpp"
 #include "app/io/image_io.hpp"
 #include "app/io/model_loading.hpp"
 #include "app/window/main_window.hpp"
@@ -23,6 +24,7 @@
 #include "app/window/window_recorder.hpp"
 #include "core/formats/mesh_writers.hpp"
 #include "core/formats/model_reader.hpp"
+#include "core/formats/output_formats.hpp"
 #include "core/load_error.hpp"
 #include "core/ply/ply_writer.hpp"
 #include "core/write_error.hpp"
@@ -111,6 +113,7 @@ QString MainWindow::openModel(const QString& file, bool show, std::future<Loaded
     try {
         LoadedModel model = loading.valid() ? loading.get() : loadViewerModel(file.toStdString());
         const bool textured = hasUsableTexture(model.textures);
+        modelTextures_ = model.textures;
         view_->setModelTextures(std::move(model.textures), model.file);
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
@@ -148,6 +151,7 @@ QString MainWindow::reopenLastModel() {
 QString MainWindow::openProfile(const QString& file, const QString& axis, int sides) {
     try {
         LoadedModel model = loadProfile(file.toStdString(), axis.toStdString(), sides);
+        modelTextures_.clear();
         viewer_.setLoadedModel(std::move(model.mesh), std::move(model.name),
                                std::move(model.texturedMesh));
         viewer_.useOpenedModelLook(false);
@@ -167,6 +171,7 @@ QString MainWindow::openTexture(const QString& file) {
     try {
         view_->setTexture(
             loadImage(file.toStdString(), view_->maxTextureSize(), view_->textureBudget()));
+        textureFile_ = file.toStdString();
         showMessage("texture " + file + " (F5-F7 show it)");
         rememberDirectory(file);
         return {};
@@ -188,7 +193,19 @@ QString MainWindow::openDroppedFile(const QString& file) {
 
 QString MainWindow::exportPly(const QString& file) {
     try {
-        writeMeshFile(flattenItems(viewer_.currentObjectItems()), file.toStdString(), false);
+        Mesh mesh = flattenItems(viewer_.currentObjectItems());
+        if (textureFile_) {
+            mesh.materialRanges.clear();  // the texture chosen is the image of every triangle
+        }
+        const std::optional<OutputFormat> format =
+            outputFormatOf(file.toStdString(), OutputCommand::Export);
+        const std::vector<ModelTexture> none;
+        const std::vector<ExportedImage> images =
+            format && format->writer == OutputWriter::Obj
+                ? imagesToExport(mesh, textureFile_,
+                                 viewer_.showsLoadedModel() ? modelTextures_ : none)
+                : std::vector<ExportedImage>();
+        writeMeshFile(mesh, file.toStdString(), false, images);
         showMessage("exported " + QString::fromStdString(viewer_.objectName()) + " to " + file);
         rememberDirectory(file);
         return {};
