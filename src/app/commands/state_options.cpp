@@ -9,6 +9,8 @@
 #include "app/commands/usage_error.hpp"
 #include "app/io/image_io.hpp"
 #include "app/io/model_loading.hpp"
+#include "core/load_error.hpp"
+#include "core/revolution/profile_as_model.hpp"
 #include "render/texture.hpp"
 
 namespace igstudio {
@@ -144,6 +146,8 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
                 options.axis != "X" && options.axis != "Y" && options.axis != "Z") {
                 throw UsageError("--axis takes x, y or z, not '" + options.axis + "'");
             }
+        } else if (arg == "--revolve") {
+            options.revolve = true;
         } else if (arg == "--sides") {
             options.sides = parseInteger(value(), "--sides");
             if (options.sides < 3 || options.sides > 100000) {
@@ -199,6 +203,9 @@ StateOptions parseStateOptions(const std::vector<std::string>& args, bool allowF
     if (options.modelFile && options.profileFile) {
         throw UsageError("--model (--ply) and --profile both set object 6: give one of them");
     }
+    if (options.revolve && !options.modelFile) {
+        throw UsageError("--revolve needs --model FILE, a profile opened as a model");
+    }
     return options;
 }
 
@@ -236,15 +243,17 @@ std::string stateOptionsHelp() {
            "  --profile FILE      a profile PLY revolved into object 6\n"
            "                      A file named so is what is shown: object 6, Gouraud lit\n"
            "                      (F4, F7 with its own texture), light 0 on, light 1 off\n"
+           "  --revolve           the --model file is a profile (a few points in a plane\n"
+           "                      through an axis): revolve it about that axis, as `o` does\n"
            "  --axis x|y|z        axis of revolution (default y)\n"
            "  --sides N           sides of solids of revolution (default 32)\n"
            "  --texture IMAGE     image for the textured modes\n"
            "  --shader F.frag     your GLSL 330 fragment code for the lit styles (F3, F4, F6,\n"
            "                      F7, F8) after igstudio's header (igstudio shader-template)\n"
            "  --vertex-shader F.vert  your vertex code for them too (needs --shader)\n"
-           "  --crease DEG        split the model's vertex normals where faces meet at more\n"
-           "                      than DEG degrees, when its file has no normals (default:\n"
-           "                      30 for STL, 0 = the plain mean for the other formats)\n"
+           "  --crease DEG        when the model's file has no normals: above 0, split them\n"
+           "                      where faces meet at more than DEG degrees; 0 splits none\n"
+           "                      (the plain mean; default 30 for STL, 0 for the others)\n"
            "  --keys \"T1 T2 ..\"   events replayed from the state the options set up (the\n"
            "                      default state, or the model's above; \"F1 k\" gives the\n"
            "                      seed's look): key names (p 1 F2 Left PgUp Home + -),\n"
@@ -292,6 +301,14 @@ ModelTextures applyStateOptions(Viewer& viewer, const StateOptions& options,
         viewer.useOpenedModelLook(hasUsableTexture(textures.textures) ||
                                   options.textureFile.has_value());
         viewer.apply(Action::ShowLoadedModel);
+    }
+    if (options.revolve) {
+        if (!viewer.loadedModelIsProfile()) {
+            throw LoadError(*options.modelFile + ": --revolve needs a profile: at most " +
+                            std::to_string(kMostProfilePoints) +
+                            " points in a plane through an axis, on one side of it, and no faces");
+        }
+        viewer.apply(Action::RevolveProfile);
     }
     // The user's shader is seen at once: per pixel (F8), or in the textured style a model
     // with its own texture opens in.
