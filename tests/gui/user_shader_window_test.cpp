@@ -12,6 +12,7 @@
 #include <cmath>
 #include <optional>
 
+#include "app/commands/state_options.hpp"
 #include "app/window/main_window.hpp"
 #include "app/window/viewer_widget.hpp"
 #include "window_test.hpp"
@@ -371,6 +372,22 @@ class UserShaderWindowTest : public WindowTest {
     // What is watched is what object 6 shows: with --watch, a model or profile opened later
     // moves the watch to its file. The file shown before is no longer followed: written first,
     // its change would have settled before the opened file's, which the view then shows.
+    // A model with a shader, opened in the window, is in the style `render --model M --shader S`
+    // draws: one rule for both (scene/user_shader_look.hpp).
+    void aModelAndAShaderOpenInTheStyleTheCommandsDrawThem() {
+        for (const char* model : {"/meshes/beethoven.ply", "/formats/chess_cube.obj"}) {
+            const QString file = QString(IGSTUDIO_DATA_MODELS) + model;
+            QVERIFY(window_->openModel(file).isEmpty());
+            QVERIFY(window_->openShader(QString(IGSTUDIO_DATA_SHADERS) + "/toon.frag").isEmpty());
+            StateOptions options;
+            options.modelFile = file.toStdString();
+            options.shaderFile = IGSTUDIO_DATA_SHADERS "/toon.frag";
+            Viewer commands;
+            (void)applyStateOptions(commands, options);
+            QCOMPARE(viewer().fillStyle(), commands.fillStyle());
+        }
+    }
+
     void theWatchFollowsTheFileOpenedAfterIt() {
         const auto bytesOf = [](const QString& file) {
             QFile in(file);

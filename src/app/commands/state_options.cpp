@@ -12,6 +12,7 @@
 #include "core/load_error.hpp"
 #include "core/revolution/profile_as_model.hpp"
 #include "render/texture.hpp"
+#include "scene/user_shader_look.hpp"
 
 namespace igstudio {
 
@@ -312,7 +313,7 @@ ModelTextures applyStateOptions(Viewer& viewer, const StateOptions& options,
     }
     // The user's shader is seen at once: per pixel (F8), or in the textured style a model
     // with its own texture opens in.
-    if (options.shaderFile && !isTextured(viewer.fillStyle())) {
+    if (options.shaderFile && turnsToPerPixelForUserShader(viewer.fillStyle())) {
         viewer.apply(Action::FillPhongLit);
     }
     return textures;

@@ -9,6 +9,7 @@
 #include "app/window/main_window.hpp"
 #include "app/window/viewer_widget.hpp"
 #include "core/load_error.hpp"
+#include "scene/user_shader_look.hpp"
 
 namespace igstudio {
 
@@ -25,8 +26,8 @@ QString MainWindow::openShader(const QString& fragmentFile, const QString& verte
     if (!vertexFile.isEmpty()) {
         watch_->watch(vertexFile);
     }
-    // The shader is seen at once, as with --shader on the command line.
-    if (!isLit(viewer_.fillStyle())) {
+    // The shader is seen at once, by the rule --shader follows on the command line.
+    if (turnsToPerPixelForUserShader(viewer_.fillStyle())) {
         view_->apply(Action::FillPhongLit);
     }
     readShaderFiles();
