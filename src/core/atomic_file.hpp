@@ -53,7 +53,7 @@ class AtomicFileWriter {
 void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes);
 
 // `file` as what `write` puts on the stream it is given, through an AtomicFileWriter (in
-// blocks, so a big mesh is never held twice). A failed write throws the writer's LoadError out
+// blocks, so a big mesh is never held twice). A failed write throws the writer's WriteError out
 // of `write`; nothing replaces `file` unless `write` returns.
 void writeFileAtomically(const std::filesystem::path& file,
                          const std::function<void(std::ostream&)>& write);

@@ -137,9 +137,9 @@ const Bounds& GpuMesh::bounds(const Mesh& mesh) {
     return *bounds_;
 }
 
-MeshDerivedData GpuMesh::derivedData() const {
-    return MeshDerivedData{edgesBuilt_,        chessClassBuffer_ != 0, faceNormalBuffer_ != 0,
-                           chunks_ != nullptr, bounds_.has_value(),    culling_};
+GpuMeshUploads GpuMesh::uploads() const {
+    return GpuMeshUploads{edgesBuilt_,        chessClassBuffer_ != 0, faceNormalBuffer_ != 0,
+                          chunks_ != nullptr, bounds_.has_value(),    culling_};
 }
 
 void GpuMesh::bindTriangles(TriangleLayout layout) const {

@@ -15,9 +15,9 @@
 
 namespace igstudio {
 
-// What of a mesh's derived data its GPU copy has taken so far (each is taken when first needed;
-// the CPU data comes from the mesh's own cache, Mesh::derived).
-struct MeshDerivedData {
+// What of a mesh's derived data its GPU copy has uploaded so far (each when first needed; the
+// CPU data comes from the mesh's own cache, Mesh::derived).
+struct GpuMeshUploads {
     bool edges = false;
     bool chessColours = false;
     bool faceNormals = false;
@@ -105,7 +105,7 @@ class GpuMesh {
     [[nodiscard]] std::size_t vertexCount() const { return vertexCount_; }
     // The box of the vertices, object space (a point cloud's point size is drawn from it).
     [[nodiscard]] const Bounds& bounds(const Mesh& mesh);
-    [[nodiscard]] MeshDerivedData derivedData() const;
+    [[nodiscard]] GpuMeshUploads uploads() const;
 
   private:
     void pointAtVertexBuffers(unsigned vao) const;

@@ -16,12 +16,12 @@ void MeshStore::dropDeadMeshes() {
     std::erase_if(meshes_, [](const auto& entry) { return entry.second.owner.expired(); });
 }
 
-std::optional<MeshDerivedData> MeshStore::derivedDataOf(const Mesh& mesh) const {
+std::optional<GpuMeshUploads> MeshStore::uploadsOf(const Mesh& mesh) const {
     const auto found = meshes_.find(&mesh);
     if (found == meshes_.end() || found->second.owner.expired()) {
         return std::nullopt;
     }
-    return found->second.gpu->derivedData();
+    return found->second.gpu->uploads();
 }
 
 const std::shared_ptr<const Mesh>& drawnMesh(const Frame& frame, const DrawItem& item) {

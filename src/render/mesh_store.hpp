@@ -17,7 +17,7 @@ class MeshStore {
     GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh);
     // The copies of meshes that no longer live are deleted (once a frame).
     void dropDeadMeshes();
-    [[nodiscard]] std::optional<MeshDerivedData> derivedDataOf(const Mesh& mesh) const;
+    [[nodiscard]] std::optional<GpuMeshUploads> uploadsOf(const Mesh& mesh) const;
 
   private:
     struct CachedMesh {

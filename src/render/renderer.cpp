@@ -174,8 +174,8 @@ void Renderer::upload(const std::shared_ptr<const Mesh>& mesh) {
     state_->meshes.gpuMesh(mesh);
 }
 
-std::optional<MeshDerivedData> Renderer::derivedDataOf(const Mesh& mesh) const {
-    return state_->meshes.derivedDataOf(mesh);
+std::optional<GpuMeshUploads> Renderer::uploadsOf(const Mesh& mesh) const {
+    return state_->meshes.uploadsOf(mesh);
 }
 
 std::optional<PickHit> Renderer::pick(const Frame& frame, int width, int height, int x, int y,

@@ -84,7 +84,7 @@ class Renderer {
 
     // What has been derived so far from a mesh the renderer holds; none for a mesh it has not
     // uploaded. Derived data arrives when first needed (see GpuMesh).
-    [[nodiscard]] std::optional<MeshDerivedData> derivedDataOf(const Mesh& mesh) const;
+    [[nodiscard]] std::optional<GpuMeshUploads> uploadsOf(const Mesh& mesh) const;
 
     // GL errors seen since the last call, each naming the pass it followed.
     [[nodiscard]] std::vector<std::string> takeErrors();

@@ -197,17 +197,4 @@ std::vector<const SceneNode*> distinctNodes(const SceneNode& root) {
     return out;
 }
 
-Bounds computeBounds(const std::vector<DrawItem>& items) {
-    Bounds bounds;
-    for (const DrawItem& item : items) {
-        if (!item.mesh) {
-            continue;
-        }
-        for (const glm::vec3& position : item.mesh->positions) {
-            bounds.extend(glm::vec3(item.model * glm::vec4(position, 1.0F)));
-        }
-    }
-    return bounds;
-}
-
 }  // namespace igstudio

@@ -93,7 +93,4 @@ void appendNodeFrames(const SceneNode& root, std::span<const Dof> dofs, const gl
 // Distinct nodes, shared ones counted once, in depth-first order of first visit.
 [[nodiscard]] std::vector<const SceneNode*> distinctNodes(const SceneNode& root);
 
-// The world-space bounds of every vertex of every mesh instance.
-[[nodiscard]] Bounds computeBounds(const std::vector<DrawItem>& items);
-
 }  // namespace igstudio

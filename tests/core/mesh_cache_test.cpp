@@ -85,11 +85,40 @@ TEST(MeshCache, ThreadsAskingAtOnceComputeOnce) {
             });
         }
     }
+    // A 1M-vertex sphere has many runs of triangles: the same non-zero count in every thread.
+    EXPECT_GT(chunkCounts[0], 0U);
     for (std::size_t i = 0; i < answers.size(); ++i) {
         EXPECT_EQ(answers[i], std::optional<bool>(true));
         EXPECT_EQ(chunkCounts[i], chunkCounts[0]);
     }
     EXPECT_EQ(sphere.derived().passes(), 2U);
+}
+
+TEST(MeshCache, ThePerTriangleLayoutAndComputedNormalsAreComputedOnceAndShared) {
+    Mesh sphere = makeSphere(60, 30);
+    sphere.normals.clear();
+    std::vector<std::shared_ptr<const PerTriangleLayout>> layouts(4);
+    std::vector<std::shared_ptr<const std::vector<glm::vec3>>> normals(4);
+    {
+        std::vector<std::jthread> threads;
+        for (std::size_t i = 0; i < layouts.size(); ++i) {
+            threads.emplace_back([&, i] {
+                layouts[i] = sphere.derived().perTriangleLayout(sphere);
+                normals[i] = vertexNormalsOf(sphere);
+            });
+        }
+    }
+    for (std::size_t i = 0; i < layouts.size(); ++i) {
+        EXPECT_EQ(layouts[i], layouts[0]);
+        EXPECT_EQ(normals[i], normals[0]);
+    }
+    EXPECT_EQ(layouts[0]->triangles.size(), sphere.triangles.size());
+    EXPECT_EQ(normals[0]->size(), sphere.positions.size());
+    EXPECT_EQ(sphere.derived().passes(), 2U);
+    // A mesh's own normals are handed out as they are, computing nothing.
+    const Mesh own = makeSphere(60, 30);
+    EXPECT_EQ(vertexNormalsOf(own).get(), &own.normals);
+    EXPECT_EQ(own.derived().passes(), 0U);
 }
 
 TEST(MeshCache, StandInsOfOtherTargetsAreDropped) {

@@ -184,7 +184,7 @@ class FaultWindowTest : public WindowTest {
         QString message;
         {
             const FileSizeLimit full(1024);
-            message = window_->exportPly(file);
+            message = window_->exportCurrentObject(file);
         }
         QCOMPARE(message, file + ": cannot write: File too large");
         QCOMPARE(window_->message(), message);
@@ -204,7 +204,7 @@ class FaultWindowTest : public WindowTest {
         const QString file = folder_->filePath("model.ply");
         put(file, "the good model");
         QVERIFY(QFile::setPermissions(folder_->path(), QFile::ReadOwner | QFile::ExeOwner));
-        QCOMPARE(window_->exportPly(file), file + ": cannot write: Permission denied");
+        QCOMPARE(window_->exportCurrentObject(file), file + ": cannot write: Permission denied");
         QCOMPARE(window_->saveScreenshot(folder_->path()), QString());
         QVERIFY(window_->message().contains("cannot write: Permission denied"));
         QCOMPARE(contents(file), QByteArray("the good model"));

@@ -382,11 +382,11 @@ class WindowFeaturesTest : public WindowTest {
     void exportWritesTheCurrentObject() {
         QTest::keyClick(view(), Qt::Key_7);
         const QString file = folder_->filePath("crane.ply");
-        QCOMPARE(window_->exportPly(file), QString());
+        QCOMPARE(window_->exportCurrentObject(file), QString());
         const Mesh mesh = readPly(file.toStdString()).mesh;
         QCOMPARE(mesh.triangleCount(), viewer().currentTriangleCount());
         QVERIFY(window_->message().contains(file));
-        QVERIFY(!window_->exportPly("/nonexistent/dir/x.ply").isEmpty());
+        QVERIFY(!window_->exportCurrentObject("/nonexistent/dir/x.ply").isEmpty());
     }
 
     // File > Export writes what `export` writes: a textured model as OBJ with its .mtl and a
@@ -394,7 +394,7 @@ class WindowFeaturesTest : public WindowTest {
     void exportOfATexturedModelAsObjWritesItsMtlAndImage() {
         QCOMPARE(window_->openModel(kModels + "/formats/chess_cube.obj"), QString());
         const QString file = folder_->filePath("cube.obj");
-        QCOMPARE(window_->exportPly(file), QString());
+        QCOMPARE(window_->exportCurrentObject(file), QString());
         const ModelReadResult back = loadModel(file.toStdString());
         QCOMPARE(back.textures.size(), std::size_t(1));
         QVERIFY(back.textures[0].file.has_value());
@@ -407,7 +407,7 @@ class WindowFeaturesTest : public WindowTest {
         QCOMPARE(bytesOf(folder_->filePath("cube-texture.jpg")),
                  bytesOf(kModels + "/textures/chess.jpg"));
         QCOMPARE(window_->openTexture(kModels + "/textures/UV.jpg"), QString());
-        QCOMPARE(window_->exportPly(file), QString());
+        QCOMPARE(window_->exportCurrentObject(file), QString());
         QCOMPARE(bytesOf(folder_->filePath("cube-texture.jpg")),
                  bytesOf(kModels + "/textures/UV.jpg"));
     }

@@ -38,7 +38,7 @@ Frame frameOf(const std::string& keys) {
 bool culls(Mesh mesh) {
     GpuMesh gpu(std::make_shared<const Mesh>(std::move(mesh)));
     const bool culled = gpu.cullsBackFaces();
-    EXPECT_EQ(gpu.derivedData().culling, std::optional<bool>(culled));
+    EXPECT_EQ(gpu.uploads().culling, std::optional<bool>(culled));
     return culled;
 }
 
@@ -97,7 +97,7 @@ TEST_F(Culling, FrontFacesAreKeptUnderAMirroringModelMatrix) {
     ASSERT_EQ(cube.items.size(), 1U);
     const Mesh& mesh = *cube.items[0].mesh;
     drawFrame(*renderer_, cube);
-    ASSERT_EQ(renderer_->derivedDataOf(mesh)->culling, std::optional<bool>(true));
+    ASSERT_EQ(renderer_->uploadsOf(mesh)->culling, std::optional<bool>(true));
     expectCentreTriangleFacesTheEye(*renderer_, cube, mesh);
     for (const glm::vec3& mirror :
          {glm::vec3(-1, 1, 1), glm::vec3(1, -1, 1), glm::vec3(1, 1, -1)}) {

@@ -35,9 +35,9 @@ TEST_F(DerivedData, AGouraudFrameDerivesNothingBeyondTheUpload) {
     Viewer viewer;
     show(viewer, "5 F4");
     const auto mesh = viewer.buildFrame().items.at(0).mesh;
-    ASSERT_FALSE(renderer_->derivedDataOf(*mesh).has_value());
+    ASSERT_FALSE(renderer_->uploadsOf(*mesh).has_value());
     draw(viewer);
-    const std::optional<MeshDerivedData> data = renderer_->derivedDataOf(*mesh);
+    const std::optional<GpuMeshUploads> data = renderer_->uploadsOf(*mesh);
     ASSERT_TRUE(data.has_value());
     EXPECT_FALSE(data->edges);
     EXPECT_FALSE(data->chessColours);
@@ -52,21 +52,21 @@ TEST_F(DerivedData, EachModeDerivesOnlyWhatItDraws) {
     show(viewer, "4 F2");
     draw(viewer);
     const Mesh& mesh = shownMesh(viewer);
-    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->chessColours);
-    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->faceNormals);
-    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->edges);
+    EXPECT_TRUE(renderer_->uploadsOf(mesh)->chessColours);
+    EXPECT_FALSE(renderer_->uploadsOf(mesh)->faceNormals);
+    EXPECT_FALSE(renderer_->uploadsOf(mesh)->edges);
     viewer.pressKey("F3");
     draw(viewer);
-    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->faceNormals);
-    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->edges);
+    EXPECT_TRUE(renderer_->uploadsOf(mesh)->faceNormals);
+    EXPECT_FALSE(renderer_->uploadsOf(mesh)->edges);
     // Over the fill, the lines are drawn in it (from the index buffer): no edges derived.
     viewer.pressKey("l");
     draw(viewer);
-    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->edges);
+    EXPECT_FALSE(renderer_->uploadsOf(mesh)->edges);
     viewer.pressKey("f");
     draw(viewer);
-    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->edges);
-    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->pickChunks);
+    EXPECT_TRUE(renderer_->uploadsOf(mesh)->edges);
+    EXPECT_FALSE(renderer_->uploadsOf(mesh)->pickChunks);
 }
 
 TEST_F(DerivedData, PickChunksArriveWithTheFirstPickAndPickAsBefore) {
@@ -74,11 +74,11 @@ TEST_F(DerivedData, PickChunksArriveWithTheFirstPickAndPickAsBefore) {
     show(viewer, "5");
     draw(viewer);
     const Mesh& mesh = shownMesh(viewer);
-    EXPECT_FALSE(renderer_->derivedDataOf(mesh)->pickChunks);
+    EXPECT_FALSE(renderer_->uploadsOf(mesh)->pickChunks);
     // The pick replay reports the triangle under the centre; the same pixel on a second pick
     // (chunks now kept) reports the same one.
     const std::string first = replay(viewer, "pick:120,90");
-    EXPECT_TRUE(renderer_->derivedDataOf(mesh)->pickChunks);
+    EXPECT_TRUE(renderer_->uploadsOf(mesh)->pickChunks);
     EXPECT_NE(first.find("triangle"), std::string::npos) << first;
     EXPECT_EQ(replay(viewer, "pick:120,90"), first);
 }
@@ -87,7 +87,7 @@ TEST_F(DerivedData, AnOpenMeshIsNeverCulled) {
     Viewer viewer;
     show(viewer, "8");
     draw(viewer);
-    EXPECT_EQ(renderer_->derivedDataOf(shownMesh(viewer))->culling, std::optional<bool>(false));
+    EXPECT_EQ(renderer_->uploadsOf(shownMesh(viewer))->culling, std::optional<bool>(false));
 }
 
 TEST_F(DerivedData, ThePointsOfACloudDeriveItsBoxOnly) {
@@ -97,7 +97,7 @@ TEST_F(DerivedData, ThePointsOfACloudDeriveItsBoxOnly) {
     viewer.setLoadedModel(std::make_shared<const Mesh>(std::move(cloud)), "cloud");
     show(viewer, "6");
     draw(viewer);
-    const std::optional<MeshDerivedData> data = renderer_->derivedDataOf(shownMesh(viewer));
+    const std::optional<GpuMeshUploads> data = renderer_->uploadsOf(shownMesh(viewer));
     ASSERT_TRUE(data.has_value());
     EXPECT_TRUE(data->bounds);
     EXPECT_EQ(data->culling, std::optional<bool>(false));
@@ -110,8 +110,8 @@ TEST_F(DerivedData, AMeshUploadedAheadIsDrawnAsOneUploadedByItsFrame) {
     const auto ahead = std::make_shared<const Mesh>(makeSphere(40, 20));
     const auto byFrame = std::make_shared<const Mesh>(makeSphere(40, 20));
     renderer_->upload(ahead);
-    ASSERT_TRUE(renderer_->derivedDataOf(*ahead).has_value());
-    EXPECT_FALSE(renderer_->derivedDataOf(*byFrame).has_value());
+    ASSERT_TRUE(renderer_->uploadsOf(*ahead).has_value());
+    EXPECT_FALSE(renderer_->uploadsOf(*byFrame).has_value());
     Viewer first;
     first.setLoadedModel(ahead, "ahead");
     show(first, "6 F4");
@@ -119,7 +119,7 @@ TEST_F(DerivedData, AMeshUploadedAheadIsDrawnAsOneUploadedByItsFrame) {
     second.setLoadedModel(byFrame, "by its frame");
     show(second, "6 F4");
     EXPECT_EQ(differingPixels(draw(first), draw(second)), 0);
-    EXPECT_EQ(renderer_->derivedDataOf(*ahead)->culling, std::optional<bool>(true));
+    EXPECT_EQ(renderer_->uploadsOf(*ahead)->culling, std::optional<bool>(true));
 }
 
 TEST_F(DerivedData, AMeshDroppedWhileItsClosednessTestRunsStopsIt) {

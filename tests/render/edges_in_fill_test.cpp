@@ -156,9 +156,9 @@ TEST_F(EdgesInFill, DeriveNoEdgesWhileTheLinesAloneDo) {
     const glm::mat4 view =
         glm::lookAt(glm::vec3(0.0F, 2.0F, 1.0F), glm::vec3(0.0F), glm::vec3(0.0F, 1.0F, 0.0F));
     drawLayers(grid, view, true, true);
-    EXPECT_FALSE(renderer_->derivedDataOf(*grid)->edges);
+    EXPECT_FALSE(renderer_->uploadsOf(*grid)->edges);
     drawLayers(grid, view, false, true);
-    EXPECT_TRUE(renderer_->derivedDataOf(*grid)->edges);
+    EXPECT_TRUE(renderer_->uploadsOf(*grid)->edges);
 }
 
 }  // namespace edges_in_fill_test

@@ -15,6 +15,19 @@
 namespace igstudio {
 namespace crane_test {
 
+// The exact box of the crane's current pose: every vertex of every part where it is drawn.
+Bounds poseBounds(const Crane& crane) {
+    std::vector<DrawItem> items;
+    crane.appendDrawItems(items);
+    Bounds bounds;
+    for (const DrawItem& item : items) {
+        for (const glm::vec3& position : item.mesh->positions) {
+            bounds.extend(glm::vec3(item.model * glm::vec4(position, 1.0F)));
+        }
+    }
+    return bounds;
+}
+
 constexpr int kSlewing = 0;
 constexpr int kTrolley = 1;
 constexpr int kHook = 2;
@@ -186,7 +199,7 @@ TEST(Crane, EveryPoseFitsTheViewingBox) {
             crane.dof(kSlewing).setValue(yaw);
             crane.dof(kTrolley).setValue(far ? 10.0 : 0.0);
             crane.dof(kHook).setValue(far ? 0.0 : 10.0);
-            const Bounds bounds = crane.bounds();
+            const Bounds bounds = poseBounds(crane);
             ASSERT_FALSE(bounds.empty);
             for (int axis = 0; axis < 3; ++axis) {
                 EXPECT_GE(bounds.min[axis], -1.5F) << yaw;
@@ -211,7 +224,7 @@ TEST(Crane, TheEnvelopeHoldsEveryPoseAndFitsTheViewingBox) {
                 crane.dof(kSlewing).setValue(yaw);
                 crane.dof(kTrolley).setValue(travel);
                 crane.dof(kHook).setValue(hook);
-                const Bounds pose = crane.bounds();
+                const Bounds pose = poseBounds(crane);
                 for (int axis = 0; axis < 3; ++axis) {
                     EXPECT_GE(pose.min[axis], envelope.min[axis] - 1e-5F);
                     EXPECT_LE(pose.max[axis], envelope.max[axis] + 1e-5F);
@@ -344,7 +357,7 @@ TEST(Crane, ADayOfAnimationStaysBoundedAndFinite) {
             ASSERT_LE(dof.value(), dof.max());
         }
     }
-    const Bounds bounds = crane.bounds();
+    const Bounds bounds = poseBounds(crane);
     EXPECT_TRUE(std::isfinite(bounds.radius()));
     EXPECT_LE(bounds.max.x, 1.5F);
 }

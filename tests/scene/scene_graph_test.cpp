@@ -7,6 +7,7 @@
 
 #include "core/primitives.hpp"
 #include "scene/graph_export.hpp"
+#include "scene/shown_object.hpp"
 
 namespace igstudio {
 namespace scene_graph_test {
@@ -177,13 +178,13 @@ TEST(SceneGraph, BoundsOfDrawItems) {
     const std::vector<Dof> dofs = twoDofs(0.0, 0.0);
     std::vector<DrawItem> items;
     appendDrawItems(*graph.root, dofs, glm::mat4(1.0F), items);
-    const Bounds bounds = computeBounds(items);
+    const Bounds bounds = boundsOfItems(items);
     EXPECT_FALSE(bounds.empty);
     EXPECT_NEAR(bounds.min.x, -1.5F, 1e-6F);
     EXPECT_NEAR(bounds.max.x, 1.5F, 1e-6F);
     EXPECT_NEAR(bounds.min.y, 4.5F, 1e-6F);
     EXPECT_NEAR(bounds.max.z, 0.5F, 1e-6F);
-    EXPECT_TRUE(computeBounds(std::vector<DrawItem>{}).empty);
+    EXPECT_TRUE(boundsOfItems(std::vector<DrawItem>{}).empty);
 }
 
 TEST(GraphExport, DescribesNodesTransformsSharingAndDofs) {

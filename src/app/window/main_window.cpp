@@ -123,7 +123,7 @@ void MainWindow::buildFileMenu() {
     add("openTexture", "Open &texture...", &MainWindow::chooseTexture);
     add("openShader", "Open s&hader...", &MainWindow::chooseShader);
     file->addSeparator();
-    add("exportPly", "&Export (PLY, OBJ, STL)...", &MainWindow::chooseExport);
+    add("exportCurrentObject", "&Export (PLY, OBJ, STL)...", &MainWindow::chooseExport);
     add("saveScreenshot", "Save &screenshot", [this] {
         saveScreenshot();
     })->setShortcut(QKeySequence(Qt::Key_F12));

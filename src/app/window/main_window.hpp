@@ -62,7 +62,7 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] QString shaderStatus() const { return shaderStatus_; }
     // Writes the current object (world space, the hierarchical model flattened) in the format
     // the suffix names: binary PLY, OBJ or binary STL.
-    QString exportPly(const QString& file);
+    QString exportCurrentObject(const QString& file);
     // Saves the 3D view as a PNG with a timestamped name in `directory` (default: the current
     // directory if writable, else the Pictures folder). Returns the file written, or empty.
     QString saveScreenshot(const QString& directory = QString());

@@ -191,7 +191,7 @@ QString MainWindow::openDroppedFile(const QString& file) {
                 ") or an image igstudio can read");
 }
 
-QString MainWindow::exportPly(const QString& file) {
+QString MainWindow::exportCurrentObject(const QString& file) {
     try {
         Mesh mesh = flattenItems(viewer_.currentObjectItems());
         if (textureFile_) {
@@ -314,7 +314,7 @@ void MainWindow::chooseExport() {
     const QString file = QFileDialog::getSaveFileName(
         this, "Export the current object (PLY, OBJ or STL by suffix)", suggested, kExportFilter);
     if (!file.isEmpty()) {
-        exportPly(file);
+        exportCurrentObject(file);
     }
 }
 

@@ -87,12 +87,6 @@ void Crane::appendNodeFrames(std::vector<NodeFrame>& out, const glm::mat4& paren
     igstudio::appendNodeFrames(*root_, dofs_, parent, out);
 }
 
-Bounds Crane::bounds() const {
-    std::vector<DrawItem> items;
-    appendDrawItems(items);
-    return computeBounds(items);
-}
-
 Bounds Crane::envelope() const {
     // Slewing turns about the y axis, so a vertex's height and its distance from that axis do
     // not depend on DOF 1. DOF 2 and DOF 3 move vertices affinely: the height is linear and

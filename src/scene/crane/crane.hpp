@@ -54,7 +54,6 @@ class Crane {
     // The frames of its transform nodes in the current pose (see appendNodeFrames).
     void appendNodeFrames(std::vector<NodeFrame>& out,
                           const glm::mat4& parent = glm::mat4(1.0F)) const;
-    [[nodiscard]] Bounds bounds() const;  // of the current pose
     // A box that holds every pose (any slewing angle, trolley and hook anywhere in their
     // ranges): a camera that frames it never has to move while the crane animates.
     [[nodiscard]] Bounds envelope() const;
