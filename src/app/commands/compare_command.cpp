@@ -7,6 +7,7 @@
 #include "app/commands/command_failure.hpp"
 #include "app/commands/headless_view.hpp"
 #include "app/commands/image_difference.hpp"
+#include "app/commands/shader_battery.hpp"
 #include "app/commands/state_options.hpp"
 #include "app/commands/usage_error.hpp"
 #include "app/io/image_io.hpp"
@@ -16,14 +17,21 @@ namespace igstudio {
 namespace {
 
 constexpr const char* kCompareUsage =
-    "usage: igstudio compare --shader F.frag [STATE] [--tolerance N] [-o DIFF.png]\n"
-    "Draws the state with your shader and with igstudio's built-in lighting (the seed's\n"
+    "usage: igstudio compare --shader F.frag [STATE | --states FILE] [--tolerance N]\n"
+    "                        [-o DIFF.png]\n"
+    "Draws states with your shader and with igstudio's built-in lighting (the seed's\n"
     "equation) and reports how they differ: the largest and mean difference per channel,\n"
     "the fraction of pixels over the tolerance and the pixel that differs most.\n"
-    "Exit status 0 when every pixel is within the tolerance, 1 otherwise.\n"
+    "Without a STATE (--keys, --model, --profile) it draws a battery of states in which\n"
+    "every input of your shader changes some picture: each light alone, both and none,\n"
+    "every material, flat, Gouraud and Phong, textured, back faces, a course model.\n"
+    "Exit status 0 when every pixel of every state is within the tolerance, 1 otherwise.\n"
+    "  --states FILE       your own battery: one line of STATE options and --keys per\n"
+    "                      state ('#' starts a comment line)\n"
     "  --tolerance N       the largest difference allowed, in 1/255 steps (default 2)\n"
-    "  -o DIFF.png         also write a heat map of the difference\n"
-    "The state starts in F8 (per-pixel lighting); --keys \"F3\" or \"F4\" compare the\n"
+    "  -o DIFF.png         also write a heat map of the difference (of the first state\n"
+    "                      that fails)\n"
+    "A STATE starts in F8 (per-pixel lighting); --keys \"F3\" or \"F4\" compare the\n"
     "flat or Gouraud style.\n";
 
 constexpr int kDefaultTolerance = 2;
@@ -31,34 +39,47 @@ constexpr int kDefaultTolerance = 2;
 struct CompareOptions {
     StateOptions state;
     int tolerance = kDefaultTolerance;
+    std::optional<std::string> statesFile;
 };
 
-// The compare options: --tolerance, then the STATE options (-o among them).
+int parseTolerance(const std::string& text) {
+    int tolerance = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), tolerance);
+    if (error != std::errc() || end != text.data() + text.size() || tolerance < 0 ||
+        tolerance > 255) {
+        throw UsageError(
+            "--tolerance takes a whole number of 1/255 steps from 0 to 255, "
+            "not '" +
+            text + "'");
+    }
+    return tolerance;
+}
+
+// Whether the command line names a state of its own, which is then compared alone.
+bool givesAState(const StateOptions& state) {
+    return !state.events.empty() || state.modelFile || state.profileFile;
+}
+
+// The compare options: --tolerance and --states, then the STATE options (-o among them).
 CompareOptions parseCompareOptions(const std::vector<std::string>& args) {
     CompareOptions options;
     std::vector<std::string> stateArgs;
     for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] != "--tolerance") {
+        if (args[i] == "--tolerance") {
+            options.tolerance = parseTolerance(optionValue(args, i));
+        } else if (args[i] == "--states") {
+            options.statesFile = optionValue(args, i);
+        } else {
             stateArgs.push_back(args[i]);
-            continue;
-        }
-        if (i + 1 >= args.size()) {
-            throw UsageError("--tolerance needs a value");
-        }
-        const std::string& text = args[++i];
-        const auto [end, error] =
-            std::from_chars(text.data(), text.data() + text.size(), options.tolerance);
-        if (error != std::errc() || end != text.data() + text.size() || options.tolerance < 0 ||
-            options.tolerance > 255) {
-            throw UsageError(
-                "--tolerance takes a whole number of 1/255 steps from 0 to 255, "
-                "not '" +
-                text + "'");
         }
     }
     options.state = parseStateOptions(stateArgs, false, false);
     if (!options.state.help && !options.state.shaderFile) {
         throw UsageError("compare needs --shader F.frag, the shader to compare");
+    }
+    if (options.statesFile && givesAState(options.state)) {
+        throw UsageError(
+            "compare takes a STATE (--keys, --model, --profile) or --states FILE, not both");
     }
     return options;
 }
@@ -78,47 +99,123 @@ void printDifference(const ImageDifference& d, int tolerance) {
                 rgb(d.worstFirst).c_str(), rgb(d.worstSecond).c_str());
 }
 
+// One state drawn both ways.
+struct StateComparison {
+    RgbaImage yours;
+    RgbaImage reference;
+    ImageDifference difference;
+};
+
+// The view's current state drawn with the user's shader and with the built-in lighting; none
+// (after saying so on stderr) when its style is not lit, so that the user's shader is not drawn.
+std::optional<StateComparison> compareShownState(HeadlessView& view, int tolerance) {
+    Frame frame = view.viewer().buildFrame();
+    if (!isLit(frame.style)) {
+        std::cerr << "igstudio: compare: the state's fill style is not lit, so it does not "
+                     "draw your shader (the lit styles are F3, F4, F6, F7 and F8)\n";
+        return std::nullopt;
+    }
+    frame.userShader = true;
+    view.draw(frame);
+    StateComparison comparison;
+    comparison.yours = view.read();
+    frame.userShader = false;
+    view.draw(frame);
+    comparison.reference = view.read();
+    view.reportGlErrors();
+    comparison.difference = differenceOf(comparison.yours, comparison.reference, tolerance);
+    return comparison;
+}
+
+void writeHeatMap(const StateComparison& comparison, const CompareOptions& options) {
+    if (options.state.output) {
+        saveImage(differenceHeatMap(comparison.yours, comparison.reference, options.tolerance),
+                  *options.state.output);
+    }
+}
+
+int compareOneState(const CompareOptions& options) {
+    HeadlessView view(options.state);
+    const std::optional<StateComparison> comparison = compareShownState(view, options.tolerance);
+    if (!comparison) {
+        return 2;
+    }
+    std::printf("compare: %s against the built-in lighting, %dx%d\n",
+                options.state.shaderFile->c_str(), comparison->yours.width,
+                comparison->yours.height);
+    printDifference(comparison->difference, options.tolerance);
+    writeHeatMap(*comparison, options);
+    const bool pass = comparison->difference.worst() <= options.tolerance;
+    std::printf("result: %s\n", pass ? "pass" : "fail");
+    std::fflush(stdout);
+    return pass ? 0 : 1;
+}
+
+// Every state of the battery on one view (one context, the shader built once): a line each,
+// then the first failing one's difference.
+int compareBattery(const CompareOptions& options, const std::vector<BatteryState>& battery) {
+    HeadlessView view(options.state);
+    std::printf("compare: %s against the built-in lighting, %dx%d, %zu states\n",
+                options.state.shaderFile->c_str(), options.state.width, options.state.height,
+                battery.size());
+    std::optional<StateComparison> firstFailure;
+    std::size_t firstFailing = 0;
+    for (std::size_t i = 0; i < battery.size(); ++i) {
+        view.showState(battery[i].options);
+        std::optional<StateComparison> comparison = compareShownState(view, options.tolerance);
+        if (!comparison) {
+            std::cerr << "igstudio: compare: in state " << i + 1 << " (" << battery[i].line
+                      << ")\n";
+            return 2;
+        }
+        const ImageDifference& d = comparison->difference;
+        const bool pass = d.worst() <= options.tolerance;
+        std::printf("state %zu (%s): %s, largest difference %d/255", i + 1, battery[i].line.c_str(),
+                    pass ? "pass" : "fail", d.worst());
+        if (!pass) {
+            std::printf(", %.4f%% of pixels over %d/255", 100.0 * d.fractionOver(),
+                        options.tolerance);
+        }
+        std::printf("\n");
+        if (!pass && !firstFailure) {
+            firstFailure = std::move(comparison);
+            firstFailing = i;
+        }
+    }
+    if (firstFailure) {
+        std::printf("first failing state: %zu (%s)\n", firstFailing + 1,
+                    battery[firstFailing].line.c_str());
+        printDifference(firstFailure->difference, options.tolerance);
+        writeHeatMap(*firstFailure, options);
+    }
+    std::printf("result: %s\n", firstFailure ? "fail" : "pass");
+    std::fflush(stdout);
+    return firstFailure ? 1 : 0;
+}
+
 }  // namespace
 
 int runCompareCommand(const std::vector<std::string>& args) {
     CompareOptions options;
+    std::vector<BatteryState> battery;
     try {
         options = parseCompareOptions(args);
         if (options.state.help) {
             std::cout << kCompareUsage << stateOptionsHelp();
             return 0;
         }
+        if (options.statesFile) {
+            battery = readBattery(*options.statesFile, options.state);
+        }
     } catch (const UsageError& error) {
         std::cerr << "igstudio: " << error.what() << "\n" << kCompareUsage;
         return 2;
     }
     return exitStatusOf([&] {
-        HeadlessView view(options.state);
-        Frame frame = view.viewer().buildFrame();
-        if (!isLit(frame.style)) {
-            std::cerr << "igstudio: compare: the state's fill style is not lit, so it does not "
-                         "draw your shader (the lit styles are F3, F4, F6, F7 and F8)\n";
-            return 2;
+        if (givesAState(options.state)) {
+            return compareOneState(options);
         }
-        frame.userShader = true;
-        view.draw(frame);
-        const RgbaImage yours = view.read();
-        frame.userShader = false;
-        view.draw(frame);
-        const RgbaImage reference = view.read();
-        view.reportGlErrors();
-        const ImageDifference difference = differenceOf(yours, reference, options.tolerance);
-        std::printf("compare: %s against the built-in lighting, %dx%d\n",
-                    options.state.shaderFile->c_str(), yours.width, yours.height);
-        printDifference(difference, options.tolerance);
-        if (options.state.output) {
-            saveImage(differenceHeatMap(yours, reference, options.tolerance),
-                      *options.state.output);
-        }
-        const bool pass = difference.worst() <= options.tolerance;
-        std::printf("result: %s\n", pass ? "pass" : "fail");
-        std::fflush(stdout);
-        return pass ? 0 : 1;
+        return compareBattery(options, battery.empty() ? defaultBattery(options.state) : battery);
     });
 }
 

@@ -18,20 +18,11 @@ HeadlessView::HeadlessView(const StateOptions& options)
       model_(loadModelOfOptions(options)),
       context_(options.glApi),
       target_(Framebuffer::Kind::Colour, options.width, options.height) {
-    std::optional<LoadedModel> model =
-        model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt;
-    if (model && model->mesh) {
-        renderer_.upload(model->mesh);
-    }
-    ModelTextures textures = applyStateOptions(viewer_, options, std::move(model));
-    // --texture wins over the textures the model file names, which are decoded only if a frame
-    // shows them.
+    applyState(options, model_.valid() ? std::optional<LoadedModel>(model_.get()) : std::nullopt);
     if (options.textureFile) {
         renderer_.setTexture(
             loadImage(*options.textureFile, maxTextureSize(),
                       textureBudget(options.width, options.height, maxTextureSize())));
-    } else if (!textures.textures.empty()) {
-        pendingTextures_ = std::move(textures);
     }
     if (options.shaderFile) {
         const std::string note = reloadShader();
@@ -39,6 +30,33 @@ HeadlessView::HeadlessView(const StateOptions& options)
             std::cerr << "igstudio: warning: " << note;
         }
     }
+    replay(options.events);
+}
+
+void HeadlessView::showState(const StateOptions& state) {
+    viewer_ = std::make_unique<Viewer>();
+    boxShown_.reset();
+    overlayShown_ = false;
+    applyState(state, state.modelFile ? std::optional<LoadedModel>(
+                                            loadViewerModel(*state.modelFile, state.crease))
+                                      : std::nullopt);
+    replay(state.events);
+}
+
+void HeadlessView::applyState(const StateOptions& state, std::optional<LoadedModel> model) {
+    if (model && model->mesh) {
+        renderer_.upload(model->mesh);
+    }
+    ModelTextures textures = applyStateOptions(*viewer_, state, std::move(model));
+    // --texture wins over the textures the model file names, which are decoded only if a frame
+    // shows them.
+    pendingTextures_.reset();
+    if (!options_.textureFile && !textures.textures.empty()) {
+        pendingTextures_ = std::move(textures);
+    }
+}
+
+void HeadlessView::replay(const std::vector<InputEvent>& events) {
     const PickFunction pick = [&](const Frame& frame, int x, int y) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
     };
@@ -46,7 +64,7 @@ HeadlessView::HeadlessView(const StateOptions& options)
         return renderer_.userShaderPixel(frame, target_.width(), target_.height(), x, y,
                                          target_.id());
     };
-    replayEvents(viewer_, options.events, pick, std::cout, userPixel);
+    replayEvents(*viewer_, events, pick, std::cout, userPixel);
 }
 
 void HeadlessView::draw(const Frame& frame) {
@@ -54,7 +72,7 @@ void HeadlessView::draw(const Frame& frame) {
         renderer_.setOverlay(drawHelpOverlayHeadless(target_.width(), target_.height()));
         overlayShown_ = true;
     }
-    const std::optional<InspectedPixel>& inspected = viewer_.inspectedPixel();
+    const std::optional<InspectedPixel>& inspected = viewer_->inspectedPixel();
     if (frame.inspectionBox && inspected && inspected != boxShown_) {
         const InspectionBox box = drawInspectionBoxHeadless(
             inspected->line, inspected->x, inspected->y, target_.width(), target_.height());
@@ -79,8 +97,14 @@ void HeadlessView::reloadModel() {
     if (options_.modelFile) {
         LoadedModel model = loadViewerModel(*options_.modelFile, options_.crease);
         renderer_.upload(model.mesh);
-        viewer_.reloadLoadedModel(std::move(model.mesh), std::move(model.texturedMesh));
+        viewer_->reloadLoadedModel(std::move(model.mesh), std::move(model.texturedMesh));
     }
+}
+
+std::optional<Inspection> HeadlessView::inspect(const Frame& frame, int x, int y) {
+    const std::optional<PickHit> hit =
+        renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
+    return inspectPixel(frame, hit, x, y, target_.width(), target_.height());
 }
 
 void HeadlessView::reportGlErrors() {
@@ -91,7 +115,7 @@ void HeadlessView::reportGlErrors() {
 
 RgbaImage HeadlessView::read() const {
     RgbaImage image = target_.readColour();
-    if (viewer_.transparentBackground()) {
+    if (viewer_->transparentBackground()) {
         unpremultiplyAlpha(image);
     }
     return image;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <future>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "render/framebuffer.hpp"
 #include "render/headless_context.hpp"
 #include "render/renderer.hpp"
+#include "scene/pixel_inspection.hpp"
 #include "scene/viewer.hpp"
 
 namespace igstudio {
@@ -20,10 +22,18 @@ class HeadlessView {
   public:
     explicit HeadlessView(const StateOptions& options);
 
-    [[nodiscard]] Viewer& viewer() { return viewer_; }
+    [[nodiscard]] Viewer& viewer() { return *viewer_; }
+    // Starts the viewer again in the state `state` describes (its model or profile, --up,
+    // --keys...) on the same context, target and shaders: compare's battery draws every state
+    // with the shader built once. The size, the API, the texture and the shaders stay the
+    // constructor's.
+    void showState(const StateOptions& state);
     // Draws `frame` (built from the viewer) with the help overlay and the inspect-a-pixel box
     // when they are on, anti-aliased unless it is a coarse frame.
     void draw(const Frame& frame);
+    // The reference's lighting equation at pixel (x, y) of `frame` (origin top-left), as
+    // `inspect:X,Y` gives it; none off the model.
+    [[nodiscard]] std::optional<Inspection> inspect(const Frame& frame, int x, int y);
     // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
     // background is transparent.
     [[nodiscard]] RgbaImage read() const;
@@ -37,8 +47,12 @@ class HeadlessView {
     void reloadModel();
 
   private:
+    // Sets the viewer up as `state` says, `model` being its model file already loaded.
+    void applyState(const StateOptions& state, std::optional<LoadedModel> model);
+    void replay(const std::vector<InputEvent>& events);
+
     StateOptions options_;
-    Viewer viewer_;
+    std::unique_ptr<Viewer> viewer_ = std::make_unique<Viewer>();
     // The model file read on a worker thread while the context below starts (the context and
     // the shaders take about as long as a 4M-triangle read and its normals).
     std::future<LoadedModel> model_;

@@ -80,6 +80,18 @@ ImageDifference differenceOf(const RgbaImage& first, const RgbaImage& second, in
     return difference;
 }
 
+std::vector<glm::ivec2> pixelsOver(const RgbaImage& first, const RgbaImage& second, int tolerance) {
+    std::vector<glm::ivec2> pixels;
+    for (int y = 0; y < first.height; ++y) {
+        for (int x = 0; x < first.width; ++x) {
+            if (pixelDifference(first.at(x, y), second.at(x, y)) > tolerance) {
+                pixels.emplace_back(x, y);
+            }
+        }
+    }
+    return pixels;
+}
+
 RgbaImage differenceHeatMap(const RgbaImage& first, const RgbaImage& reference, int tolerance) {
     RgbaImage map{first.width, first.height, std::vector<std::uint8_t>(first.pixels.size())};
     for (int y = 0; y < first.height; ++y) {

@@ -3,6 +3,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <glm/vec2.hpp>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -28,6 +30,11 @@ struct ImageDifference {
 // `first` and `second` must have the same size. `tolerance` in 1/255 steps.
 [[nodiscard]] ImageDifference differenceOf(const RgbaImage& first, const RgbaImage& second,
                                            int tolerance);
+
+// The pixels (x, y, origin top-left) where some channel differs by more than `tolerance`, in
+// reading order.
+[[nodiscard]] std::vector<glm::ivec2> pixelsOver(const RgbaImage& first, const RgbaImage& second,
+                                                 int tolerance);
 
 // A heat map of the difference: where both agree, `reference` dimmed to a quarter of its grey,
 // so that the object can still be told; where they differ, a colour from dark blue (1/255)

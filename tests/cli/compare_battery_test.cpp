@@ -1,0 +1,124 @@
+// compare's battery of states: the default one when the command line gives no STATE, a
+// teacher's own with --states FILE, and a STATE compared alone.
+#include <QImage>
+#include <algorithm>
+
+#include "cli_fixture.hpp"
+
+namespace igstudio::cli {
+namespace compare_battery_test {
+
+const std::string kShaders = IGSTUDIO_DATA_SHADERS;
+const std::string kSeed = kShaders + "/seed_phong.frag";
+const std::string kWrong = kShaders + "/wrong_highlight.frag";
+
+// The lines that start with `prefix`.
+std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix) {
+    std::vector<std::string> lines;
+    std::size_t from = 0;
+    while (from < text.size()) {
+        const std::size_t end = std::min(text.find('\n', from), text.size());
+        const std::string line = text.substr(from, end - from);
+        if (line.starts_with(prefix)) {
+            lines.push_back(line);
+        }
+        from = end + 1;
+    }
+    return lines;
+}
+
+using CompareBattery = CliTest;
+
+TEST_F(CompareBattery, TheSeedPassesEveryStateOfTheDefaultBattery) {
+    const ProcessResult result = igstudio({"compare", "--shader", kSeed, "--size", "160x120"});
+    ASSERT_TRUE(result.exited) << result.err;
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
+    EXPECT_NE(result.out.find("against the built-in lighting, 160x120, 14 states\n"),
+              std::string::npos)
+        << result.out;
+    const std::vector<std::string> states = linesStartingWith(result.out, "state ");
+    ASSERT_EQ(states.size(), 14U) << result.out;
+    for (const std::string& state : states) {
+        EXPECT_NE(state.find("): pass, largest difference "), std::string::npos) << state;
+    }
+    EXPECT_EQ(states.front(), "state 1 (--keys \"5\"): pass, largest difference 0/255");
+    EXPECT_NE(states.back().find("small_bunny.ply --keys \"k\""), std::string::npos);
+    EXPECT_NE(result.out.find("\nresult: pass\n"), std::string::npos);
+    EXPECT_EQ(result.err, "");
+}
+
+TEST_F(CompareBattery, AWrongShaderFailsInTheFirstStateThatShowsItsMistake) {
+    const ProcessResult result =
+        igstudio({"compare", "--shader", kWrong, "--size", "160x120", "-o", path("diff.png")});
+    ASSERT_TRUE(result.exited) << result.err;
+    EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
+    // With no light there is no highlight to put in the wrong place.
+    EXPECT_NE(result.out.find("state 4 (--keys \"5 j k\"): pass"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("state 1 (--keys \"5\"): fail, largest difference 75/255"),
+              std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("\nfirst failing state: 1 (--keys \"5\")\nlargest difference: "),
+              std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("\nresult: fail\n"), std::string::npos);
+    const QImage map(QString::fromStdString(path("diff.png")));
+    ASSERT_FALSE(map.isNull());
+    EXPECT_EQ(map.width(), 160);
+    EXPECT_EQ(map.height(), 120);
+}
+
+TEST_F(CompareBattery, AStateOnTheCommandLineIsComparedAlone) {
+    const ProcessResult result =
+        igstudio({"compare", "--shader", kWrong, "--size", "160x120", "--keys", "5 j k"});
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
+    EXPECT_TRUE(linesStartingWith(result.out, "state ").empty()) << result.out;
+    EXPECT_NE(result.out.find("against the built-in lighting, 160x120\n"), std::string::npos);
+}
+
+TEST_F(CompareBattery, ATeachersStatesFileIsTheBattery) {
+    const std::string states = write("states.txt",
+                                     "# light 1 alone, then both in brass\n"
+                                     "\n"
+                                     "--keys \"5 j k\"\r\n"
+                                     "  --keys \"5 m\"   --no-axes\n");
+    const ProcessResult result =
+        igstudio({"compare", "--shader", kWrong, "--size", "160x120", "--states", states});
+    EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
+    const std::vector<std::string> lines = linesStartingWith(result.out, "state ");
+    ASSERT_EQ(lines.size(), 2U) << result.out;
+    EXPECT_EQ(lines[0], "state 1 (--keys \"5 j k\"): pass, largest difference 0/255");
+    EXPECT_TRUE(lines[1].starts_with(
+        "state 2 (--keys \"5 m\"   --no-axes): fail, largest difference 147/255, "))
+        << lines[1];
+    EXPECT_NE(result.out.find(", 2 states\n"), std::string::npos);
+    EXPECT_NE(result.out.find("first failing state: 2 "), std::string::npos);
+}
+
+TEST_F(CompareBattery, ABadStatesFileIsAUsageErrorThatNamesTheLine) {
+    const auto compare = [&](const std::string& file) {
+        return igstudio({"compare", "--shader", kSeed, "--size", "160x120", "--states", file});
+    };
+    EXPECT_TRUE(failedWith(compare(path("none.txt")), 2, {"--states: cannot read", "none.txt"}));
+    EXPECT_TRUE(failedWith(compare(write("empty.txt", "# nothing\n\n")), 2, {"holds no state"}));
+    EXPECT_TRUE(failedWith(compare(write("size.txt", "--keys \"5\"\n--size 10x10\n")), 2,
+                           {"size.txt:2: --size is the command line's, for every state"}));
+    EXPECT_TRUE(failedWith(compare(write("quote.txt", "--keys \"5 j\n")), 2,
+                           {"quote.txt:1: a quote is not closed"}));
+    EXPECT_TRUE(
+        failedWith(compare(write("key.txt", "--keys \"5 nokey\"\n")), 2, {"key.txt:1: ", "nokey"}));
+    EXPECT_TRUE(failedWith(compare(write("binary.txt", std::string("\x7f"
+                                                                   "ELF\x02\x01\0\0",
+                                                                   8))),
+                           2, {"binary.txt:1: "}));
+    const ProcessResult unlit = compare(write("unlit.txt", "--keys \"5\"\n--keys \"5 F1\"\n"));
+    EXPECT_TRUE(failedWith(unlit, 2, {"not lit"}));
+    EXPECT_NE(unlit.err.find("in state 2 (--keys \"5 F1\")"), std::string::npos) << unlit.err;
+    EXPECT_TRUE(failedWith(igstudio({"compare", "--shader", kSeed, "--keys", "5", "--states",
+                                     write("one.txt", "--keys \"5\"\n")}),
+                           2, {"not both"}));
+    EXPECT_TRUE(failedWith(igstudio({"compare", "--shader", kSeed, "--states"}), 2,
+                           {"--states needs a value"}));
+}
+
+}  // namespace compare_battery_test
+}  // namespace igstudio::cli
