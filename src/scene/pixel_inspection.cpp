@@ -147,6 +147,8 @@ void shadeInspection(const Frame& frame, const DrawItem& item, std::size_t t,
             const glm::vec3 face =
                 glm::mat3(glm::transpose(glm::inverse(item.model))) * faceNormal(mesh, t);
             inspection.normal = glm::normalize(inspection.backFace ? -face : face);
+            inspection.litPosition = corners.world[2];
+            inspection.kd = corners.diffuse[2];
             inspection.lights = termsAt(corners.world[2], inspection.normal, corners.diffuse[2]);
             inspection.total = sumClamped(inspection.lights);
             return;
@@ -161,6 +163,8 @@ void shadeInspection(const Frame& frame, const DrawItem& item, std::size_t t,
                 totals[c] = sumClamped(terms[c]);
             }
             inspection.normal = glm::normalize(interpolate(weights, corners.normal));
+            inspection.litPosition = interpolate(weights, corners.world);
+            inspection.kd = interpolate(weights, corners.diffuse);
             inspection.lights = interpolateTerms(weights, terms);
             inspection.total = interpolate(weights, totals);
             return;
@@ -169,8 +173,9 @@ void shadeInspection(const Frame& frame, const DrawItem& item, std::size_t t,
             inspection.shading = InspectedShading::Phong;
             const glm::vec3 normal = interpolate(weights, corners.normal);
             inspection.normal = glm::normalize(normal);
-            inspection.lights = termsAt(interpolate(weights, corners.world), normal,
-                                        interpolate(weights, corners.diffuse));
+            inspection.litPosition = interpolate(weights, corners.world);
+            inspection.kd = interpolate(weights, corners.diffuse);
+            inspection.lights = termsAt(inspection.litPosition, normal, inspection.kd);
             inspection.total = sumClamped(inspection.lights);
             return;
         }

@@ -36,6 +36,10 @@ struct Inspection {
     bool backFace = false;
     InspectedShading shading = InspectedShading::Unlit;
     std::array<bool, 2> lightOn{};
+    // Where the lit styles work the equation out (world space), with which Kd: the provoking
+    // vertex's in flat shading, the point's (interpolated) in Phong and Gouraud shading.
+    glm::vec3 litPosition{0.0F};
+    glm::vec3 kd{0.0F};
     // The lit styles' terms per light; in Gouraud shading each is the interpolation of the
     // three vertices' terms.
     std::array<LightContribution, 2> lights{};

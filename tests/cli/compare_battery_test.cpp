@@ -75,6 +75,17 @@ TEST_F(CompareBattery, AStateOnTheCommandLineIsComparedAlone) {
     EXPECT_NE(result.out.find("against the built-in lighting, 160x120\n"), std::string::npos);
 }
 
+TEST_F(CompareBattery, AStateComparedAloneNamesTheMistakeToo) {
+    const ProcessResult result =
+        igstudio({"compare", "--shader", kWrong, "--size", "320x240", "--keys", "5"});
+    EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
+    EXPECT_NE(result.out.find("\nworst pixel: "), std::string::npos);
+    EXPECT_NE(result.out.find("\nmistake: your highlight is the reflection of L, not of -L: "
+                              "reflect(L, N) for reflect(-L, N)\nresult: fail\n"),
+              std::string::npos)
+        << result.out;
+}
+
 TEST_F(CompareBattery, ATeachersStatesFileIsTheBattery) {
     const std::string states = write("states.txt",
                                      "# light 1 alone, then both in brass\n"

@@ -7,6 +7,7 @@
 #include "app/commands/command_failure.hpp"
 #include "app/commands/headless_view.hpp"
 #include "app/commands/image_difference.hpp"
+#include "app/commands/mistake_report.hpp"
 #include "app/commands/shader_battery.hpp"
 #include "app/commands/state_options.hpp"
 #include "app/commands/usage_error.hpp"
@@ -146,6 +147,11 @@ int compareOneState(const CompareOptions& options) {
     printDifference(comparison->difference, options.tolerance);
     writeHeatMap(*comparison, options);
     const bool pass = comparison->difference.worst() <= options.tolerance;
+    if (!pass) {
+        std::printf("%s", mistakeReport(view, comparison->yours, comparison->reference,
+                                        comparison->difference, options.tolerance)
+                              .c_str());
+    }
     std::printf("result: %s\n", pass ? "pass" : "fail");
     std::fflush(stdout);
     return pass ? 0 : 1;
@@ -160,6 +166,7 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
                 battery.size());
     std::optional<StateComparison> firstFailure;
     std::size_t firstFailing = 0;
+    std::string mistake;
     for (std::size_t i = 0; i < battery.size(); ++i) {
         view.showState(battery[i].options);
         std::optional<StateComparison> comparison = compareShownState(view, options.tolerance);
@@ -178,6 +185,9 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
         }
         std::printf("\n");
         if (!pass && !firstFailure) {
+            // Named now, while the view still shows the state.
+            mistake =
+                mistakeReport(view, comparison->yours, comparison->reference, d, options.tolerance);
             firstFailure = std::move(comparison);
             firstFailing = i;
         }
@@ -186,6 +196,7 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
         std::printf("first failing state: %zu (%s)\n", firstFailing + 1,
                     battery[firstFailing].line.c_str());
         printDifference(firstFailure->difference, options.tolerance);
+        std::printf("%s", mistake.c_str());
         writeHeatMap(*firstFailure, options);
     }
     std::printf("result: %s\n", firstFailure ? "fail" : "pass");

@@ -61,8 +61,7 @@ void HeadlessView::replay(const std::vector<InputEvent>& events) {
         return renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
     };
     const UserPixelFunction userPixel = [&](const Frame& frame, int x, int y) {
-        return renderer_.userShaderPixel(frame, target_.width(), target_.height(), x, y,
-                                         target_.id());
+        return this->userPixel(frame, x, y);
     };
     replayEvents(*viewer_, events, pick, std::cout, userPixel);
 }
@@ -105,6 +104,10 @@ std::optional<Inspection> HeadlessView::inspect(const Frame& frame, int x, int y
     const std::optional<PickHit> hit =
         renderer_.pick(frame, target_.width(), target_.height(), x, y, target_.id());
     return inspectPixel(frame, hit, x, y, target_.width(), target_.height());
+}
+
+std::optional<glm::vec3> HeadlessView::userPixel(const Frame& frame, int x, int y) {
+    return renderer_.userShaderPixel(frame, target_.width(), target_.height(), x, y, target_.id());
 }
 
 void HeadlessView::reportGlErrors() {

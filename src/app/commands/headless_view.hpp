@@ -34,6 +34,10 @@ class HeadlessView {
     // The reference's lighting equation at pixel (x, y) of `frame` (origin top-left), as
     // `inspect:X,Y` gives it; none off the model.
     [[nodiscard]] std::optional<Inspection> inspect(const Frame& frame, int x, int y);
+    // The user's shader's colour at pixel (x, y) of `frame`, drawn without anti-aliasing, so
+    // at the pixel's centre where inspect() works the reference out; none where the frame does
+    // not draw the user's shader.
+    [[nodiscard]] std::optional<glm::vec3> userPixel(const Frame& frame, int x, int y);
     // The last frame drawn, rows top-down; straight (not premultiplied) alpha when the
     // background is transparent.
     [[nodiscard]] RgbaImage read() const;

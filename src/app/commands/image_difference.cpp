@@ -36,6 +36,20 @@ glm::vec3 heatColour(int steps, int tolerance) {
     return glm::mix(red, yellow, (t - 1.0F) / 7.0F);
 }
 
+template <class Test>
+std::vector<glm::ivec2> pixelsWhere(const RgbaImage& first, const RgbaImage& second,
+                                    const Test& differenceIs) {
+    std::vector<glm::ivec2> pixels;
+    for (int y = 0; y < first.height; ++y) {
+        for (int x = 0; x < first.width; ++x) {
+            if (differenceIs(pixelDifference(first.at(x, y), second.at(x, y)))) {
+                pixels.emplace_back(x, y);
+            }
+        }
+    }
+    return pixels;
+}
+
 }  // namespace
 
 int ImageDifference::worst() const {
@@ -81,15 +95,12 @@ ImageDifference differenceOf(const RgbaImage& first, const RgbaImage& second, in
 }
 
 std::vector<glm::ivec2> pixelsOver(const RgbaImage& first, const RgbaImage& second, int tolerance) {
-    std::vector<glm::ivec2> pixels;
-    for (int y = 0; y < first.height; ++y) {
-        for (int x = 0; x < first.width; ++x) {
-            if (pixelDifference(first.at(x, y), second.at(x, y)) > tolerance) {
-                pixels.emplace_back(x, y);
-            }
-        }
-    }
-    return pixels;
+    return pixelsWhere(first, second, [&](int d) { return d > tolerance; });
+}
+
+std::vector<glm::ivec2> pixelsWithin(const RgbaImage& first, const RgbaImage& second,
+                                     int tolerance) {
+    return pixelsWhere(first, second, [&](int d) { return d <= tolerance; });
 }
 
 RgbaImage differenceHeatMap(const RgbaImage& first, const RgbaImage& reference, int tolerance) {

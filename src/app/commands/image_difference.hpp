@@ -32,9 +32,11 @@ struct ImageDifference {
                                            int tolerance);
 
 // The pixels (x, y, origin top-left) where some channel differs by more than `tolerance`, in
-// reading order.
+// reading order; pixelsWithin: the others.
 [[nodiscard]] std::vector<glm::ivec2> pixelsOver(const RgbaImage& first, const RgbaImage& second,
                                                  int tolerance);
+[[nodiscard]] std::vector<glm::ivec2> pixelsWithin(const RgbaImage& first, const RgbaImage& second,
+                                                   int tolerance);
 
 // A heat map of the difference: where both agree, `reference` dimmed to a quarter of its grey,
 // so that the object can still be told; where they differ, a colour from dark blue (1/255)
