@@ -19,7 +19,7 @@ namespace {
 
 constexpr const char* kCompareUsage =
     "usage: igstudio compare --shader F.frag [STATE | --states FILE] [--tolerance N]\n"
-    "                        [-o DIFF.png]\n"
+    "                        [-o DIFF.png] [--pictures STEM]\n"
     "Draws states with your shader and with igstudio's built-in lighting (the seed's\n"
     "equation) and reports how they differ: the largest and mean difference per channel,\n"
     "the fraction of pixels over the tolerance and the pixel that differs most.\n"
@@ -32,6 +32,8 @@ constexpr const char* kCompareUsage =
     "  --tolerance N       the largest difference allowed, in 1/255 steps (default 2)\n"
     "  -o DIFF.png         also write a heat map of the difference (of the first state\n"
     "                      that fails)\n"
+    "  --pictures STEM     also write STEM-yours.png, STEM-reference.png and\n"
+    "                      STEM-difference.png (the heat map) of that state\n"
     "A STATE starts in F8 (per-pixel lighting); --keys \"F3\" or \"F4\" compare the\n"
     "flat or Gouraud style.\n";
 
@@ -41,6 +43,7 @@ struct CompareOptions {
     StateOptions state;
     int tolerance = kDefaultTolerance;
     std::optional<std::string> statesFile;
+    std::optional<std::string> picturesStem;  // --pictures STEM
 };
 
 int parseTolerance(const std::string& text) {
@@ -70,6 +73,8 @@ CompareOptions parseCompareOptions(const std::vector<std::string>& args) {
             options.tolerance = parseTolerance(optionValue(args, i));
         } else if (args[i] == "--states") {
             options.statesFile = optionValue(args, i);
+        } else if (args[i] == "--pictures") {
+            options.picturesStem = optionValue(args, i);
         } else {
             stateArgs.push_back(args[i]);
         }
@@ -128,10 +133,17 @@ std::optional<StateComparison> compareShownState(HeadlessView& view, int toleran
     return comparison;
 }
 
-void writeHeatMap(const StateComparison& comparison, const CompareOptions& options) {
+// -o's heat map and --pictures' three pictures of a state.
+void writePictures(const StateComparison& comparison, const CompareOptions& options) {
+    const RgbaImage heatMap =
+        differenceHeatMap(comparison.yours, comparison.reference, options.tolerance);
     if (options.state.output) {
-        saveImage(differenceHeatMap(comparison.yours, comparison.reference, options.tolerance),
-                  *options.state.output);
+        saveImage(heatMap, *options.state.output);
+    }
+    if (options.picturesStem) {
+        saveImage(comparison.yours, *options.picturesStem + "-yours.png");
+        saveImage(comparison.reference, *options.picturesStem + "-reference.png");
+        saveImage(heatMap, *options.picturesStem + "-difference.png");
     }
 }
 
@@ -145,7 +157,7 @@ int compareOneState(const CompareOptions& options) {
                 options.state.shaderFile->c_str(), comparison->yours.width,
                 comparison->yours.height);
     printDifference(comparison->difference, options.tolerance);
-    writeHeatMap(*comparison, options);
+    writePictures(*comparison, options);
     const bool pass = comparison->difference.worst() <= options.tolerance;
     if (!pass) {
         std::printf("%s", mistakeReport(view, comparison->yours, comparison->reference,
@@ -197,7 +209,7 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
                     battery[firstFailing].line.c_str());
         printDifference(firstFailure->difference, options.tolerance);
         std::printf("%s", mistake.c_str());
-        writeHeatMap(*firstFailure, options);
+        writePictures(*firstFailure, options);
     }
     std::printf("result: %s\n", firstFailure ? "fail" : "pass");
     std::fflush(stdout);

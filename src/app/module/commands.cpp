@@ -6,6 +6,7 @@
 
 #include "app/commands/compare_command.hpp"
 #include "app/commands/export_command.hpp"
+#include "app/commands/grade_command.hpp"
 #include "app/commands/graph_command.hpp"
 #include "app/commands/record_command.hpp"
 #include "app/commands/render_command.hpp"
@@ -34,6 +35,9 @@ int runQtCommands(int argc, char** argv) {
     }
     if (command == "compare") {
         return runCompareCommand(rest);
+    }
+    if (command == "grade") {
+        return runGradeCommand(rest);
     }
     if (command == "shader-template") {
         std::cout << userShaderTemplate();
