@@ -67,6 +67,33 @@ TEST_F(CompareBattery, AWrongShaderFailsInTheFirstStateThatShowsItsMistake) {
     EXPECT_EQ(map.height(), 120);
 }
 
+// The pixels of `file` that are the X axis' red.
+int redPixels(const std::string& file) {
+    const QImage image(QString::fromStdString(file));
+    int red = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            red += c.red() > 180 && c.green() < 60 && c.blue() < 60 ? 1 : 0;
+        }
+    }
+    return red;
+}
+
+TEST_F(CompareBattery, TheCommandLinesLookAppliesToEveryState) {
+    const auto reference = [&](const std::string& stem, std::vector<std::string> more) {
+        std::vector<std::string> args = {"compare", "--shader",   kWrong,    "--size",
+                                         "160x120", "--pictures", path(stem)};
+        args.insert(args.end(), more.begin(), more.end());
+        EXPECT_EQ(igstudio(args).exitCode, 1);
+        return path(stem) + "-reference.png";
+    };
+    EXPECT_GT(redPixels(reference("axes", {})), 0);
+    EXPECT_EQ(redPixels(reference("none", {"--no-axes"})), 0);
+    EXPECT_TRUE(QImage(QString::fromStdString(path("none-yours.png"))).width() == 160);
+    EXPECT_TRUE(QImage(QString::fromStdString(path("none-difference.png"))).width() == 160);
+}
+
 TEST_F(CompareBattery, AStateOnTheCommandLineIsComparedAlone) {
     const ProcessResult result =
         igstudio({"compare", "--shader", kWrong, "--size", "160x120", "--keys", "5 j k"});

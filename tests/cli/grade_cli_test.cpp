@@ -93,9 +93,16 @@ TEST_F(GradeCli, AClassThatAllCompilesExitsZero) {
     std::filesystem::create_directories(path("class"));
     std::filesystem::copy_file(kShaders + "/seed_phong.frag", path("class/a.frag"));
     std::filesystem::copy_file(kShaders + "/wrong_highlight.frag", path("class/b.frag"));
+    // A folder with a vertex shader too: one that leaves the vertex as it is.
+    std::filesystem::create_directories(path("class/c"));
+    std::filesystem::copy_file(kShaders + "/seed_phong.frag", path("class/c/mine.frag"));
+    (void)write("class/c/mine.vert", "void main() {}\n");
     const ProcessResult result = igstudio({"grade", path("class")});
     EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
     EXPECT_NE(result.out.find("a.frag: pass\nb.frag: fail in state 1 "), std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("\nc: pass\ngrade: 3 submissions, 2 pass, 1 fail, 0 not graded\n"),
+              std::string::npos)
         << result.out;
 }
 

@@ -96,8 +96,14 @@ std::vector<GradedSubmission> gradeAll(const std::vector<Submission>& submission
     std::atomic<std::size_t> next = 0;
     const auto work = [&] {
         for (std::size_t i = next++; i < submissions.size(); i = next++) {
-            graded[i] = {submissions[i],
-                         gradeSubmission(submissions[i], program, scratch, std::to_string(i))};
+            graded[i].submission = submissions[i];
+            try {
+                graded[i].grade =
+                    gradeSubmission(submissions[i], program, scratch, std::to_string(i));
+            } catch (const std::exception& error) {
+                // One submission's trouble (its scratch file) is its row's, not the class's.
+                graded[i].grade.mistake = error.what();
+            }
         }
     };
     std::vector<std::jthread> workers;

@@ -61,6 +61,17 @@ BatteryState stateOfLine(const std::string& line, const StateOptions& commandLin
     options.textureFile = commandLine.textureFile;
     options.shaderFile = commandLine.shaderFile;
     options.vertexShaderFile = commandLine.vertexShaderFile;
+    // The command line's look, where the line keeps the default.
+    options.axes = options.axes && commandLine.axes;
+    if (!options.background) {
+        options.background = commandLine.background;
+    }
+    if (options.up == UpAxis::PlusY) {
+        options.up = commandLine.up;
+    }
+    if (!options.crease) {
+        options.crease = commandLine.crease;
+    }
     return {line, std::move(options)};
 }
 

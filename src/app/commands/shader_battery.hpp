@@ -16,7 +16,8 @@ struct BatteryState {
 
 // The states `compare --shader F.frag` draws when the command line gives no STATE: chosen so
 // that every input of the shader's header changes some picture (see docs/your-own-shader.md).
-// `commandLine` gives what every state shares: the size, the API, the texture and the shaders.
+// `commandLine` gives what every state shares: the size, the API, the texture and the shaders,
+// and --no-axes, --background-color, --up and --crease where a state line does not set them.
 // The course model's state is left out, with a warning on stderr, where its file is missing.
 [[nodiscard]] std::vector<BatteryState> defaultBattery(const StateOptions& commandLine);
 
