@@ -2,6 +2,8 @@
 // teacher's own with --states FILE, and a STATE compared alone.
 #include <QImage>
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 
 #include "cli_fixture.hpp"
 
@@ -92,6 +94,34 @@ TEST_F(CompareBattery, TheCommandLinesLookAppliesToEveryState) {
     EXPECT_EQ(redPixels(reference("none", {"--no-axes"})), 0);
     EXPECT_TRUE(QImage(QString::fromStdString(path("none-yours.png"))).width() == 160);
     EXPECT_TRUE(QImage(QString::fromStdString(path("none-difference.png"))).width() == 160);
+}
+
+// The seed's equation with code only a fragment shader can run: F4 and F7 run it per pixel,
+// so compare does not hold it against the per-vertex reference there, and says why.
+TEST_F(CompareBattery, AShaderThatRunsPerPixelInGouraudIsNotComparedWithThePerVertexReference) {
+    std::ifstream in(kSeed);
+    std::string seed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string normalized = "vec3 N = normalize(normal);";
+    ASSERT_NE(seed.find(normalized), std::string::npos);
+    seed.replace(seed.find(normalized), normalized.size(),
+                 normalized + "\n    if (gl_FragCoord.x < 0.0) {\n        discard;\n    }");
+    const std::string shader = write("fragcoord.frag", seed);
+    const std::string why =
+        "skipped: your shader runs per pixel in Gouraud shading (F4, F7), as the warning says, "
+        "and the reference per vertex: their pictures differ where neither is wrong";
+    const ProcessResult battery = igstudio({"compare", "--shader", shader, "--size", "160x120"});
+    EXPECT_EQ(battery.exitCode, 0) << battery.out << battery.err;
+    EXPECT_NE(battery.out.find("state 11 (--keys \"5 F4\"): " + why + "\n"), std::string::npos)
+        << battery.out;
+    EXPECT_NE(battery.out.find("state 13 (--keys \"5 F7\"): " + why + "\n"), std::string::npos);
+    EXPECT_EQ(linesStartingWith(battery.out, "state ").size(), 14U);
+    const ProcessResult alone =
+        igstudio({"compare", "--shader", shader, "--size", "160x120", "--keys", "5 F4"});
+    EXPECT_EQ(alone.exitCode, 2);
+    EXPECT_NE(alone.err.find("igstudio: compare: the state is not compared: your shader runs per "
+                             "pixel in Gouraud shading"),
+              std::string::npos)
+        << alone.err;
 }
 
 TEST_F(CompareBattery, AStateOnTheCommandLineIsComparedAlone) {

@@ -112,6 +112,17 @@ struct StateComparison {
     ImageDifference difference;
 };
 
+// Why the view's state would compare unlike with unlike; empty when it compares like with like.
+std::string whyNotComparable(const HeadlessView& view, const Frame& frame) {
+    const bool gouraud =
+        frame.style == FillStyle::GouraudLit || frame.style == FillStyle::TextureGouraudLit;
+    if (gouraud && !view.userShaderNote().empty()) {
+        return "your shader runs per pixel in Gouraud shading (F4, F7), as the warning says, "
+               "and the reference per vertex: their pictures differ where neither is wrong";
+    }
+    return "";
+}
+
 // The view's current state drawn with the user's shader and with the built-in lighting; none
 // (after saying so on stderr) when its style is not lit, so that the user's shader is not drawn.
 std::optional<StateComparison> compareShownState(HeadlessView& view, int tolerance) {
@@ -149,6 +160,11 @@ void writePictures(const StateComparison& comparison, const CompareOptions& opti
 
 int compareOneState(const CompareOptions& options) {
     HeadlessView view(options.state);
+    const std::string unlike = whyNotComparable(view, view.viewer().buildFrame());
+    if (!unlike.empty()) {
+        std::cerr << "igstudio: compare: the state is not compared: " << unlike << "\n";
+        return 2;
+    }
     const std::optional<StateComparison> comparison = compareShownState(view, options.tolerance);
     if (!comparison) {
         return 2;
@@ -181,6 +197,12 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
     std::string mistake;
     for (std::size_t i = 0; i < battery.size(); ++i) {
         view.showState(battery[i].options);
+        const std::string unlike = whyNotComparable(view, view.viewer().buildFrame());
+        if (!unlike.empty()) {
+            std::printf("state %zu (%s): skipped: %s\n", i + 1, battery[i].line.c_str(),
+                        unlike.c_str());
+            continue;
+        }
         std::optional<StateComparison> comparison = compareShownState(view, options.tolerance);
         if (!comparison) {
             std::cerr << "igstudio: compare: in state " << i + 1 << " (" << battery[i].line

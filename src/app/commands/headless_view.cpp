@@ -88,8 +88,9 @@ void HeadlessView::draw(const Frame& frame) {
 }
 
 std::string HeadlessView::reloadShader() {
-    return renderer_.setUserShader(
+    shaderNote_ = renderer_.setUserShader(
         readUserShader(options_.shaderFile.value_or(""), options_.vertexShaderFile));
+    return shaderNote_;
 }
 
 void HeadlessView::reloadModel() {

@@ -46,6 +46,9 @@ class HeadlessView {
     // The options' shader files read and built again (render --watch). Throws LoadError or
     // UserShaderError, and the shader before stays. Returns UserPrograms::note().
     std::string reloadShader();
+    // The last reloadShader()'s note: empty, or why some style does not draw the user's shader
+    // as asked (F4 and F7 run it per pixel where it cannot run per vertex).
+    [[nodiscard]] const std::string& userShaderNote() const { return shaderNote_; }
     // The options' model file loaded again as object 6, keeping the camera and the rest of
     // the state (render --watch). Throws LoadError, and the model before stays.
     void reloadModel();
@@ -66,6 +69,7 @@ class HeadlessView {
     bool overlayShown_ = false;
     std::optional<InspectedPixel> boxShown_;        // the inspection the renderer's box shows
     std::optional<ModelTextures> pendingTextures_;  // the model's, until a frame shows them
+    std::string shaderNote_;
 };
 
 // Divides colour by alpha where alpha is partial: the renderer's transparent clear leaves
