@@ -124,6 +124,31 @@ TEST_F(CompareBattery, AShaderThatRunsPerPixelInGouraudIsNotComparedWithThePerVe
         << alone.err;
 }
 
+// The reference is drawn with the model where it is: a vertex shader that moves it is refused
+// with the reason, and one that leaves it in place is compared.
+TEST_F(CompareBattery, AVertexShaderThatMovesTheModelIsRefusedAndOneThatDoesNotIsCompared) {
+    const std::string moved = write("moved.vert",
+                                    "void main() {\n    position += normalize(normal) * 0.02;\n"
+                                    "    gl_Position = projection * vec4(position, 1.0);\n}\n");
+    const std::string still = write("still.vert", "void main() {}\n");
+    const ProcessResult refused =
+        igstudio({"compare", "--shader", kSeed, "--vertex-shader", moved, "--size", "160x120"});
+    EXPECT_TRUE(failedWith(refused, 2,
+                           {"compare: your vertex shader moves the model (",
+                            " pixels are drawn on in one picture only), and the reference is "
+                            "drawn with the model unmoved: the two cannot be compared"}));
+    EXPECT_NE(refused.err.find("\nigstudio: compare: in state 1 (--keys \"5\")\n"),
+              std::string::npos)
+        << refused.err;
+    EXPECT_EQ(refused.out.find("result: "), std::string::npos) << refused.out;
+    const ProcessResult alone = igstudio({"compare", "--shader", kSeed, "--vertex-shader", moved,
+                                          "--size", "160x120", "--keys", "5 F4"});
+    EXPECT_TRUE(failedWith(alone, 2, {"your vertex shader moves the model"}));
+    const ProcessResult compared =
+        igstudio({"compare", "--shader", kSeed, "--vertex-shader", still, "--size", "160x120"});
+    EXPECT_EQ(compared.exitCode, 0) << compared.out << compared.err;
+}
+
 TEST_F(CompareBattery, AStateOnTheCommandLineIsComparedAlone) {
     const ProcessResult result =
         igstudio({"compare", "--shader", kWrong, "--size", "160x120", "--keys", "5 j k"});

@@ -1,6 +1,7 @@
 #include "app/commands/compare_command.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -38,6 +39,11 @@ constexpr const char* kCompareUsage =
     "flat or Gouraud style.\n";
 
 constexpr int kDefaultTolerance = 2;
+// More than 1 pixel in this many drawn on in one picture only: the user's vertex shader moved
+// the model. Measured at 160x120: 0 pixels in every state of the battery for a vertex shader
+// that computes gl_Position again without moving anything, 183 to 4028 of 19200 for one that
+// moves each vertex by 0.02 along its normal.
+constexpr std::size_t kMovedWhenOneIn = 1000;
 
 struct CompareOptions {
     StateOptions state;
@@ -123,9 +129,35 @@ std::string whyNotComparable(const HeadlessView& view, const Frame& frame) {
     return "";
 }
 
+// Whether the user's vertex shader moved the model: the two pictures cover different pixels
+// (an unmoved model covers the same pixels in both). Says so on stderr.
+bool movesTheModel(const StateComparison& comparison, const Frame& frame) {
+    if (frame.transparentBackground) {
+        return false;  // the background is not a colour to tell the model from
+    }
+    std::array<std::uint8_t, 3> background{};
+    for (std::size_t c = 0; c < background.size(); ++c) {
+        background[c] =
+            static_cast<std::uint8_t>(std::lround(frame.background[static_cast<int>(c)] * 255.0F));
+    }
+    const std::size_t coveredInOne =
+        pixelsCoveredInOne(comparison.yours, comparison.reference, background);
+    const std::size_t pixels = comparison.yours.pixels.size() / 4;
+    if (coveredInOne * kMovedWhenOneIn <= pixels) {
+        return false;
+    }
+    std::cerr << "igstudio: compare: your vertex shader moves the model (" << coveredInOne
+              << " pixels are drawn on in one picture only), and the reference is drawn with the "
+                 "model unmoved: the two cannot be compared\n";
+    return true;
+}
+
 // The view's current state drawn with the user's shader and with the built-in lighting; none
-// (after saying so on stderr) when its style is not lit, so that the user's shader is not drawn.
-std::optional<StateComparison> compareShownState(HeadlessView& view, int tolerance) {
+// (after saying so on stderr) when its style is not lit, so that the user's shader is not drawn,
+// or when the user's vertex shader moves the model, which the reference draws unmoved.
+std::optional<StateComparison> compareShownState(HeadlessView& view,
+                                                 const CompareOptions& options) {
+    const int tolerance = options.tolerance;
     Frame frame = view.viewer().buildFrame();
     if (!isLit(frame.style)) {
         std::cerr << "igstudio: compare: the state's fill style is not lit, so it does not "
@@ -141,6 +173,9 @@ std::optional<StateComparison> compareShownState(HeadlessView& view, int toleran
     comparison.reference = view.read();
     view.reportGlErrors();
     comparison.difference = differenceOf(comparison.yours, comparison.reference, tolerance);
+    if (options.state.vertexShaderFile && movesTheModel(comparison, frame)) {
+        return std::nullopt;
+    }
     return comparison;
 }
 
@@ -165,7 +200,7 @@ int compareOneState(const CompareOptions& options) {
         std::cerr << "igstudio: compare: the state is not compared: " << unlike << "\n";
         return 2;
     }
-    const std::optional<StateComparison> comparison = compareShownState(view, options.tolerance);
+    const std::optional<StateComparison> comparison = compareShownState(view, options);
     if (!comparison) {
         return 2;
     }
@@ -203,7 +238,7 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
                         unlike.c_str());
             continue;
         }
-        std::optional<StateComparison> comparison = compareShownState(view, options.tolerance);
+        std::optional<StateComparison> comparison = compareShownState(view, options);
         if (!comparison) {
             std::cerr << "igstudio: compare: in state " << i + 1 << " (" << battery[i].line
                       << ")\n";

@@ -103,6 +103,20 @@ std::vector<glm::ivec2> pixelsWithin(const RgbaImage& first, const RgbaImage& se
     return pixelsWhere(first, second, [&](int d) { return d <= tolerance; });
 }
 
+std::size_t pixelsCoveredInOne(const RgbaImage& first, const RgbaImage& second,
+                               const std::array<std::uint8_t, 3>& background) {
+    const auto covered = [&](const std::uint8_t* pixel) {
+        return pixel[0] != background[0] || pixel[1] != background[1] || pixel[2] != background[2];
+    };
+    std::size_t count = 0;
+    for (int y = 0; y < first.height; ++y) {
+        for (int x = 0; x < first.width; ++x) {
+            count += covered(first.at(x, y)) != covered(second.at(x, y)) ? 1U : 0U;
+        }
+    }
+    return count;
+}
+
 RgbaImage differenceHeatMap(const RgbaImage& first, const RgbaImage& reference, int tolerance) {
     RgbaImage map{first.width, first.height, std::vector<std::uint8_t>(first.pixels.size())};
     for (int y = 0; y < first.height; ++y) {

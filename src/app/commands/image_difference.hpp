@@ -38,6 +38,11 @@ struct ImageDifference {
 [[nodiscard]] std::vector<glm::ivec2> pixelsWithin(const RgbaImage& first, const RgbaImage& second,
                                                    int tolerance);
 
+// The pixels drawn on (not `background`, which is 0..255 per channel) in one picture and not in
+// the other: where the two draw different geometry.
+[[nodiscard]] std::size_t pixelsCoveredInOne(const RgbaImage& first, const RgbaImage& second,
+                                             const std::array<std::uint8_t, 3>& background);
+
 // A heat map of the difference: where both agree, `reference` dimmed to a quarter of its grey,
 // so that the object can still be told; where they differ, a colour from dark blue (1/255)
 // through red to yellow (`tolerance` * 8 and more), and white where the difference is 64/255 or
