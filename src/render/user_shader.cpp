@@ -1,5 +1,6 @@
 #include "render/user_shader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <glm/matrix.hpp>
 #include <sstream>
@@ -68,6 +69,23 @@ std::string stageStart(std::string_view define) {
     text.append("#define ").append(define).append("\n");
     text.append(shaderSource("user_header"));
     return text;
+}
+
+// The error lines of a driver's log: compiled per vertex, the header's inputs (written only in
+// the fragment stage's main) also draw "used uninitialized" warnings, which would hide the
+// reason before it.
+std::string errorLinesOf(std::string_view log) {
+    std::string errors;
+    std::size_t from = 0;
+    while (from < log.size()) {
+        const std::size_t end = std::min(log.find('\n', from), log.size());
+        const std::string_view line = log.substr(from, end - from);
+        if (line.find(": error: ") != std::string_view::npos) {
+            errors.append(line).append("\n");
+        }
+        from = end + 1;
+    }
+    return errors;
 }
 
 }  // namespace
@@ -174,7 +192,7 @@ UserPrograms::UserPrograms(const UserShaderSource& source) {
         note_ = "F4 and F7 draw " + source.fragmentFile +
                 " per pixel, as F8 does: Gouraud shading runs it per vertex, where it does not "
                 "compile:\n" +
-                std::string(message.substr(message.find('\n') + 1));
+                errorLinesOf(message.substr(message.find('\n') + 1));
     }
 }
 

@@ -236,6 +236,8 @@ TEST_F(UserShader, CodeThatNeedsAFragmentShaderIsDrawnPerPixelInTheGouraudStyles
          {}});
     EXPECT_NE(note.find("F4 and F7 draw pixel.frag per pixel"), std::string::npos) << note;
     EXPECT_NE(note.find("pixel.frag:1:"), std::string::npos) << note;
+    // The reason alone: no warnings about the header's inputs before it.
+    EXPECT_EQ(note.find("warning"), std::string::npos) << note;
     Viewer viewer;
     replay(prepared(viewer), "5 F4");
     const RgbaImage image = drawFrame(viewer.buildFrame(), true);
