@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -89,21 +90,32 @@ class ScratchFolder {
     std::string path_;
 };
 
+// Grades the submissions two at a time, printing each one's line as soon as the lines before
+// it are printed, so that the lines come in the folder's order while the class is graded.
 std::vector<GradedSubmission> gradeAll(const std::vector<Submission>& submissions,
                                        const std::string& scratch) {
     const std::string program = fs::read_symlink("/proc/self/exe").string();
     std::vector<GradedSubmission> graded(submissions.size());
+    std::vector<bool> done(submissions.size(), false);
+    std::size_t printed = 0;
+    std::mutex printing;
     std::atomic<std::size_t> next = 0;
     const auto work = [&] {
         for (std::size_t i = next++; i < submissions.size(); i = next++) {
-            graded[i].submission = submissions[i];
+            GradedSubmission row{submissions[i], {}};
             try {
-                graded[i].grade =
-                    gradeSubmission(submissions[i], program, scratch, std::to_string(i));
+                row.grade = gradeSubmission(submissions[i], program, scratch, std::to_string(i));
             } catch (const std::exception& error) {
                 // One submission's trouble (its scratch file) is its row's, not the class's.
-                graded[i].grade.mistake = error.what();
+                row.grade.mistake = error.what();
             }
+            const std::lock_guard lock(printing);
+            graded[i] = std::move(row);
+            done[i] = true;
+            for (; printed < done.size() && done[printed]; ++printed) {
+                std::printf("%s\n", gradeLine(graded[printed]).c_str());
+            }
+            std::fflush(stdout);
         }
     };
     std::vector<std::jthread> workers;
@@ -132,9 +144,6 @@ int runGradeCommand(const std::vector<std::string>& args) {
         const std::vector<Submission> submissions = findSubmissions(options.folder);
         const ScratchFolder scratch;
         const std::vector<GradedSubmission> graded = gradeAll(submissions, scratch.path());
-        for (const GradedSubmission& submission : graded) {
-            std::printf("%s\n", gradeLine(submission).c_str());
-        }
         std::size_t passed = 0;
         std::size_t notGraded = 0;
         for (const GradedSubmission& submission : graded) {
