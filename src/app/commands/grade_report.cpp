@@ -58,8 +58,8 @@ constexpr const char* kStyle =
     "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
     "td,th{border:1px solid #ccc;padding:.4em;vertical-align:top;text-align:left}"
     ".pass{color:#080}.fail{color:#b00}.not-graded{color:#a60}"
-    "pre{white-space:pre-wrap;max-width:60em;margin:0}img{image-rendering:pixelated;width:320px}"
-    "figure{display:inline-block;margin:.2em}";
+    "pre{white-space:pre-wrap;max-width:60em;margin:0}img{image-rendering:pixelated;width:240px}"
+    "figure{margin:.2em}.pictures{display:flex}";
 
 }  // namespace
 
@@ -122,6 +122,7 @@ std::string htmlReport(const std::vector<GradedSubmission>& class_) {
             html += "\n" + escapeHtml(grade.details);
         }
         html += "</pre>";
+        html += "<div class=\"pictures\">";
         constexpr std::array kCaptions = {"yours", "the reference", "the difference"};
         for (std::size_t i = 0; i < grade.pictures.size() && i < kCaptions.size(); ++i) {
             const std::string png = contentsOf(grade.pictures[i]);
@@ -131,7 +132,7 @@ std::string htmlReport(const std::vector<GradedSubmission>& class_) {
                         kCaptions[i] + "</figcaption></figure>";
             }
         }
-        html += "</td></tr>\n";
+        html += "</div></td></tr>\n";
     }
     html += "</table>\n</body></html>\n";
     return html;
