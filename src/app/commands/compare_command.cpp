@@ -230,6 +230,7 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
     std::optional<StateComparison> firstFailure;
     std::size_t firstFailing = 0;
     std::string mistake;
+    std::size_t compared = 0;
     for (std::size_t i = 0; i < battery.size(); ++i) {
         view.showState(battery[i].options);
         const std::string unlike = whyNotComparable(view, view.viewer().buildFrame());
@@ -244,6 +245,7 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
                       << ")\n";
             return 2;
         }
+        ++compared;
         const ImageDifference& d = comparison->difference;
         const bool pass = d.worst() <= options.tolerance;
         std::printf("state %zu (%s): %s, largest difference %d/255", i + 1, battery[i].line.c_str(),
@@ -260,6 +262,12 @@ int compareBattery(const CompareOptions& options, const std::vector<BatteryState
             firstFailure = std::move(comparison);
             firstFailing = i;
         }
+    }
+    if (compared == 0) {
+        std::fflush(stdout);
+        std::cerr << "igstudio: compare: no state of the battery could be compared, so there is "
+                     "nothing to pass\n";
+        return 2;
     }
     if (firstFailure) {
         std::printf("first failing state: %zu (%s)\n", firstFailing + 1,
