@@ -115,10 +115,14 @@ TEST_F(CompareBattery, AShaderThatRunsPerPixelInGouraudIsNotComparedWithThePerVe
         << battery.out;
     EXPECT_NE(battery.out.find("state 13 (--keys \"5 F7\"): " + why + "\n"), std::string::npos);
     EXPECT_EQ(linesStartingWith(battery.out, "state ").size(), 14U);
-    // A battery of states that are all skipped passes nothing.
-    EXPECT_TRUE(failedWith(igstudio({"compare", "--shader", shader, "--size", "160x120", "--states",
-                                     write("gouraud.txt", "--keys \"5 F4\"\n")}),
-                           2, {"no state of the battery could be compared"}));
+    // A battery of states that are all skipped passes nothing (after the warning).
+    const ProcessResult none = igstudio({"compare", "--shader", shader, "--size", "160x120",
+                                         "--states", write("gouraud.txt", "--keys \"5 F4\"\n")});
+    EXPECT_EQ(none.exitCode, 2);
+    EXPECT_NE(none.err.find("\nigstudio: compare: no state of the battery could be compared, so "
+                            "there is nothing to pass\n"),
+              std::string::npos)
+        << none.err;
     const ProcessResult alone =
         igstudio({"compare", "--shader", shader, "--size", "160x120", "--keys", "5 F4"});
     EXPECT_EQ(alone.exitCode, 2);
