@@ -34,6 +34,10 @@ class GradeCli : public CliTest {
                                                      10));
         (void)write("class/redeclares.frag",
                     "vec3 normal;\nvoid main() { fragColour = vec4(1.0); }\n");
+        (void)write("class/extension.frag",
+                    "#extension GL_ARB_foo : require\nvoid main() { fragColour = vec4(1.0); }\n");
+        (void)write("class/include.frag",
+                    "#include \"other.glsl\"\nvoid main() { fragColour = vec4(1.0); }\n");
         (void)write("class/readme.txt", "not a submission\n");
     }
 };
@@ -43,14 +47,14 @@ TEST_F(GradeCli, AClassIsGradedALineEachAndABadSubmissionNeverStopsIt) {
     const ProcessResult result =
         igstudio({"grade", path("class"), "-o", path("report.html"), "--csv", path("grades.csv")});
     ASSERT_TRUE(result.exited) << result.err;
-    // Three submissions could not be graded: exit status 1, and every row is there.
+    // Six submissions could not be graded: exit status 1, and every row is there.
     EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
     std::istringstream lines(result.out);
     std::vector<std::string> got;
     for (std::string line; std::getline(lines, line);) {
         got.push_back(line);
     }
-    ASSERT_EQ(got.size(), 8U) << result.out;
+    ASSERT_EQ(got.size(), 10U) << result.out;
     EXPECT_EQ(got[0],
               "<img src=x onerror=alert(1)>.frag: fail in state 1 (--keys \"5\"): your highlight "
               "is the reflection of L, not of -L: reflect(L, N) for reflect(-L, N)");
@@ -60,10 +64,16 @@ TEST_F(GradeCli, AClassIsGradedALineEachAndABadSubmissionNeverStopsIt) {
     EXPECT_NE(got[2].find("does not compile (Phong style, F8): "), std::string::npos) << got[2];
     EXPECT_NE(got[2].find("broken.frag:1:"), std::string::npos) << got[2];
     EXPECT_EQ(got[3], "empty-folder: not graded: the folder holds no .frag");
-    EXPECT_TRUE(got[4].starts_with("folder-of-toon: fail in state 1 (--keys \"5\"): ")) << got[4];
-    EXPECT_TRUE(got[5].starts_with("redeclares.frag: not graded: ")) << got[5];
-    EXPECT_EQ(got[6], "right.frag: pass");
-    EXPECT_EQ(got[7], "grade: 7 submissions, 1 pass, 2 fail, 4 not graded");
+    EXPECT_NE(got[4].find("extension.frag:1:12: error: extension `GL_ARB_foo' unsupported"),
+              std::string::npos)
+        << got[4];
+    EXPECT_TRUE(got[5].starts_with("folder-of-toon: fail in state 1 (--keys \"5\"): ")) << got[5];
+    EXPECT_NE(got[6].find("include.frag:1:1: preprocessor error: include \"other.glsl\" not found"),
+              std::string::npos)
+        << got[6];
+    EXPECT_TRUE(got[7].starts_with("redeclares.frag: not graded: ")) << got[7];
+    EXPECT_EQ(got[8], "right.frag: pass");
+    EXPECT_EQ(got[9], "grade: 9 submissions, 1 pass, 2 fail, 6 not graded");
 
     const std::string html = contentsOf(path("report.html"));
     EXPECT_NE(html.find("<td>&lt;img src=x onerror=alert(1)&gt;.frag</td>"), std::string::npos);
