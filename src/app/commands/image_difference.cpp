@@ -36,6 +36,20 @@ glm::vec3 heatColour(int steps, int tolerance) {
     return glm::mix(red, yellow, (t - 1.0F) / 7.0F);
 }
 
+template <class Test>
+std::vector<glm::ivec2> pixelsWhere(const RgbaImage& first, const RgbaImage& second,
+                                    const Test& differenceIs) {
+    std::vector<glm::ivec2> pixels;
+    for (int y = 0; y < first.height; ++y) {
+        for (int x = 0; x < first.width; ++x) {
+            if (differenceIs(pixelDifference(first.at(x, y), second.at(x, y)))) {
+                pixels.emplace_back(x, y);
+            }
+        }
+    }
+    return pixels;
+}
+
 }  // namespace
 
 int ImageDifference::worst() const {
@@ -78,6 +92,29 @@ ImageDifference differenceOf(const RgbaImage& first, const RgbaImage& second, in
             difference.pixels == 0 ? 0.0 : sums[c] / static_cast<double>(difference.pixels);
     }
     return difference;
+}
+
+std::vector<glm::ivec2> pixelsOver(const RgbaImage& first, const RgbaImage& second, int tolerance) {
+    return pixelsWhere(first, second, [&](int d) { return d > tolerance; });
+}
+
+std::vector<glm::ivec2> pixelsWithin(const RgbaImage& first, const RgbaImage& second,
+                                     int tolerance) {
+    return pixelsWhere(first, second, [&](int d) { return d <= tolerance; });
+}
+
+std::size_t pixelsCoveredInOne(const RgbaImage& first, const RgbaImage& second,
+                               const std::array<std::uint8_t, 3>& background) {
+    const auto covered = [&](const std::uint8_t* pixel) {
+        return pixel[0] != background[0] || pixel[1] != background[1] || pixel[2] != background[2];
+    };
+    std::size_t count = 0;
+    for (int y = 0; y < first.height; ++y) {
+        for (int x = 0; x < first.width; ++x) {
+            count += covered(first.at(x, y)) != covered(second.at(x, y)) ? 1U : 0U;
+        }
+    }
+    return count;
 }
 
 RgbaImage differenceHeatMap(const RgbaImage& first, const RgbaImage& reference, int tolerance) {

@@ -3,6 +3,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <glm/vec2.hpp>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -28,6 +30,18 @@ struct ImageDifference {
 // `first` and `second` must have the same size. `tolerance` in 1/255 steps.
 [[nodiscard]] ImageDifference differenceOf(const RgbaImage& first, const RgbaImage& second,
                                            int tolerance);
+
+// The pixels (x, y, origin top-left) where some channel differs by more than `tolerance`, in
+// reading order; pixelsWithin: the others.
+[[nodiscard]] std::vector<glm::ivec2> pixelsOver(const RgbaImage& first, const RgbaImage& second,
+                                                 int tolerance);
+[[nodiscard]] std::vector<glm::ivec2> pixelsWithin(const RgbaImage& first, const RgbaImage& second,
+                                                   int tolerance);
+
+// The pixels drawn on (not `background`, which is 0..255 per channel) in one picture and not in
+// the other: where the two draw different geometry.
+[[nodiscard]] std::size_t pixelsCoveredInOne(const RgbaImage& first, const RgbaImage& second,
+                                             const std::array<std::uint8_t, 3>& background);
 
 // A heat map of the difference: where both agree, `reference` dimmed to a quarter of its grey,
 // so that the object can still be told; where they differ, a colour on the way from blue (a
