@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
     std::future<igstudio::LoadedModel> loading =
         model.isEmpty() ? std::future<igstudio::LoadedModel>()
                         : igstudio::loadViewerModelInBackground(model.toStdString());
-    igstudio::requestCoreProfile();
+    igstudio::requestContext(igstudio::GlApi::DesktopCore33);
     int qtArgc = 1;
     QApplication application(qtArgc, argv);
     igstudio::MainWindow window;
