@@ -287,6 +287,12 @@ TEST_F(UserShaderCli, RenderWatchDrawsAgainWhenTheShaderChanges) {
                 eventually([&] { return contentsOf(out) != red && !contentsOf(out).empty(); });
             const QImage image(QString::fromStdString(out));
             blue = image.pixelColor(80, 60) == QColor(0, 0, 255);
+            // The line of a redraw comes just after its picture: a third change, drawn once the
+            // second's line is out, so that stopping the program cannot cut that line off.
+            const std::string second = contentsOf(out);
+            std::ofstream(shader + ".next") << "void main() { fragColour = vec4(0, 1, 0, 1); }\n";
+            std::filesystem::rename(shader + ".next", shader);
+            (void)eventually([&] { return contentsOf(out) != second && !contentsOf(out).empty(); });
         }
         kill(child, SIGTERM);
     };
