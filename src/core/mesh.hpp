@@ -35,10 +35,13 @@ class MeshCacheSlot {
 // A run of a mesh's triangles drawn with one material's base colour texture: triangles
 // [firstTriangle, firstTriangle + triangleCount), and `texture` an index into the model's
 // textures (ModelReadResult::textures), -1 for none (the material's colour alone).
+// `doubleSided` false is a glTF material drawn single-sided: its back faces are culled, so it is
+// neither seen nor picked from behind (igstudio otherwise lights and draws both sides).
 struct MaterialRange {
     std::uint32_t firstTriangle = 0;
     std::uint32_t triangleCount = 0;
     int texture = -1;
+    bool doubleSided = true;
 
     friend bool operator==(const MaterialRange&, const MaterialRange&) = default;
 };
@@ -55,8 +58,9 @@ struct Mesh {
     // the one it was split from, which the topology (edges, closedness, chess colouring) takes
     // in its place. Empty when no vertex was split.
     std::vector<std::uint32_t> topologyVertex;
-    // Empty (one texture for all), or runs that cover the triangles in order: the materials of
-    // a glTF or OBJ file whose materials have different textures.
+    // Empty (one texture for all, both sides drawn), or runs that cover the triangles in order:
+    // the materials of a glTF or OBJ file whose materials have different textures, or of a glTF
+    // with single-sided materials.
     std::vector<MaterialRange> materialRanges;
     // Segments the file draws as lines (a glTF lines primitive), shown in every style beside
     // the triangles; no part of the surface (edges, closedness and picking see triangles only).

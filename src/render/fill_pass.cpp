@@ -40,7 +40,9 @@ std::vector<bool> FillPass::draw(const Frame& frame, int width, int height, Mesh
         const DrawItem& item = frame.items[i];
         const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
         GpuMesh& gpu = meshes.gpuMesh(mesh);
-        const bool culls = mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
+        const bool closed = mesh == item.mesh ? gpu.cullsBackFaces() : item.standInCullsBackFaces;
+        // A stand-in has no material ranges: it is culled throughout where its mesh is.
+        const bool culls = culledThroughout(*item.mesh, closed);
         const FillStyle drawn = drawnStyle(frame.style, gpu.hasTexcoords());
         const bool user = userPrograms != nullptr && frame.userShader && isLit(drawn);
         ShaderProgram* chosen = user ? &userPrograms->forStyle(drawn)
@@ -106,10 +108,15 @@ std::vector<bool> FillPass::draw(const Frame& frame, int width, int height, Mesh
             program.set("igUseVertexColour", gpu.hasColours());
             program.set("igHighlighted", highlighted);
         }
-        cullBackFacesIfClosed(culls, item.model);
-        if (isTextured(frame.style) && !materialTextures_.empty() && mesh == item.mesh &&
-            !mesh->materialRanges.empty() && gpu.hasTexcoords()) {
-            drawMaterialRanges(*mesh, gpu, layout);
+        const bool ownTextures = isTextured(frame.style) && !materialTextures_.empty() &&
+                                 mesh == item.mesh && !mesh->materialRanges.empty() &&
+                                 gpu.hasTexcoords();
+        // Single-sided ranges beside double-sided ones: each range is culled as it says.
+        const bool sidesPerRange =
+            mesh == item.mesh && !culls && sidedRanges(*mesh, false).size() > 1;
+        cullBackFacesIf(culls, item.model);
+        if (ownTextures || sidesPerRange) {
+            drawMaterialRanges(*mesh, gpu, layout, ownTextures, culls, item.model);
         } else {
             gpu.drawTriangles(layout);
         }
@@ -118,6 +125,9 @@ std::vector<bool> FillPass::draw(const Frame& frame, int width, int height, Mesh
         // (A per-triangle test in the shader would need a triangle id in every style's layout.)
         if (selectedTriangle >= 0) {
             program.set(selectedName, true);
+            cullBackFacesIf(
+                culledTriangle(*mesh, culls, static_cast<std::uint32_t>(selectedTriangle)),
+                item.model);
             gpu.bindTriangles(layout);
             gpu.drawTriangleRange({static_cast<std::uint32_t>(selectedTriangle), 1});
             program.set(selectedName, false);
@@ -129,15 +139,19 @@ std::vector<bool> FillPass::draw(const Frame& frame, int width, int height, Mesh
     return edgesDrawn;
 }
 
-// Each material range with its own texture.
-void FillPass::drawMaterialRanges(const Mesh& mesh, const GpuMesh& gpu, TriangleLayout layout) {
+// Each material range with its own texture (where `ownTextures`), culled as it says.
+void FillPass::drawMaterialRanges(const Mesh& mesh, const GpuMesh& gpu, TriangleLayout layout,
+                                  bool ownTextures, bool culledThroughout, const glm::mat4& model) {
     gpu.bindTriangles(layout);
     for (const MaterialRange& range : mesh.materialRanges) {
-        const bool known = range.texture >= 0 &&
-                           static_cast<std::size_t>(range.texture) < materialTextures_.size() &&
-                           materialTextures_[static_cast<std::size_t>(range.texture)];
-        (known ? *materialTextures_[static_cast<std::size_t>(range.texture)] : white_)
-            .bind(kTextureUnit);
+        if (ownTextures) {
+            const bool known = range.texture >= 0 &&
+                               static_cast<std::size_t>(range.texture) < materialTextures_.size() &&
+                               materialTextures_[static_cast<std::size_t>(range.texture)];
+            (known ? *materialTextures_[static_cast<std::size_t>(range.texture)] : white_)
+                .bind(kTextureUnit);
+        }
+        cullBackFacesIf(culledThroughout || !range.doubleSided, model);
         gpu.drawTriangleRange({range.firstTriangle, range.triangleCount});
     }
     texture_.bind(kTextureUnit);

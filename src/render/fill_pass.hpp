@@ -19,7 +19,8 @@ namespace igstudio {
 // (GpuMesh), the others through the mesh's own vertices. The lines layer over a fill is drawn in
 // the fill's own draw (EDGES), which is one pass over the triangles instead of two; lines or
 // points drawn after the fill get a depth offset to win the depth test. A picked triangle is
-// drawn once more, alone, in the selection's colour. Back faces of closed meshes are culled.
+// drawn once more, alone, in the selection's colour. Back faces of closed meshes are culled, and
+// those of single-sided material ranges (render/culling.hpp), in one draw per range.
 class FillPass {
   public:
     FillPass();
@@ -32,7 +33,8 @@ class FillPass {
     void setMaterialTextures(const std::vector<std::optional<SampledImage>>& textures);
 
   private:
-    void drawMaterialRanges(const Mesh& mesh, const GpuMesh& gpu, TriangleLayout layout);
+    void drawMaterialRanges(const Mesh& mesh, const GpuMesh& gpu, TriangleLayout layout,
+                            bool ownTextures, bool culledThroughout, const glm::mat4& model);
 
     MeshPrograms programs_;
     Texture texture_{checkerImage()};

@@ -1,5 +1,6 @@
 #include "render/id_pass.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -55,11 +56,19 @@ void IdPass::drawIds(const Frame& frame, ShaderProgram& program, int width, int 
             program.set("uModel", item.model);
             program.set("uItem", static_cast<unsigned>(i));
             program.set("uFirstId", static_cast<unsigned>(firstId % kPickColourIdCount));
-            cullBackFacesIfClosed(gpu.cullsBackFaces(), item.model);
             gpu.preparePerTriangle(*item.mesh, PerTriangleData{.ids = true});
             gpu.bindTriangles(TriangleLayout::PerTriangle);
-            for (const TriangleRange& range : ranges) {
-                gpu.drawTriangleRange(range);
+            // Culled as the fill culls: a back face the fill does not show is not picked.
+            for (const SidedRange& sided : sidedRanges(*item.mesh, gpu.cullsBackFaces())) {
+                cullBackFacesIf(sided.culled, item.model);
+                for (const TriangleRange& range : ranges) {
+                    const std::uint32_t first = std::max(range.first, sided.triangles.first);
+                    const std::uint32_t end = std::min(
+                        range.first + range.count, sided.triangles.first + sided.triangles.count);
+                    if (first < end) {
+                        gpu.drawTriangleRange({first, end - first});
+                    }
+                }
             }
         }
         firstId += triangles;

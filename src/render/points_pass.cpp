@@ -18,6 +18,13 @@ constexpr float kPointSize = 6.0F;
 constexpr float kLargestSquarePoint = 3.0F;
 const glm::vec3 kPointColour(0.85F, 0.15F, 0.10F);
 
+// A point cloud: vertices alone, drawn as a surface of points. A mesh of the file's lines alone
+// is no cloud: its vertices are the ends of its segments, drawn as the points layer draws a
+// mesh's (big cloud points at every end would hide the lines).
+bool isCloud(const GpuMesh& gpu) {
+    return gpu.triangleCount() == 0 && gpu.fileLineCount() == 0;
+}
+
 }  // namespace
 
 PointsPass::PointsPass() = default;
@@ -32,8 +39,8 @@ void PointsPass::draw(const Frame& frame, int width, int height, MeshStore& mesh
     for (const DrawItem& item : frame.items) {
         const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
         GpuMesh& gpu = meshes.gpuMesh(mesh);
-        if (gpu.triangleCount() == 0) {
-            continue;  // a point cloud: drawClouds
+        if (isCloud(gpu)) {
+            continue;  // drawClouds
         }
         lineProgram.set("uModel", item.model);
         const float size =
@@ -54,7 +61,7 @@ void PointsPass::drawClouds(const Frame& frame, int width, int height, MeshStore
     for (const DrawItem& item : frame.items) {
         const std::shared_ptr<const Mesh>& mesh = drawnMesh(frame, item);
         GpuMesh& gpu = meshes.gpuMesh(mesh);
-        if (gpu.triangleCount() != 0) {
+        if (!isCloud(gpu)) {
             continue;
         }
         if (!prepared) {

@@ -9,8 +9,8 @@ namespace igstudio {
 
 // The points layer: each mesh's vertices as GL_POINTS from its vertex buffer (points as big as
 // their spacing on screen, at most 6 pixels: a cube's few vertices are round dots, a dense mesh's
-// small squares); and the meshes without triangles (point clouds) in their own colours, lit by
-// their normals where the style is lit (cloud.vert), as big as their spacing makes readable.
+// small squares); and the meshes without triangles or lines (point clouds) in their own colours,
+// lit by their normals where the style is lit (cloud.vert), as big as their spacing makes readable.
 class PointsPass {
   public:
     PointsPass();

@@ -185,8 +185,17 @@ void Viewer::revolveShownProfile() {
 }
 
 void Viewer::showPointsOfACloud() {
-    // A point cloud has nothing to fill: without its points the view would be empty.
-    if (currentVertexCount() > 0 && currentTriangleCount() == 0) {
+    // A point cloud has nothing to fill: without its points the view would be empty. A model of
+    // lines alone (a glTF lines primitive) is drawn as its lines, with no dots at their ends,
+    // but for a profile shown as a model, whose points are what its file gives.
+    if (currentVertexCount() == 0 || currentTriangleCount() != 0) {
+        return;
+    }
+    const std::vector<DrawItem> items = currentObjectItems();
+    const bool lines = std::any_of(items.begin(), items.end(), [](const DrawItem& item) {
+        return item.mesh && !item.mesh->lines.empty();
+    });
+    if (!lines || (showsLoadedModel() && loadedModelIsProfile())) {
         layers_.points = true;
     }
 }

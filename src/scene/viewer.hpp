@@ -180,7 +180,8 @@ class Viewer {
     void showObject(int object);
     [[nodiscard]] Look look() const { return {style_, {lightOn_[0], lightOn_[1]}}; }
     void setLook(const Look& look);
-    // Turns the points layer on if the current object is a point cloud (vertices, no triangles).
+    // Turns the points layer on if the current object is a point cloud (vertices, no triangles,
+    // no lines) or a profile shown as a model.
     void showPointsOfACloud();
     // `o`: object 6, a profile opened as a model, becomes its solid of revolution about the
     // axis it lies around, with the sides of the solids, as `--profile` makes it, in the look a

@@ -406,7 +406,9 @@ TEST_F(GltfFiles, EachMaterialIsARangeWithItsOwnTextureAndColour) {
     EXPECT_FALSE(result.textures[0].encoded.empty());
     const Mesh& mesh = result.mesh;
     ASSERT_EQ(mesh.triangleCount(), 3U);
-    EXPECT_EQ(mesh.materialRanges, (std::vector<MaterialRange>{{0, 1, 0}, {1, 1, -1}, {2, 1, 1}}));
+    // None says doubleSided: all three single-sided, as glTF's default is.
+    EXPECT_EQ(mesh.materialRanges,
+              (std::vector<MaterialRange>{{0, 1, 0, false}, {1, 1, -1, false}, {2, 1, 1, false}}));
     EXPECT_TRUE(describeInvalidMesh(mesh).empty());
     // COLOR_0 times the factor: the textured pink, the grey, the vertex green.
     ASSERT_EQ(mesh.colors.size(), 9U);
@@ -450,6 +452,116 @@ TEST_F(GltfFiles, AnObjWithTwoImagesHasARangePerMaterialRun) {
               (std::vector<MaterialRange>{{0, 2, 0}, {2, 1, -1}, {3, 1, 1}, {4, 1, 0}}));
     EXPECT_TRUE(describeInvalidMesh(result.mesh).empty());
     EXPECT_TRUE(result.materialColours);
+}
+
+// One triangle per material given (the JSON of a material; empty for a primitive without one),
+// and one primitive of lines, which no range holds.
+std::string trianglesWithMaterials(GltfBuilder& gltf, const std::vector<std::string>& materials) {
+    std::string primitives;
+    std::string list;
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+        const int positions = gltf.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+        primitives += R"({"attributes":{"POSITION":)" + std::to_string(positions) + "}";
+        if (!materials[m].empty()) {
+            primitives += R"(,"material":)" + std::to_string(m);
+        }
+        primitives += "},";
+        list += (list.empty() ? "" : ",") + (materials[m].empty() ? "{}" : materials[m]);
+    }
+    const int segment = gltf.floats({0, 0, 1, 1, 1, 1}, "VEC3");
+    primitives += R"({"mode":1,"attributes":{"POSITION":)" + std::to_string(segment) + "}}";
+    return R"("meshes":[{"primitives":[)" + primitives + "]}],\"materials\":[" + list + "],";
+}
+
+TEST_F(GltfFiles, MaterialsAreSingleSidedUnlessTheySayDoubleSided) {
+    GltfBuilder gltf;
+    const ModelReadResult result = loadModel(
+        write("sides.gltf",
+              gltf.gltf(trianglesWithMaterials(
+                  gltf, {R"({"doubleSided":true})", R"({"doubleSided":true})",
+                         R"({"doubleSided":false})", "{}", "", R"({"doubleSided":true})"}))));
+    // Runs of one side merged; no material is glTF's default material, single-sided too.
+    EXPECT_EQ(result.mesh.materialRanges,
+              (std::vector<MaterialRange>{{0, 2, -1, true}, {2, 3, -1, false}, {5, 1, -1, true}}));
+    EXPECT_EQ(describeInvalidMesh(result.mesh), "");
+    // Double-sided throughout and untextured: no ranges, drawn as any other format's mesh.
+    GltfBuilder both;
+    EXPECT_TRUE(loadModel(write("both.gltf", both.gltf(trianglesWithMaterials(
+                                                 both, {R"({"doubleSided":true})"}))))
+                    .mesh.materialRanges.empty());
+    // Single-sided throughout: one range.
+    GltfBuilder single;
+    EXPECT_EQ(
+        loadModel(write("single.gltf", single.gltf(trianglesWithMaterials(single, {"", "{}", ""}))))
+            .mesh.materialRanges,
+        (std::vector<MaterialRange>{{0, 3, -1, false}}));
+}
+
+// A textured triangle: TEXCOORD_0 (0,0) (1,0) (0,1), TEXCOORD_1 (0.5,0.5) each, and `texture`
+// the members of its base colour texture reference after "index".
+std::string texturedTriangle(GltfBuilder& gltf, const std::string& texture) {
+    const int positions = gltf.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int first = gltf.floats({0, 0, 1, 0, 0, 1}, "VEC2");
+    const int second = gltf.floats({0.5F, 0.5F, 0.5F, 0.5F, 0.5F, 0.5F}, "VEC2");
+    return R"("extensionsUsed":["KHR_texture_transform"],"meshes":[{"primitives":[{"attributes":{"POSITION":)" +
+           std::to_string(positions) + R"(,"TEXCOORD_0":)" + std::to_string(first) +
+           R"(,"TEXCOORD_1":)" + std::to_string(second) +
+           R"(},"material":0}]}],"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0)" +
+           texture + R"(}}}],"textures":[{"source":0}],"images":[{"uri":"data:image/png;base64,)" +
+           kPng + "\"}],";
+}
+
+TEST_F(GltfFiles, KhrTextureTransformIsAppliedToTheCoordinatesOnLoad) {
+    const auto texcoordsOf = [&](const std::string& texture) {
+        GltfBuilder gltf;
+        return loadModel(write("t.gltf", gltf.gltf(texturedTriangle(gltf, texture))))
+            .mesh.texcoords;
+    };
+    // igstudio's v runs up the image: each expected value is (u, 1 - v) of glTF's.
+    const auto expectCoordinates = [](const std::vector<glm::vec2>& got,
+                                      const std::vector<glm::vec2>& gltfCoordinates) {
+        ASSERT_EQ(got.size(), gltfCoordinates.size());
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            EXPECT_NEAR(got[i].x, gltfCoordinates[i].x, 1e-6F) << i;
+            EXPECT_NEAR(got[i].y, 1.0F - gltfCoordinates[i].y, 1e-6F) << i;
+        }
+    };
+    expectCoordinates(texcoordsOf(""), {{0, 0}, {1, 0}, {0, 1}});
+    // Scale, then rotation (a quarter turn takes (u, v) to (v, -u)), then offset.
+    const std::string ext = R"(,"extensions":{"KHR_texture_transform":)";
+    expectCoordinates(texcoordsOf(ext + R"({"offset":[0.25,0.5]}})"),
+                      {{0.25F, 0.5F}, {1.25F, 0.5F}, {0.25F, 1.5F}});
+    expectCoordinates(texcoordsOf(ext + R"({"scale":[2,3]}})"), {{0, 0}, {2, 0}, {0, 3}});
+    expectCoordinates(texcoordsOf(ext + R"({"rotation":1.5707963267948966}})"),
+                      {{0, 0}, {0, -1}, {1, 0}});
+    expectCoordinates(
+        texcoordsOf(ext + R"({"offset":[1,2],"rotation":1.5707963267948966,"scale":[2,3]}})"),
+        {{1, 2}, {1, 0}, {4, 2}});
+    // The set read: the transform's texCoord over the reference's own.
+    expectCoordinates(texcoordsOf(R"(,"texCoord":1)"), {{0.5F, 0.5F}, {0.5F, 0.5F}, {0.5F, 0.5F}});
+    expectCoordinates(texcoordsOf(R"(,"texCoord":1)" + ext + R"({"texCoord":0}})"),
+                      {{0, 0}, {1, 0}, {0, 1}});
+    expectCoordinates(texcoordsOf(ext + R"({"texCoord":1,"offset":[0.5,0]}})"),
+                      {{1, 0.5F}, {1, 0.5F}, {1, 0.5F}});
+}
+
+TEST_F(GltfFiles, AMalformedTextureTransformIsRefusedNamingTheMaterial) {
+    const std::string where =
+        "materials[0].pbrMetallicRoughness.baseColorTexture.extensions: KHR_texture_transform";
+    const std::string ext = R"(,"extensions":{"KHR_texture_transform":)";
+    for (const auto& [transform, message] : std::vector<std::pair<std::string, std::string>>{
+             {R"({"offset":[1]})", where + ".offset must be an array of 2 numbers"},
+             {R"({"scale":"big"})", where + ".scale must be an array of 2 numbers"},
+             {R"({"rotation":"x"})", where + ".rotation must be a number in the float range"},
+             {R"({"scale":[1,1e39]})", where + ".scale must be a number in the float range"},
+             {R"({"texCoord":-1})",
+              where + ".texCoord must be a texture coordinate set, 0 or more"}}) {
+        SCOPED_TRACE(transform);
+        GltfBuilder gltf;
+        const std::string file =
+            write("bad.gltf", gltf.gltf(texturedTriangle(gltf, ext + transform + "}")));
+        EXPECT_EQ(errorOf(file), file + ": " + message);
+    }
 }
 
 }  // namespace

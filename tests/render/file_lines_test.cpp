@@ -49,13 +49,15 @@ class FileLines : public RenderTest {
 };
 
 TEST_F(FileLines, AreDrawnInEveryStyleAndWithTheLinesLayer) {
-    // The four corners alone (the cloud's points) are a few dozen pixels; the outline, framed
-    // to fill the view, is hundreds.
+    // The four corners alone are a point cloud, drawn as four big dots; the outline, framed to
+    // fill the view, is hundreds of pixels of lines, without those dots at its corners (a model
+    // of lines is no cloud: gltf_details_test looks past each corner).
     const int corners = magentaPixels(drawn(magentaOutline(false), "F1"));
-    for (const char* keys : {"F1", "F2", "F3", "F4", "F5", "F6", "F7", "F1 l"}) {
+    EXPECT_GT(corners, 100);
+    for (const char* keys : {"F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F1 l"}) {
         SCOPED_TRACE(keys);
         const int outline = magentaPixels(drawn(magentaOutline(true), keys));
-        EXPECT_GT(outline, corners + 400);
+        EXPECT_GT(outline, 400);
     }
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/normals.hpp"
 #include "lit_pixels.hpp"
+#include "quadrant_image.hpp"
 #include "render_fixture.hpp"
 
 namespace igstudio {
@@ -19,29 +20,6 @@ constexpr int kWidth = 320;
 constexpr int kHeight = 240;
 // The camera starts 35 degrees right and 25 up: these keys turn it to look down -Z, +Y up.
 constexpr const char* kFaceOn = "Left Left Left Left Left Left Left Down Down Down Down Down";
-
-using Rgb = std::array<std::uint8_t, 3>;
-
-// An image whose quadrants have distinct colours, rows top-down as image files store them.
-RgbaImage quadrants(const Rgb& topLeft, const Rgb& topRight, const Rgb& bottomLeft,
-                    const Rgb& bottomRight) {
-    RgbaImage image;
-    image.width = 64;
-    image.height = 64;
-    image.pixels.resize(64U * 64U * 4U);
-    for (int y = 0; y < 64; ++y) {
-        for (int x = 0; x < 64; ++x) {
-            const Rgb& colour =
-                y < 32 ? (x < 32 ? topLeft : topRight) : (x < 32 ? bottomLeft : bottomRight);
-            std::uint8_t* p = image.pixels.data() + (static_cast<std::size_t>(y) * 64U + x) * 4U;
-            p[0] = colour[0];
-            p[1] = colour[1];
-            p[2] = colour[2];
-            p[3] = 255;
-        }
-    }
-    return image;
-}
 
 RgbaImage uniform(const Rgb& colour) {
     return quadrants(colour, colour, colour, colour);

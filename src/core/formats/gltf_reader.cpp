@@ -12,8 +12,10 @@
 #include <glm/mat4x4.hpp>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "core/formats/gltf_messages.hpp"
+#include "core/formats/gltf_texture_transform.hpp"
 #include "core/load_error.hpp"
 
 namespace igstudio {
@@ -60,7 +62,31 @@ class GltfFlattener {
         std::vector<glm::uvec2> lines;
         std::vector<glm::uvec3> triangles;
         int texture = -1;  // in result_.textures
+        bool doubleSided = false;
     };
+
+    // The texture coordinates a material's base colour texture reads: their set (TEXCOORD_n)
+    // and their KHR_texture_transform.
+    struct BaseColourCoordinates {
+        int set = 0;
+        std::optional<TextureTransform> transform;
+    };
+
+    BaseColourCoordinates baseColourCoordinates(const tinygltf::Material& material,
+                                                const std::string& name) const {
+        const tinygltf::TextureInfo& texture = material.pbrMetallicRoughness.baseColorTexture;
+        if (texture.index < 0) {
+            return {};
+        }
+        BaseColourCoordinates coordinates;
+        coordinates.transform = readTextureTransform(
+            texture.extensions,
+            source_ + ": " + name + ".pbrMetallicRoughness.baseColorTexture.extensions");
+        coordinates.set = coordinates.transform && coordinates.transform->texCoord
+                              ? *coordinates.transform->texCoord
+                              : std::max(texture.texCoord, 0);
+        return coordinates;
+    }
 
     [[noreturn]] void fail(const std::string& object, const std::string& message) const {
         throw LoadError(source_ + ": " + object + ": " + message);
@@ -523,12 +549,29 @@ class GltfFlattener {
                     readVectors<glm::vec3>(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, "NORMAL");
                 sameCount(part.normals, "NORMAL");
             }
-            if (attribute("TEXCOORD_0") >= 0) {
-                part.texcoords = readVectors<glm::vec2>(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2,
-                                                        "TEXCOORD_0");
-                sameCount(part.texcoords, "TEXCOORD_0");
-                // glTF's v runs down the image, igstudio's (OpenGL's) up.
+            const tinygltf::Material* material =
+                primitive.material >= 0 &&
+                        static_cast<std::size_t>(primitive.material) < model_.materials.size()
+                    ? &model_.materials[static_cast<std::size_t>(primitive.material)]
+                    : nullptr;
+            // Without a material a primitive has glTF's default one, single-sided too.
+            part.doubleSided = material != nullptr && material->doubleSided;
+            const BaseColourCoordinates coordinates =
+                material != nullptr
+                    ? baseColourCoordinates(
+                          *material,
+                          where("materials", static_cast<std::size_t>(primitive.material)))
+                    : BaseColourCoordinates{};
+            const std::string texcoordName = "TEXCOORD_" + std::to_string(coordinates.set);
+            if (attribute(texcoordName.c_str()) >= 0) {
+                part.texcoords = readVectors<glm::vec2>(attribute(texcoordName.c_str()),
+                                                        TINYGLTF_TYPE_VEC2, texcoordName);
+                sameCount(part.texcoords, texcoordName.c_str());
                 for (glm::vec2& uv : part.texcoords) {
+                    if (coordinates.transform) {
+                        uv = coordinates.transform->apply(uv);
+                    }
+                    // glTF's v runs down the image, igstudio's (OpenGL's) up.
                     uv.y = 1.0F - uv.y;
                 }
             }
@@ -538,14 +581,11 @@ class GltfFlattener {
                 sameCount(part.colors, "COLOR_0");
             }
             vertexColours_ = vertexColours_ || !part.colors.empty();
-            if (primitive.material >= 0 &&
-                static_cast<std::size_t>(primitive.material) < model_.materials.size()) {
-                const tinygltf::Material& material =
-                    model_.materials[static_cast<std::size_t>(primitive.material)];
+            if (material != nullptr) {
                 if (!part.texcoords.empty()) {
-                    part.texture = textureSlot(material);
+                    part.texture = textureSlot(*material);
                 }
-                const std::vector<double>& factor = material.pbrMetallicRoughness.baseColorFactor;
+                const std::vector<double>& factor = material->pbrMetallicRoughness.baseColorFactor;
                 const glm::vec4 color = factor.size() == 4
                                             ? glm::vec4(factor[0], factor[1], factor[2], factor[3])
                                             : glm::vec4(1.0F);
@@ -686,25 +726,27 @@ class GltfFlattener {
         }
     }
 
-    // One range per run of parts with the same texture; none when no part has one.
+    // One range per run of parts with the same texture and sides; none when no part has a
+    // texture or is single-sided.
     std::vector<MaterialRange> materialRanges() const {
         std::vector<MaterialRange> ranges;
-        bool textured = false;
+        bool needed = false;
         std::uint32_t first = 0;
         for (const Part& part : parts_) {
             const auto count = static_cast<std::uint32_t>(part.triangles.size());
             if (count == 0) {
                 continue;
             }
-            if (!ranges.empty() && ranges.back().texture == part.texture) {
+            if (!ranges.empty() && ranges.back().texture == part.texture &&
+                ranges.back().doubleSided == part.doubleSided) {
                 ranges.back().triangleCount += count;
             } else {
-                ranges.push_back({first, count, part.texture});
+                ranges.push_back({first, count, part.texture, part.doubleSided});
             }
             first += count;
-            textured = textured || part.texture >= 0;
+            needed = needed || part.texture >= 0 || !part.doubleSided;
         }
-        return textured ? ranges : std::vector<MaterialRange>{};
+        return needed ? ranges : std::vector<MaterialRange>{};
     }
 
     // Merges the parts: an optional array is kept when any part has it, filled where another
