@@ -543,6 +543,16 @@ TEST_F(GltfFiles, KhrTextureTransformIsAppliedToTheCoordinatesOnLoad) {
                       {{0, 0}, {1, 0}, {0, 1}});
     expectCoordinates(texcoordsOf(ext + R"({"texCoord":1,"offset":[0.5,0]}})"),
                       {{1, 0.5F}, {1, 0.5F}, {1, 0.5F}});
+    // A set the primitive lacks: no coordinates, and a warning naming the primitive.
+    GltfBuilder gltf;
+    const ModelReadResult missing = loadModel(
+        write("missing.gltf", gltf.gltf(texturedTriangle(gltf, ext + R"({"texCoord":2}})"))));
+    EXPECT_TRUE(missing.mesh.texcoords.empty());
+    EXPECT_EQ(missing.warnings,
+              (std::vector<std::string>{
+                  (folder_ / "missing.gltf").string() +
+                  ": meshes[0].primitives[0]: its material's base colour texture reads TEXCOORD_2, "
+                  "which it does not have: drawn without the texture"}));
 }
 
 TEST_F(GltfFiles, AMalformedTextureTransformIsRefusedNamingTheMaterial) {

@@ -574,6 +574,10 @@ class GltfFlattener {
                     // glTF's v runs down the image, igstudio's (OpenGL's) up.
                     uv.y = 1.0F - uv.y;
                 }
+            } else if (coordinates.set != 0) {
+                result_.warnings.push_back(
+                    source_ + ": " + name + ": its material's base colour texture reads " +
+                    texcoordName + ", which it does not have: drawn without the texture");
             }
             if (attribute("COLOR_0") >= 0) {
                 part.colors =
