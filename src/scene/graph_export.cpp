@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/markup_escape.hpp"
+
 namespace igstudio {
 namespace {
 
@@ -67,7 +69,7 @@ std::string describeTransform(const Transform& transform, std::span<const Dof> d
             text = "scale " + formatVector(transform.vector) + scaled;
             break;
     }
-    text = escapeDotHtml(text);
+    text = escapeMarkup(text);
     if (transform.dof) {
         std::string kind = "unknown DOF";
         if (*transform.dof < dofs.size()) {
@@ -75,7 +77,7 @@ std::string describeTransform(const Transform& transform, std::span<const Dof> d
             kind = std::string(toString(dof.kind())) + " " + dof.name();
         }
         text = "<font color=\"" + std::string(dofColour) + "\"><b>" + text + "</b>  [" +
-               dofTag(*transform.dof) + " " + escapeDotHtml(kind) + "]</font>";
+               dofTag(*transform.dof) + " " + escapeMarkup(kind) + "]</font>";
     }
     return text;
 }
@@ -97,13 +99,13 @@ bool isDark(const glm::vec3& colour) {
 void writeNode(std::ostream& out, const SceneNode& node, std::size_t id,
                std::span<const Dof> dofs) {
     const bool dark = node.geometry && isDark(node.geometry->colour);
-    out << "  n" << id << " [label=<<b>" << escapeDotHtml(node.name) << "</b>";
+    out << "  n" << id << " [label=<<b>" << escapeMarkup(node.name) << "</b>";
     for (const Transform& transform : node.transforms) {
         out << "<br align=\"left\"/>"
             << describeTransform(transform, dofs, dark ? kDofColourOnDark : kDofColour);
     }
     if (node.geometry) {
-        out << "<br align=\"left\"/><i>mesh: " << escapeDotHtml(node.geometry->meshName) << "</i>";
+        out << "<br align=\"left\"/><i>mesh: " << escapeMarkup(node.geometry->meshName) << "</i>";
     }
     out << "<br align=\"left\"/>>";
     if (node.geometry) {
@@ -122,37 +124,13 @@ void writeDof(std::ostream& out, const Dof& dof, std::size_t index) {
           << (dof.wraps() ? ")" : "]") << unit << (dof.wraps() ? ", wraps" : ", ping-pong");
     out << "  dof" << index << " [shape=ellipse, style=filled, fillcolor=\"#fde8e8\", color=\""
         << kDofColour << "\", fontcolor=\"" << kDofColour << "\", label=<<b>" << dofTag(index)
-        << " " << toString(dof.kind()) << "</b><br/>" << escapeDotHtml(dof.name()) << " = "
-        << formatNumber(dof.value()) << unit << "<br/>" << escapeDotHtml(range.str())
-        << "<br/>step " << formatNumber(dof.step()) << unit << ", speed "
-        << formatNumber(dof.speed()) << unit << "/s>];\n";
+        << " " << toString(dof.kind()) << "</b><br/>" << escapeMarkup(dof.name()) << " = "
+        << formatNumber(dof.value()) << unit << "<br/>" << escapeMarkup(range.str()) << "<br/>step "
+        << formatNumber(dof.step()) << unit << ", speed " << formatNumber(dof.speed()) << unit
+        << "/s>];\n";
 }
 
 }  // namespace
-
-std::string escapeDotHtml(std::string_view text) {
-    std::string escaped;
-    escaped.reserve(text.size());
-    for (const char c : text) {
-        switch (c) {
-            case '&':
-                escaped += "&amp;";
-                break;
-            case '<':
-                escaped += "&lt;";
-                break;
-            case '>':
-                escaped += "&gt;";
-                break;
-            case '"':
-                escaped += "&quot;";
-                break;
-            default:
-                escaped += c;
-        }
-    }
-    return escaped;
-}
 
 std::string graphToDot(const SceneNode& root, std::span<const Dof> dofs, std::string_view graphName,
                        std::string_view title) {
@@ -163,10 +141,10 @@ std::string graphToDot(const SceneNode& root, std::span<const Dof> dofs, std::st
     }
 
     std::ostringstream out;
-    out << "digraph \"" << escapeDotHtml(graphName) << "\" {\n"
+    out << "digraph \"" << escapeMarkup(graphName) << "\" {\n"
         << "  graph [rankdir=LR, labelloc=t, fontname=\"Helvetica\", fontsize=18, "
            "ordering=out, nodesep=0.12, ranksep=0.35, label=<<b>"
-        << escapeDotHtml(title) << "</b>>];\n"
+        << escapeMarkup(title) << "</b>>];\n"
         << "  node [shape=box, style=\"rounded,filled\", fillcolor=\"#f4f4f4\", "
            "fontname=\"Helvetica\", fontsize=10];\n"
         << "  edge [color=\"#555555\", arrowsize=0.6];\n";

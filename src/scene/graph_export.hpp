@@ -16,7 +16,4 @@ namespace igstudio {
 [[nodiscard]] std::string graphToDot(const SceneNode& root, std::span<const Dof> dofs,
                                      std::string_view graphName, std::string_view title);
 
-// Escapes text for a Graphviz HTML-like label.
-[[nodiscard]] std::string escapeDotHtml(std::string_view text);
-
 }  // namespace igstudio

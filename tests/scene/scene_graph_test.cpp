@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <vector>
 
+#include "core/markup_escape.hpp"
 #include "core/primitives.hpp"
 #include "scene/graph_export.hpp"
 #include "scene/shown_object.hpp"
@@ -210,7 +211,7 @@ TEST(GraphExport, DescribesNodesTransformsSharingAndDofs) {
 }
 
 TEST(GraphExport, EscapesHtmlSpecialCharacters) {
-    EXPECT_EQ(escapeDotHtml("a<b>&\"c\""), "a&lt;b&gt;&amp;&quot;c&quot;");
+    EXPECT_EQ(escapeMarkup("a<b>&\"c\"'"), "a&lt;b&gt;&amp;&quot;c&quot;&#39;");
 }
 
 }  // namespace scene_graph_test

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "core/markup_escape.hpp"
+
 namespace igstudio {
 
 namespace {
@@ -61,32 +63,6 @@ constexpr const char* kStyle =
 
 }  // namespace
 
-std::string escapeHtml(const std::string& text) {
-    std::string escaped;
-    for (const char c : text) {
-        switch (c) {
-            case '&':
-                escaped += "&amp;";
-                break;
-            case '<':
-                escaped += "&lt;";
-                break;
-            case '>':
-                escaped += "&gt;";
-                break;
-            case '"':
-                escaped += "&quot;";
-                break;
-            case '\'':
-                escaped += "&#39;";
-                break;
-            default:
-                escaped += c;
-        }
-    }
-    return escaped;
-}
-
 std::string gradeLine(const GradedSubmission& graded) {
     const Grade& grade = graded.grade;
     std::string line = graded.submission.name + ": " + verdictName(grade.verdict);
@@ -113,11 +89,11 @@ std::string htmlReport(const std::vector<GradedSubmission>& class_) {
         const std::string verdict = verdictName(grade.verdict);
         std::string className = verdict;
         std::replace(className.begin(), className.end(), ' ', '-');
-        html += "<tr><td>" + escapeHtml(graded.submission.name) + "</td><td class=\"" + className +
-                "\">" + verdict + "</td><td>" + escapeHtml(grade.state) + "</td><td><pre>" +
-                escapeHtml(grade.mistake);
+        html += "<tr><td>" + escapeMarkup(graded.submission.name) + "</td><td class=\"" +
+                className + "\">" + verdict + "</td><td>" + escapeMarkup(grade.state) +
+                "</td><td><pre>" + escapeMarkup(grade.mistake);
         if (!grade.details.empty()) {
-            html += "\n" + escapeHtml(grade.details);
+            html += "\n" + escapeMarkup(grade.details);
         }
         html += "</pre>";
         html += "<div class=\"pictures\">";

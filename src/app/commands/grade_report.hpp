@@ -26,7 +26,4 @@ struct GradedSubmission {
 // field that a spreadsheet would run as a formula starts with ').
 [[nodiscard]] std::string csvGrades(const std::vector<GradedSubmission>& class_);
 
-// `text` with &, <, >, " and ' as HTML character references.
-[[nodiscard]] std::string escapeHtml(const std::string& text);
-
 }  // namespace igstudio
